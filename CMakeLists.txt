@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(spacetime VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver's speed is a feature.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET default)
+
+# Every shared library (core, built-in plugins, example plugin) in one folder: the core finds
+# its built-in plugin library next to itself, in the build tree and in the installed tree.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Simbody CONFIG REQUIRED)
+find_package(SUNDIALS 6.4 CONFIG REQUIRED COMPONENTS cvodes)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(spdlog CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+option(SPACETIME_BUILD_TESTS "Build the test suite" ON)
+
+add_subdirectory(Core)
+add_subdirectory(Plugins)
+add_subdirectory(Plugins/ExamplePlugin)
+if(SPACETIME_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(Tests)
+endif()
+
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/spacetimeConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+configure_package_config_file(cmake/spacetimeConfig.cmake.in ${CMAKE_BINARY_DIR}/spacetimeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spacetime)
+install(FILES ${CMAKE_BINARY_DIR}/spacetimeConfig.cmake ${CMAKE_BINARY_DIR}/spacetimeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spacetime)
+install(EXPORT spacetimeTargets NAMESPACE spacetime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spacetime)
+install(DIRECTORY Models Setups DESTINATION ${CMAKE_INSTALL_DATADIR}/spacetime)

@@ -1,0 +1,188 @@
+#include "Core/Component/XmlIO.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "Core/Common/Text.h"
+#include "Core/Component/Registry.h"
+#include "Core/Trajectory/AtomicFile.h"
+
+namespace spacetime {
+
+XmlContext::XmlContext(std::string file, const Registry& registry)
+    : file_(std::move(file)), registry_(registry) {
+  std::error_code ec;
+  const auto absolute = std::filesystem::absolute(file_, ec);
+  folder_ = absolute.parent_path().string();
+}
+
+std::string XmlContext::path() const { return joinNames(path_, "/"); }
+
+InputError XmlContext::error(const tinyxml2::XMLElement& element, const std::string& message) const {
+  return InputError(file_, element.GetLineNum(), path(), message);
+}
+
+namespace {
+
+std::string segmentFor(const tinyxml2::XMLElement& element) {
+  std::string s = element.Name();
+  if (const char* n = element.Attribute("name")) s += std::string("[name=") + n + "]";
+  return s;
+}
+
+std::vector<std::string> propertyNames(const Component& c) {
+  std::vector<std::string> names;
+  for (const auto* p : c.properties()) names.push_back(p->name());
+  return names;
+}
+
+}  // namespace
+
+void readProperties(Component& component, const tinyxml2::XMLElement& element, XmlContext& context) {
+  for (const auto* a = element.FirstAttribute(); a; a = a->Next()) {
+    const std::string attribute = a->Name();
+    if (attribute != "name")
+      throw context.error(element, "unknown attribute '" + attribute + "' on <" + element.Name() +
+                                       ">; the only attribute is 'name'" +
+                                       didYouMean(attribute, {"name"}));
+  }
+  if (const char* n = element.Attribute("name")) {
+    if (trim(n).empty()) throw context.error(element, "empty name attribute");
+    component.setName(n);
+  }
+  component.setSource(SourceLocation{context.file(), element.GetLineNum(), context.path()});
+
+  // Text directly inside a component is almost always a misplaced value.
+  for (const auto* node = element.FirstChild(); node; node = node->NextSibling()) {
+    if (const auto* text = node->ToText()) {
+      if (!trim(text->Value()).empty())
+        throw context.error(element, "unexpected text '" + trim(text->Value()) + "' inside <" +
+                                         element.Name() + ">; values go inside property elements");
+    }
+  }
+
+  std::set<std::string> seen;
+  for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    const std::string tag = child->Name();
+    PropertyBase* property = component.findProperty(tag);
+    if (!property) {
+      std::string hint = didYouMean(tag, propertyNames(component));
+      if (hint.empty() && context.registry().find(tag))
+        hint = " (a <" + tag + "> goes inside a property such as <objectives> or <solver>)";
+      throw context.error(*child, "unknown element <" + tag + "> in <" + element.Name() + ">" + hint +
+                                      "; expected one of: " + joinNames(propertyNames(component)));
+    }
+    if (!seen.insert(tag).second) throw context.error(*child, "<" + tag + "> given twice");
+    context.push(tag);
+    property->read(*child, context);
+    context.pop();
+  }
+  for (const auto* p : component.properties())
+    if (p->required() && !p->isSet())
+      throw context.error(element, "missing required property <" + p->name() + "> (" +
+                                       p->typeDescription() + ": " + p->doc() + ")");
+  component.validate();
+}
+
+std::unique_ptr<Component> readComponent(const tinyxml2::XMLElement& element, XmlContext& context,
+                                         const std::string& kind) {
+  const std::string tag = element.Name();
+  context.push(segmentFor(element));
+  const Registry::Entry* entry = context.registry().find(tag);
+  if (!entry) {
+    const auto candidates = context.registry().typeNames(kind);
+    std::string hint = didYouMean(tag, candidates);
+    if (hint.empty()) hint = didYouMean(tag, context.registry().typeNames());
+    const std::string expected = kind.empty() ? "" : "; expected a " + kind + ": " + joinNames(candidates);
+    throw context.error(element, "unknown component type <" + tag + ">" + hint + expected +
+                                     " (a plugin may be missing: see <plugins> and --library)");
+  }
+  if (!kind.empty() && entry->kind != kind)
+    throw context.error(element, "<" + tag + "> is a " + entry->kind + ", but a " + kind +
+                                     " is expected here: " + joinNames(context.registry().typeNames(kind)));
+  auto component = entry->create();
+  readProperties(*component, element, context);
+  context.pop();
+  return component;
+}
+
+namespace {
+std::unique_ptr<Component> readDocument(tinyxml2::XMLDocument& document, const std::string& file,
+                                        const std::string& kind, const Registry& registry) {
+  if (document.Error())
+    throw InputError(file, document.ErrorLineNum(), "", std::string("malformed XML: ") + document.ErrorStr());
+  const auto* root = document.RootElement();
+  if (!root) throw InputError(file, 0, "", "no root element");
+  XmlContext context(file, registry);
+  return readComponent(*root, context, kind);
+}
+}  // namespace
+
+std::unique_ptr<Component> readComponentFile(const std::string& path, const std::string& kind,
+                                             const Registry& registry) {
+  if (!std::filesystem::is_regular_file(path))
+    throw Error(path + ": error: file does not exist or is not a regular file");
+  tinyxml2::XMLDocument document;
+  document.LoadFile(path.c_str());
+  return readDocument(document, path, kind, registry);
+}
+
+std::unique_ptr<Component> readComponentString(const std::string& xml, const std::string& sourceName,
+                                               const std::string& kind, const Registry& registry) {
+  tinyxml2::XMLDocument document;
+  document.Parse(xml.c_str(), xml.size());
+  return readDocument(document, sourceName, kind, registry);
+}
+
+namespace {
+void writeWithDocs(const Component& component, tinyxml2::XMLElement& parent,
+                   tinyxml2::XMLDocument& document, bool withDocs) {
+  auto* e = document.NewElement(component.typeName().c_str());
+  e->SetAttribute("name", component.name().c_str());
+  for (const auto* p : component.properties()) {
+    const auto* nested = dynamic_cast<const ComponentPropertyBase*>(p);
+    if (nested && !nested->isList() && nested->components().empty())
+      continue;  // an unset optional single component: nothing to write
+    if (withDocs) {
+      std::string comment = " " + p->doc() + " [" + p->typeDescription() + (p->required() ? ", required" : "") + "] ";
+      e->InsertEndChild(document.NewComment(comment.c_str()));
+    }
+    if (withDocs && nested) {
+      auto* holder = document.NewElement(p->name().c_str());
+      for (const Component* c : nested->components()) writeWithDocs(*c, *holder, document, true);
+      e->InsertEndChild(holder);
+    } else {
+      p->write(*e, document);
+    }
+  }
+  parent.InsertEndChild(e);
+}
+}  // namespace
+
+void writeComponent(const Component& component, tinyxml2::XMLElement& parent,
+                    tinyxml2::XMLDocument& document) {
+  writeWithDocs(component, parent, document, false);
+}
+
+std::string toXmlString(const Component& component, bool withDocs) {
+  tinyxml2::XMLDocument document;
+  document.InsertEndChild(document.NewDeclaration());
+  // A temporary holder, since writeComponent appends to a parent element.
+  auto* holder = document.NewElement("holder");
+  writeWithDocs(component, *holder, document, withDocs);
+  document.InsertEndChild(holder->FirstChild()->DeepClone(&document));
+  document.DeleteNode(holder);
+  tinyxml2::XMLPrinter printer;
+  document.Print(&printer);
+  return printer.CStr();
+}
+
+void writeComponentFile(const Component& component, const std::string& path) {
+  writeFileAtomically(path, toXmlString(component));
+}
+
+}  // namespace spacetime

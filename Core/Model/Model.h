@@ -1,0 +1,155 @@
+#pragma once
+/// @file The multibody model: a Simbody system built from a model file, with the kinematics and
+/// dynamics queries the spacetime method needs, in OpenSim's coordinate order.
+///
+/// Pinocchio style: a Model is immutable once loaded; everything a query writes lives in a
+/// ModelData (one SimTK::State plus scratch vectors). One Model can serve many threads at once,
+/// each with its own ModelData.
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace SimTK {
+class MultibodySystem;
+}
+
+namespace spacetime {
+
+struct ModelDescription;
+
+/// One generalized coordinate, as the model file defines it.
+struct CoordinateInfo {
+  std::string name;   ///< e.g. "q1"
+  std::string joint;  ///< the joint that owns it, e.g. "shoulder"
+  std::string path;   ///< "/jointset/<joint>/<coordinate>" (OpenSim's column stem)
+  double defaultValue = 0;
+  double rangeMin = -std::numeric_limits<double>::infinity();
+  double rangeMax = std::numeric_limits<double>::infinity();
+  bool rotational = true;  ///< false for translations (m instead of rad)
+  bool actuated = false;   ///< true when a CoordinateActuator drives it
+  std::string actuator;    ///< that actuator's name ("" when not actuated)
+  double optimalForce = 1;  ///< the actuator's optimal_force (tau = optimalForce * control)
+  double minControl = -std::numeric_limits<double>::infinity();
+  double maxControl = std::numeric_limits<double>::infinity();
+};
+
+/// A point fixed on a body. `body` is a body name or "ground"; `location` is in the body frame.
+struct MarkerInfo {
+  std::string name;
+  std::string body;
+  Eigen::Vector3d location = Eigen::Vector3d::Zero();
+};
+
+/// A force in ground frame applied at a marker's point (used for contact forces later).
+struct MarkerForce {
+  int marker = 0;  ///< index into Model::markers()
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+};
+
+class Model;
+
+/// Per-thread workspace of a Model: a SimTK::State and scratch vectors, so that queries allocate
+/// nothing. Create it with Model::createData(); use it only with the Model that created it, and
+/// from one thread at a time.
+class ModelData {
+ public:
+  ~ModelData();
+  ModelData(const ModelData&) = delete;
+  ModelData& operator=(const ModelData&) = delete;
+
+ private:
+  friend class Model;
+  struct Workspace;
+  ModelData(const Model* owner, std::unique_ptr<Workspace> workspace);
+  const Model* owner_;
+  std::unique_ptr<Workspace> ws_;
+};
+
+/// A multibody model read from a model file. Coordinates are in OpenSim's order: joints in the
+/// file's JointSet order, each joint's coordinates in the joint's order. Bodies are numbered in
+/// the file's BodySet order (ground excluded). All vectors of generalized quantities (q, q', q'',
+/// tau) have numCoordinates() entries in that order; q' = u for every supported joint.
+///
+/// Every query taking q, qd, qdd or tau throws Error if a vector has the wrong size, if a marker
+/// or body index is out of range, or if `data` was created by another Model.
+class Model {
+ public:
+  /// Loads a model file, chosen by extension: ".osim" (OpenSim 4). Other kinds throw
+  /// InputError "unsupported model file kind". Throws Error if the file does not exist, and
+  /// InputError (file, line, element) for anything in it spacetime cannot read or build.
+  /// Logs one spdlog info line listing the visual-only elements it skipped.
+  static std::unique_ptr<Model> load(const std::string& path);
+  /// Builds a model from a description (what load() does after reading the file). Throws
+  /// InputError at the description's file and lines for structural errors (a joint whose child
+  /// is ground, a body reached by two joints, a body not connected to ground, bad inertia, ...).
+  static std::unique_ptr<Model> build(const ModelDescription& description);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  /// The model's name (the Model element's name attribute).
+  const std::string& name() const;
+  /// The path the model was loaded from.
+  const std::string& file() const;
+  /// Number of generalized coordinates (= number of mobilities).
+  int numCoordinates() const;
+  /// The coordinates, in coordinate order.
+  const std::vector<CoordinateInfo>& coordinates() const;
+  /// Index of a coordinate by name ("q1") or path ("/jointset/shoulder/q1"). Throws Error
+  /// (with a "did you mean") if there is none.
+  int coordinateIndex(const std::string& name) const;
+  /// The markers, in the file's MarkerSet order.
+  const std::vector<MarkerInfo>& markers() const;
+  /// Index of a marker by name. Throws Error (with a "did you mean") if there is none.
+  int markerIndex(const std::string& name) const;
+  /// Gravity in ground (m/s^2).
+  Eigen::Vector3d gravity() const;
+  /// Body names in the file's BodySet order (ground excluded); the index is bodyPose()'s `body`.
+  std::vector<std::string> bodyNames() const;
+  /// A fresh workspace for this model, its state at the coordinates' default values.
+  std::unique_ptr<ModelData> createData() const;
+
+  /// Inverse dynamics: tau = M(q) qdd + C(q, qd) - G(q) - sum_i J_i(q)^T F_i, the generalized
+  /// forces (coordinate order) that produce accelerations qdd under gravity and the given
+  /// marker forces. `tau` is resized to numCoordinates().
+  void inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                       const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                       Eigen::VectorXd& tau) const;
+  /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized.
+  void massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const;
+  /// Position of a marker in ground.
+  Eigen::Vector3d markerPosition(ModelData& data, const Eigen::VectorXd& q, int marker) const;
+  /// Velocity of a marker in ground.
+  Eigen::Vector3d markerVelocity(ModelData& data, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& qd, int marker) const;
+  /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
+  void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
+                      Eigen::MatrixXd& J) const;
+  /// Forward dynamics: the accelerations qdd solving M(q) qdd = tau - C(q, qd) + G(q) +
+  /// sum_i J_i^T F_i (the inverse of inverseDynamics). `qdd` is resized. Throws Error if
+  /// Simbody cannot solve (e.g. a massless body that ends a chain).
+  void forwardDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                       const Eigen::VectorXd& tau, const std::vector<MarkerForce>& forces,
+                       Eigen::VectorXd& qdd) const;
+  /// Body frame origin position `p` and rotation `R` (body axes in ground) in ground, for
+  /// drawing. `body` indexes bodyNames().
+  void bodyPose(ModelData& data, const Eigen::VectorXd& q, int body, Eigen::Vector3d& p,
+                Eigen::Matrix3d& R) const;
+  /// The Simbody system (realized to Topology; its default state holds the default values).
+  /// Its q and u are in Simbody's order, not coordinate order (see simbodyQIndex()).
+  const SimTK::MultibodySystem& system() const;
+  /// Index into the system's State::getQ() (and getU(), since q' = u) of coordinate `k`.
+  int simbodyQIndex(int k) const;
+
+ private:
+  struct Impl;
+  explicit Model(std::unique_ptr<Impl> impl);
+  /// The workspace of `data`; throws Error if `data` was created by another Model.
+  ModelData::Workspace& workspace(ModelData& data, const char* query) const;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spacetime

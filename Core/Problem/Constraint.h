@@ -1,0 +1,54 @@
+#pragma once
+/// @file The kind that says what a motion must satisfy.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "Core/Component/Component.h"
+#include "Core/Problem/PointState.h"
+#include "Core/Problem/ProblemInfo.h"
+
+namespace spacetime {
+
+/// A value the generated initial guess should pass through (from pose constraints).
+struct GuessHint {
+  int coordinate;
+  TimePoint time;
+  double value;
+};
+
+/// Rows lower <= c(point) <= upper, applied either at every evaluation point (a path constraint,
+/// e.g. the physical law) or at given times (e.g. a pose at t = 0).
+///
+/// Defined once, bound by the problem to the points it applies at: its Jacobian's sparsity
+/// follows from sparsity() and the parameterization's maps (the Drake way).
+class Constraint : public ComponentOfKind<Constraint> {
+ public:
+  static constexpr const char* kKind = "Constraint";
+
+  /// Resolves names against the model, checks properties. Throws InputError.
+  virtual void initialize(const ProblemInfo& info) {}
+  /// True: at every evaluation point. False: at times().
+  virtual bool isPath() const = 0;
+  /// For a point constraint, when it applies.
+  virtual std::vector<TimePoint> times() const { return {}; }
+  /// Rows per point.
+  virtual int numRows() const = 0;
+  /// Bounds of the rows (same at every point).
+  virtual void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  /// Row values at one point.
+  virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const = 0;
+  /// Derivatives w.r.t. the point's inputs. Default: central differences of evaluate() at this
+  /// one point (only over inputs that sparsity() marks).
+  virtual void jacobian(const PointState& point, PointJacobian& jacobian) const;
+  /// Second derivatives of sum_r multipliers_r c_r w.r.t. the point's inputs stacked as
+  /// (q, qd, qdd, tau): 4n x 4n. Default: central differences of jacobian().
+  virtual void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const;
+  /// Which inputs each row may depend on. Default: all of q, qd, qdd and tau.
+  virtual void sparsity(int numCoordinates, PointSparsity& sparsity) const;
+  /// Name of row r (for diagnostics), e.g. "q1 value".
+  virtual std::string rowName(int row) const { return "row " + std::to_string(row); }
+  /// Values the generated initial guess should pass through.
+  virtual void guessHints(std::vector<GuessHint>& hints) const {}
+};
+
+}  // namespace spacetime

@@ -1,0 +1,37 @@
+#pragma once
+/// @file The transcribed optimization problem as a solver sees it.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace spacetime {
+
+/// min f(x) s.t. xl <= x <= xu, gl <= g(x) <= gu, with a sparse constraint Jacobian.
+class NonlinearProgram {
+ public:
+  virtual ~NonlinearProgram() = default;
+  virtual int numVariables() const = 0;
+  virtual int numConstraints() const = 0;
+  virtual void variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual Eigen::VectorXd initialGuess() const = 0;
+  virtual double objective(const Eigen::VectorXd& x) = 0;
+  virtual void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) = 0;
+  virtual void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values) = 0;
+  /// The Jacobian's nonzero positions (fixed for the problem).
+  virtual void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const = 0;
+  /// The Jacobian's values in the order of jacobianStructure().
+  virtual void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) = 0;
+  /// Whether hessianStructure()/hessianValues() are provided.
+  virtual bool hasHessian() const { return false; }
+  /// Lower-triangle nonzero positions (row >= col) of the Hessian of the Lagrangian.
+  virtual void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const {}
+  /// Values of objectiveFactor * Hess f + sum_i multipliers_i Hess g_i, in structure order.
+  virtual void hessianValues(const Eigen::VectorXd& x, double objectiveFactor, const Eigen::VectorXd& multipliers,
+                             Eigen::VectorXd& values) {}
+  /// For diagnostics: which component, time and row a constraint index is.
+  virtual std::string constraintName(int row) const { return "constraint " + std::to_string(row); }
+  virtual std::string variableName(int i) const { return "variable " + std::to_string(i); }
+};
+
+}  // namespace spacetime

@@ -1,0 +1,41 @@
+#pragma once
+/// @file The kind that solves the transcribed problem.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "Core/Component/Component.h"
+#include "Core/Problem/NonlinearProgram.h"
+
+namespace spacetime {
+
+/// One line of a solver's progress.
+struct IterationRecord {
+  int iteration = 0;
+  double objective = 0;
+  double primalInfeasibility = 0;  ///< largest constraint violation
+  double dualInfeasibility = 0;
+  double elapsedSeconds = 0;
+};
+
+/// What a solve produced.
+struct SolverResult {
+  bool success = false;
+  std::string status;  ///< the solver's own word, e.g. "Solve_Succeeded"
+  int iterations = 0;
+  Eigen::VectorXd x;
+  double objective = 0;
+  double primalInfeasibility = 0;
+  double seconds = 0;
+  std::vector<IterationRecord> history;
+};
+
+/// Solves a NonlinearProgram. Never aborts the process: bad options are InputErrors raised
+/// before the solve, failures are a result with success = false.
+class Solver : public ComponentOfKind<Solver> {
+ public:
+  static constexpr const char* kKind = "Solver";
+  virtual SolverResult solve(NonlinearProgram& program) = 0;
+};
+
+}  // namespace spacetime

@@ -1,0 +1,571 @@
+#include "Core/Problem/SpacetimeProblem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "Core/Common/Text.h"
+
+namespace spacetime {
+
+/// A time at which the motion is evaluated: an evaluation point of the parameterization, or a
+/// time a point constraint names. Its kinematics are dense blocks over the few variables it
+/// touches (`cols`): q = P x[cols], q' = V x[cols] / D, q'' = A x[cols] / D^2 (D = tf - t0).
+struct SpacetimeProblem::Point {
+  double s = 0;
+  double weight = 0;  // quadrature weight (evaluation points only)
+  std::vector<int> cols;
+  Eigen::MatrixXd P, V, A;
+  bool needsTau = false;
+};
+
+/// The motion and inverse dynamics at a point, and their derivatives.
+struct SpacetimeProblem::PointValues {
+  Eigen::VectorXd q, qd, qdd, tau;
+  Eigen::MatrixXd M, dTauDq, dTauDqd;  // d tau / d q'' = M
+};
+
+/// A constraint bound to one point: rows [firstRow, firstRow + rows) of g, and the structural
+/// nonzeros of its Jacobian: (row, local column) pairs, local column == cols.size() meaning tf.
+struct SpacetimeProblem::Binding {
+  Constraint* constraint = nullptr;
+  int point = 0;
+  int firstRow = 0;
+  int rows = 0;
+  std::vector<std::pair<int, int>> pattern;
+};
+
+namespace {
+
+/// Dense blocks of the three maps over the union of their nonzero columns.
+void densify(const KinematicMaps& maps, std::vector<int>& cols, Eigen::MatrixXd& P,
+             Eigen::MatrixXd& V, Eigen::MatrixXd& A) {
+  std::set<int> columns;
+  for (const SparseRows* m : {&maps.position, &maps.velocity, &maps.acceleration})
+    for (int r = 0; r < m->outerSize(); ++r)
+      for (SparseRows::InnerIterator it(*m, r); it; ++it) columns.insert(static_cast<int>(it.col()));
+  cols.assign(columns.begin(), columns.end());
+  std::map<int, int> local;
+  for (size_t j = 0; j < cols.size(); ++j) local[cols[j]] = static_cast<int>(j);
+  const int n = static_cast<int>(maps.position.rows());
+  auto fill = [&](const SparseRows& m, Eigen::MatrixXd& out) {
+    out.setZero(n, static_cast<int>(cols.size()));
+    for (int r = 0; r < m.outerSize(); ++r)
+      for (SparseRows::InnerIterator it(m, r); it; ++it) out(r, local[static_cast<int>(it.col())]) += it.value();
+  };
+  fill(maps.position, P);
+  fill(maps.velocity, V);
+  fill(maps.acceleration, A);
+}
+
+}  // namespace
+
+SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterization& parameterization,
+                                   std::vector<Objective*> objectives, std::vector<Constraint*> constraints,
+                                   TimeSettings times)
+    : model_(model),
+      parameterization_(parameterization),
+      objectives_(std::move(objectives)),
+      constraints_(std::move(constraints)),
+      times_(times),
+      data_(model.createData()) {
+  n_ = model_.numCoordinates();
+  if (!(times_.finalTime > times_.initialTime))
+    throw Error("the final time (" + formatDouble(times_.finalTime) + ") must exceed the initial time (" +
+                formatDouble(times_.initialTime) + ")");
+  if (times_.freeFinalTime && !(times_.finalTimeLower > times_.initialTime &&
+                                times_.finalTimeUpper >= times_.finalTimeLower))
+    throw Error("final time bounds must satisfy initial time < lower <= upper");
+
+  parameterization_.initialize(n_);
+  numTrajectoryVariables_ = parameterization_.numVariables();
+  numVariables_ = numTrajectoryVariables_ + (times_.freeFinalTime ? 1 : 0);
+
+  const ProblemInfo info{model_, times_.initialTime, times_.finalTime, times_.freeFinalTime};
+  for (Objective* o : objectives_) o->initialize(info);
+  for (Constraint* c : constraints_) c->initialize(info);
+
+  // Evaluation points first (k = 0..K-1), so that path terms index them directly.
+  const auto s = parameterization_.evaluationTimes();
+  const auto w = parameterization_.quadratureWeights();
+  numEvaluationPoints_ = static_cast<int>(s.size());
+  bool pathNeedsTau = false;
+  for (Objective* o : objectives_) pathNeedsTau |= o->hasIntegral() && o->integrandUsesTau();
+  for (Constraint* c : constraints_) {
+    if (!c->isPath()) continue;
+    PointSparsity sp;
+    c->sparsity(n_, sp);
+    pathNeedsTau |= sp.needsTau();
+  }
+  for (int k = 0; k < numEvaluationPoints_; ++k) {
+    Point p;
+    p.s = s[k];
+    p.weight = w[k];
+    p.needsTau = pathNeedsTau;
+    densify(parameterization_.evaluationMaps(k), p.cols, p.P, p.V, p.A);
+    points_.push_back(std::move(p));
+  }
+
+  // Bind each constraint to its points and work out its structural nonzeros.
+  int row = 0;
+  for (Constraint* c : constraints_) {
+    PointSparsity sp;
+    c->sparsity(n_, sp);
+    const int m = c->numRows();
+    std::vector<int> pointIndices;
+    if (c->isPath()) {
+      for (int k = 0; k < numEvaluationPoints_; ++k) pointIndices.push_back(k);
+    } else {
+      for (const TimePoint& t : c->times()) {
+        Point p;
+        p.s = toNormalized(t, *c);
+        p.needsTau = sp.needsTau();
+        densify(parameterization_.mapsAt(p.s), p.cols, p.P, p.V, p.A);
+        pointIndices.push_back(static_cast<int>(points_.size()));
+        points_.push_back(std::move(p));
+      }
+    }
+    for (int pi : pointIndices) {
+      const Point& p = points_[pi];
+      Binding b;
+      b.constraint = c;
+      b.point = pi;
+      b.firstRow = row;
+      b.rows = m;
+      const int nc = static_cast<int>(p.cols.size());
+      for (int r = 0; r < m; ++r) {
+        const bool anyTau = sp.tau.row(r).any();
+        for (int j = 0; j < nc; ++j) {
+          bool nonzero = anyTau;  // tau depends on every coordinate's q, q', q''
+          for (int i = 0; i < n_ && !nonzero; ++i)
+            nonzero = (sp.q(r, i) && p.P(i, j) != 0) || (sp.qd(r, i) && p.V(i, j) != 0) ||
+                      (sp.qdd(r, i) && p.A(i, j) != 0);
+          if (nonzero) b.pattern.emplace_back(r, j);
+        }
+        if (times_.freeFinalTime && (anyTau || sp.qd.row(r).any() || sp.qdd.row(r).any()))
+          b.pattern.emplace_back(r, nc);
+      }
+      row += m;
+      bindings_.push_back(std::move(b));
+    }
+  }
+  linearFirstRow_ = row;
+  parameterization_.linearConstraints(linearA_, linearLower_, linearUpper_);
+  numConstraints_ = row + static_cast<int>(linearA_.rows());
+  values_.resize(points_.size());
+
+  // Hessian structure: every pair of columns that share a point.
+  std::map<std::pair<int, int>, int> entries;
+  for (const Point& p : points_) {
+    const int nc = static_cast<int>(p.cols.size());
+    std::vector<int> index(nc * nc, -1);
+    for (int a = 0; a < nc; ++a)
+      for (int b = 0; b < nc; ++b) {
+        const auto key = std::make_pair(std::max(p.cols[a], p.cols[b]), std::min(p.cols[a], p.cols[b]));
+        auto it = entries.find(key);
+        if (it == entries.end()) {
+          it = entries.emplace(key, static_cast<int>(hessianRows_.size())).first;
+          hessianRows_.push_back(key.first);
+          hessianCols_.push_back(key.second);
+        }
+        index[a * nc + b] = it->second;
+      }
+    hessianIndex_.push_back(std::move(index));
+  }
+  initialGuess_ = generateInitialGuess();
+}
+
+void SpacetimeProblem::hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+  rows = hessianRows_;
+  cols = hessianCols_;
+}
+
+void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveFactor,
+                                     const Eigen::VectorXd& multipliers, Eigen::VectorXd& values) {
+  evaluate(x, true);
+  values.setZero(static_cast<int>(hessianRows_.size()));
+  const double D = duration(x);
+  // Per point, the Hessian over z = (q, q', q'') of everything evaluated there.
+  std::vector<Eigen::MatrixXd> Hz(points_.size(), Eigen::MatrixXd::Zero(3 * n_, 3 * n_));
+  std::vector<Eigen::MatrixXd> chain(points_.size());  // d(q, q', q'', tau) / dz: 4n x 3n
+  for (size_t pi = 0; pi < points_.size(); ++pi) {
+    Eigen::MatrixXd& T = chain[pi];
+    T.setZero(4 * n_, 3 * n_);
+    T.topRows(3 * n_).setIdentity();
+    if (points_[pi].needsTau) T.bottomRows(n_) << values_[pi].dTauDq, values_[pi].dTauDqd, values_[pi].M;
+  }
+  Eigen::MatrixXd L;
+  for (const Objective* o : objectives_) {
+    if (!o->hasIntegral()) continue;
+    for (int k = 0; k < numEvaluationPoints_; ++k) {
+      const PointValues& v = values_[k];
+      const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+      o->integrandHessian(state, L);
+      Hz[k] += (objectiveFactor * o->weight * D * points_[k].weight) * chain[k].transpose() * L * chain[k];
+    }
+  }
+  for (const Binding& b : bindings_) {
+    const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
+    if (lambda.isZero(0)) continue;
+    const PointValues& v = values_[b.point];
+    const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+    b.constraint->hessian(state, lambda, L);
+    Hz[b.point] += chain[b.point].transpose() * L * chain[b.point];
+  }
+  for (size_t pi = 0; pi < points_.size(); ++pi) {
+    const Point& p = points_[pi];
+    const int nc = static_cast<int>(p.cols.size());
+    Eigen::MatrixXd Z(3 * n_, nc);
+    Z << p.P, p.V / D, p.A / (D * D);
+    const Eigen::MatrixXd Hx = Z.transpose() * Hz[pi] * Z;
+    for (int a = 0; a < nc; ++a)
+      for (int c = 0; c <= a; ++c) {
+        // cols are sorted and distinct: each unordered pair of variables once.
+        const int idx = hessianIndex_[pi][a * nc + c];
+        values[idx] += Hx(a, c);
+      }
+  }
+}
+
+SpacetimeProblem::~SpacetimeProblem() = default;
+
+double SpacetimeProblem::toNormalized(const TimePoint& time, const Component& owner) const {
+  switch (time.kind) {
+    case TimePoint::Kind::Start: return 0;
+    case TimePoint::Kind::End: return 1;
+    case TimePoint::Kind::Seconds: break;
+  }
+  if (times_.freeFinalTime && time.seconds != times_.initialTime)
+    throw owner.error("a time in seconds (" + formatDouble(time.seconds) +
+                      ") needs a fixed final time; with a free final time use 'start' or 'end'");
+  const double s = (time.seconds - times_.initialTime) / (times_.finalTime - times_.initialTime);
+  if (s < -1e-12 || s > 1 + 1e-12)
+    throw owner.error("time " + formatDouble(time.seconds) + " s is outside the problem's time range [" +
+                      formatDouble(times_.initialTime) + ", " + formatDouble(times_.finalTime) + "]");
+  return std::clamp(s, 0.0, 1.0);
+}
+
+double SpacetimeProblem::finalTime(const Eigen::VectorXd& x) const {
+  return times_.freeFinalTime ? x[numTrajectoryVariables_] : times_.finalTime;
+}
+
+double SpacetimeProblem::duration(const Eigen::VectorXd& x) const {
+  return finalTime(x) - times_.initialTime;
+}
+
+double SpacetimeProblem::pointTime(double s, double duration) const {
+  return times_.initialTime + s * duration;
+}
+
+void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool derivatives) {
+  const Point& p = points_[pi];
+  PointValues& v = values_[pi];
+  const double D = duration(x);
+  Eigen::VectorXd xs(p.cols.size());
+  for (size_t j = 0; j < p.cols.size(); ++j) xs[j] = x[p.cols[j]];
+  v.q = p.P * xs;
+  v.qd = p.V * xs / D;
+  v.qdd = p.A * xs / (D * D);
+  if (!p.needsTau) {
+    v.tau.setZero(n_);
+    return;
+  }
+  static const std::vector<MarkerForce> noForces;
+  model_.inverseDynamics(*data_, v.q, v.qd, v.qdd, noForces, v.tau);
+  if (!derivatives) return;
+  model_.massMatrix(*data_, v.q, v.M);
+  // d tau / d q and d tau / d q' by central differences of this point's inverse dynamics only.
+  v.dTauDq.resize(n_, n_);
+  v.dTauDqd.resize(n_, n_);
+  Eigen::VectorXd q = v.q, qd = v.qd, tauPlus(n_), tauMinus(n_);
+  for (int i = 0; i < n_; ++i) {
+    const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
+    q[i] = v.q[i] + hq;
+    model_.inverseDynamics(*data_, q, v.qd, v.qdd, noForces, tauPlus);
+    q[i] = v.q[i] - hq;
+    model_.inverseDynamics(*data_, q, v.qd, v.qdd, noForces, tauMinus);
+    q[i] = v.q[i];
+    v.dTauDq.col(i) = (tauPlus - tauMinus) / (2 * hq);
+    const double hv = 6e-6 * std::max(1.0, std::abs(qd[i]));
+    qd[i] = v.qd[i] + hv;
+    model_.inverseDynamics(*data_, v.q, qd, v.qdd, noForces, tauPlus);
+    qd[i] = v.qd[i] - hv;
+    model_.inverseDynamics(*data_, v.q, qd, v.qdd, noForces, tauMinus);
+    qd[i] = v.qd[i];
+    v.dTauDqd.col(i) = (tauPlus - tauMinus) / (2 * hv);
+  }
+}
+
+void SpacetimeProblem::evaluate(const Eigen::VectorXd& x, bool derivatives) {
+  if (cacheValid_ && (cacheHasDerivatives_ || !derivatives) && x.size() == cachedX_.size() &&
+      x == cachedX_)
+    return;
+  // Points are independent: this loop is where per-thread evaluation goes.
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) evaluatePoint(p, x, derivatives);
+  cachedX_ = x;
+  cacheValid_ = true;
+  cacheHasDerivatives_ = derivatives;
+}
+
+void SpacetimeProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  lower = Eigen::VectorXd::Constant(numVariables_, -inf);
+  upper = Eigen::VectorXd::Constant(numVariables_, inf);
+  if (times_.freeFinalTime) {
+    lower[numTrajectoryVariables_] = times_.finalTimeLower;
+    upper[numTrajectoryVariables_] = times_.finalTimeUpper;
+  }
+}
+
+void SpacetimeProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower.resize(numConstraints_);
+  upper.resize(numConstraints_);
+  Eigen::VectorXd l, u;
+  for (const Binding& b : bindings_) {
+    b.constraint->bounds(l, u);
+    lower.segment(b.firstRow, b.rows) = l;
+    upper.segment(b.firstRow, b.rows) = u;
+  }
+  const int nl = static_cast<int>(linearA_.rows());
+  lower.segment(linearFirstRow_, nl) = linearLower_;
+  upper.segment(linearFirstRow_, nl) = linearUpper_;
+}
+
+double SpacetimeProblem::objective(const Eigen::VectorXd& x) {
+  double total = 0;
+  for (const auto& [name, value] : objectiveBreakdown(x)) total += value;
+  return total;
+}
+
+std::vector<std::pair<std::string, double>> SpacetimeProblem::objectiveBreakdown(const Eigen::VectorXd& x) {
+  evaluate(x, false);
+  const double D = duration(x), tf = finalTime(x);
+  std::vector<std::pair<std::string, double>> out;
+  for (const Objective* o : objectives_) {
+    double integral = 0;
+    if (o->hasIntegral()) {
+      for (int k = 0; k < numEvaluationPoints_; ++k) {
+        const PointValues& v = values_[k];
+        const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+        integral += points_[k].weight * o->integrand(state);
+      }
+    }
+    out.emplace_back(o->name(), o->weight * (D * integral + o->endpoint(times_.initialTime, tf)));
+  }
+  return out;
+}
+
+void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) {
+  evaluate(x, true);
+  gradient.setZero(numVariables_);
+  const double D = duration(x), tf = finalTime(x);
+  PointJacobian g;
+  for (const Objective* o : objectives_) {
+    if (o->hasIntegral()) {
+      for (int k = 0; k < numEvaluationPoints_; ++k) {
+        const Point& p = points_[k];
+        const PointValues& v = values_[k];
+        const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+        o->integrandGradient(state, g);
+        Eigen::RowVectorXd eq = g.q, eqd = g.qd, eqdd = g.qdd;
+        if (p.needsTau) {
+          eq += g.tau * v.dTauDq;
+          eqd += g.tau * v.dTauDqd;
+          eqdd += g.tau * v.M;
+        }
+        const double c = o->weight * D * p.weight;
+        const Eigen::RowVectorXd local = c * (eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D));
+        for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += local[j];
+        if (times_.freeFinalTime) {
+          gradient[numTrajectoryVariables_] +=
+              o->weight * p.weight * o->integrand(state) +
+              c * (eqd.dot(-v.qd / D) + eqdd.dot(-2 * v.qdd / D));
+        }
+      }
+    }
+    if (times_.freeFinalTime)
+      gradient[numTrajectoryVariables_] += o->weight * o->endpointDerivative(times_.initialTime, tf);
+  }
+}
+
+void SpacetimeProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
+  evaluate(x, false);
+  values.resize(numConstraints_);
+  const double D = duration(x);
+  for (const Binding& b : bindings_) {
+    const PointValues& v = values_[b.point];
+    const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+    b.constraint->evaluate(state, values.segment(b.firstRow, b.rows));
+  }
+  values.segment(linearFirstRow_, linearA_.rows()) = linearA_ * x.head(numTrajectoryVariables_);
+}
+
+void SpacetimeProblem::jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+  rows.clear();
+  cols.clear();
+  for (const Binding& b : bindings_) {
+    const Point& p = points_[b.point];
+    for (const auto& [r, j] : b.pattern) {
+      rows.push_back(b.firstRow + r);
+      cols.push_back(j == static_cast<int>(p.cols.size()) ? numTrajectoryVariables_ : p.cols[j]);
+    }
+  }
+  for (int r = 0; r < linearA_.outerSize(); ++r)
+    for (SparseRows::InnerIterator it(linearA_, r); it; ++it) {
+      rows.push_back(linearFirstRow_ + r);
+      cols.push_back(static_cast<int>(it.col()));
+    }
+}
+
+void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
+  evaluate(x, true);
+  std::vector<double> out;
+  const double D = duration(x);
+  PointJacobian J;
+  for (const Binding& b : bindings_) {
+    const Point& p = points_[b.point];
+    const PointValues& v = values_[b.point];
+    const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+    b.constraint->jacobian(state, J);
+    Eigen::MatrixXd eq = J.q, eqd = J.qd, eqdd = J.qdd;
+    if (p.needsTau) {
+      eq += J.tau * v.dTauDq;
+      eqd += J.tau * v.dTauDqd;
+      eqdd += J.tau * v.M;
+    }
+    const Eigen::MatrixXd local = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
+    Eigen::VectorXd dT;
+    if (times_.freeFinalTime) dT = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
+    const int nc = static_cast<int>(p.cols.size());
+    for (const auto& [r, j] : b.pattern) out.push_back(j == nc ? dT[r] : local(r, j));
+  }
+  for (int r = 0; r < linearA_.outerSize(); ++r)
+    for (SparseRows::InnerIterator it(linearA_, r); it; ++it) out.push_back(it.value());
+  values = Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+std::string SpacetimeProblem::constraintName(int row) const {
+  for (const Binding& b : bindings_) {
+    if (row >= b.firstRow && row < b.firstRow + b.rows) {
+      const double t = pointTime(points_[b.point].s, times_.finalTime - times_.initialTime);
+      return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + formatDouble(t) +
+             " s: " + b.constraint->rowName(row - b.firstRow);
+    }
+  }
+  if (row >= linearFirstRow_ && row < numConstraints_)
+    return parameterization_.linearConstraintName(row - linearFirstRow_);
+  return "constraint " + std::to_string(row);
+}
+
+std::string SpacetimeProblem::variableName(int i) const {
+  if (i == numTrajectoryVariables_ && times_.freeFinalTime) return "final time";
+  return parameterization_.variableName(i);
+}
+
+void SpacetimeProblem::setInitialGuess(const Eigen::VectorXd& x) {
+  if (x.size() != numVariables_)
+    throw Error("initial guess has " + std::to_string(x.size()) + " variables, the problem " +
+                std::to_string(numVariables_));
+  initialGuess_ = x;
+}
+
+Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const {
+  // Per coordinate, the (time, value) pairs that pose constraints give, sorted by time.
+  std::vector<std::map<double, double>> knots(n_);
+  std::vector<GuessHint> hints;
+  for (const Constraint* c : constraints_) c->guessHints(hints);
+  for (const GuessHint& h : hints) {
+    const double s = h.time.kind == TimePoint::Kind::Start ? 0
+                     : h.time.kind == TimePoint::Kind::End
+                         ? 1
+                         : (h.time.seconds - times_.initialTime) / (times_.finalTime - times_.initialTime);
+    knots.at(h.coordinate)[s] = h.value;
+  }
+  const auto& coordinates = model_.coordinates();
+  auto q = [&](double s) {
+    Eigen::VectorXd out(n_);
+    for (int i = 0; i < n_; ++i) {
+      const auto& k = knots[i];
+      if (k.empty()) {
+        out[i] = coordinates[i].defaultValue;
+        continue;
+      }
+      auto hi = k.lower_bound(s);
+      if (hi == k.begin()) { out[i] = hi->second; continue; }
+      if (hi == k.end()) { out[i] = std::prev(hi)->second; continue; }
+      auto lo = std::prev(hi);
+      const double a = (s - lo->first) / (hi->first - lo->first);
+      out[i] = (1 - a) * lo->second + a * hi->second;
+    }
+    return out;
+  };
+  Eigen::VectorXd x(numVariables_);
+  x.head(numTrajectoryVariables_) = parameterization_.fit(q);
+  if (times_.freeFinalTime)
+    x[numTrajectoryVariables_] = std::clamp(times_.finalTime, times_.finalTimeLower, times_.finalTimeUpper);
+  return x;
+}
+
+Eigen::VectorXd SpacetimeProblem::guessFromTrajectory(const Trajectory& trajectory) const {
+  const auto& coordinates = model_.coordinates();
+  std::vector<int> columns(n_, -1);
+  bool any = false;
+  for (int i = 0; i < n_; ++i) {
+    const std::string label = coordinates[i].path + "/value";
+    if (trajectory.hasColumn(label)) {
+      columns[i] = trajectory.columnIndex(label);
+      any = true;
+    }
+  }
+  if (!any || trajectory.numRows() < 1)
+    throw Error("the initial guess trajectory has no column '<coordinate path>/value' of this model, e.g. '" +
+                coordinates.at(0).path + "/value'");
+  Eigen::VectorXd x = generateInitialGuess();
+  const double t0 = times_.initialTime, tf = finalTime(x);
+  const Eigen::VectorXd generated = x;
+  auto q = [&](double s) {
+    Eigen::VectorXd out(n_);
+    const double t = t0 + s * (tf - t0);
+    for (int i = 0; i < n_; ++i) out[i] = columns[i] >= 0 ? trajectory.interpolate(columns[i], t) : 0;
+    return out;
+  };
+  x.head(numTrajectoryVariables_) = parameterization_.fit(q);
+  return x;
+}
+
+Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
+  const auto& coordinates = model_.coordinates();
+  std::vector<std::string> labels;
+  for (const auto& c : coordinates) labels.push_back(c.path + "/value");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/speed");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/accel");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/generalized_force");
+  for (const auto& c : coordinates)
+    if (c.actuated) labels.push_back("/forceset/" + c.actuator);
+  Trajectory out(labels);
+  out.name = "solution";
+  const double D = duration(x);
+  const Eigen::VectorXd xt = x.head(numTrajectoryVariables_);
+  static const std::vector<MarkerForce> noForces;
+  Eigen::VectorXd tau;
+  for (double s : parameterization_.outputTimes()) {
+    const KinematicMaps maps = parameterization_.mapsAt(s);
+    const Eigen::VectorXd q = maps.position * xt;
+    const Eigen::VectorXd qd = maps.velocity * xt / D;
+    const Eigen::VectorXd qdd = maps.acceleration * xt / (D * D);
+    model_.inverseDynamics(*data_, q, qd, qdd, noForces, tau);
+    Eigen::VectorXd row(labels.size());
+    int j = 0;
+    for (int i = 0; i < n_; ++i) row[j++] = q[i];
+    for (int i = 0; i < n_; ++i) row[j++] = qd[i];
+    for (int i = 0; i < n_; ++i) row[j++] = qdd[i];
+    for (int i = 0; i < n_; ++i) row[j++] = tau[i];
+    for (int i = 0; i < n_; ++i)
+      if (coordinates[i].actuated) row[j++] = tau[i] / coordinates[i].optimalForce;
+    out.appendRow(pointTime(s, D), row);
+  }
+  return out;
+}
+
+}  // namespace spacetime

@@ -1,0 +1,129 @@
+#pragma once
+/// @file The spacetime transcription: motion parameters -> a sparse nonlinear program.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Core/Model/Model.h"
+#include "Core/Problem/Constraint.h"
+#include "Core/Problem/NonlinearProgram.h"
+#include "Core/Problem/Objective.h"
+#include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Trajectory/Trajectory.h"
+
+namespace spacetime {
+
+/// Spacetime constraints (Witkin & Kass 1988, "Spacetime Constraints", SIGGRAPH): the motion
+/// q(t) on [t0, tf] is the unknown, represented by a TrajectoryParameterization; the
+/// generalized forces it needs come from inverse dynamics, tau = M(q) q'' + C(q, q') - G(q);
+/// objectives are integrals of functions of (q, q', q'', tau) and constraints hold at every
+/// evaluation point (path) or at given times.
+///
+/// Variables: the parameterization's, then tf when the final time is free. Because q, q', q''
+/// are constant linear maps of the variables (scaled by 1/(tf - t0)^k), every derivative is the
+/// chain rule of one point's local derivatives: d tau / d q'' = M(q) exactly (Simbody calcM),
+/// d tau / d q and d tau / d q' by central differences of that point's inverse dynamics alone.
+/// The Jacobian's sparsity is structural: each constraint row touches only the variables of
+/// the point it is bound to, and only the inputs its sparsity() names.
+class SpacetimeProblem : public NonlinearProgram {
+ public:
+  struct TimeSettings {
+    double initialTime = 0;
+    double finalTime = 1;       ///< fixed final time, or the guess when free
+    bool freeFinalTime = false;
+    double finalTimeLower = 0;  ///< bounds when free
+    double finalTimeUpper = 0;
+  };
+
+  /// Binds the components to the model and the parameterization's points; the components must
+  /// outlive the problem. Calls initialize() on each. Throws InputError for inconsistent input
+  /// (unknown coordinates, a time outside the interval, ...).
+  SpacetimeProblem(const Model& model, TrajectoryParameterization& parameterization,
+                   std::vector<Objective*> objectives, std::vector<Constraint*> constraints,
+                   TimeSettings times);
+  ~SpacetimeProblem() override;
+
+  // NonlinearProgram
+  int numVariables() const override { return numVariables_; }
+  int numConstraints() const override { return numConstraints_; }
+  void variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+  void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+  Eigen::VectorXd initialGuess() const override { return initialGuess_; }
+  double objective(const Eigen::VectorXd& x) override;
+  void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) override;
+  void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values) override;
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
+  void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) override;
+  /// The Hessian of the Lagrangian, per point: the local second derivatives of every term
+  /// w.r.t. (q, q', q'', tau), chained through inverse dynamics' first derivatives and the
+  /// parameterization's maps. What it leaves out is the curvature of inverse dynamics itself
+  /// (a Gauss-Newton Hessian in tau) and the terms of a free final time: exact when inverse
+  /// dynamics is linear in the motion (particles, sliders) and the final time fixed.
+  bool hasHessian() const override { return true; }
+  void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
+  void hessianValues(const Eigen::VectorXd& x, double objectiveFactor, const Eigen::VectorXd& multipliers,
+                     Eigen::VectorXd& values) override;
+  std::string constraintName(int row) const override;
+  std::string variableName(int i) const override;
+
+  /// Replaces the initial guess.
+  void setInitialGuess(const Eigen::VectorXd& x);
+  /// The guess the tool makes by itself: each coordinate interpolated linearly in time between
+  /// the values pose constraints give it (its default value where none do), then fitted.
+  Eigen::VectorXd generateInitialGuess() const;
+  /// A guess fitted to a trajectory with columns `<coordinate path>/value` (missing ones keep
+  /// the generated guess). Throws Error when no column matches.
+  Eigen::VectorXd guessFromTrajectory(const Trajectory& trajectory) const;
+
+  /// The final time at x.
+  double finalTime(const Eigen::VectorXd& x) const;
+  /// The motion at the parameterization's output times: per coordinate `<path>/value`,
+  /// `/speed`, `/accel`, `/generalized_force`, and `/forceset/<actuator>` (the actuator's control,
+  /// tau / optimal_force).
+  Trajectory solution(const Eigen::VectorXd& x);
+  /// Each objective's weighted value at x, by component name.
+  std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
+
+  int numEvaluationPoints() const { return numEvaluationPoints_; }
+
+ private:
+  struct Point;
+  struct PointValues;
+  struct Binding;
+
+  void evaluate(const Eigen::VectorXd& x, bool derivatives);
+  void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives);
+  double pointTime(double s, double duration) const;
+  double duration(const Eigen::VectorXd& x) const;
+  double toNormalized(const TimePoint& time, const Component& owner) const;
+
+  const Model& model_;
+  TrajectoryParameterization& parameterization_;
+  std::vector<Objective*> objectives_;
+  std::vector<Constraint*> constraints_;
+  TimeSettings times_;
+  int n_ = 0;                 // coordinates
+  int numTrajectoryVariables_ = 0;
+  int numVariables_ = 0;
+  int numConstraints_ = 0;
+  int numEvaluationPoints_ = 0;
+  std::vector<Point> points_;
+  std::vector<Binding> bindings_;
+  SparseRows linearA_;
+  Eigen::VectorXd linearLower_, linearUpper_;
+  int linearFirstRow_ = 0;
+  Eigen::VectorXd initialGuess_;
+  // Hessian structure: lower-triangle entries, and per point the entry of each local pair.
+  std::vector<int> hessianRows_, hessianCols_;
+  std::vector<std::vector<int>> hessianIndex_;
+
+  // Evaluation cache: one x at a time.
+  std::vector<PointValues> values_;
+  Eigen::VectorXd cachedX_;
+  bool cacheValid_ = false;
+  bool cacheHasDerivatives_ = false;
+  std::unique_ptr<ModelData> data_;
+};
+
+}  // namespace spacetime

@@ -1,0 +1,53 @@
+#pragma once
+/// @file The kind that turns decision variables into a motion.
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <functional>
+#include <vector>
+
+#include "Core/Component/Component.h"
+
+namespace spacetime {
+
+using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+/// q, dq/ds and d2q/ds2 at one normalized time s, each an n x numVariables linear map of the
+/// parameterization's variables. Derivatives are with respect to s = (t - t0) / (tf - t0);
+/// the problem divides by the duration (and its square), which is what frees the final time.
+struct KinematicMaps {
+  SparseRows position, velocity, acceleration;
+};
+
+/// How q(t) is represented by a finite set of variables (spacetime's motion unknowns).
+///
+/// Every map is linear and constant: all nonlinearity of a spacetime problem lives in inverse
+/// dynamics and kinematics, none in the parameterization (design.md).
+class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameterization> {
+ public:
+  static constexpr const char* kKind = "TrajectoryParameterization";
+
+  /// Sets the parameterization up for `numCoordinates` coordinates. Throws InputError.
+  virtual void initialize(int numCoordinates) = 0;
+  /// Number of variables it owns.
+  virtual int numVariables() const = 0;
+  /// Normalized times s_k in [0, 1] at which path terms (the physical law) are evaluated.
+  virtual std::vector<double> evaluationTimes() const = 0;
+  /// Weights w_k such that integral_0^1 f(s) ds ~ sum_k w_k f(s_k).
+  virtual std::vector<double> quadratureWeights() const = 0;
+  /// The maps at the k-th evaluation time (a scheme may use its own stencil there).
+  virtual KinematicMaps evaluationMaps(int k) const = 0;
+  /// The maps at any normalized time s in [0, 1] (for pose constraints and output).
+  virtual KinematicMaps mapsAt(double s) const = 0;
+  /// Linear constraints lower <= A x <= upper that the scheme itself needs; default none.
+  virtual void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Names of those linear constraints' rows, for diagnostics.
+  virtual std::string linearConstraintName(int row) const;
+  /// Variables that represent the trajectory q(s) (interpolation or least-squares fit).
+  virtual Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const = 0;
+  /// Normalized times at which the solution is written.
+  virtual std::vector<double> outputTimes() const = 0;
+  /// Human-readable name of variable i, for diagnostics.
+  virtual std::string variableName(int i) const;
+};
+
+}  // namespace spacetime

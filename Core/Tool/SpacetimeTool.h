@@ -1,0 +1,76 @@
+#pragma once
+/// @file The root element of a setup file, and what `spacetime-tool SETUP.xml` runs.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Core/Component/Component.h"
+#include "Core/Problem/Constraint.h"
+#include "Core/Problem/Objective.h"
+#include "Core/Problem/Solver.h"
+#include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Trajectory/Trajectory.h"
+
+namespace spacetime {
+
+class Registry;
+
+/// A spacetime study: a model, a time range, a trajectory parameterization, objectives,
+/// constraints and a solver. run() builds the SpacetimeProblem, solves it and writes into
+/// results_directory: `solution.sto`, `summary.json` and `history.csv`.
+class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
+ public:
+  static constexpr const char* kKind = "Tool";
+  std::string typeName() const override { return "SpacetimeTool"; }
+
+  PathProperty model_file{this, "model_file", "", "The model (.osim), relative to this setup file.",
+                          Required::Yes};
+  Property<std::vector<std::string>> plugins{
+      this, "plugins", {}, "Plugin libraries to load before reading the rest, relative to this file."};
+  PathProperty results_directory{this, "results_directory", "",
+                                 "Folder for the results, relative to this file (default results/<name>)."};
+  Property<std::vector<double>> time_range{this, "time_range", {0, 1},
+                                           "Initial and final time (s); with final_time_bounds the final "
+                                           "time is the guess.",
+                                           Required::Yes, 2};
+  Property<std::vector<double>> final_time_bounds{
+      this, "final_time_bounds", {}, "Lower and upper bound of a free final time (s); empty: fixed."};
+  PathProperty initial_guess{this, "initial_guess", "",
+                             "A .sto trajectory to start from; empty: generated from the pose constraints."};
+  ComponentProperty<TrajectoryParameterization> parameterization{
+      this, "parameterization", "How the motion q(t) is represented."};
+  ComponentListProperty<Objective> objectives{this, "objectives", "Terms of the performance metric.",
+                                              Required::Yes};
+  ComponentListProperty<Constraint> constraints{this, "constraints",
+                                                "Physical laws, poses and tasks the motion must satisfy."};
+  ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
+
+  void validate() const override;
+
+  /// What a run produced.
+  struct Result {
+    SolverResult solver;
+    std::string resultsDirectory;
+    std::vector<std::pair<std::string, double>> objectiveBreakdown;
+    int numVariables = 0;
+    int numConstraints = 0;
+    double finalTime = 0;
+    Trajectory solution;
+  };
+  /// Loads the model, solves, writes the results (each file atomically). `resultsDirectory`
+  /// overrides the property when not empty. Throws Error/InputError on bad input; a failed
+  /// solve is a Result with solver.success == false (results are still written).
+  Result run(const std::string& resultsDirectory = "");
+  /// The folder results go to.
+  std::string resolvedResultsDirectory() const;
+};
+
+/// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then
+/// reads the whole file strictly. Throws Error/InputError.
+std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry);
+
+/// Registers the core's own component types (SpacetimeTool) in a registry.
+void registerCoreComponents(Registry& registry);
+
+}  // namespace spacetime

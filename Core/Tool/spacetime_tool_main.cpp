@@ -1,0 +1,100 @@
+/// spacetime-tool: runs setup files, lists component types, prints XML templates.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "Core/Common/Error.h"
+#include "Core/Common/Text.h"
+#include "Core/Component/Registry.h"
+#include "Core/Component/XmlIO.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Core/Version.h"
+
+namespace {
+
+void listTypes(const spacetime::Registry& registry) {
+  for (const std::string& kind : registry.kinds()) {
+    std::cout << kind << ":\n";
+    for (const std::string& tag : registry.typeNames(kind)) {
+      const auto* entry = registry.find(tag);
+      std::cout << "  " << tag << " - " << entry->doc << "\n";
+      for (const auto* p : entry->prototype->properties())
+        std::cout << "      " << p->name() << " (" << p->typeDescription() << (p->required() ? ", required" : "")
+                  << "): " << p->doc() << "\n";
+    }
+  }
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
+               "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv)."};
+  app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
+  std::vector<std::string> libraries;
+  std::string logLevel = "info";
+  std::string resultsDir;
+  std::string setup;
+  app.add_option("--library", libraries, "Plugin library to load (repeatable)");
+  app.add_option("--log-level", logLevel, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--results-dir", resultsDir, "Write results here instead of the setup's results_directory");
+  app.add_option("setup", setup, "Setup file to run");
+  auto* listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
+  std::string printType;
+  auto* printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
+  printCommand->add_option("type", printType, "Component type (XML tag)")->required();
+  app.require_subcommand(0, 1);
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_default_logger(spdlog::stderr_color_mt("spacetime"));
+  spdlog::set_pattern("[%l] %v");
+  spdlog::set_level(spdlog::level::from_str(logLevel));
+
+  spacetime::Registry& registry = spacetime::Registry::global();
+  registry.loadBuiltins();
+  for (const auto& library : libraries) registry.loadLibrary(library);
+
+  if (*listCommand) {
+    listTypes(registry);
+    return 0;
+  }
+  if (*printCommand) {
+    const auto component = registry.create(printType);
+    std::cout << spacetime::toXmlString(*component, true);
+    return 0;
+  }
+  if (setup.empty()) {
+    std::cerr << app.help();
+    std::cerr << "error: no setup file given\n";
+    return 2;
+  }
+  auto tool = spacetime::readSetup(setup, registry);
+  const auto result = tool->run(resultsDir);
+  std::cout << tool->name() << ": " << result.solver.status << ", objective " << spacetime::formatDouble(result.solver.objective)
+            << ", " << result.solver.iterations << " iterations, " << result.solver.seconds << " s\n";
+  for (const auto& [component, value] : result.objectiveBreakdown)
+    std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
+  std::cout << "results: " << result.resultsDirectory << "\n";
+  if (!result.solver.success) {
+    std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "
+              << result.resultsDirectory << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const spacetime::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,28 @@
+#include "Plugins/Objectives/Effort.h"
+
+#include "Core/Problem/CoordinateNames.h"
+
+namespace spacetime {
+
+void Effort::initialize(const ProblemInfo& info) {
+  indices_ = resolveCoordinatesOrActuated(info.model, coordinates);
+  if (indices_.empty()) throw error("no coordinates: the model has no actuated coordinate and none are named");
+  weights_ = coordinate_weights.get();
+  if (weights_.empty()) weights_.assign(indices_.size(), 1.0);
+  if (weights_.size() != indices_.size())
+    throw coordinate_weights.error("expected " + std::to_string(indices_.size()) + " weights (one per coordinate), got " +
+                                   std::to_string(weights_.size()));
+}
+
+double Effort::integrand(const PointState& point) const {
+  double sum = 0;
+  for (size_t j = 0; j < indices_.size(); ++j) sum += weights_[j] * point.tau[indices_[j]] * point.tau[indices_[j]];
+  return sum;
+}
+
+void Effort::integrandGradient(const PointState& point, PointJacobian& gradient) const {
+  gradient.resize(1, static_cast<int>(point.q.size()));
+  for (size_t j = 0; j < indices_.size(); ++j) gradient.tau(0, indices_[j]) = 2 * weights_[j] * point.tau[indices_[j]];
+}
+
+}  // namespace spacetime

@@ -1,0 +1,26 @@
+#pragma once
+#include "Core/Problem/Objective.h"
+
+namespace spacetime {
+
+/// Integral of weighted squared generalized forces, sum_i w_i tau_i^2, over chosen coordinates:
+/// the spacetime particle's fuel (Witkin and Kass 1988) and the usual minimum-effort goal
+/// (Moco's MocoControlGoal with controls = tau / optimal force, up to scaling).
+class Effort : public Objective {
+ public:
+  std::string typeName() const override { return "Effort"; }
+  Property<std::vector<std::string>> coordinates{
+      this, "coordinates", {}, "Coordinates whose generalized force counts; empty: every actuated one."};
+  Property<std::vector<double>> coordinate_weights{
+      this, "coordinate_weights", {}, "A weight per coordinate (same order); empty: all 1."};
+
+  void initialize(const ProblemInfo& info) override;
+  double integrand(const PointState& point) const override;
+  void integrandGradient(const PointState& point, PointJacobian& gradient) const override;
+
+ private:
+  std::vector<int> indices_;
+  std::vector<double> weights_;
+};
+
+}  // namespace spacetime

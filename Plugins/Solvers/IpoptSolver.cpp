@@ -1,0 +1,217 @@
+#include "Plugins/Solvers/IpoptSolver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "Core/Common/Text.h"
+
+namespace spacetime {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+/// Adapts a NonlinearProgram to Ipopt's TNLP, and records the iteration history.
+class ProgramAdapter : public Ipopt::TNLP {
+ public:
+  ProgramAdapter(NonlinearProgram& program, bool useHessian)
+      : program_(program), useHessian_(useHessian), start_(Clock::now()) {
+    program_.jacobianStructure(jacRows_, jacCols_);
+    if (useHessian_) program_.hessianStructure(hesRows_, hesCols_);
+    x_.resize(program_.numVariables());
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = program_.numVariables();
+    m = program_.numConstraints();
+    nnz_jac_g = static_cast<Index>(jacRows_.size());
+    nnz_h_lag = static_cast<Index>(hesRows_.size());
+    style = TNLP::C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    Eigen::VectorXd l, u;
+    program_.variableBounds(l, u);
+    copyBounds(l, u, n, x_l, x_u);
+    program_.constraintBounds(l, u);
+    copyBounds(l, u, m, g_l, g_u);
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (init_z || init_lambda) return false;
+    if (init_x) {
+      const Eigen::VectorXd guess = program_.initialGuess();
+      std::memcpy(x, guess.data(), sizeof(Number) * n);
+    }
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    obj_value = program_.objective(view(x, n));
+    return std::isfinite(obj_value);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    Eigen::VectorXd g;
+    program_.objectiveGradient(view(x, n), g);
+    std::memcpy(grad_f, g.data(), sizeof(Number) * n);
+    return g.allFinite();
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    Eigen::VectorXd c;
+    program_.constraints(view(x, n), c);
+    std::memcpy(g, c.data(), sizeof(Number) * m);
+    return c.allFinite();
+  }
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (!values) {
+      for (Index k = 0; k < nele_jac; ++k) {
+        iRow[k] = jacRows_[k];
+        jCol[k] = jacCols_[k];
+      }
+      return true;
+    }
+    Eigen::VectorXd v;
+    program_.jacobianValues(view(x, n), v);
+    std::memcpy(values, v.data(), sizeof(Number) * nele_jac);
+    return v.allFinite();
+  }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool,
+              Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    if (!useHessian_) return false;
+    if (!values) {
+      for (Index k = 0; k < nele_hess; ++k) {
+        iRow[k] = hesRows_[k];
+        jCol[k] = hesCols_[k];
+      }
+      return true;
+    }
+    Eigen::VectorXd h;
+    program_.hessianValues(view(x, n), obj_factor, Eigen::Map<const Eigen::VectorXd>(lambda, m), h);
+    std::memcpy(values, h.data(), sizeof(Number) * nele_hess);
+    return h.allFinite();
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr, Number inf_du,
+                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    IterationRecord r;
+    r.iteration = iter;
+    r.objective = obj_value;
+    r.primalInfeasibility = inf_pr;
+    r.dualInfeasibility = inf_du;
+    r.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    history.push_back(r);
+    spdlog::info("iter {:4d}  objective {:14.8e}  infeasibility {:9.2e}  dual {:9.2e}  {:8.3f} s", iter, obj_value,
+                 inf_pr, inf_du, r.elapsedSeconds);
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    objective = obj_value;
+  }
+
+  const Eigen::VectorXd& solution() const { return x_; }
+  std::vector<IterationRecord> history;
+  double objective = 0;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static Eigen::VectorXd view(const Number* x, Index n) { return Eigen::Map<const Eigen::VectorXd>(x, n); }
+  static void copyBounds(const Eigen::VectorXd& l, const Eigen::VectorXd& u, Index count, Number* lo, Number* hi) {
+    // Ipopt reads +-1e19 as "no bound"; infinity is not portable across versions.
+    for (Index i = 0; i < count; ++i) {
+      lo[i] = std::isinf(l[i]) ? -1e20 : l[i];
+      hi[i] = std::isinf(u[i]) ? 1e20 : u[i];
+    }
+  }
+  NonlinearProgram& program_;
+  bool useHessian_;
+  std::vector<int> jacRows_, jacCols_, hesRows_, hesCols_;
+  Eigen::VectorXd x_;
+  Clock::time_point start_;
+};
+
+const char* statusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Ipopt_Status";
+}
+
+}  // namespace
+
+void IpoptSolver::validate() const {
+  if (max_iterations < 0) throw max_iterations.error("expected a non-negative integer");
+  if (!(tolerance > 0)) throw tolerance.error("expected a positive number");
+  if (!(constraint_tolerance > 0)) throw constraint_tolerance.error("expected a positive number");
+  if (hessian_approximation.get() != "limited-memory" && hessian_approximation.get() != "gauss-newton")
+    throw hessian_approximation.error("'" + hessian_approximation.get() + "' is not available; expected gauss-newton or limited-memory" +
+                                      didYouMean(hessian_approximation.get(), {"gauss-newton", "limited-memory"}));
+  if (linear_solver.get() != "mumps")
+    throw linear_solver.error("'" + linear_solver.get() +
+                              "' is not available in this Ipopt build (Debian's has MUMPS only); expected mumps");
+  if (print_level < 0 || print_level > 12) throw print_level.error("expected 0 to 12");
+  if (derivative_test.get() != "none" && derivative_test.get() != "first-order")
+    throw derivative_test.error("expected none or first-order" + didYouMean(derivative_test.get(), {"none", "first-order"}));
+}
+
+SolverResult IpoptSolver::solve(NonlinearProgram& program) {
+  validate();
+  const bool useHessian = hessian_approximation.get() == "gauss-newton" && program.hasHessian();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  auto& o = *app->Options();
+  bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&
+            o.SetNumericValue("constr_viol_tol", constraint_tolerance) &&
+            o.SetStringValue("hessian_approximation", useHessian ? "exact" : "limited-memory") &&
+            o.SetStringValue("linear_solver", linear_solver.get()) && o.SetIntegerValue("print_level", print_level) &&
+            o.SetStringValue("derivative_test", derivative_test.get()) &&
+            o.SetStringValue("sb", "yes");  // no banner
+  if (derivative_test.get() != "none") ok = ok && o.SetNumericValue("derivative_test_tol", 1e-5);
+  if (!ok) throw error("Ipopt rejected an option");
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw error("Ipopt failed to initialize");
+
+  Ipopt::SmartPtr<ProgramAdapter> adapter = new ProgramAdapter(program, useHessian);
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
+  SolverResult result;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.status = statusName(status);
+  result.success = status == Ipopt::Solve_Succeeded;
+  result.x = adapter->solution().size() == program.numVariables() ? adapter->solution() : program.initialGuess();
+  result.history = adapter->history;
+  result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
+  result.objective = program.objective(result.x);
+  Eigen::VectorXd g, gl, gu;
+  program.constraints(result.x, g);
+  program.constraintBounds(gl, gu);
+  for (int i = 0; i < g.size(); ++i)
+    result.primalInfeasibility = std::max({result.primalInfeasibility, gl[i] - g[i], g[i] - gu[i]});
+  return result;
+}
+
+}  // namespace spacetime

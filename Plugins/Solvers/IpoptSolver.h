@@ -1,0 +1,33 @@
+#pragma once
+#include "Core/Problem/Solver.h"
+
+namespace spacetime {
+
+/// Interior-point NLP solver (Waechter and Biegler 2006, "On the implementation of an
+/// interior-point filter line-search algorithm for large-scale nonlinear programming", Math.
+/// Prog. 106) through Ipopt, with the problem's exact sparse constraint Jacobian and gradient.
+///
+/// Options are checked before the solve: Debian's Ipopt has MUMPS only, and asking it for
+/// another linear solver fails or aborts the process (stack.md), so that is an InputError here.
+class IpoptSolver : public Solver {
+ public:
+  std::string typeName() const override { return "IpoptSolver"; }
+  Property<int> max_iterations{this, "max_iterations", 1000, "Ipopt's max_iter."};
+  Property<double> tolerance{this, "tolerance", 1e-8, "Ipopt's tol: relative convergence tolerance."};
+  Property<double> constraint_tolerance{this, "constraint_tolerance", 1e-8,
+                                        "Ipopt's constr_viol_tol: largest constraint violation accepted."};
+  Property<std::string> hessian_approximation{
+      this, "hessian_approximation", "gauss-newton",
+      "gauss-newton (the problem's Hessian of the Lagrangian without inverse dynamics' curvature) or "
+      "limited-memory (Ipopt's L-BFGS)."};
+  Property<std::string> linear_solver{this, "linear_solver", "mumps", "Ipopt's linear_solver: mumps."};
+  Property<int> print_level{this, "print_level", 0,
+                            "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
+  Property<std::string> derivative_test{this, "derivative_test", "none",
+                                        "Ipopt's derivative_test: none or first-order."};
+
+  void validate() const override;
+  SolverResult solve(NonlinearProgram& program) override;
+};
+
+}  // namespace spacetime

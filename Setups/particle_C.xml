@@ -1,0 +1,38 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Problem C: as particle_A, passing through (0.5, 0.5) at t = 0.5 s. The spacetime particle (Witkin & Kass 1988, section 3): a 1 kg point mass with a jet that
+     can push in any direction, flown in the vertical plane from a = (0, 0) at rest to b = (1, 0)
+     in T = 1 s on the least fuel, dt * sum_i |f_i|^2, on the seed's 20-interval mesh.
+     Continuous optimum: 3 m^2 [dx^2 + (dy + g T^2 / 2)^2] / T^3 = 75.18 (n -> infinity). -->
+<SpacetimeTool name="particle_C">
+    <model_file>../Models/particle.osim</model_file>
+    <time_range>0 1</time_range>
+    <parameterization>
+        <PiecewiseLinear name="mesh">
+            <num_intervals>20</num_intervals>
+        </PiecewiseLinear>
+    </parameterization>
+    <objectives>
+        <Effort name="fuel"/>
+    </objectives>
+    <constraints>
+        <PoseAtTime name="start_at_a_at_rest">
+            <time>start</time>
+            <coordinates>tx ty</coordinates>
+            <values>0 0</values>
+            <speeds>0 0</speeds>
+        </PoseAtTime>
+        <PoseAtTime name="via_point">
+            <time>0.5</time>
+            <coordinates>tx ty</coordinates>
+            <values>0.5 0.5</values>
+        </PoseAtTime>
+        <PoseAtTime name="end_at_b">
+            <time>end</time>
+            <coordinates>tx ty</coordinates>
+            <values>1 0</values>
+        </PoseAtTime>
+    </constraints>
+    <solver>
+        <IpoptSolver name="ipopt"/>
+    </solver>
+</SpacetimeTool>

@@ -1,0 +1,22 @@
+# The test suite mirrors the source tree: Tests/Core/<Folder>/<Thing>Test.cpp tests Core/<Folder>/<Thing>.
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE SPACETIME_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/Core/*Test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/Plugins/*Test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/Tool/*Test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/Support/*.cpp)
+add_executable(spacetime_tests ${SPACETIME_TEST_SOURCES})
+target_link_libraries(spacetime_tests PRIVATE spacetime GTest::gtest_main)
+target_include_directories(spacetime_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(spacetime_tests PRIVATE
+  SPACETIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPACETIME_TOOL_PATH="$<TARGET_FILE:spacetime-tool>"
+  SPACETIME_EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:spacetime_example_plugin>"
+  SPACETIME_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(spacetime_tests spacetime-tool spacetime_plugins spacetime_example_plugin)
+gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(Malformed)
+add_subdirectory(Install)
