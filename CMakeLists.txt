@@ -47,4 +47,6 @@ configure_package_config_file(cmake/spacetimeConfig.cmake.in ${CMAKE_BINARY_DIR}
 install(FILES ${CMAKE_BINARY_DIR}/spacetimeConfig.cmake ${CMAKE_BINARY_DIR}/spacetimeConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spacetime)
 install(EXPORT spacetimeTargets NAMESPACE spacetime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spacetime)
-install(DIRECTORY Models Setups DESTINATION ${CMAKE_INSTALL_DATADIR}/spacetime)
+# Setups/results/ holds the results of runs in the source tree (git-ignored): not installed.
+install(DIRECTORY Models Setups DESTINATION ${CMAKE_INSTALL_DATADIR}/spacetime
+  PATTERN results EXCLUDE)

@@ -6,9 +6,11 @@ file(GLOB_RECURSE SPACETIME_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/Core/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Plugins/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Tool/*Test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/Setups/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Support/*.cpp)
 add_executable(spacetime_tests ${SPACETIME_TEST_SOURCES})
-target_link_libraries(spacetime_tests PRIVATE spacetime GTest::gtest_main)
+# Tests use the built-in components directly too (the same library the tool dlopens).
+target_link_libraries(spacetime_tests PRIVATE spacetime spacetime_plugins nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(spacetime_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(spacetime_tests PRIVATE
   SPACETIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -20,3 +22,7 @@ gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCO
 
 add_subdirectory(Malformed)
 add_subdirectory(Install)
+
+# Optional cross-checks against OpenSim (Tests/CrossCheck/*.py run these; not part of ctest).
+add_executable(spacetime_sto_crosscheck CrossCheck/StoCrossCheck.cpp)
+target_link_libraries(spacetime_sto_crosscheck PRIVATE spacetime GTest::gtest_main)

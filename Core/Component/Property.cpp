@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -38,7 +39,12 @@ struct TextCodec;
 template <>
 struct TextCodec<double> {
   static const char* what() { return "a number"; }
-  static std::optional<double> parse(const std::string& s) { return parseDouble(s); }
+  // NaN is never a meaningful setting: reject it here rather than hand it to the solver.
+  static std::optional<double> parse(const std::string& s) {
+    const auto v = parseDouble(s);
+    if (v && std::isnan(*v)) return std::nullopt;
+    return v;
+  }
   static std::string format(double v) { return formatDouble(v); }
 };
 template <>
@@ -198,8 +204,22 @@ void PathProperty::write(tinyxml2::XMLElement& parent, tinyxml2::XMLDocument& do
 
 namespace detail {
 
+namespace {
+/// Text directly inside <objectives>, <solver>, ... is a misplaced value or a stray word.
+void rejectText(const tinyxml2::XMLElement& element, XmlContext& context) {
+  for (const auto* node = element.FirstChild(); node; node = node->NextSibling())
+    if (const auto* text = node->ToText())
+      if (!trim(text->Value()).empty())
+        throw context.error(element, "unexpected text '" + trim(text->Value()) + "' inside <" + element.Name() +
+                                         ">; it holds component elements only");
+}
+}  // namespace
+
 std::unique_ptr<Component> readSingleChild(const tinyxml2::XMLElement& element, XmlContext& context,
                                            const std::string& kind, const std::string& propertyName) {
+  if (element.FirstAttribute())
+    throw context.error(element, "unexpected attribute '" + std::string(element.FirstAttribute()->Name()) + "'");
+  rejectText(element, context);
   const auto* child = element.FirstChildElement();
   if (!child)
     throw context.error(element, "expected one " + kind + " element inside <" + propertyName +
@@ -214,6 +234,7 @@ std::vector<std::unique_ptr<Component>> readChildren(const tinyxml2::XMLElement&
                                                      XmlContext& context, const std::string& kind) {
   if (element.FirstAttribute())
     throw context.error(element, "unexpected attribute '" + std::string(element.FirstAttribute()->Name()) + "'");
+  rejectText(element, context);
   std::vector<std::unique_ptr<Component>> out;
   std::set<std::string> names;
   for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "Core/Common/Text.h"
+#include "Core/Common/XmlError.h"
 #include "Core/Component/Registry.h"
 #include "Core/Trajectory/AtomicFile.h"
 
@@ -40,6 +41,12 @@ std::vector<std::string> propertyNames(const Component& c) {
   return names;
 }
 
+/// "a Solver", "an Objective".
+std::string withArticle(const std::string& kind) {
+  const bool vowel = !kind.empty() && std::string("AEIOUaeiou").find(kind[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + kind;
+}
+
 }  // namespace
 
 void readProperties(Component& component, const tinyxml2::XMLElement& element, XmlContext& context) {
@@ -48,7 +55,10 @@ void readProperties(Component& component, const tinyxml2::XMLElement& element, X
     if (attribute != "name")
       throw context.error(element, "unknown attribute '" + attribute + "' on <" + element.Name() +
                                        ">; the only attribute is 'name'" +
-                                       didYouMean(attribute, {"name"}));
+                                       (component.findProperty(attribute)
+                                            ? " (write the property as an element: <" + attribute + ">" +
+                                                  a->Value() + "</" + attribute + ">)"
+                                            : didYouMean(attribute, {"name"})));
   }
   if (const char* n = element.Attribute("name")) {
     if (trim(n).empty()) throw context.error(element, "empty name attribute");
@@ -97,12 +107,12 @@ std::unique_ptr<Component> readComponent(const tinyxml2::XMLElement& element, Xm
     const auto candidates = context.registry().typeNames(kind);
     std::string hint = didYouMean(tag, candidates);
     if (hint.empty()) hint = didYouMean(tag, context.registry().typeNames());
-    const std::string expected = kind.empty() ? "" : "; expected a " + kind + ": " + joinNames(candidates);
+    const std::string expected = kind.empty() ? "" : "; expected " + withArticle(kind) + ": " + joinNames(candidates);
     throw context.error(element, "unknown component type <" + tag + ">" + hint + expected +
                                      " (a plugin may be missing: see <plugins> and --library)");
   }
   if (!kind.empty() && entry->kind != kind)
-    throw context.error(element, "<" + tag + "> is a " + entry->kind + ", but a " + kind +
+    throw context.error(element, "<" + tag + "> is " + withArticle(entry->kind) + ", but " + withArticle(kind) +
                                      " is expected here: " + joinNames(context.registry().typeNames(kind)));
   auto component = entry->create();
   readProperties(*component, element, context);
@@ -114,9 +124,13 @@ namespace {
 std::unique_ptr<Component> readDocument(tinyxml2::XMLDocument& document, const std::string& file,
                                         const std::string& kind, const Registry& registry) {
   if (document.Error())
-    throw InputError(file, document.ErrorLineNum(), "", std::string("malformed XML: ") + document.ErrorStr());
+    throw InputError(file, document.ErrorLineNum(), "", xmlErrorMessage(document));
   const auto* root = document.RootElement();
   if (!root) throw InputError(file, 0, "", "no root element");
+  if (const auto* second = root->NextSiblingElement())
+    throw InputError(file, second->GetLineNum(), "",
+                     std::string("a second root element <") + second->Name() + "> after <" + root->Name() +
+                         ">; a file holds one");
   XmlContext context(file, registry);
   return readComponent(*root, context, kind);
 }

@@ -12,6 +12,7 @@
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
+#include "Core/Common/XmlError.h"
 
 namespace spacetime {
 namespace {
@@ -23,8 +24,8 @@ const std::set<std::string> kVisualOnly = {
     "attached_geometry", "FrameGeometry", "visible_object", "VisibleObject",
     "Appearance",        "WrapObjectSet", "ModelVisualPreferences"};
 
-/// Children of every element's first level that mean nothing for the dynamics (documentation
-/// and bookkeeping). They are read past without a note.
+/// Children of <Model> that mean nothing for the dynamics (documentation and bookkeeping; OpenSim
+/// itself does not scale by the units). They are read past without a note.
 const std::set<std::string> kModelMetadata = {"credits", "publications", "length_units",
                                               "force_units", "assembly_accuracy"};
 
@@ -91,8 +92,7 @@ class Reader {
           doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND ||
           doc.ErrorID() == tinyxml2::XML_ERROR_FILE_READ_ERROR)
         throw Error("cannot read model file " + file_);
-      throw InputError(file_, doc.ErrorLineNum(), "",
-                       std::string("malformed XML: ") + doc.ErrorStr());
+      throw InputError(file_, doc.ErrorLineNum(), "", xmlErrorMessage(doc));
     }
     const XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Value()) != "OpenSimDocument")
@@ -482,7 +482,8 @@ class Reader {
       std::vector<std::string> candidates = {"/" + groundName_};
       for (const auto& b : d_.bodies) candidates.push_back("/bodyset/" + b.name);
       for (const auto& [p, f] : frames_) candidates.push_back(p);
-      fail(where, "no frame '" + textOf(where) + "' (resolved to '" + path + "')" +
+      const std::string given = textOf(where);
+      fail(where, "no frame '" + given + "'" + (given != path ? " (resolved to '" + path + "')" : "") +
                       didYouMean(path, candidates) +
                       "; frames are /" + groundName_ + ", /bodyset/<body> or a joint's "
                       "PhysicalOffsetFrame");

@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "Core/Common/Text.h"
+#include "Core/Common/XmlError.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/Model.h"
@@ -24,6 +26,8 @@ void SpacetimeTool::validate() const {
   if (!final_time_bounds.get().empty() && final_time_bounds.get().size() != 2)
     throw final_time_bounds.error("expected 2 numbers (lower upper) or nothing, got " +
                                   std::to_string(final_time_bounds.get().size()));
+  for (double t : time_range.get())
+    if (!std::isfinite(t)) throw time_range.error("expected finite times, got " + formatDouble(t));
   if (time_range.get()[1] <= time_range.get()[0])
     throw time_range.error("the final time must exceed the initial time");
   if (final_time_bounds.get().size() == 2 &&
@@ -58,8 +62,11 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   std::unique_ptr<Model> model;
   try {
     model = Model::load(modelPath);
-  } catch (const InputError&) {
-    throw;
+  } catch (const InputError& e) {
+    // An error at a line of the model is the model's; one about the file as a whole (its kind,
+    // an empty file) is located at the <model_file> that names it.
+    if (e.line() > 0) throw;
+    throw model_file.error(e.file() + ": " + e.message());
   } catch (const Error& e) {
     throw model_file.error(e.what());
   }
@@ -78,12 +85,18 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   for (const auto& c : constraints.items()) constraintList.push_back(c.get());
   SpacetimeProblem problem(*model, parameterization.get(), objectiveList, constraintList, times);
   if (!initial_guess.text().empty()) {
-    const Trajectory guess = readSto(initial_guess.resolved(), [&](const std::string& label) {
-      for (const auto& c : model->coordinates())
-        if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
-      return false;
-    });
-    problem.setInitialGuess(problem.guessFromTrajectory(guess));
+    try {
+      const Trajectory guess = readSto(initial_guess.resolved(), [&](const std::string& label) {
+        for (const auto& c : model->coordinates())
+          if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
+        return false;
+      });
+      problem.setInitialGuess(problem.guessFromTrajectory(guess));
+    } catch (const InputError&) {
+      throw;  // located in the .sto file
+    } catch (const Error& e) {
+      throw initial_guess.error(e.what());
+    }
   }
   spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
                problem.numConstraints(), problem.numEvaluationPoints());
@@ -130,9 +143,13 @@ std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& regi
   tinyxml2::XMLDocument document;
   document.LoadFile(path.c_str());
   if (document.Error())
-    throw InputError(path, document.ErrorLineNum(), "", std::string("malformed XML: ") + document.ErrorStr());
+    throw InputError(path, document.ErrorLineNum(), "", xmlErrorMessage(document));
   const auto* root = document.RootElement();
   if (!root) throw InputError(path, 0, "", "no root element");
+  if (const auto* second = root->NextSiblingElement())
+    throw InputError(path, second->GetLineNum(), "",
+                     std::string("a second root element <") + second->Name() + "> after <" + root->Name() +
+                         ">; a setup holds one <SpacetimeTool>");
   if (std::string(root->Name()) != "SpacetimeTool")
     throw InputError(path, root->GetLineNum(), root->Name(),
                      "the root element of a setup must be <SpacetimeTool>, found <" + std::string(root->Name()) + ">" +

@@ -1,5 +1,6 @@
 #include "Plugins/Constraints/PoseAtTime.h"
 
+#include "Core/Common/Text.h"
 #include "Core/Problem/CoordinateNames.h"
 
 namespace spacetime {
@@ -21,6 +22,16 @@ void PoseAtTime::validate() const {
 void PoseAtTime::initialize(const ProblemInfo& info) {
   validate();
   TimePoint::parse(time, time_);
+  // Checked here too (SpacetimeProblem checks every constraint's times) to point at <time>.
+  if (time_.kind == TimePoint::Kind::Seconds) {
+    if (info.freeFinalTime && time_.seconds != info.initialTime)
+      throw time.error("a time in seconds (" + formatDouble(time_.seconds) +
+                       ") needs a fixed final time; with a free final time use 'start' or 'end'");
+    const double slack = 1e-12 * (info.finalTime - info.initialTime);
+    if (time_.seconds < info.initialTime - slack || time_.seconds > info.finalTime + slack)
+      throw time.error("time " + formatDouble(time_.seconds) + " s is outside the problem's time range [" +
+                       formatDouble(info.initialTime) + ", " + formatDouble(info.finalTime) + "]");
+  }
   indices_ = resolveCoordinates(info.model, coordinates);
   names_ = coordinates.get();
 }

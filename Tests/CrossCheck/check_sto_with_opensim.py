@@ -9,7 +9,7 @@ Usage:
         Both directions. OpenSim writes files (TimeSeriesTable + STOFileAdapter.write, and
         Storage.print with inDegrees=yes) into a work folder together with "<file>.expected"
         (the numbers OpenSim itself reads back). Then the spacetime test binary is run as
-            SPACETIME_STO_CROSSCHECK_DIR=<work> spacetime_tests --gtest_filter=StoOpenSimCrossCheck.*
+            SPACETIME_STO_CROSSCHECK_DIR=<work> spacetime_sto_crosscheck --gtest_filter=StoOpenSimCrossCheck.*
         which reads each OpenSim file with readSto and compares bit for bit with the
         expected numbers, and writes "spacetime_written.sto" with writeSto (plus its
         .expected). This script then reads that file through opensim.TimeSeriesTable and
@@ -174,7 +174,7 @@ def write_opensim_files(folder):
 
 
 def find_tests_binary(build):
-    for candidate in ("bin/spacetime_tests", "spacetime_tests", "bin/trajwork_tests", "trajwork_tests"):
+    for candidate in ("bin/spacetime_sto_crosscheck", "spacetime_sto_crosscheck"):
         path = os.path.join(build, candidate)
         if os.access(path, os.X_OK):
             return path
@@ -184,7 +184,7 @@ def find_tests_binary(build):
 def two_way(build, tests_binary, keep):
     tests_binary = tests_binary or find_tests_binary(build)
     if not tests_binary:
-        print(f"no test binary (bin/spacetime_tests) in '{build}'; pass --tests-binary", file=sys.stderr)
+        print(f"no test binary (bin/spacetime_sto_crosscheck) in '{build}'; pass --tests-binary", file=sys.stderr)
         return 2
     work = keep or tempfile.mkdtemp(prefix="sto_crosscheck_")
     os.makedirs(work, exist_ok=True)
@@ -236,7 +236,7 @@ def two_way(build, tests_binary, keep):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("target", nargs="?", help="a build folder (two-way check) or a .sto file written by writeSto")
-    parser.add_argument("--tests-binary", help="the spacetime test binary (default: BUILD/bin/spacetime_tests)")
+    parser.add_argument("--tests-binary", help="the spacetime test binary (default: BUILD/bin/spacetime_sto_crosscheck)")
     parser.add_argument("--keep", help="work in this folder and keep it")
     parser.add_argument("--write-data", metavar="DIR", help="write the OpenSim-made test data files into DIR")
     args = parser.parse_args()

@@ -157,6 +157,25 @@ TEST(OsimReader, OffsetFramesComposeTranslationAndBodyFixedXYZOrientation) {
   EXPECT_LT((d.markers[0].info.location - expected).norm(), 1e-15);
 }
 
+TEST(OsimReader, OffsetFramesMaySitOnOtherOffsetFrames) {
+  // Frame "extra" hangs off the joint's child frame (a relative path from /jointset/weld/extra);
+  // a marker on it ends up on the child body through both offsets.
+  std::string joints = osimJoint("WeldJoint", "weld", "/ground", "/bodyset/link1", "", "0 0 0", "1 0 0",
+                                 "0 0 0", "0 0 1.5707963267948966");
+  joints.insert(joints.find("</frames>"),
+                "<PhysicalOffsetFrame name=\"extra\">\n<socket_parent>../child_offset</socket_parent>\n"
+                "<translation>0 0 2</translation>\n<orientation>0 0 0</orientation>\n</PhysicalOffsetFrame>\n");
+  const std::string markers =
+      "<Marker name=\"m\">\n<socket_parent_frame>/jointset/weld/extra</socket_parent_frame>\n"
+      "<location>1 0 0</location>\n</Marker>\n";
+  const ModelDescription d =
+      readOsim(writeTempFile("frame_on_frame.osim", osimDocument(validBodies(), joints, "", markers)));
+  ASSERT_EQ(d.markers.size(), 1u);
+  EXPECT_EQ(d.markers[0].info.body, "link1");
+  // child frame: origin (1, 0, 0), axes turned 90 deg about z; extra: 2 along that frame's z.
+  EXPECT_LT((d.markers[0].info.location - Eigen::Vector3d(1, 1, 2)).norm(), 1e-15);
+}
+
 TEST(OsimReader, SocketPathsMayBeRelativeOrAbsolute) {
   // socket_parent_frame relative to the joint ("parent_offset"), absolute ("/jointset/..."), or
   // straight to a body ("/bodyset/link1"), and ".." steps.

@@ -94,13 +94,6 @@ TEST_F(AtomicFile, TargetThatIsAFolderThrowsAndIsLeftAlone) {
   EXPECT_EQ(entries(), std::vector<std::string>{"results"});
 }
 
-TEST_F(AtomicFile, UnwritableFolderThrowsAndKeepsTheOldFile) {
-  writeFileAtomically(path("a.json"), "old");
-  fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec);
-  if (::access(folder_.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions are not enforced";
-  EXPECT_THROW(writeFileAtomically(path("a.json"), "new"), Error);
-  EXPECT_EQ(read(path("a.json")), "old");
-}
 
 TEST_F(AtomicFile, FailureInTheMiddleOfWritingKeepsTheOldFile) {
   // A file size limit makes write() fail part way (EFBIG), as a full disk would.

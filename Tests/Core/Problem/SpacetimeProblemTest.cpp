@@ -1,0 +1,194 @@
+// SpacetimeProblem's derivatives are the chain rule of per-point local derivatives; these tests
+// compare them with differences of the WHOLE decision vector (done here only, never in the code).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "Core/Component/Registry.h"
+#include "Core/Model/Model.h"
+#include "Core/Problem/SpacetimeProblem.h"
+#include "Plugins/Constraints/ForceMagnitudeLimit.h"
+#include "Plugins/Constraints/PoseAtTime.h"
+#include "Plugins/Objectives/Effort.h"
+#include "Plugins/Parameterizations/PiecewiseLinear.h"
+
+namespace spacetime {
+namespace {
+
+std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
+
+Eigen::MatrixXd denseJacobian(NonlinearProgram& p, const Eigen::VectorXd& x) {
+  std::vector<int> rows, cols;
+  p.jacobianStructure(rows, cols);
+  Eigen::VectorXd values;
+  p.jacobianValues(x, values);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(p.numConstraints(), p.numVariables());
+  for (size_t k = 0; k < rows.size(); ++k) J(rows[k], cols[k]) += values[k];
+  return J;
+}
+
+Eigen::MatrixXd fullDifferenceJacobian(NonlinearProgram& p, Eigen::VectorXd x) {
+  Eigen::MatrixXd J(p.numConstraints(), p.numVariables());
+  Eigen::VectorXd plus, minus;
+  for (int j = 0; j < x.size(); ++j) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+    const double xj = x[j];
+    x[j] = xj + h;
+    p.constraints(x, plus);
+    x[j] = xj - h;
+    p.constraints(x, minus);
+    x[j] = xj;
+    J.col(j) = (plus - minus) / (2 * h);
+  }
+  return J;
+}
+
+struct ParticleFixture {
+  std::unique_ptr<Model> model = Model::load(modelPath("particle.osim"));
+  PiecewiseLinear mesh;
+  Effort fuel;
+  ForceMagnitudeLimit thrust;
+  PoseAtTime start, end;
+  std::unique_ptr<SpacetimeProblem> problem;
+  ParticleFixture() {
+    mesh.num_intervals = 8;
+    thrust.max_magnitude = 11.0;
+    start.coordinates = std::vector<std::string>{"tx", "ty"};
+    start.values = std::vector<double>{0, 0};
+    start.speeds = std::vector<double>{0, 0};
+    end.time = std::string("end");
+    end.coordinates = std::vector<std::string>{"tx", "ty"};
+    end.values = std::vector<double>{1, 0};
+    end.setName("end");
+    problem = std::make_unique<SpacetimeProblem>(*model, mesh, std::vector<Objective*>{&fuel},
+                                                 std::vector<Constraint*>{&thrust, &start, &end},
+                                                 SpacetimeProblem::TimeSettings{});
+  }
+};
+
+Eigen::VectorXd randomPoint(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = u(rng);
+  return x;
+}
+
+TEST(SpacetimeProblem, ConstraintJacobianEqualsDifferencesOfTheWholeVector) {
+  ParticleFixture f;
+  const Eigen::VectorXd x = randomPoint(f.problem->numVariables(), 1);
+  const Eigen::MatrixXd J = denseJacobian(*f.problem, x);
+  const Eigen::MatrixXd Jfd = fullDifferenceJacobian(*f.problem, x);
+  EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, Jfd.cwiseAbs().maxCoeff()));
+}
+
+TEST(SpacetimeProblem, JacobianStructureIsExactAndHasNoDuplicates) {
+  ParticleFixture f;
+  std::vector<int> rows, cols;
+  f.problem->jacobianStructure(rows, cols);
+  std::set<std::pair<int, int>> entries;
+  for (size_t k = 0; k < rows.size(); ++k) EXPECT_TRUE(entries.insert({rows[k], cols[k]}).second);
+  // The pose rows touch only the nodes they constrain: start values -> node 0 (2 entries),
+  // start speeds -> nodes 0 and 1 (4 entries), end values -> node N (2 entries).
+  const int poseRows = 6;
+  const int firstPoseRow = f.problem->numConstraints() - poseRows;
+  int poseEntries = 0;
+  for (size_t k = 0; k < rows.size(); ++k) poseEntries += rows[k] >= firstPoseRow;
+  EXPECT_EQ(poseEntries, 2 + 4 + 2);
+  // Every structural entry is really reached by some x (no padding): compare with differences.
+  const Eigen::MatrixXd Jfd = fullDifferenceJacobian(*f.problem, randomPoint(f.problem->numVariables(), 2));
+  for (int r = 0; r < Jfd.rows(); ++r)
+    for (int c = 0; c < Jfd.cols(); ++c)
+      if (std::abs(Jfd(r, c)) > 1e-8) EXPECT_TRUE(entries.count({r, c})) << "missing (" << r << ", " << c << ")";
+}
+
+TEST(SpacetimeProblem, GradientEqualsDifferencesOfTheObjective) {
+  ParticleFixture f;
+  Eigen::VectorXd x = randomPoint(f.problem->numVariables(), 3);
+  Eigen::VectorXd g;
+  f.problem->objectiveGradient(x, g);
+  for (int j = 0; j < x.size(); ++j) {
+    const double h = 1e-6, xj = x[j];
+    x[j] = xj + h;
+    const double plus = f.problem->objective(x);
+    x[j] = xj - h;
+    const double minus = f.problem->objective(x);
+    x[j] = xj;
+    EXPECT_NEAR(g[j], (plus - minus) / (2 * h), 1e-4 * std::max(1.0, std::abs(g[j]))) << "variable " << j;
+  }
+}
+
+TEST(SpacetimeProblem, HessianOfTheLagrangianIsExactForTheParticle) {
+  // Inverse dynamics of a particle is linear in the motion, so the per-point Hessian is exact.
+  ParticleFixture f;
+  NonlinearProgram& p = *f.problem;
+  Eigen::VectorXd x = randomPoint(p.numVariables(), 4);
+  const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 5);
+  const double sigma = 0.7;
+  std::vector<int> rows, cols;
+  p.hessianStructure(rows, cols);
+  Eigen::VectorXd values;
+  p.hessianValues(x, sigma, lambda, values);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_GE(rows[k], cols[k]);
+    H(rows[k], cols[k]) += values[k];
+    if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
+  }
+  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g;
+    p.objectiveGradient(at, g);
+    return Eigen::VectorXd(sigma * g + denseJacobian(p, at).transpose() * lambda);
+  };
+  for (int j = 0; j < x.size(); ++j) {
+    const double h = 1e-6, xj = x[j];
+    x[j] = xj + h;
+    const Eigen::VectorXd plus = lagrangianGradient(x);
+    x[j] = xj - h;
+    const Eigen::VectorXd minus = lagrangianGradient(x);
+    x[j] = xj;
+    const Eigen::VectorXd column = (plus - minus) / (2 * h);
+    EXPECT_LT((H.col(j) - column).cwiseAbs().maxCoeff(), 1e-3 * std::max(1.0, column.cwiseAbs().maxCoeff()))
+        << "column " << j;
+  }
+}
+
+TEST(SpacetimeProblem, GeneratedGuessInterpolatesThePoseConstraints) {
+  ParticleFixture f;
+  const Eigen::VectorXd x = f.problem->initialGuess();
+  // Node j of 8: tx goes linearly 0 -> 1, ty stays 0.
+  for (int j = 0; j <= 8; ++j) {
+    EXPECT_NEAR(x[2 * j], j / 8.0, 1e-12);
+    EXPECT_NEAR(x[2 * j + 1], 0, 1e-12);
+  }
+}
+
+TEST(SpacetimeProblem, PointConstraintTimesOutsideTheRangeAreInputErrors) {
+  auto model = Model::load(modelPath("particle.osim"));
+  PiecewiseLinear mesh;
+  Effort fuel;
+  PoseAtTime late;
+  late.time = std::string("1.5");
+  late.coordinates = std::vector<std::string>{"tx"};
+  late.values = std::vector<double>{0};
+  EXPECT_THROW(SpacetimeProblem(*model, mesh, {&fuel}, {&late}, SpacetimeProblem::TimeSettings{}), InputError);
+}
+
+TEST(SpacetimeProblem, UnknownCoordinateNamesSayWhatWasMeant) {
+  auto model = Model::load(modelPath("particle.osim"));
+  PiecewiseLinear mesh;
+  Effort fuel;
+  PoseAtTime pose;
+  pose.coordinates = std::vector<std::string>{"tz"};
+  pose.values = std::vector<double>{0};
+  try {
+    SpacetimeProblem(*model, mesh, {&fuel}, {&pose}, SpacetimeProblem::TimeSettings{});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spacetime
