@@ -30,7 +30,7 @@ std::string xmlErrorMessage(const tinyxml2::XMLDocument& document) {
     case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "cannot parse the <?xml ...?> declaration"; break;
     case tinyxml2::XML_ERROR_PARSING_UNKNOWN: what = "cannot parse a <!...> construct"; break;
     case tinyxml2::XML_ERROR_PARSING:
-      what = "cannot parse the document from here (an element not closed before the end of the file, or a stray '<')";
+      what = "an element is not closed before the end of the file, or holds a stray '<'";
       break;
     default: what = raw.empty() ? std::string(document.ErrorName()) : raw;
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "Core/Common/Text.h"
 
@@ -70,6 +71,7 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       constraints_(std::move(constraints)),
       times_(times),
       data_(model.createData()) {
+  setNumThreads(1);
   n_ = model_.numCoordinates();
   if (!(times_.finalTime > times_.initialTime))
     throw Error("the final time (" + formatDouble(times_.finalTime) + ") must exceed the initial time (" +
@@ -258,7 +260,13 @@ double SpacetimeProblem::pointTime(double s, double duration) const {
   return times_.initialTime + s * duration;
 }
 
-void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool derivatives) {
+void SpacetimeProblem::setNumThreads(int numThreads) {
+  if (numThreads <= 0) numThreads = std::max(1u, std::thread::hardware_concurrency());
+  threadData_.clear();
+  for (int t = 0; t < numThreads; ++t) threadData_.push_back(model_.createData());
+}
+
+void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool derivatives, ModelData& data) {
   const Point& p = points_[pi];
   PointValues& v = values_[pi];
   const double D = duration(x);
@@ -272,9 +280,9 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
     return;
   }
   static const std::vector<MarkerForce> noForces;
-  model_.inverseDynamics(*data_, v.q, v.qd, v.qdd, noForces, v.tau);
+  model_.inverseDynamics(data, v.q, v.qd, v.qdd, noForces, v.tau);
   if (!derivatives) return;
-  model_.massMatrix(*data_, v.q, v.M);
+  model_.massMatrix(data, v.q, v.M);
   // d tau / d q and d tau / d q' by central differences of this point's inverse dynamics only.
   v.dTauDq.resize(n_, n_);
   v.dTauDqd.resize(n_, n_);
@@ -282,16 +290,16 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   for (int i = 0; i < n_; ++i) {
     const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
     q[i] = v.q[i] + hq;
-    model_.inverseDynamics(*data_, q, v.qd, v.qdd, noForces, tauPlus);
+    model_.inverseDynamics(data, q, v.qd, v.qdd, noForces, tauPlus);
     q[i] = v.q[i] - hq;
-    model_.inverseDynamics(*data_, q, v.qd, v.qdd, noForces, tauMinus);
+    model_.inverseDynamics(data, q, v.qd, v.qdd, noForces, tauMinus);
     q[i] = v.q[i];
     v.dTauDq.col(i) = (tauPlus - tauMinus) / (2 * hq);
     const double hv = 6e-6 * std::max(1.0, std::abs(qd[i]));
     qd[i] = v.qd[i] + hv;
-    model_.inverseDynamics(*data_, v.q, qd, v.qdd, noForces, tauPlus);
+    model_.inverseDynamics(data, v.q, qd, v.qdd, noForces, tauPlus);
     qd[i] = v.qd[i] - hv;
-    model_.inverseDynamics(*data_, v.q, qd, v.qdd, noForces, tauMinus);
+    model_.inverseDynamics(data, v.q, qd, v.qdd, noForces, tauMinus);
     qd[i] = v.qd[i];
     v.dTauDqd.col(i) = (tauPlus - tauMinus) / (2 * hv);
   }
@@ -301,8 +309,28 @@ void SpacetimeProblem::evaluate(const Eigen::VectorXd& x, bool derivatives) {
   if (cacheValid_ && (cacheHasDerivatives_ || !derivatives) && x.size() == cachedX_.size() &&
       x == cachedX_)
     return;
-  // Points are independent: this loop is where per-thread evaluation goes.
-  for (int p = 0; p < static_cast<int>(points_.size()); ++p) evaluatePoint(p, x, derivatives);
+  // Points are independent: contiguous blocks of them per thread, each with its own ModelData.
+  const int numPoints = static_cast<int>(points_.size());
+  const int numThreads = std::min<int>(static_cast<int>(threadData_.size()), numPoints);
+  if (numThreads <= 1) {
+    for (int p = 0; p < numPoints; ++p) evaluatePoint(p, x, derivatives, *threadData_.at(0));
+  } else {
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> failures(numThreads);
+    for (int t = 0; t < numThreads; ++t) {
+      workers.emplace_back([&, t] {
+        try {
+          for (int p = t * numPoints / numThreads; p < (t + 1) * numPoints / numThreads; ++p)
+            evaluatePoint(p, x, derivatives, *threadData_[t]);
+        } catch (...) {
+          failures[t] = std::current_exception();
+        }
+      });
+    }
+    for (auto& w : workers) w.join();
+    for (auto& f : failures)
+      if (f) std::rethrow_exception(f);
+  }
   cachedX_ = x;
   cacheValid_ = true;
   cacheHasDerivatives_ = derivatives;

@@ -86,6 +86,11 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
 
   int numEvaluationPoints() const { return numEvaluationPoints_; }
+  /// Threads that evaluate inverse dynamics at the points (each with its own ModelData).
+  /// 0: one per hardware core. Results are identical for any count: each point is computed
+  /// alone and every sum runs in point order on the calling thread.
+  void setNumThreads(int numThreads);
+  int numThreads() const { return static_cast<int>(threadData_.size()); }
 
  private:
   struct Point;
@@ -93,7 +98,7 @@ class SpacetimeProblem : public NonlinearProgram {
   struct Binding;
 
   void evaluate(const Eigen::VectorXd& x, bool derivatives);
-  void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives);
+  void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives, ModelData& data);
   double pointTime(double s, double duration) const;
   double duration(const Eigen::VectorXd& x) const;
   double toNormalized(const TimePoint& time, const Component& owner) const;
@@ -123,7 +128,8 @@ class SpacetimeProblem : public NonlinearProgram {
   Eigen::VectorXd cachedX_;
   bool cacheValid_ = false;
   bool cacheHasDerivatives_ = false;
-  std::unique_ptr<ModelData> data_;
+  std::unique_ptr<ModelData> data_;                       // for terms, on the calling thread
+  std::vector<std::unique_ptr<ModelData>> threadData_;    // one per evaluation thread
 };
 
 }  // namespace spacetime

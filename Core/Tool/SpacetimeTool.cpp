@@ -28,6 +28,7 @@ void SpacetimeTool::validate() const {
                                   std::to_string(final_time_bounds.get().size()));
   for (double t : time_range.get())
     if (!std::isfinite(t)) throw time_range.error("expected finite times, got " + formatDouble(t));
+  if (num_threads < 0) throw num_threads.error("expected 0 (one per core) or a positive count");
   if (time_range.get()[1] <= time_range.get()[0])
     throw time_range.error("the final time must exceed the initial time");
   if (final_time_bounds.get().size() == 2 &&
@@ -84,6 +85,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   std::vector<Constraint*> constraintList;
   for (const auto& c : constraints.items()) constraintList.push_back(c.get());
   SpacetimeProblem problem(*model, parameterization.get(), objectiveList, constraintList, times);
+  problem.setNumThreads(num_threads);
   if (!initial_guess.text().empty()) {
     try {
       const Trajectory guess = readSto(initial_guess.resolved(), [&](const std::string& label) {

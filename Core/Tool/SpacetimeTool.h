@@ -45,6 +45,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   ComponentListProperty<Constraint> constraints{this, "constraints",
                                                 "Physical laws, poses and tasks the motion must satisfy."};
   ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
+  Property<int> num_threads{this, "num_threads", 1,
+                            "Threads evaluating the points (0: one per core); results do not depend on it."};
 
   void validate() const override;
 

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 11: cannot parse an attribute of <Effort> -->
 <SpacetimeTool name="bad_attribute_syntax">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 5: the initial guess trajectory has no column -->
 <SpacetimeTool name="bad_guess_file">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

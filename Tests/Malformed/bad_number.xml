@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 7: expected an integer, got '2o' -->
 <SpacetimeTool name="bad_number">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 21: got 'middle' -->
 <SpacetimeTool name="bad_time">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

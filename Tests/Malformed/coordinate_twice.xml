@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 22: coordinate 'tx' named twice -->
 <SpacetimeTool name="coordinate_twice">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

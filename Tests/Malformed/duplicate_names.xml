@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 20: a second Constraint named 'start_at_a_at_rest' -->
 <SpacetimeTool name="duplicate_names">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

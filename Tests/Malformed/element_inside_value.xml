@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: unexpected element <start> inside a value -->
 <SpacetimeTool name="element_inside_value">
     <model_file>../../Models/particle.osim</model_file>
     <time_range><start>0</start> 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 3: expected a file path, got nothing -->
 <SpacetimeTool name="empty_model_file">
     <model_file></model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 11: empty name attribute -->
 <SpacetimeTool name="empty_name">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 26: expected one Solver element inside <solver> -->
 <SpacetimeTool name="empty_solver">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

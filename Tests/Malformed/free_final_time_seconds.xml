@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 22: needs a fixed final time -->
 <SpacetimeTool name="free_final_time_seconds">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

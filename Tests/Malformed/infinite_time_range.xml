@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: expected finite times, got inf -->
 <SpacetimeTool name="infinite_time_range">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 inf</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 23: element <values> is not closed -->
 <SpacetimeTool name="malformed_xml">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 21: element <time> is not closed -->
 <SpacetimeTool name="mismatched_end_tag">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

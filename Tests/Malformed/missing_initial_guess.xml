@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 5: cannot open trajectory file -->
 <SpacetimeTool name="missing_initial_guess">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

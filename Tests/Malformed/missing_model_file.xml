@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 3: model file not found -->
 <SpacetimeTool name="missing_model_file">
     <model_file>models/no_such_model.osim</model_file>
     <time_range>0 1</time_range>

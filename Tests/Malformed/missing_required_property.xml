@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 2: missing required property <model_file> -->
 <SpacetimeTool name="missing_required_property">
     <time_range>0 1</time_range>
     <parameterization>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 7: did you mean 'num_intervals' -->
 <SpacetimeTool name="misspelled_property">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: models/bad_mass.osim line 0: TODO -->
+<!-- expect: models/bad_mass.osim line 15: expected 1 number, found 2 ('1 kg') -->
 <SpacetimeTool name="model_bad_mass">
     <model_file>models/bad_mass.osim</model_file>
     <time_range>0 1</time_range>

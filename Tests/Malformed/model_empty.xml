@@ -1,4 +1,4 @@
-<!-- expect: models/empty.osim line 0: TODO -->
+<!-- expect: line 3: the file is empty -->
 <SpacetimeTool name="model_empty">
     <model_file>models/empty.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 3: unsupported model file kind -->
 <SpacetimeTool name="model_file_is_folder">
     <model_file>models</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: models/gravity_two_numbers.osim line 0: TODO -->
+<!-- expect: models/gravity_two_numbers.osim line 5: expected 3 numbers, found 2 -->
 <SpacetimeTool name="model_gravity_two_numbers">
     <model_file>models/gravity_two_numbers.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: models/missing_frame.osim line 0: TODO -->
+<!-- expect: models/missing_frame.osim line 49: no frame 'carriage_ofset' -->
 <SpacetimeTool name="model_missing_frame">
     <model_file>models/missing_frame.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: models/muscle_in_forceset.osim line 0: TODO -->
+<!-- expect: models/muscle_in_forceset.osim line 81: muscles are not supported -->
 <SpacetimeTool name="model_muscle_in_forceset">
     <model_file>models/muscle_in_forceset.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: models/unknown_joint_type.osim line 0: TODO -->
+<!-- expect: models/unknown_joint_type.osim line 48: did you mean 'SliderJoint' -->
 <SpacetimeTool name="model_unknown_joint_type">
     <model_file>models/unknown_joint_type.osim</model_file>
     <time_range>0 1</time_range>

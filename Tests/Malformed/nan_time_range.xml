@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: expected a number, got 'nan' -->
 <SpacetimeTool name="nan_time_range">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 nan</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 23: expected a number, got 'nan' -->
 <SpacetimeTool name="nan_value">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

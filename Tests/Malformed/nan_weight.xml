@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 12: expected a number, got 'nan' -->
 <SpacetimeTool name="nan_weight">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

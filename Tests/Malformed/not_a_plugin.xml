@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: cannot load plugin library -->
 <SpacetimeTool name="not_a_plugin">
     <model_file>../../Models/particle.osim</model_file>
     <plugins>plugins/libfoo.so</plugins>

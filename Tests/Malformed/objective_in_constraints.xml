@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 14: <Effort> is an Objective, but a Constraint is expected -->
 <SpacetimeTool name="objective_in_constraints">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 5: expected 2 numbers (lower upper) or nothing, got 1 -->
 <SpacetimeTool name="one_final_time_bound">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: the final time must exceed the initial time -->
 <SpacetimeTool name="reversed_time_range">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>1 0</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 26: unexpected attribute 'name' -->
 <SpacetimeTool name="solver_attribute">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

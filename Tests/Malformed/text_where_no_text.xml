@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 10: unexpected text 'fuel' inside <objectives> -->
 <SpacetimeTool name="text_where_no_text">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 21: time 2 s is outside the problem's time range [0, 1] -->
 <SpacetimeTool name="time_outside_range">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 7: expected at least 2 intervals -->
 <SpacetimeTool name="too_few_intervals">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

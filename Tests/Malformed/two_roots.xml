@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 30: a second root element <SpacetimeTool> -->
 <SpacetimeTool name="two_roots">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 28: <solver> holds one Solver, found a second one -->
 <SpacetimeTool name="two_solvers">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

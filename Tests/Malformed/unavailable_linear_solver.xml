@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 28: 'ma57' is not available -->
 <SpacetimeTool name="unavailable_linear_solver">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 10: a comment is not closed -->
 <SpacetimeTool name="unclosed_comment">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

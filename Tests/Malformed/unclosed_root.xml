@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 2: not closed before the end of the file -->
 <SpacetimeTool name="unclosed_root">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

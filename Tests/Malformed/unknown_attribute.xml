@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 11: unknown attribute 'weight' on <Effort> -->
 <SpacetimeTool name="unknown_attribute">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 11: did you mean 'Effort' -->
 <SpacetimeTool name="unknown_component">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

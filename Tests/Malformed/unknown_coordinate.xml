@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 22: no coordinate 'tyy' (did you mean 'ty'?) -->
 <SpacetimeTool name="unknown_coordinate">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 28: 'exact' is not available; expected gauss-newton or limited-memory -->
 <SpacetimeTool name="unknown_hessian_approximation">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

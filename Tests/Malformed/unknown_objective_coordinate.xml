@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 12: no coordinate 'tz' (did you mean 'tx'?) -->
 <SpacetimeTool name="unknown_objective_coordinate">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: libno_such_plugin.so' does not exist -->
 <SpacetimeTool name="unknown_plugin">
     <model_file>../../Models/particle.osim</model_file>
     <plugins>plugins/libno_such_plugin.so</plugins>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 4: expected 2 values, got 1 -->
 <SpacetimeTool name="wrong_count">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0</time_range>

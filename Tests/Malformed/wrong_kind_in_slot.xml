@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 27: <Effort> is an Objective, but a Solver is expected -->
 <SpacetimeTool name="wrong_kind_in_slot">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 23: expected 2 values (one per coordinate), got 3 -->
 <SpacetimeTool name="wrong_number_of_values">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

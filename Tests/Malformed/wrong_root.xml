@@ -1,4 +1,4 @@
-<!-- expect: line 0: TODO -->
+<!-- expect: line 2: must be <SpacetimeTool>, found <SpacetimeTol> -->
 <SpacetimeTol name="wrong_root">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>

@@ -2,6 +2,8 @@
 // against independent solutions of the same discrete problem (Tests/Support/ParticleReference).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -27,7 +29,10 @@ Registry& builtins() {
 }
 
 std::string freshFolder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_particle_" + name);
+  // Unique per test and process: ctest runs tests in parallel processes.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("spacetime_particle_" + test + "_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }

@@ -192,3 +192,32 @@ TEST(SpacetimeProblem, UnknownCoordinateNamesSayWhatWasMeant) {
 
 }  // namespace
 }  // namespace spacetime
+
+namespace spacetime {
+namespace {
+
+TEST(SpacetimeProblem, ResultsAreIdenticalForAnyThreadCount) {
+  ParticleFixture f;
+  const Eigen::VectorXd x = randomPoint(f.problem->numVariables(), 7);
+  Eigen::VectorXd g1, c1, j1, g3, c3, j3;
+  f.problem->setNumThreads(1);
+  const double f1 = f.problem->objective(x);
+  f.problem->objectiveGradient(x, g1);
+  f.problem->constraints(x, c1);
+  f.problem->jacobianValues(x, j1);
+  f.problem->setNumThreads(3);
+  Eigen::VectorXd y = x;
+  y[0] += 1;  // defeat the evaluation cache
+  f.problem->objective(y);
+  const double f3 = f.problem->objective(x);
+  f.problem->objectiveGradient(x, g3);
+  f.problem->constraints(x, c3);
+  f.problem->jacobianValues(x, j3);
+  EXPECT_EQ(f1, f3);
+  EXPECT_EQ(g1, g3);
+  EXPECT_EQ(c1, c3);
+  EXPECT_EQ(j1, j3);
+}
+
+}  // namespace
+}  // namespace spacetime
