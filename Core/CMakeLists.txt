@@ -8,6 +8,7 @@ target_include_directories(spacetime PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spacetime>)
 # Debian's Simbody is built without NDEBUG, and SimTK::State's layout depends on it (stack.md).
 target_compile_options(spacetime PUBLIC -UNDEBUG -DEIGEN_NO_DEBUG)
+target_compile_features(spacetime PUBLIC cxx_std_17)
 target_compile_definitions(spacetime PRIVATE
   SPACETIME_PLUGIN_LIBRARY_NAME="$<TARGET_FILE_NAME:spacetime_plugins>")
 # SUNDIALS static first, then Simbody; hide its symbols from Simbody's bundled CPodes (stack.md).

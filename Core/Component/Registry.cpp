@@ -38,8 +38,11 @@ const Registry::Entry* Registry::find(const std::string& typeName) const {
 
 std::unique_ptr<Component> Registry::create(const std::string& typeName) const {
   const Entry* entry = find(typeName);
-  if (!entry)
-    throw Error("unknown component type '" + typeName + "'" + didYouMean(typeName, typeNames()));
+  if (!entry) {
+    std::string hint = didYouMean(typeName, typeNames());
+    if (hint.empty()) hint = "; registered types: " + joinNames(typeNames());
+    throw Error("unknown component type '" + typeName + "'" + hint);
+  }
   return entry->create();
 }
 
@@ -71,6 +74,9 @@ void Registry::loadLibrary(const std::string& path) {
     throw Error("'" + path + "' is not a spacetime plugin: it exports no " +
                 SPACETIME_PLUGIN_ENTRY_POINT + " function (use SPACETIME_PLUGIN in one .cpp)");
   // Libraries are never unloaded: their factories and prototypes stay in the registry.
+  // A plugin that fails half way must leave the registry as it was, so a retry sees no
+  // "registered twice" from its own first attempt.
+  const auto entriesBefore = entries_;
   const std::string previous = loadingLibrary_;
   loadingLibrary_ = canonical;
   int pluginAbi = 0;
@@ -78,13 +84,16 @@ void Registry::loadLibrary(const std::string& path) {
     pluginAbi = entry(this, SPACETIME_PLUGIN_ABI_VERSION);
   } catch (...) {
     loadingLibrary_ = previous;
+    entries_ = entriesBefore;
     throw;
   }
   loadingLibrary_ = previous;
-  if (pluginAbi != SPACETIME_PLUGIN_ABI_VERSION)
+  if (pluginAbi != SPACETIME_PLUGIN_ABI_VERSION) {
+    entries_ = entriesBefore;
     throw Error("plugin '" + path + "' was built for plugin ABI version " +
                 std::to_string(pluginAbi) + ", but this spacetime has ABI version " +
                 std::to_string(SPACETIME_PLUGIN_ABI_VERSION) + ": rebuild the plugin");
+  }
   libraries_.push_back(canonical);
 }
 

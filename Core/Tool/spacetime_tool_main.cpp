@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const spacetime::Error& e) {
-    std::cerr << e.what() << "\n";
+    // Input errors read "FILE:LINE: error: ..."; other errors say "error:" too.
+    const std::string message = e.what();
+    std::cerr << (message.find("error: ") == std::string::npos ? "error: " : "") << message << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
