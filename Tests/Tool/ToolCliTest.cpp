@@ -1,0 +1,281 @@
+// Specification of the spacetime-tool command line (Core/Tool/spacetime_tool_main.cpp), run as a
+// separate process exactly as a user runs it: --version, --help, list-types, print-xml, running a
+// setup into --results-dir, and a setup whose solve fails (exit 1, results still written).
+// The malformed-input corpus (Tests/Malformed/) covers how bad input is reported.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Core/Common/Text.h"
+#include "Core/Component/Registry.h"
+#include "Core/Component/XmlIO.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Core/Version.h"
+
+/// Expects `text` to contain `part`, printing the whole text if not.
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+
+namespace spacetime {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kTool = SPACETIME_TOOL_PATH;
+const std::string kSource = SPACETIME_SOURCE_DIR;
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+/// A fresh folder for one test (tests may run in parallel processes), e.g. "scratch" or "capture".
+fs::path freshFolder(const std::string& what = "scratch") {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("spacetime_toolcli_" + std::string(info->name()) + "_" +
+                                                    std::to_string(::getpid())) / what;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct ToolRun {
+  int exitCode = -1;  ///< -1: killed by a signal
+  std::string out, err;
+};
+
+/// Runs the tool with `args` (already quoted as needed), capturing stdout and stderr.
+ToolRun runTool(const std::string& args) {
+  const fs::path dir = freshFolder("capture");
+  const std::string command =
+      quoted(kTool) + " " + args + " >" + quoted((dir / "out").string()) + " 2>" + quoted((dir / "err").string());
+  const int status = std::system(command.c_str());
+  ToolRun run;
+  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
+  run.out = readText(dir / "out");
+  run.err = readText(dir / "err");
+  return run;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// The lines of stderr that are not log lines ("[info] ...").
+std::vector<std::string> errorLines(const std::string& err) {
+  std::vector<std::string> out;
+  for (const auto& line : lines(err))
+    if (line.rfind("[", 0) != 0) out.push_back(line);
+  return out;
+}
+
+/// A registry like the tool's: the core's components and the built-in plugins.
+Registry& builtins() {
+  static Registry registry = [] {
+    Registry r;
+    registerCoreComponents(r);
+    r.loadBuiltins();
+    return r;
+  }();
+  return registry;
+}
+
+TEST(ToolCli, VersionPrintsTheVersion) {
+  const ToolRun run = runTool("--version");
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_CONTAINS(run.out, SPACETIME_VERSION_STRING);
+}
+
+TEST(ToolCli, HelpExitsZeroAndNamesTheCommands) {
+  const ToolRun run = runTool("--help");
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  for (const char* part : {"list-types", "print-xml", "--results-dir", "--library", "--log-level", "setup"})
+    EXPECT_CONTAINS(run.out, part);
+}
+
+TEST(ToolCli, NoSetupIsAUsageError) {
+  const ToolRun run = runTool("");
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_CONTAINS(run.err, "no setup file given");
+}
+
+TEST(ToolCli, ListTypesGroupsEveryBuiltInTypeByKindWithItsProperties) {
+  const ToolRun run = runTool("list-types");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  // The output: "Kind:" headers, "  Type - doc" under them, "      property (type): doc" under those.
+  std::map<std::string, std::string> kindOf;                     // type -> the kind it is listed under
+  std::map<std::string, std::vector<std::string>> propertiesOf;  // type -> property lines
+  std::string kind, type;
+  for (const std::string& line : lines(run.out)) {
+    if (line.empty()) continue;
+    if (line[0] != ' ') {
+      ASSERT_EQ(line.back(), ':') << "not a kind header: " << line;
+      kind = line.substr(0, line.size() - 1);
+    } else if (line.rfind("      ", 0) == 0) {
+      ASSERT_FALSE(type.empty()) << "a property before any type: " << line;
+      propertiesOf[type].push_back(trim(line));
+    } else {
+      const auto dash = line.find(" - ");
+      ASSERT_NE(dash, std::string::npos) << "not a type line: " << line;
+      type = trim(line.substr(0, dash));
+      ASSERT_FALSE(kind.empty()) << "a type before any kind: " << line;
+      kindOf[type] = kind;
+    }
+  }
+  const std::map<std::string, std::string> expected = {
+      {"PiecewiseLinear", "TrajectoryParameterization"}, {"Effort", "Objective"},
+      {"PoseAtTime", "Constraint"},  {"ForceMagnitudeLimit", "Constraint"},
+      {"IpoptSolver", "Solver"},     {"SpacetimeTool", "Tool"}};
+  for (const auto& [t, k] : expected) {
+    ASSERT_TRUE(kindOf.count(t)) << t << " is not listed:\n" << run.out;
+    EXPECT_EQ(kindOf[t], k) << t;
+  }
+  // Every property of every registered type, with its type and doc, in declaration order.
+  for (const std::string& t : builtins().typeNames()) {
+    ASSERT_TRUE(kindOf.count(t)) << t << " is not listed";
+    EXPECT_EQ(kindOf[t], builtins().find(t)->kind) << t;
+    const auto& properties = builtins().find(t)->prototype->properties();
+    ASSERT_EQ(propertiesOf[t].size(), properties.size()) << t;
+    for (size_t i = 0; i < properties.size(); ++i) {
+      const auto* p = properties[i];
+      EXPECT_EQ(propertiesOf[t][i], p->name() + " (" + p->typeDescription() + (p->required() ? ", required" : "") +
+                                        "): " + p->doc());
+    }
+  }
+  EXPECT_CONTAINS(propertiesOf["SpacetimeTool"][0], "model_file (file path, required)");
+}
+
+TEST(ToolCli, PrintXmlOfIpoptSolverReadsBackToTheSameXml) {
+  const ToolRun run = runTool("print-xml IpoptSolver");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_CONTAINS(run.out, "<IpoptSolver");
+  EXPECT_CONTAINS(run.out, "<linear_solver>mumps</linear_solver>");
+  const fs::path file = freshFolder() / "ipopt.xml";
+  std::ofstream(file) << run.out;
+
+  Registry registry;
+  registry.loadBuiltins();
+  const auto solver = readComponentFile(file.string(), "Solver", registry);
+  ASSERT_NE(solver, nullptr);
+  EXPECT_EQ(solver->typeName(), "IpoptSolver");
+  EXPECT_EQ(toXmlString(*solver, true), run.out);
+  EXPECT_EQ(toXmlString(*solver), toXmlString(*registry.create("IpoptSolver")));
+}
+
+TEST(ToolCli, PrintXmlOfAnUnknownTypeFails) {
+  const ToolRun unknown = runTool("print-xml NoSuchType");
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_TRUE(unknown.out.empty()) << unknown.out;
+  EXPECT_EQ(errorLines(unknown.err).size(), 1u) << unknown.err;
+  EXPECT_CONTAINS(unknown.err, "error: unknown component type 'NoSuchType'");
+  EXPECT_CONTAINS(unknown.err, "IpoptSolver");  // nothing near: the known types are listed
+
+  const ToolRun nearMiss = runTool("print-xml IpoptSolvr");
+  EXPECT_EQ(nearMiss.exitCode, 2);
+  EXPECT_CONTAINS(nearMiss.err, "unknown component type 'IpoptSolvr'");
+  EXPECT_CONTAINS(nearMiss.err, "did you mean 'IpoptSolver'");
+}
+
+TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
+  const fs::path results = freshFolder() / "results";
+  const ToolRun run = runTool("--log-level warn --results-dir " + quoted(results.string()) + " " +
+                          quoted(kSource + "/Setups/particle_A.xml"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  for (const char* file : {"solution.sto", "summary.json", "history.csv"})
+    EXPECT_TRUE(fs::is_regular_file(results / file)) << file;
+
+  const auto summary = nlohmann::json::parse(readText(results / "summary.json"));
+  EXPECT_EQ(summary["success"], true);
+  EXPECT_EQ(summary["name"], "particle_A");
+  EXPECT_EQ(summary["status"], "Solve_Succeeded");
+  const double objective = summary["objective"];
+  EXPECT_GT(objective, 0);
+
+  // stdout: "particle_A: Solve_Succeeded, objective X, N iterations, S s", the breakdown, the folder.
+  const auto out = lines(run.out);
+  ASSERT_GE(out.size(), 3u) << run.out;
+  EXPECT_EQ(out[0].rfind("particle_A: Solve_Succeeded, objective ", 0), 0u) << out[0];
+  const auto at = out[0].find("objective ") + std::string("objective ").size();
+  const auto printed = parseDouble(out[0].substr(at, out[0].find(',', at) - at));
+  ASSERT_TRUE(printed.has_value()) << out[0];
+  EXPECT_DOUBLE_EQ(*printed, objective);
+  EXPECT_EQ(out[1], "  fuel: " + formatDouble(summary["objective_breakdown"]["fuel"].get<double>()));
+  EXPECT_CONTAINS(run.out, "results: " + results.string());
+
+  const auto history = lines(readText(results / "history.csv"));
+  ASSERT_GE(history.size(), 2u);
+  EXPECT_EQ(history[0], "iteration,objective,primal_infeasibility,dual_infeasibility,elapsed_seconds");
+  EXPECT_CONTAINS(readText(results / "solution.sto"), "endheader");
+  // Nothing but the (warn-level) log may reach stderr on success.
+  EXPECT_TRUE(errorLines(run.err).empty()) << run.err;
+}
+
+TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
+  // particle_B with one Ipopt iteration: its thrust limit is not met yet.
+  const fs::path dir = freshFolder();
+  std::string setup = readText(kSource + "/Setups/particle_B.xml");
+  const std::string model = "<model_file>../Models/particle.osim</model_file>";
+  const std::string solver = "<IpoptSolver name=\"ipopt\"/>";
+  ASSERT_NE(setup.find(model), std::string::npos);
+  ASSERT_NE(setup.find(solver), std::string::npos);
+  setup.replace(setup.find(model), model.size(), "<model_file>" + kSource + "/Models/particle.osim</model_file>");
+  setup.replace(setup.find(solver), solver.size(),
+                "<IpoptSolver name=\"ipopt\"><max_iterations>1</max_iterations></IpoptSolver>");
+  std::ofstream(dir / "particle_B_one_iteration.xml") << setup;
+
+  // No --results-dir: the default, results/<name> next to the setup.
+  const ToolRun run = runTool("--log-level warn " + quoted((dir / "particle_B_one_iteration.xml").string()));
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_CONTAINS(run.err, "error: the solver did not succeed (Maximum_Iterations_Exceeded)");
+  const fs::path results = dir / "results" / "particle_B";
+  for (const char* file : {"solution.sto", "summary.json", "history.csv"})
+    EXPECT_TRUE(fs::is_regular_file(results / file)) << file;
+  const auto summary = nlohmann::json::parse(readText(results / "summary.json"));
+  EXPECT_EQ(summary["success"], false);
+  EXPECT_EQ(summary["status"], "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(summary["iterations"], 1);
+  EXPECT_GT(summary["primal_infeasibility"].get<double>(), 0);
+  EXPECT_CONTAINS(run.out, "particle_B: Maximum_Iterations_Exceeded, objective ");
+}
+
+TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
+  const fs::path dir = freshFolder();
+  std::string setup = readText(kSource + "/Setups/particle_A.xml");
+  const std::string effort = "<Effort name=\"fuel\"/>";
+  setup.replace(setup.find(effort), effort.size(), "<Efort name=\"fuel\"/>");
+  const std::string model = "../Models/particle.osim";
+  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
+  std::ofstream(dir / "typo.xml") << setup;
+  const ToolRun run = runTool(quoted((dir / "typo.xml").string()));
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_EQ(errorLines(run.err).size(), 1u) << run.err;
+  EXPECT_CONTAINS(run.err, "typo.xml:");
+  EXPECT_CONTAINS(run.err, "did you mean 'Effort'");
+  EXPECT_FALSE(fs::exists(dir / "results"));
+}
+
+TEST(ToolCli, LibraryOptionLoadsAPlugin) {
+  const ToolRun run = runTool("--library " + quoted(SPACETIME_EXAMPLE_PLUGIN_PATH) + " list-types");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_CONTAINS(run.out, "SquaredAcceleration");
+  const ToolRun missing = runTool("--library /no/such/libplugin.so list-types");
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_CONTAINS(missing.err, "error: plugin library '/no/such/libplugin.so' does not exist");
+}
+
+}  // namespace
+}  // namespace spacetime
