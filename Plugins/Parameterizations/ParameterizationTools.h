@@ -1,0 +1,123 @@
+#pragma once
+/// @file Small helpers shared by the built-in parameterizations (not a component): Gauss-Legendre
+/// rules, maps built from per-coordinate scalar stencils, and derivatives of a sampled q(s).
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "Core/Problem/TrajectoryParameterization.h"
+
+namespace spacetime::parameterization_tools {
+
+/// Gauss-Legendre rule with `count` points on [0, 1] (weights sum to 1; exact for degree
+/// 2 count - 1). Newton iteration on the Legendre polynomial (Golub and Welsch give the same).
+inline void gaussLegendre(int count, std::vector<double>& nodes, std::vector<double>& weights) {
+  nodes.assign(count, 0);
+  weights.assign(count, 0);
+  const double pi = 3.14159265358979323846;
+  // P_count(x) and its derivative by the three-term recurrence.
+  auto legendre = [count](double x, double& pn, double& dpn) {
+    double p0 = 1, p1 = x;
+    for (int k = 2; k <= count; ++k) {
+      const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+      p0 = p1;
+      p1 = p2;
+    }
+    pn = p1;
+    dpn = count * (x * p1 - p0) / (x * x - 1);
+  };
+  for (int i = 0; i < count; ++i) {
+    double x = std::cos(pi * (i + 0.75) / (count + 0.5)), pn = 0, dpn = 1;
+    for (int it = 0; it < 100; ++it) {
+      legendre(x, pn, dpn);
+      const double dx = pn / dpn;
+      x -= dx;
+      if (std::abs(dx) < 1e-16) break;
+    }
+    legendre(x, pn, dpn);
+    // Ascending on [0, 1]; 2 / ((1 - x^2) P'^2) on [-1, 1], halved.
+    nodes[count - 1 - i] = 0.5 * (1 + x);
+    weights[count - 1 - i] = 1.0 / ((1 - x * x) * dpn * dpn);
+  }
+}
+
+/// One term of a scalar stencil: variable slot `slot` enters q, dq/ds, d2q/ds2 with these
+/// coefficients. Coordinate i of slot j is variable j * n + i (slot-major).
+struct ScalarTerm {
+  int slot;
+  double p, v, a;
+};
+
+/// The maps of a scalar stencil applied to each of n coordinates.
+inline KinematicMaps expandMaps(const std::vector<ScalarTerm>& terms, int n, int numVariables) {
+  std::vector<Eigen::Triplet<double>> p, v, a;
+  for (const ScalarTerm& t : terms)
+    for (int i = 0; i < n; ++i) {
+      if (t.p != 0) p.emplace_back(i, t.slot * n + i, t.p);
+      if (t.v != 0) v.emplace_back(i, t.slot * n + i, t.v);
+      if (t.a != 0) a.emplace_back(i, t.slot * n + i, t.a);
+    }
+  KinematicMaps maps;
+  maps.position.resize(n, numVariables);
+  maps.velocity.resize(n, numVariables);
+  maps.acceleration.resize(n, numVariables);
+  maps.position.setFromTriplets(p.begin(), p.end());
+  maps.velocity.setFromTriplets(v.begin(), v.end());
+  maps.acceleration.setFromTriplets(a.begin(), a.end());
+  return maps;
+}
+
+/// Fornberg's (1988, Math. Comp. 51) weights: c[m][j] is the weight of f(x_j) in the m-th
+/// derivative at z of the polynomial interpolating f at the nodes x (m = 0..maxOrder).
+inline std::vector<std::vector<double>> fornbergWeights(double z, const std::vector<double>& x, int maxOrder) {
+  const int n = static_cast<int>(x.size());
+  std::vector<std::vector<double>> c(maxOrder + 1, std::vector<double>(n, 0));
+  double c1 = 1, c4 = x[0] - z;
+  c[0][0] = 1;
+  for (int i = 1; i < n; ++i) {
+    const int mn = std::min(i, maxOrder);
+    double c2 = 1;
+    const double c5 = c4;
+    c4 = x[i] - z;
+    for (int j = 0; j < i; ++j) {
+      const double c3 = x[i] - x[j];
+      c2 *= c3;
+      if (j == i - 1) {
+        for (int k = mn; k >= 1; --k) c[k][i] = c1 * (k * c[k - 1][i - 1] - c5 * c[k][i - 1]) / c2;
+        c[0][i] = -c1 * c5 * c[0][i - 1] / c2;
+      }
+      for (int k = mn; k >= 1; --k) c[k][j] = (c4 * c[k][j] - k * c[k - 1][j]) / c3;
+      c[0][j] = c4 * c[0][j] / c3;
+    }
+    c1 = c2;
+  }
+  return c;
+}
+
+/// dq/ds and d2q/ds2 of q at s, from the quartic through 5 samples spaced `step` apart, centred
+/// on s where they fit in [0, 1] and shifted inside at the ends (q is never sampled outside
+/// [0, 1]). Error O(step^4) in dq/ds, O(step^3) in d2q/ds2 (O(step^4) where centred).
+inline std::pair<Eigen::VectorXd, Eigen::VectorXd> differences(const std::function<Eigen::VectorXd(double)>& q,
+                                                              double s, double step) {
+  if (4 * step >= 1) step = 0.25;  // the stencil spans at most [0, 1]
+  const double first = std::clamp(s - 2 * step, 0.0, 1.0 - 4 * step);
+  std::vector<double> x(5);
+  for (int j = 0; j < 5; ++j) x[j] = j == 4 ? std::min(1.0, first + 4 * step) : first + j * step;
+  const auto c = fornbergWeights(s, x, 2);
+  Eigen::VectorXd v, a;
+  for (int j = 0; j < 5; ++j) {
+    const Eigen::VectorXd f = q(x[j]);
+    if (j == 0) v = Eigen::VectorXd::Zero(f.size()), a = Eigen::VectorXd::Zero(f.size());
+    v += c[1][j] * f;
+    a += c[2][j] * f;
+  }
+  return {v, a};
+}
+
+/// Normalized time at `index` of `count` equal parts of [0, 1], exactly 1 at the end.
+inline double uniform(int index, int count) { return index == count ? 1.0 : static_cast<double>(index) / count; }
+
+}  // namespace spacetime::parameterization_tools
