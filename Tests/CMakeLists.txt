@@ -26,3 +26,4 @@ add_subdirectory(Install)
 # Optional cross-checks against OpenSim (Tests/CrossCheck/*.py run these; not part of ctest).
 add_executable(spacetime_sto_crosscheck CrossCheck/StoCrossCheck.cpp)
 target_link_libraries(spacetime_sto_crosscheck PRIVATE spacetime GTest::gtest_main)
+target_include_directories(spacetime_sto_crosscheck PRIVATE ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Core/Common/Error.h"
+#include "Tests/Support/TrajectoryTestHelpers.h"
 #include "Core/Common/Text.h"
 #include "Core/Trajectory/StoFile.h"
 #include "Core/Trajectory/Trajectory.h"
@@ -17,25 +18,9 @@
 namespace fs = std::filesystem;
 using namespace spacetime;
 
-namespace {
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-std::string readText(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
+using spacetime::test::bits;
+using spacetime::test::readText;
+using spacetime::test::vec;
 
 // Run by Tests/CrossCheck/check_sto_with_opensim.py, which sets SPACETIME_STO_CROSSCHECK_DIR to
 // a folder of files written by OpenSim, each with "<file>.expected" (the numbers OpenSim reads

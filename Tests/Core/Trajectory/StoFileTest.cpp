@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "Core/Common/Error.h"
+#include "Tests/Support/TrajectoryTestHelpers.h"
 #include "Core/Common/Text.h"
 
 namespace spacetime {
@@ -25,25 +26,9 @@ namespace fs = std::filesystem;
 const std::string kData = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Trajectory/data/";
 const double kDegree = 3.14159265358979323846 / 180.0;
 
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
-
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-
-std::string readText(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::bits;
+using test::readText;
+using test::vec;
 
 /// A fresh folder per test, removed afterwards.
 class StoFile : public ::testing::Test {
