@@ -121,35 +121,42 @@ std::unique_ptr<Component> readComponent(const tinyxml2::XMLElement& element, Xm
 }
 
 namespace {
-std::unique_ptr<Component> readDocument(tinyxml2::XMLDocument& document, const std::string& file,
-                                        const std::string& kind, const Registry& registry) {
-  if (document.Error())
-    throw InputError(file, document.ErrorLineNum(), "", xmlErrorMessage(document));
+/// The one root element of a parsed document (file names the source in errors).
+const tinyxml2::XMLElement& checkedRoot(const tinyxml2::XMLDocument& document, const std::string& file) {
+  if (document.Error()) throw InputError(file, document.ErrorLineNum(), "", xmlErrorMessage(document));
   const auto* root = document.RootElement();
   if (!root) throw InputError(file, 0, "", "no root element");
   if (const auto* second = root->NextSiblingElement())
     throw InputError(file, second->GetLineNum(), "",
                      std::string("a second root element <") + second->Name() + "> after <" + root->Name() +
                          ">; a file holds one");
-  XmlContext context(file, registry);
-  return readComponent(*root, context, kind);
+  return *root;
 }
 }  // namespace
 
+const tinyxml2::XMLElement& loadRootElement(tinyxml2::XMLDocument& document, const std::string& path,
+                                           const std::string& what) {
+  if (!std::filesystem::is_regular_file(path))
+    throw Error(path + ": error: " + what + " does not exist or is not a regular file");
+  document.LoadFile(path.c_str());
+  return checkedRoot(document, path);
+}
+
 std::unique_ptr<Component> readComponentFile(const std::string& path, const std::string& kind,
                                              const Registry& registry) {
-  if (!std::filesystem::is_regular_file(path))
-    throw Error(path + ": error: file does not exist or is not a regular file");
   tinyxml2::XMLDocument document;
-  document.LoadFile(path.c_str());
-  return readDocument(document, path, kind, registry);
+  const auto& root = loadRootElement(document, path);
+  XmlContext context(path, registry);
+  return readComponent(root, context, kind);
 }
 
 std::unique_ptr<Component> readComponentString(const std::string& xml, const std::string& sourceName,
                                                const std::string& kind, const Registry& registry) {
   tinyxml2::XMLDocument document;
   document.Parse(xml.c_str(), xml.size());
-  return readDocument(document, sourceName, kind, registry);
+  const auto& root = checkedRoot(document, sourceName);
+  XmlContext context(sourceName, registry);
+  return readComponent(root, context, kind);
 }
 
 namespace {

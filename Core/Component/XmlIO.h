@@ -44,6 +44,12 @@ std::unique_ptr<Component> readComponent(const tinyxml2::XMLElement& element, Xm
 /// Reads the `name` attribute and every property element of `element` into `component`.
 void readProperties(Component& component, const tinyxml2::XMLElement& element, XmlContext& context);
 
+/// Loads an XML file into `document` and returns its one root element. `what` names the file in
+/// errors ("file", "setup file"). Throws Error if the file cannot be opened, InputError if it is
+/// malformed, empty, or holds more than one root element.
+const tinyxml2::XMLElement& loadRootElement(tinyxml2::XMLDocument& document, const std::string& path,
+                                           const std::string& what = "file");
+
 /// Parses an XML file and reads its root element as a component of `kind`.
 /// Throws Error if the file cannot be opened, InputError for anything wrong inside.
 std::unique_ptr<Component> readComponentFile(const std::string& path, const std::string& kind,

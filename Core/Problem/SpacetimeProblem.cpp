@@ -25,6 +25,8 @@ struct SpacetimeProblem::Point {
 struct SpacetimeProblem::PointValues {
   Eigen::VectorXd q, qd, qdd, tau;
   Eigen::MatrixXd M, dTauDq, dTauDqd;  // d tau / d q'' = M
+  // Scratch, kept per point so that evaluating it allocates nothing after the first time.
+  Eigen::VectorXd xs, perturbed, tauPlus, tauMinus;
 };
 
 /// A constraint bound to one point: rows [firstRow, firstRow + rows) of g, and the structural
@@ -155,6 +157,8 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   linearFirstRow_ = row;
   parameterization_.linearConstraints(linearA_, linearLower_, linearUpper_);
   numConstraints_ = row + static_cast<int>(linearA_.rows());
+  numJacobianEntries_ = static_cast<int>(linearA_.nonZeros());
+  for (const Binding& b : bindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
   values_.resize(points_.size());
 
   // Hessian structure: every pair of columns that share a point.
@@ -270,11 +274,11 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   const Point& p = points_[pi];
   PointValues& v = values_[pi];
   const double D = duration(x);
-  Eigen::VectorXd xs(p.cols.size());
-  for (size_t j = 0; j < p.cols.size(); ++j) xs[j] = x[p.cols[j]];
-  v.q = p.P * xs;
-  v.qd = p.V * xs / D;
-  v.qdd = p.A * xs / (D * D);
+  v.xs.resize(static_cast<Eigen::Index>(p.cols.size()));
+  for (size_t j = 0; j < p.cols.size(); ++j) v.xs[j] = x[p.cols[j]];
+  v.q.noalias() = p.P * v.xs;
+  v.qd.noalias() = p.V * v.xs / D;
+  v.qdd.noalias() = p.A * v.xs / (D * D);
   if (!p.needsTau) {
     v.tau.setZero(n_);
     return;
@@ -284,25 +288,24 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   if (!derivatives) return;
   model_.massMatrix(data, v.q, v.M);
   // d tau / d q and d tau / d q' by central differences of this point's inverse dynamics only.
-  v.dTauDq.resize(n_, n_);
-  v.dTauDqd.resize(n_, n_);
-  Eigen::VectorXd q = v.q, qd = v.qd, tauPlus(n_), tauMinus(n_);
-  for (int i = 0; i < n_; ++i) {
-    const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
-    q[i] = v.q[i] + hq;
-    model_.inverseDynamics(data, q, v.qd, v.qdd, noForces, tauPlus);
-    q[i] = v.q[i] - hq;
-    model_.inverseDynamics(data, q, v.qd, v.qdd, noForces, tauMinus);
-    q[i] = v.q[i];
-    v.dTauDq.col(i) = (tauPlus - tauMinus) / (2 * hq);
-    const double hv = 6e-6 * std::max(1.0, std::abs(qd[i]));
-    qd[i] = v.qd[i] + hv;
-    model_.inverseDynamics(data, v.q, qd, v.qdd, noForces, tauPlus);
-    qd[i] = v.qd[i] - hv;
-    model_.inverseDynamics(data, v.q, qd, v.qdd, noForces, tauMinus);
-    qd[i] = v.qd[i];
-    v.dTauDqd.col(i) = (tauPlus - tauMinus) / (2 * hv);
-  }
+  // `input` is v.q or v.qd; the perturbed copy stands in for it.
+  auto differentiate = [&](const Eigen::VectorXd& input, bool isPosition, Eigen::MatrixXd& out) {
+    out.resize(n_, n_);
+    v.perturbed = input;
+    const Eigen::VectorXd& q = isPosition ? v.perturbed : v.q;
+    const Eigen::VectorXd& qd = isPosition ? v.qd : v.perturbed;
+    for (int i = 0; i < n_; ++i) {
+      const double h = 6e-6 * std::max(1.0, std::abs(input[i]));
+      v.perturbed[i] = input[i] + h;
+      model_.inverseDynamics(data, q, qd, v.qdd, noForces, v.tauPlus);
+      v.perturbed[i] = input[i] - h;
+      model_.inverseDynamics(data, q, qd, v.qdd, noForces, v.tauMinus);
+      v.perturbed[i] = input[i];
+      out.col(i) = (v.tauPlus - v.tauMinus) / (2 * h);
+    }
+  };
+  differentiate(v.q, true, v.dTauDq);
+  differentiate(v.qd, false, v.dTauDqd);
 }
 
 void SpacetimeProblem::evaluate(const Eigen::VectorXd& x, bool derivatives) {
@@ -362,14 +365,21 @@ void SpacetimeProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd&
 
 double SpacetimeProblem::objective(const Eigen::VectorXd& x) {
   double total = 0;
-  for (const auto& [name, value] : objectiveBreakdown(x)) total += value;
+  for (double value : objectiveTerms(x)) total += value;
   return total;
 }
 
 std::vector<std::pair<std::string, double>> SpacetimeProblem::objectiveBreakdown(const Eigen::VectorXd& x) {
+  const std::vector<double> values = objectiveTerms(x);
+  std::vector<std::pair<std::string, double>> out;
+  for (size_t i = 0; i < objectives_.size(); ++i) out.emplace_back(objectives_[i]->name(), values[i]);
+  return out;
+}
+
+std::vector<double> SpacetimeProblem::objectiveTerms(const Eigen::VectorXd& x) {
   evaluate(x, false);
   const double D = duration(x), tf = finalTime(x);
-  std::vector<std::pair<std::string, double>> out;
+  std::vector<double> out;
   for (const Objective* o : objectives_) {
     double integral = 0;
     if (o->hasIntegral()) {
@@ -379,7 +389,7 @@ std::vector<std::pair<std::string, double>> SpacetimeProblem::objectiveBreakdown
         integral += points_[k].weight * o->integrand(state);
       }
     }
-    out.emplace_back(o->name(), o->weight * (D * integral + o->endpoint(times_.initialTime, tf)));
+    out.push_back(o->weight * (D * integral + o->endpoint(times_.initialTime, tf)));
   }
   return out;
 }
@@ -448,7 +458,8 @@ void SpacetimeProblem::jacobianStructure(std::vector<int>& rows, std::vector<int
 
 void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
   evaluate(x, true);
-  std::vector<double> out;
+  values.resize(numJacobianEntries_);
+  int k = 0;
   const double D = duration(x);
   PointJacobian J;
   for (const Binding& b : bindings_) {
@@ -466,11 +477,10 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     Eigen::VectorXd dT;
     if (times_.freeFinalTime) dT = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
     const int nc = static_cast<int>(p.cols.size());
-    for (const auto& [r, j] : b.pattern) out.push_back(j == nc ? dT[r] : local(r, j));
+    for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? dT[r] : local(r, j);
   }
   for (int r = 0; r < linearA_.outerSize(); ++r)
-    for (SparseRows::InnerIterator it(linearA_, r); it; ++it) out.push_back(it.value());
-  values = Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+    for (SparseRows::InnerIterator it(linearA_, r); it; ++it) values[k++] = it.value();
 }
 
 std::string SpacetimeProblem::constraintName(int row) const {

@@ -102,6 +102,8 @@ class SpacetimeProblem : public NonlinearProgram {
   double pointTime(double s, double duration) const;
   double duration(const Eigen::VectorXd& x) const;
   double toNormalized(const TimePoint& time, const Component& owner) const;
+  /// Each objective's weighted value at x, in objectives_ order.
+  std::vector<double> objectiveTerms(const Eigen::VectorXd& x);
 
   const Model& model_;
   TrajectoryParameterization& parameterization_;
@@ -112,6 +114,7 @@ class SpacetimeProblem : public NonlinearProgram {
   int numTrajectoryVariables_ = 0;
   int numVariables_ = 0;
   int numConstraints_ = 0;
+  int numJacobianEntries_ = 0;
   int numEvaluationPoints_ = 0;
   std::vector<Point> points_;
   std::vector<Binding> bindings_;

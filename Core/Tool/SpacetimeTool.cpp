@@ -139,19 +139,9 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
 }
 
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry) {
-  if (!std::filesystem::is_regular_file(path))
-    throw Error(path + ": error: setup file does not exist or is not a regular file");
   // Plugins first: the rest of the file may use their components.
   tinyxml2::XMLDocument document;
-  document.LoadFile(path.c_str());
-  if (document.Error())
-    throw InputError(path, document.ErrorLineNum(), "", xmlErrorMessage(document));
-  const auto* root = document.RootElement();
-  if (!root) throw InputError(path, 0, "", "no root element");
-  if (const auto* second = root->NextSiblingElement())
-    throw InputError(path, second->GetLineNum(), "",
-                     std::string("a second root element <") + second->Name() + "> after <" + root->Name() +
-                         ">; a setup holds one <SpacetimeTool>");
+  const tinyxml2::XMLElement* root = &loadRootElement(document, path, "setup file");
   if (std::string(root->Name()) != "SpacetimeTool")
     throw InputError(path, root->GetLineNum(), root->Name(),
                      "the root element of a setup must be <SpacetimeTool>, found <" + std::string(root->Name()) + ">" +

@@ -57,13 +57,13 @@ KinematicMaps PiecewiseLinear::mapsAt(double s) const {
     const double w = x - j;
     add(p, j, 1 - w), add(p, j + 1, w);
     add(v, j + 1, 1 / h), add(v, j, -1 / h);
-    // q'' between interior nodes: linear between their second differences.
+    // q'' between interior nodes: linear between their second differences (constant outside).
     const double node = std::clamp(x, 1.0, static_cast<double>(N - 1));
-    const int lo = std::min(static_cast<int>(std::floor(node)), N - 2 >= 1 ? N - 2 : 1);
-    const double wa = std::clamp(node - lo, 0.0, 1.0);
     if (N == 2) {
       secondDifference(1, 1);
     } else {
+      const int lo = std::min(static_cast<int>(std::floor(node)), N - 2);
+      const double wa = node - lo;
       secondDifference(lo, 1 - wa);
       secondDifference(lo + 1, wa);
     }
