@@ -4,6 +4,7 @@
 #include "Plugins/Constraints/ForceMagnitudeLimit.h"
 #include "Plugins/Constraints/GeneralizedForceBounds.h"
 #include "Plugins/Constraints/MarkerAtTime.h"
+#include "Plugins/Constraints/Periodicity.h"
 #include "Plugins/Constraints/PoseAtTime.h"
 #include "Plugins/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Objectives/Effort.h"
@@ -24,6 +25,7 @@ SPACETIME_PLUGIN(registry) {
   registry.add<TrapezoidalCollocation>("q, dq/ds, d2q/ds2 at nodes with trapezoidal defects (second order).");
   registry.add<HermiteSimpsonCollocation>("q, dq/ds, d2q/ds2 at nodes and midpoints, Hermite-Simpson defects (fourth order).");
   registry.add<Effort>("Integral of weighted squared generalized forces of chosen coordinates.");
+  registry.add<Periodicity>("Chosen coordinates end as they start (values and/or speeds, with optional offsets).");
   registry.add<PoseAtTime>("Values and/or speeds of chosen coordinates at a time.");
   registry.add<ForceMagnitudeLimit>("Magnitude of the generalized forces of chosen coordinates at most a limit.");
   registry.add<JointSpringEffort>("Integral of squared torque beyond what joint springs supply (Witkin & Kass 1988, Luxo).");

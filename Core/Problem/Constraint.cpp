@@ -4,6 +4,31 @@
 
 namespace spacetime {
 
+void Constraint::evaluate(const PointState&, Eigen::Ref<Eigen::VectorXd>) const {
+  throw Error(typeName() + " is a joint constraint: it is evaluated at all its times together");
+}
+
+void Constraint::evaluateJoint(const std::vector<PointState>&, Eigen::Ref<Eigen::VectorXd>) const {
+  throw Error(typeName() + " is not a joint constraint: it is evaluated at one point at a time");
+}
+
+void Constraint::jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const {
+  PointSparsity mask;
+  sparsity(static_cast<int>(points.at(0).q.size()), mask);
+  jacobians.resize(points.size());
+  for (size_t k = 0; k < points.size(); ++k) {
+    // Differences at point k with the others held: evaluateJoint over a copy whose k-th entry varies.
+    centralDifferences(
+        points[k], numRows(),
+        [&](const PointState& varied, Eigen::Ref<Eigen::VectorXd> v) {
+          std::vector<PointState> all;
+          for (size_t j = 0; j < points.size(); ++j) all.push_back(j == k ? varied : points[j]);
+          evaluateJoint(all, v);
+        },
+        &mask, jacobians[k]);
+  }
+}
+
 void Constraint::jacobian(const PointState& point, PointJacobian& jacobian) const {
   PointSparsity mask;
   sparsity(static_cast<int>(point.q.size()), mask);

@@ -35,8 +35,8 @@ class Constraint : public ComponentOfKind<Constraint> {
   virtual int numRows() const = 0;
   /// Bounds of the rows (same at every point).
   virtual void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
-  /// Row values at one point.
-  virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const = 0;
+  /// Row values at one point (every constraint but a joint one).
+  virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const;
   /// Derivatives w.r.t. the point's inputs. Default: central differences of evaluate() at this
   /// one point (only over inputs that sparsity() marks).
   virtual void jacobian(const PointState& point, PointJacobian& jacobian) const;
@@ -45,6 +45,14 @@ class Constraint : public ComponentOfKind<Constraint> {
   virtual void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const;
   /// Which inputs each row may depend on. Default: all of q, qd, qdd and tau.
   virtual void sparsity(int numCoordinates, PointSparsity& sparsity) const;
+  /// True for a point constraint whose rows apply once to all of times() together, seeing one
+  /// PointState per time in times() order (e.g. Periodicity: q(end) - q(start) = 0). Such a
+  /// constraint implements evaluateJoint() instead of evaluate(); sparsity() applies to each of
+  /// its points. It adds nothing to the Hessian of the Lagrangian (exact when it is linear).
+  virtual bool isJoint() const { return false; }
+  virtual void evaluateJoint(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const;
+  /// One PointJacobian per point. Default: central differences of evaluateJoint() at each point.
+  virtual void jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const;
   /// Name of row r (for diagnostics), e.g. "q1 value".
   virtual std::string rowName(int row) const { return "row " + std::to_string(row); }
   /// Values the generated initial guess should pass through.

@@ -39,6 +39,18 @@ struct SpacetimeProblem::Binding {
   std::vector<std::pair<int, int>> pattern;
 };
 
+/// A joint constraint bound to several points at once: its Jacobian runs over the union of their
+/// columns (`cols`, then tf), `local[k][j]` being point k's column j in that union.
+struct SpacetimeProblem::JointBinding {
+  Constraint* constraint = nullptr;
+  std::vector<int> points;
+  int firstRow = 0;
+  int rows = 0;
+  std::vector<int> cols;
+  std::vector<std::vector<int>> local;
+  std::vector<std::pair<int, int>> pattern;  // (row, union column); cols.size() is tf
+};
+
 namespace {
 
 /// Dense blocks of the three maps over the union of their nonzero columns.
@@ -130,6 +142,11 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
         points_.push_back(std::move(p));
       }
     }
+    if (c->isJoint()) {
+      jointBindings_.push_back(bindJointly(c, pointIndices, sp, row));
+      row += m;
+      continue;
+    }
     for (int pi : pointIndices) {
       const Point& p = points_[pi];
       Binding b;
@@ -159,6 +176,7 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   numConstraints_ = row + static_cast<int>(linearA_.rows());
   numJacobianEntries_ = static_cast<int>(linearA_.nonZeros());
   for (const Binding& b : bindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
+  for (const JointBinding& b : jointBindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
   values_.resize(points_.size());
 
   // Hessian structure: every pair of columns that share a point.
@@ -235,6 +253,51 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 }
 
 SpacetimeProblem::~SpacetimeProblem() = default;
+
+SpacetimeProblem::JointBinding SpacetimeProblem::bindJointly(Constraint* c, const std::vector<int>& pointIndices,
+                                                             const PointSparsity& sp, int firstRow) const {
+  JointBinding b;
+  b.constraint = c;
+  b.points = pointIndices;
+  b.firstRow = firstRow;
+  b.rows = c->numRows();
+  std::set<int> all;
+  for (int pi : pointIndices) all.insert(points_[pi].cols.begin(), points_[pi].cols.end());
+  b.cols.assign(all.begin(), all.end());
+  for (int pi : pointIndices) {
+    std::vector<int> local;
+    for (int col : points_[pi].cols)
+      local.push_back(static_cast<int>(std::lower_bound(b.cols.begin(), b.cols.end(), col) - b.cols.begin()));
+    b.local.push_back(std::move(local));
+  }
+  const int nu = static_cast<int>(b.cols.size());
+  for (int r = 0; r < b.rows; ++r) {
+    std::set<int> touched;
+    const bool anyTau = sp.tau.row(r).any();
+    for (size_t k = 0; k < pointIndices.size(); ++k) {
+      const Point& p = points_[pointIndices[k]];
+      for (size_t j = 0; j < p.cols.size(); ++j) {
+        bool nonzero = anyTau;
+        for (int i = 0; i < n_ && !nonzero; ++i)
+          nonzero = (sp.q(r, i) && p.P(i, j) != 0) || (sp.qd(r, i) && p.V(i, j) != 0) ||
+                    (sp.qdd(r, i) && p.A(i, j) != 0);
+        if (nonzero) touched.insert(b.local[k][j]);
+      }
+    }
+    for (int j : touched) b.pattern.emplace_back(r, j);
+    if (times_.freeFinalTime && (anyTau || sp.qd.row(r).any() || sp.qdd.row(r).any())) b.pattern.emplace_back(r, nu);
+  }
+  return b;
+}
+
+std::vector<PointState> SpacetimeProblem::jointStates(const JointBinding& b, double duration) const {
+  std::vector<PointState> states;
+  for (int pi : b.points) {
+    const PointValues& v = values_[pi];
+    states.push_back(PointState{pointTime(points_[pi].s, duration), v.q, v.qd, v.qdd, v.tau, model_, *data_});
+  }
+  return states;
+}
 
 double SpacetimeProblem::toNormalized(const TimePoint& time, const Component& owner) const {
   switch (time.kind) {
@@ -358,6 +421,11 @@ void SpacetimeProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd&
     lower.segment(b.firstRow, b.rows) = l;
     upper.segment(b.firstRow, b.rows) = u;
   }
+  for (const JointBinding& b : jointBindings_) {
+    b.constraint->bounds(l, u);
+    lower.segment(b.firstRow, b.rows) = l;
+    upper.segment(b.firstRow, b.rows) = u;
+  }
   const int nl = static_cast<int>(linearA_.rows());
   lower.segment(linearFirstRow_, nl) = linearLower_;
   upper.segment(linearFirstRow_, nl) = linearUpper_;
@@ -436,6 +504,8 @@ void SpacetimeProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& va
     const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
     b.constraint->evaluate(state, values.segment(b.firstRow, b.rows));
   }
+  for (const JointBinding& b : jointBindings_)
+    b.constraint->evaluateJoint(jointStates(b, D), values.segment(b.firstRow, b.rows));
   values.segment(linearFirstRow_, linearA_.rows()) = linearA_ * x.head(numTrajectoryVariables_);
 }
 
@@ -449,6 +519,11 @@ void SpacetimeProblem::jacobianStructure(std::vector<int>& rows, std::vector<int
       cols.push_back(j == static_cast<int>(p.cols.size()) ? numTrajectoryVariables_ : p.cols[j]);
     }
   }
+  for (const JointBinding& b : jointBindings_)
+    for (const auto& [r, j] : b.pattern) {
+      rows.push_back(b.firstRow + r);
+      cols.push_back(j == static_cast<int>(b.cols.size()) ? numTrajectoryVariables_ : b.cols[j]);
+    }
   for (int r = 0; r < linearA_.outerSize(); ++r)
     for (SparseRows::InnerIterator it(linearA_, r); it; ++it) {
       rows.push_back(linearFirstRow_ + r);
@@ -479,6 +554,28 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     const int nc = static_cast<int>(p.cols.size());
     for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? dT[r] : local(r, j);
   }
+  std::vector<PointJacobian> jacobians;
+  for (const JointBinding& b : jointBindings_) {
+    const std::vector<PointState> states = jointStates(b, D);
+    b.constraint->jacobianJoint(states, jacobians);
+    const int nu = static_cast<int>(b.cols.size());
+    Eigen::MatrixXd local = Eigen::MatrixXd::Zero(b.rows, nu + 1);  // last column: tf
+    for (size_t kp = 0; kp < b.points.size(); ++kp) {
+      const Point& p = points_[b.points[kp]];
+      const PointValues& v = values_[b.points[kp]];
+      const PointJacobian& Jp = jacobians[kp];
+      Eigen::MatrixXd eq = Jp.q, eqd = Jp.qd, eqdd = Jp.qdd;
+      if (p.needsTau) {
+        eq += Jp.tau * v.dTauDq;
+        eqd += Jp.tau * v.dTauDqd;
+        eqdd += Jp.tau * v.M;
+      }
+      const Eigen::MatrixXd contribution = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
+      for (size_t j = 0; j < p.cols.size(); ++j) local.col(b.local[kp][j]) += contribution.col(j);
+      if (times_.freeFinalTime) local.col(nu) += eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
+    }
+    for (const auto& [r, j] : b.pattern) values[k++] = local(r, j);
+  }
   for (int r = 0; r < linearA_.outerSize(); ++r)
     for (SparseRows::InnerIterator it(linearA_, r); it; ++it) values[k++] = it.value();
 }
@@ -489,6 +586,15 @@ std::string SpacetimeProblem::constraintName(int row) const {
       const double t = pointTime(points_[b.point].s, times_.finalTime - times_.initialTime);
       return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + formatDouble(t) +
              " s: " + b.constraint->rowName(row - b.firstRow);
+    }
+  }
+  for (const JointBinding& b : jointBindings_) {
+    if (row >= b.firstRow && row < b.firstRow + b.rows) {
+      std::string at;
+      for (int pi : b.points)
+        at += (at.empty() ? "" : ", ") + formatDouble(pointTime(points_[pi].s, times_.finalTime - times_.initialTime));
+      return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + at + " s: " +
+             b.constraint->rowName(row - b.firstRow);
     }
   }
   if (row >= linearFirstRow_ && row < numConstraints_)

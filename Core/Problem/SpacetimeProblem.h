@@ -96,12 +96,16 @@ class SpacetimeProblem : public NonlinearProgram {
   struct Point;
   struct PointValues;
   struct Binding;
+  struct JointBinding;
 
   void evaluate(const Eigen::VectorXd& x, bool derivatives);
   void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives, ModelData& data);
   double pointTime(double s, double duration) const;
   double duration(const Eigen::VectorXd& x) const;
   double toNormalized(const TimePoint& time, const Component& owner) const;
+  JointBinding bindJointly(Constraint* c, const std::vector<int>& pointIndices, const PointSparsity& sparsity,
+                           int firstRow) const;
+  std::vector<PointState> jointStates(const JointBinding& binding, double duration) const;
   /// Each objective's weighted value at x, in objectives_ order.
   std::vector<double> objectiveTerms(const Eigen::VectorXd& x);
 
@@ -118,6 +122,7 @@ class SpacetimeProblem : public NonlinearProgram {
   int numEvaluationPoints_ = 0;
   std::vector<Point> points_;
   std::vector<Binding> bindings_;
+  std::vector<JointBinding> jointBindings_;
   SparseRows linearA_;
   Eigen::VectorXd linearLower_, linearUpper_;
   int linearFirstRow_ = 0;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 
 #include "Core/Common/Text.h"
 
@@ -178,6 +179,7 @@ void IpoptSolver::validate() const {
   if (print_level < 0 || print_level > 12) throw print_level.error("expected 0 to 12");
   if (derivative_test.get() != "none" && derivative_test.get() != "first-order")
     throw derivative_test.error("expected none or first-order" + didYouMean(derivative_test.get(), {"none", "first-order"}));
+  if (file_print_level < 0 || file_print_level > 12) throw file_print_level.error("expected 0 to 12");
 }
 
 SolverResult IpoptSolver::solve(NonlinearProgram& program) {
@@ -192,6 +194,13 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
             o.SetStringValue("derivative_test", derivative_test.get()) &&
             o.SetStringValue("sb", "yes");  // no banner
   if (derivative_test.get() != "none") ok = ok && o.SetNumericValue("derivative_test_tol", 1e-5);
+  const std::string outputFile = output_file.resolved();
+  if (!outputFile.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(outputFile).parent_path();
+    if (!std::filesystem::is_directory(folder))
+      throw output_file.error("the folder of '" + outputFile + "' does not exist");
+    ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
+  }
   if (!ok) throw error("Ipopt rejected an option");
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw error("Ipopt failed to initialize");
 

@@ -25,6 +25,12 @@ class IpoptSolver : public Solver {
                             "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
   Property<std::string> derivative_test{this, "derivative_test", "none",
                                         "Ipopt's derivative_test: none or first-order."};
+  PathProperty output_file{this, "output_file", "",
+                           "Ipopt's output_file: Ipopt's own output, at file_print_level, to this file "
+                           "(relative to the setup file; its folder must exist); empty: none."};
+  Property<int> file_print_level{this, "file_print_level", 5,
+                                 "Ipopt's file_print_level, 0-12: how much of Ipopt's output goes to output_file "
+                                 "(5: iterations and the derivative checker's report)."};
 
   void validate() const override;
   SolverResult solve(NonlinearProgram& program) override;
