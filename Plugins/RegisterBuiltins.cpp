@@ -8,6 +8,7 @@
 #include "Plugins/Constraints/PoseAtTime.h"
 #include "Plugins/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Objectives/Effort.h"
+#include "Plugins/Objectives/SmoothnessRegularizer.h"
 #include "Plugins/Objectives/FinalTime.h"
 #include "Plugins/Objectives/JointSpringEffort.h"
 #include "Plugins/Parameterizations/BSpline.h"
@@ -24,6 +25,7 @@ SPACETIME_PLUGIN(registry) {
   registry.add<BSpline>("Clamped uniform B-spline of degree 3-5, Gauss points per knot span (de Boor 1978).");
   registry.add<TrapezoidalCollocation>("q, dq/ds, d2q/ds2 at nodes with trapezoidal defects (second order).");
   registry.add<HermiteSimpsonCollocation>("q, dq/ds, d2q/ds2 at nodes and midpoints, Hermite-Simpson defects (fourth order).");
+  registry.add<SmoothnessRegularizer>("Integral of the squared force rate or jerk of chosen coordinates (adjacent points).");
   registry.add<Effort>("Integral of weighted squared generalized forces of chosen coordinates.");
   registry.add<Periodicity>("Chosen coordinates end as they start (values and/or speeds, with optional offsets).");
   registry.add<PoseAtTime>("Values and/or speeds of chosen coordinates at a time.");

@@ -35,6 +35,18 @@ class Objective : public ComponentOfKind<Objective> {
   /// Whether the integrand depends on tau (if not, no inverse dynamics is needed for it).
   virtual bool integrandUsesTau() const { return true; }
 
+  /// Whether it has a part over each pair of adjacent evaluation points a, b (in time order),
+  /// sum_k pairCost(a_k, b_k, dt_k) with dt_k = t_b - t_a: a difference quotient, e.g. the
+  /// integral of the squared force rate ~ sum |tau_b - tau_a|^2 / dt.
+  virtual bool hasPairs() const { return false; }
+  virtual double pairCost(const PointState& a, const PointState& b, double dt) const { return 0; }
+  /// Its derivatives w.r.t. both points' inputs (1 row each) and dt. Default: central differences.
+  virtual void pairGradient(const PointState& a, const PointState& b, double dt, PointJacobian& gradientA,
+                            PointJacobian& gradientB, double& gradientDt) const;
+  /// Its second derivatives w.r.t. the stacked inputs (q, qd, qdd, tau of a, then of b), 8n x 8n,
+  /// at fixed dt. Default: central differences of pairGradient().
+  virtual void pairHessian(const PointState& a, const PointState& b, double dt, Eigen::MatrixXd& hessian) const;
+
   /// Endpoint part as a function of the final time (e.g. FinalTime: tf), and its derivative.
   virtual double endpoint(double initialTime, double finalTime) const { return 0; }
   virtual double endpointDerivative(double initialTime, double finalTime) const { return 0; }

@@ -51,6 +51,16 @@ struct SpacetimeProblem::JointBinding {
   std::vector<std::pair<int, int>> pattern;  // (row, union column); cols.size() is tf
 };
 
+/// Two evaluation points adjacent in time, for objectives' pair terms: the union of their
+/// columns, where each point's columns sit in it, and the Hessian entries of the union.
+struct SpacetimeProblem::AdjacentPair {
+  int a = 0, b = 0;
+  double ds = 0;  // s_b - s_a
+  std::vector<int> cols;
+  std::vector<int> localA, localB;
+  std::vector<int> hessianIndex;  // cols.size()^2
+};
+
 namespace {
 
 /// Dense blocks of the three maps over the union of their nonzero columns.
@@ -107,7 +117,11 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   const auto w = parameterization_.quadratureWeights();
   numEvaluationPoints_ = static_cast<int>(s.size());
   bool pathNeedsTau = false;
-  for (Objective* o : objectives_) pathNeedsTau |= o->hasIntegral() && o->integrandUsesTau();
+  bool anyPairs = false;
+  for (Objective* o : objectives_) {
+    pathNeedsTau |= (o->hasIntegral() && o->integrandUsesTau()) || o->hasPairs();
+    anyPairs |= o->hasPairs();
+  }
   for (Constraint* c : constraints_) {
     if (!c->isPath()) continue;
     PointSparsity sp;
@@ -197,6 +211,41 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       }
     hessianIndex_.push_back(std::move(index));
   }
+  if (anyPairs) {
+    std::vector<int> order(numEvaluationPoints_);
+    for (int k = 0; k < numEvaluationPoints_; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return points_[i].s < points_[j].s; });
+    for (size_t k = 0; k + 1 < order.size(); ++k) {
+      AdjacentPair pair;
+      pair.a = order[k];
+      pair.b = order[k + 1];
+      pair.ds = points_[pair.b].s - points_[pair.a].s;
+      if (!(pair.ds > 1e-12)) continue;  // coincident points have no difference quotient
+      std::set<int> all(points_[pair.a].cols.begin(), points_[pair.a].cols.end());
+      all.insert(points_[pair.b].cols.begin(), points_[pair.b].cols.end());
+      pair.cols.assign(all.begin(), all.end());
+      auto place = [&](const std::vector<int>& cols, std::vector<int>& local) {
+        for (int c : cols)
+          local.push_back(static_cast<int>(std::lower_bound(pair.cols.begin(), pair.cols.end(), c) - pair.cols.begin()));
+      };
+      place(points_[pair.a].cols, pair.localA);
+      place(points_[pair.b].cols, pair.localB);
+      const int nu = static_cast<int>(pair.cols.size());
+      pair.hessianIndex.assign(nu * nu, -1);
+      for (int i = 0; i < nu; ++i)
+        for (int j = 0; j <= i; ++j) {
+          const auto key = std::make_pair(pair.cols[i], pair.cols[j]);  // sorted: i >= j
+          auto it = entries.find(key);
+          if (it == entries.end()) {
+            it = entries.emplace(key, static_cast<int>(hessianRows_.size())).first;
+            hessianRows_.push_back(key.first);
+            hessianCols_.push_back(key.second);
+          }
+          pair.hessianIndex[i * nu + j] = it->second;
+        }
+      pairs_.push_back(std::move(pair));
+    }
+  }
   initialGuess_ = generateInitialGuess();
 }
 
@@ -249,6 +298,32 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         const int idx = hessianIndex_[pi][a * nc + c];
         values[idx] += Hx(a, c);
       }
+  }
+  // Pair terms couple adjacent points: their Hessian runs over the union of both points' columns.
+  for (const Objective* o : objectives_) {
+    if (!o->hasPairs()) continue;
+    for (const AdjacentPair& pair : pairs_) {
+      const PointValues& va = values_[pair.a];
+      const PointValues& vb = values_[pair.b];
+      const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
+      const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
+      o->pairHessian(a, b, pair.ds * D, L);
+      // d(inputs of a, inputs of b) / d(union variables): blocks chain * Z per point.
+      const int nu = static_cast<int>(pair.cols.size());
+      Eigen::MatrixXd G = Eigen::MatrixXd::Zero(8 * n_, nu);
+      for (int side = 0; side < 2; ++side) {
+        const int pi = side == 0 ? pair.a : pair.b;
+        const Point& p = points_[pi];
+        Eigen::MatrixXd Z(3 * n_, p.cols.size());
+        Z << p.P, p.V / D, p.A / (D * D);
+        const Eigen::MatrixXd local = chain[pi] * Z;  // 4n x cols
+        const std::vector<int>& where = side == 0 ? pair.localA : pair.localB;
+        for (size_t j = 0; j < p.cols.size(); ++j) G.block(4 * n_ * side, where[j], 4 * n_, 1) += local.col(j);
+      }
+      const Eigen::MatrixXd Hx = (objectiveFactor * o->weight) * G.transpose() * L * G;
+      for (int i = 0; i < nu; ++i)
+        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += Hx(i, j);
+    }
   }
 }
 
@@ -457,7 +532,17 @@ std::vector<double> SpacetimeProblem::objectiveTerms(const Eigen::VectorXd& x) {
         integral += points_[k].weight * o->integrand(state);
       }
     }
-    out.push_back(o->weight * (D * integral + o->endpoint(times_.initialTime, tf)));
+    double pairs = 0;
+    if (o->hasPairs()) {
+      for (const AdjacentPair& pair : pairs_) {
+        const PointValues& va = values_[pair.a];
+        const PointValues& vb = values_[pair.b];
+        const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
+        const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
+        pairs += o->pairCost(a, b, pair.ds * D);
+      }
+    }
+    out.push_back(o->weight * (D * integral + pairs + o->endpoint(times_.initialTime, tf)));
   }
   return out;
 }
@@ -488,6 +573,33 @@ void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::Vector
               o->weight * p.weight * o->integrand(state) +
               c * (eqd.dot(-v.qd / D) + eqdd.dot(-2 * v.qdd / D));
         }
+      }
+    }
+    if (o->hasPairs()) {
+      PointJacobian ga, gb;
+      double gdt = 0;
+      for (const AdjacentPair& pair : pairs_) {
+        const PointValues& va = values_[pair.a];
+        const PointValues& vb = values_[pair.b];
+        const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
+        const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
+        o->pairGradient(a, b, pair.ds * D, ga, gb, gdt);
+        double dT = o->weight * gdt * pair.ds;
+        for (int side = 0; side < 2; ++side) {
+          const Point& p = points_[side == 0 ? pair.a : pair.b];
+          const PointValues& v = side == 0 ? va : vb;
+          const PointJacobian& g = side == 0 ? ga : gb;
+          Eigen::RowVectorXd eq = g.q, eqd = g.qd, eqdd = g.qdd;
+          if (p.needsTau) {
+            eq += g.tau * v.dTauDq;
+            eqd += g.tau * v.dTauDqd;
+            eqdd += g.tau * v.M;
+          }
+          const Eigen::RowVectorXd local = o->weight * (eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D));
+          for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += local[j];
+          dT += o->weight * (eqd.dot(-v.qd / D) + eqdd.dot(-2 * v.qdd / D));
+        }
+        if (times_.freeFinalTime) gradient[numTrajectoryVariables_] += dT;
       }
     }
     if (times_.freeFinalTime)

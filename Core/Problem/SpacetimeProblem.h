@@ -97,6 +97,7 @@ class SpacetimeProblem : public NonlinearProgram {
   struct PointValues;
   struct Binding;
   struct JointBinding;
+  struct AdjacentPair;
 
   void evaluate(const Eigen::VectorXd& x, bool derivatives);
   void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives, ModelData& data);
@@ -123,6 +124,7 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<Point> points_;
   std::vector<Binding> bindings_;
   std::vector<JointBinding> jointBindings_;
+  std::vector<AdjacentPair> pairs_;  // adjacent evaluation points, when an objective has pair terms
   SparseRows linearA_;
   Eigen::VectorXd linearLower_, linearUpper_;
   int linearFirstRow_ = 0;
