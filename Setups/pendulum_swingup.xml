@@ -3,8 +3,9 @@
      9.81), driven by the torque tau at the pin, from hanging q = -pi/2 at rest to upright
      q = pi/2 at rest in 1 s, minimizing the integral of tau^2 dt, with |tau| <= 100 N m.
      Inverse dynamics: tau = m l^2 q'' + m g l cos(q). The bound is not active at the optimum
-     (the largest |tau| is about 23 N m); it is there to keep the solver among physical torques.
-     Tests/Setups/PendulumSwingupTest.cpp checks the objective against a fine-mesh BSpline solve. -->
+     (the largest |tau| is 18.5 N m); it is there to keep the solver among physical torques.
+     Continuous optimum 148.123318 (Euler-Lagrange equations solved by shooting); on this mesh
+     148.123323. Tests/Setups/PendulumSwingupTest.cpp checks both, and a fine BSpline solve. -->
 <SpacetimeTool name="pendulum_swingup">
     <model_file>../Models/pendulum.osim</model_file>
     <time_range>0 1</time_range>

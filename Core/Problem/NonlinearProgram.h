@@ -22,6 +22,11 @@ class NonlinearProgram {
   virtual void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const = 0;
   /// The Jacobian's values in the order of jacobianStructure().
   virtual void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) = 0;
+  /// What hessianValues() computes: without the curvature of the model's dynamics (Gauss-Newton
+  /// in the generalized forces) or with it (exact up to differencing error).
+  enum class HessianKind { GaussNewton, Exact };
+  /// Chooses what hessianValues() computes; a program with one kind only ignores it.
+  virtual void setHessianKind(HessianKind kind) {}
   /// Whether hessianStructure()/hessianValues() are provided.
   virtual bool hasHessian() const { return false; }
   /// Lower-triangle nonzero positions (row >= col) of the Hessian of the Lagrangian.

@@ -268,16 +268,39 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     T.topRows(3 * n_).setIdentity();
     if (points_[pi].needsTau) T.bottomRows(n_) << values_[pi].dTauDq, values_[pi].dTauDqd, values_[pi].M;
   }
+  // With the exact Hessian: per point, the weight mu of tau in the Lagrangian (d L / d tau).
+  const bool exact = hessianKind_ == HessianKind::Exact;
+  std::vector<Eigen::VectorXd> mu(exact ? points_.size() : 0, Eigen::VectorXd::Zero(n_));
   Eigen::MatrixXd L;
+  PointJacobian g, ga, gb;
   for (const Objective* o : objectives_) {
-    if (!o->hasIntegral()) continue;
-    for (int k = 0; k < numEvaluationPoints_; ++k) {
-      const PointValues& v = values_[k];
-      const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
-      o->integrandHessian(state, L);
-      Hz[k] += (objectiveFactor * o->weight * D * points_[k].weight) * chain[k].transpose() * L * chain[k];
+    if (o->hasIntegral()) {
+      for (int k = 0; k < numEvaluationPoints_; ++k) {
+        const PointValues& v = values_[k];
+        const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+        const double c = objectiveFactor * o->weight * D * points_[k].weight;
+        o->integrandHessian(state, L);
+        Hz[k] += c * chain[k].transpose() * L * chain[k];
+        if (exact && points_[k].needsTau) {
+          o->integrandGradient(state, g);
+          mu[k] += c * g.tau.row(0).transpose();
+        }
+      }
+    }
+    if (exact && o->hasPairs()) {
+      double gdt;
+      for (const AdjacentPair& pair : pairs_) {
+        const PointValues& va = values_[pair.a];
+        const PointValues& vb = values_[pair.b];
+        const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
+        const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
+        o->pairGradient(a, b, pair.ds * D, ga, gb, gdt);
+        mu[pair.a] += objectiveFactor * o->weight * ga.tau.row(0).transpose();
+        mu[pair.b] += objectiveFactor * o->weight * gb.tau.row(0).transpose();
+      }
     }
   }
+  PointJacobian J;
   for (const Binding& b : bindings_) {
     const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
     if (lambda.isZero(0)) continue;
@@ -285,6 +308,27 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
     b.constraint->hessian(state, lambda, L);
     Hz[b.point] += chain[b.point].transpose() * L * chain[b.point];
+    if (exact && points_[b.point].needsTau) {
+      b.constraint->jacobian(state, J);
+      mu[b.point] += J.tau.transpose() * lambda;
+    }
+  }
+  std::vector<PointJacobian> jointJacobians;
+  for (const JointBinding& b : jointBindings_) {
+    if (!exact) break;
+    const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
+    if (lambda.isZero(0)) continue;
+    b.constraint->jacobianJoint(jointStates(b, D), jointJacobians);
+    for (size_t k = 0; k < b.points.size(); ++k)
+      if (points_[b.points[k]].needsTau) mu[b.points[k]] += jointJacobians[k].tau.transpose() * lambda;
+  }
+  if (exact) {
+    Eigen::MatrixXd curvature;
+    for (size_t pi = 0; pi < points_.size(); ++pi) {
+      if (!points_[pi].needsTau || mu[pi].isZero(0)) continue;
+      dynamicsCurvature(static_cast<int>(pi), mu[pi], curvature);
+      Hz[pi] += curvature;
+    }
   }
   for (size_t pi = 0; pi < points_.size(); ++pi) {
     const Point& p = points_[pi];
@@ -328,6 +372,60 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 }
 
 SpacetimeProblem::~SpacetimeProblem() = default;
+
+void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Eigen::MatrixXd& H) const {
+  // phi(z) = mu^T tau(q, q', q''). tau is linear in q'' and q'' does not meet q' in it, so only
+  // the (q, q), (q, q'), (q', q') and (q, q'') blocks are nonzero; the last is d(mu^T M(q))/dq.
+  const PointValues& v = values_[pi];
+  static const std::vector<MarkerForce> noForces;
+  ModelData& data = *data_;
+  Eigen::VectorXd z(2 * n_), tau(n_);
+  z << v.q, v.qd;
+  auto phi = [&](const Eigen::VectorXd& at) {
+    model_.inverseDynamics(data, at.head(n_), at.tail(n_), v.qdd, noForces, tau);
+    return mu.dot(tau);
+  };
+  H.setZero(3 * n_, 3 * n_);
+  const double phi0 = phi(z);
+  std::vector<double> h(2 * n_);
+  for (int i = 0; i < 2 * n_; ++i) h[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
+  Eigen::VectorXd w = z;
+  for (int i = 0; i < 2 * n_; ++i) {
+    w[i] = z[i] + h[i];
+    const double plus = phi(w);
+    w[i] = z[i] - h[i];
+    const double minus = phi(w);
+    w[i] = z[i];
+    H(i, i) = (plus - 2 * phi0 + minus) / (h[i] * h[i]);
+    for (int j = 0; j < i; ++j) {
+      double corners[4];
+      int c = 0;
+      for (double si : {1.0, -1.0})
+        for (double sj : {1.0, -1.0}) {
+          w[i] = z[i] + si * h[i];
+          w[j] = z[j] + sj * h[j];
+          corners[c++] = phi(w);
+        }
+      w[i] = z[i];
+      w[j] = z[j];
+      H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * h[i] * h[j]);
+    }
+  }
+  // (q, q'') block: d/dq of mu^T M(q), by central differences of the mass matrix.
+  Eigen::MatrixXd Mplus, Mminus;
+  Eigen::VectorXd q = v.q;
+  for (int i = 0; i < n_; ++i) {
+    const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
+    q[i] = v.q[i] + hq;
+    model_.massMatrix(data, q, Mplus);
+    q[i] = v.q[i] - hq;
+    model_.massMatrix(data, q, Mminus);
+    q[i] = v.q[i];
+    const Eigen::VectorXd row = ((Mplus - Mminus).transpose() * mu) / (2 * hq);  // d(mu^T M)/dq_i
+    H.block(2 * n_, i, n_, 1) = row;
+    H.block(i, 2 * n_, 1, n_) = row.transpose();
+  }
+}
 
 SpacetimeProblem::JointBinding SpacetimeProblem::bindJointly(Constraint* c, const std::vector<int>& pointIndices,
                                                              const PointSparsity& sp, int firstRow) const {

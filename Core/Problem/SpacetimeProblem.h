@@ -57,10 +57,13 @@ class SpacetimeProblem : public NonlinearProgram {
   void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) override;
   /// The Hessian of the Lagrangian, per point: the local second derivatives of every term
   /// w.r.t. (q, q', q'', tau), chained through inverse dynamics' first derivatives and the
-  /// parameterization's maps. What it leaves out is the curvature of inverse dynamics itself
-  /// (a Gauss-Newton Hessian in tau) and the terms of a free final time: exact when inverse
-  /// dynamics is linear in the motion (particles, sliders) and the final time fixed.
+  /// parameterization's maps. By default (GaussNewton) it leaves out the curvature of inverse
+  /// dynamics itself and the terms of a free final time: exact when inverse dynamics is linear
+  /// in the motion (particles, sliders) and the final time fixed. With HessianKind::Exact it adds, per point, the curvature of inverse dynamics weighted by
+  /// the multipliers of everything that depends on tau there (second differences of that one
+  /// point's mu^T tau(q, q', q'')); still without the free-final-time terms.
   bool hasHessian() const override { return true; }
+  void setHessianKind(HessianKind kind) override { hessianKind_ = kind; }
   void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
   void hessianValues(const Eigen::VectorXd& x, double objectiveFactor, const Eigen::VectorXd& multipliers,
                      Eigen::VectorXd& values) override;
@@ -132,6 +135,9 @@ class SpacetimeProblem : public NonlinearProgram {
   // Hessian structure: lower-triangle entries, and per point the entry of each local pair.
   std::vector<int> hessianRows_, hessianCols_;
   std::vector<std::vector<int>> hessianIndex_;
+  HessianKind hessianKind_ = HessianKind::GaussNewton;
+  /// d^2 (mu^T tau) / dz^2 at point p, z = (q, q', q''), by second differences: 3n x 3n.
+  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, Eigen::MatrixXd& H) const;
 
   // Evaluation cache: one x at a time.
   std::vector<PointValues> values_;

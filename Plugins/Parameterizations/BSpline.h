@@ -29,7 +29,8 @@ namespace spacetime {
 /// the approximation error is O(h^{p+1}) in q, O(h^p) in q', O(h^{p-1}) in q''. The objective of
 /// an effort problem (a Ritz method) converges as O(h^{2(p-1)}): h^4 for cubics; the block move
 /// (optimum a cubic) is exact on any mesh, the pendulum swing converges at the observed orders
-/// 4.2 (p = 3) and 6.7 (p = 4) (Tests/Plugins/Parameterizations).
+/// 4.2 (p = 3) and 6.7 (p = 4) (Tests/Plugins/Parameterizations), the double pendulum swing-up
+/// at 4.3 (p = 3) and 6.9 (p = 4) (Tests/Setups/DoublePendulumConvergenceTest.cpp).
 class BSpline : public TrajectoryParameterization {
  public:
   std::string typeName() const override { return "BSpline"; }

@@ -30,7 +30,8 @@ namespace spacetime {
 /// Convergence order: cubics are represented exactly; for smooth q the interpolation error is
 /// O(h^4) in q, O(h^3) in q', O(h^2) in q''. The objective of an effort problem (a Ritz method
 /// over C1 cubics) converges as O(h^4); the block move (optimum a cubic) is exact on any mesh,
-/// the pendulum swing converges at the observed order 4.1 (Tests/Plugins/Parameterizations).
+/// the pendulum swing converges at the observed order 4.1 (Tests/Plugins/Parameterizations), the
+/// double pendulum swing-up at 4.0 (Tests/Setups/DoublePendulumConvergenceTest.cpp).
 class CubicBezier : public TrajectoryParameterization {
  public:
   std::string typeName() const override { return "CubicBezier"; }

@@ -30,7 +30,10 @@ namespace spacetime {
 ///
 /// Convergence order: 4 (local error O(h^5), global O(h^4) in q, v and the objective; Kelly
 /// 2017, Betts 2010). The block move (optimum a cubic) is exact on any mesh; the pendulum
-/// swing's objective converges at the observed order 3.9 (Tests/Plugins/Parameterizations).
+/// swing's objective converges at the observed order 3.9 (Tests/Plugins/Parameterizations), the
+/// double pendulum swing-up's at 4.1 (Tests/Setups/DoublePendulumConvergenceTest.cpp). The
+/// accelerations (so tau) at the nodes and midpoints converge at second order only (pendulum
+/// swing-up: 4.5e-3 -> 1.1e-3 from 50 to 100 to 200 intervals; Tests/Setups/PendulumSwingupTest.cpp).
 class HermiteSimpsonCollocation : public TrajectoryParameterization {
  public:
   std::string typeName() const override { return "HermiteSimpsonCollocation"; }

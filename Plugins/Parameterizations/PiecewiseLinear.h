@@ -11,7 +11,8 @@ namespace spacetime {
 /// difference (q_{j+1} - 2 q_j + q_{j-1}) / h^2; each interior node stands for one interval of
 /// the quadrature (weight 1/N), which makes dt * sum_j |f_j|^2 the seed's objective exactly.
 /// At the ends q' is one-sided: "at rest at t = 0" means q_1 = q_0, as in the seed. Between
-/// nodes q is linear and q' the segment's slope. Objective error is O(h) (first order).
+/// nodes q is linear and q' the segment's slope. Objective error is O(h) (first order; observed
+/// 1.00 on the double pendulum swing-up, Tests/Setups/DoublePendulumConvergenceTest.cpp).
 class PiecewiseLinear : public TrajectoryParameterization {
  public:
   std::string typeName() const override { return "PiecewiseLinear"; }

@@ -25,7 +25,8 @@ namespace spacetime {
 /// stencil h wide (never outside [0, 1]). Output: nodes and interval midpoints.
 ///
 /// Convergence order: 2 (local error O(h^3), global O(h^2) in q, v and the objective; Betts
-/// 2010, Kelly 2017). The block move's objective converges to 12 at the observed order 1.98.
+/// 2010, Kelly 2017). The block move's objective converges to 12 at the observed order 1.98, the
+/// double pendulum swing-up's at 1.97 (Tests/Setups/DoublePendulumConvergenceTest.cpp).
 class TrapezoidalCollocation : public TrajectoryParameterization {
  public:
   std::string typeName() const override { return "TrapezoidalCollocation"; }

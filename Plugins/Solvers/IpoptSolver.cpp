@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -170,9 +171,11 @@ void IpoptSolver::validate() const {
   if (max_iterations < 0) throw max_iterations.error("expected a non-negative integer");
   if (!(tolerance > 0)) throw tolerance.error("expected a positive number");
   if (!(constraint_tolerance > 0)) throw constraint_tolerance.error("expected a positive number");
-  if (hessian_approximation.get() != "limited-memory" && hessian_approximation.get() != "gauss-newton")
-    throw hessian_approximation.error("'" + hessian_approximation.get() + "' is not available; expected gauss-newton or limited-memory" +
-                                      didYouMean(hessian_approximation.get(), {"gauss-newton", "limited-memory"}));
+  const std::vector<std::string> hessians{"exact", "gauss-newton", "limited-memory"};
+  if (std::find(hessians.begin(), hessians.end(), hessian_approximation.get()) == hessians.end())
+    throw hessian_approximation.error("'" + hessian_approximation.get() +
+                                      "' is not available; expected exact, gauss-newton or limited-memory" +
+                                      didYouMean(hessian_approximation.get(), hessians));
   if (linear_solver.get() != "mumps")
     throw linear_solver.error("'" + linear_solver.get() +
                               "' is not available in this Ipopt build (Debian's has MUMPS only); expected mumps");
@@ -180,11 +183,15 @@ void IpoptSolver::validate() const {
   if (derivative_test.get() != "none" && derivative_test.get() != "first-order")
     throw derivative_test.error("expected none or first-order" + didYouMean(derivative_test.get(), {"none", "first-order"}));
   if (file_print_level < 0 || file_print_level > 12) throw file_print_level.error("expected 0 to 12");
+  if (!output_file.text().empty() && std::filesystem::is_directory(output_file.resolved()))
+    throw output_file.error("'" + output_file.resolved() + "' is a folder; expected a file name");
 }
 
 SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   validate();
-  const bool useHessian = hessian_approximation.get() == "gauss-newton" && program.hasHessian();
+  const bool useHessian = hessian_approximation.get() != "limited-memory" && program.hasHessian();
+  program.setHessianKind(hessian_approximation.get() == "exact" ? NonlinearProgram::HessianKind::Exact
+                                                                : NonlinearProgram::HessianKind::GaussNewton);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
   bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&
@@ -193,16 +200,32 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
             o.SetStringValue("linear_solver", linear_solver.get()) && o.SetIntegerValue("print_level", print_level) &&
             o.SetStringValue("derivative_test", derivative_test.get()) &&
             o.SetStringValue("sb", "yes");  // no banner
-  if (derivative_test.get() != "none") ok = ok && o.SetNumericValue("derivative_test_tol", 1e-5);
+  if (derivative_test.get() != "none") {
+    // Ipopt's checker compares with forward differences, whose error is about
+    // 2 eps |f| / h + h |f''| / 2 (h = perturbation * max(1, |x_i|)). At its default point (the
+    // guess plus up to +-10 in every variable: wild motions, |f| up to 1e7 on the particle) and
+    // default perturbation 1e-8, rounding alone gives relative errors of 1e-5 to 6e-5 on correct
+    // gradients, and no perturbation gets both terms under 1e-5 on the double pendulum. Within
+    // +-1 of the guess (still a generic point: every term of inverse dynamics nonzero), every
+    // setup checks clean for perturbations from 1e-8 to 2e-7; 3e-8 sits in the middle of that
+    // window (Tests/Setups/DerivativeCheckTest.cpp, which also compares with central
+    // differences at a +-10 point).
+    ok = ok && o.SetNumericValue("derivative_test_tol", 1e-5) &&
+         o.SetNumericValue("derivative_test_perturbation", 3e-8) &&
+         o.SetNumericValue("point_perturbation_radius", 1);
+  }
   const std::string outputFile = output_file.resolved();
   if (!outputFile.empty()) {
-    const std::filesystem::path folder = std::filesystem::path(outputFile).parent_path();
-    if (!std::filesystem::is_directory(folder))
-      throw output_file.error("the folder of '" + outputFile + "' does not exist");
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(outputFile).parent_path(), ec);
+    if (ec) throw output_file.error("cannot create the folder of '" + outputFile + "': " + ec.message());
     ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
   }
   if (!ok) throw error("Ipopt rejected an option");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw error("Ipopt failed to initialize");
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    if (!outputFile.empty()) throw output_file.error("Ipopt failed to initialize (can it write '" + outputFile + "'?)");
+    throw error("Ipopt failed to initialize");
+  }
 
   Ipopt::SmartPtr<ProgramAdapter> adapter = new ProgramAdapter(program, useHessian);
   const auto start = std::chrono::steady_clock::now();

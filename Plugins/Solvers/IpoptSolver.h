@@ -18,8 +18,8 @@ class IpoptSolver : public Solver {
                                         "Ipopt's constr_viol_tol: largest constraint violation accepted."};
   Property<std::string> hessian_approximation{
       this, "hessian_approximation", "gauss-newton",
-      "gauss-newton (the problem's Hessian of the Lagrangian without inverse dynamics' curvature) or "
-      "limited-memory (Ipopt's L-BFGS)."};
+      "exact (the problem's Hessian of the Lagrangian, with inverse dynamics' curvature), gauss-newton "
+      "(without it) or limited-memory (Ipopt's L-BFGS)."};
   Property<std::string> linear_solver{this, "linear_solver", "mumps", "Ipopt's linear_solver: mumps."};
   Property<int> print_level{this, "print_level", 0,
                             "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
@@ -27,7 +27,7 @@ class IpoptSolver : public Solver {
                                         "Ipopt's derivative_test: none or first-order."};
   PathProperty output_file{this, "output_file", "",
                            "Ipopt's output_file: Ipopt's own output, at file_print_level, to this file "
-                           "(relative to the setup file; its folder must exist); empty: none."};
+                           "(relative to the setup file; its folder is created); empty: none."};
   Property<int> file_print_level{this, "file_print_level", 5,
                                  "Ipopt's file_print_level, 0-12: how much of Ipopt's output goes to output_file "
                                  "(5: iterations and the derivative checker's report)."};

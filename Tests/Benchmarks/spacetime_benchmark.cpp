@@ -26,7 +26,9 @@
 /// is deterministic, so they are the same every time).
 ///
 /// Results (solution.sto, ...) go to a temporary folder, removed at the end; nothing is written
-/// into Setups/.
+/// into Setups/. Exit code: 0 when every solve reported Solve_Succeeded, 1 otherwise (including
+/// Solved_To_Acceptable_Level and rows with status "error", whose message goes to stderr), 2 for
+/// bad arguments.
 #include <sched.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -203,12 +205,16 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember(kAllParameterizations));
   app.add_option("--meshes", meshes, "Comma-separated mesh sizes: intervals of [t0, tf] (default 25,50,100,200)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--repeat", repeat, "Solves per row; the row reports the median solve time (default 3)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--threads", threads, "num_threads for every setup (0: one per core; default: the setup's own)")
-      ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(CLI::Range(0, 1024));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad arguments: the message and 2
+  }
   if (setups.empty()) setups = {"double_pendulum_swingup"};
 
   // The table is the output: the solver's per-iteration progress lines would bury it.

@@ -1,4 +1,4 @@
-<!-- expect: line 28: 'exact' is not available; expected gauss-newton or limited-memory -->
+<!-- expect: line 28: 'newton' is not available; expected exact, gauss-newton or limited-memory -->
 <SpacetimeTool name="unknown_hessian_approximation">
     <model_file>../../Models/particle.osim</model_file>
     <time_range>0 1</time_range>
@@ -25,7 +25,7 @@
     </constraints>
     <solver>
         <IpoptSolver name="ipopt">
-            <hessian_approximation>exact</hessian_approximation>
+            <hessian_approximation>newton</hessian_approximation>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

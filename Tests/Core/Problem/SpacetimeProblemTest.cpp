@@ -221,3 +221,66 @@ TEST(SpacetimeProblem, ResultsAreIdenticalForAnyThreadCount) {
 
 }  // namespace
 }  // namespace spacetime
+
+#include "Plugins/Constraints/GeneralizedForceBounds.h"
+#include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
+
+namespace spacetime {
+namespace {
+
+TEST(SpacetimeProblem, ExactHessianIncludesTheCurvatureOfInverseDynamics) {
+  // The double pendulum's inverse dynamics is nonlinear: the Gauss-Newton Hessian misses its
+  // curvature, the exact one must not (compared with differences of the Lagrangian's gradient).
+  auto model = Model::load(modelPath("double_pendulum.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 3;
+  Effort effort;
+  GeneralizedForceBounds limits;
+  limits.coordinates = std::vector<std::string>{"q1", "q2"};
+  limits.lower = std::vector<double>{-200, -200};
+  limits.upper = std::vector<double>{200, 200};
+  PoseAtTime start;
+  start.coordinates = std::vector<std::string>{"q1", "q2"};
+  start.values = std::vector<double>{-1.5, 0};
+  SpacetimeProblem problem(*model, mesh, {&effort}, {&limits, &start}, SpacetimeProblem::TimeSettings{});
+  NonlinearProgram& p = problem;
+  Eigen::VectorXd x = randomPoint(p.numVariables(), 21);
+  const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 22);
+  const double sigma = 0.5;
+  auto dense = [&](NonlinearProgram::HessianKind kind) {
+    p.setHessianKind(kind);
+    std::vector<int> rows, cols;
+    p.hessianStructure(rows, cols);
+    Eigen::VectorXd values;
+    p.hessianValues(x, sigma, lambda, values);
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
+    for (size_t k = 0; k < rows.size(); ++k) {
+      H(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
+    }
+    return H;
+  };
+  const Eigen::MatrixXd exact = dense(NonlinearProgram::HessianKind::Exact);
+  const Eigen::MatrixXd gaussNewton = dense(NonlinearProgram::HessianKind::GaussNewton);
+  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g;
+    p.objectiveGradient(at, g);
+    return Eigen::VectorXd(sigma * g + denseJacobian(p, at).transpose() * lambda);
+  };
+  Eigen::MatrixXd reference(p.numVariables(), p.numVariables());
+  for (int j = 0; j < x.size(); ++j) {
+    const double h = 1e-5, xj = x[j];
+    x[j] = xj + h;
+    const Eigen::VectorXd plus = lagrangianGradient(x);
+    x[j] = xj - h;
+    const Eigen::VectorXd minus = lagrangianGradient(x);
+    x[j] = xj;
+    reference.col(j) = (plus - minus) / (2 * h);
+  }
+  const double scale = reference.cwiseAbs().maxCoeff();
+  EXPECT_LT((exact - reference).cwiseAbs().maxCoeff(), 1e-4 * scale);
+  EXPECT_GT((gaussNewton - reference).cwiseAbs().maxCoeff(), 1e-2 * scale);  // the test can tell them apart
+}
+
+}  // namespace
+}  // namespace spacetime

@@ -1,0 +1,100 @@
+// IpoptSolver's own options: output_file and file_print_level (the rest is exercised by every
+// setup test; bad values are in Tests/Malformed).
+#include "Plugins/Solvers/IpoptSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace spacetime {
+namespace {
+
+/// min (x0 - 1)^2 + (x1 - 2)^2 subject to x0 + x1 = 1.
+class SmallProgram : public NonlinearProgram {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 1; }
+  void variableBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override {
+    l = Eigen::VectorXd::Constant(2, -1e20);
+    u = Eigen::VectorXd::Constant(2, 1e20);
+  }
+  void constraintBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override {
+    l = Eigen::VectorXd::Ones(1);
+    u = Eigen::VectorXd::Ones(1);
+  }
+  Eigen::VectorXd initialGuess() const override { return Eigen::VectorXd::Zero(2); }
+  double objective(const Eigen::VectorXd& x) override { return std::pow(x[0] - 1, 2) + std::pow(x[1] - 2, 2); }
+  void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+    g.resize(2);
+    g << 2 * (x[0] - 1), 2 * (x[1] - 2);
+  }
+  void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& c) override {
+    c.resize(1);
+    c[0] = x[0] + x[1];
+  }
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const override {
+    rows = {0, 0};
+    cols = {0, 1};
+  }
+  void jacobianValues(const Eigen::VectorXd&, Eigen::VectorXd& v) override { v = Eigen::VectorXd::Ones(2); }
+};
+
+std::string readAll(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path freshFolder() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_ipopt_" + test + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(IpoptSolver, OutputFileGetsIpoptsReportInAFolderItCreates) {
+  const auto folder = freshFolder();
+  IpoptSolver solver;
+  solver.setName("ipopt");
+  EXPECT_EQ(solver.file_print_level, 5);
+  EXPECT_EQ(solver.output_file.text(), "");
+  solver.hessian_approximation = std::string("limited-memory");
+  solver.output_file.set((folder / "nested" / "ipopt.txt").string());
+  SmallProgram program;
+  const SolverResult r = solver.solve(program);
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_NEAR(r.x[0], 0, 1e-7);
+  EXPECT_NEAR(r.x[1], 1, 1e-7);
+  const std::string text = readAll(folder / "nested" / "ipopt.txt");
+  EXPECT_NE(text.find("Number of Iterations"), std::string::npos) << text;
+  EXPECT_NE(text.find("EXIT: Optimal Solution Found."), std::string::npos) << text;
+  std::filesystem::remove_all(folder);
+}
+
+TEST(IpoptSolver, FilePrintLevelZeroWritesNothingAndOutOfRangeIsAnInputError) {
+  const auto folder = freshFolder();
+  IpoptSolver solver;
+  solver.setName("ipopt");
+  solver.hessian_approximation = std::string("limited-memory");
+  solver.output_file.set((folder / "ipopt.txt").string());
+  solver.file_print_level = 0;
+  SmallProgram program;
+  ASSERT_TRUE(solver.solve(program).success);
+  EXPECT_EQ(readAll(folder / "ipopt.txt").find("Number of Iterations"), std::string::npos);
+  solver.file_print_level = 13;
+  EXPECT_THROW(solver.validate(), InputError);
+  solver.file_print_level = -1;
+  EXPECT_THROW(solver.validate(), InputError);
+  solver.file_print_level = 12;
+  solver.output_file.set(folder.string());
+  EXPECT_THROW(solver.validate(), InputError);  // a folder
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace spacetime
