@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <thread>
@@ -323,12 +324,14 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       if (points_[b.points[k]].needsTau) mu[b.points[k]] += jointJacobians[k].tau.transpose() * lambda;
   }
   if (exact) {
-    Eigen::MatrixXd curvature;
-    for (size_t pi = 0; pi < points_.size(); ++pi) {
-      if (!points_[pi].needsTau || mu[pi].isZero(0)) continue;
-      dynamicsCurvature(static_cast<int>(pi), mu[pi], curvature);
-      Hz[pi] += curvature;
-    }
+    std::vector<int> curved;
+    for (size_t pi = 0; pi < points_.size(); ++pi)
+      if (points_[pi].needsTau && !mu[pi].isZero(0)) curved.push_back(static_cast<int>(pi));
+    forEachPoint(static_cast<int>(curved.size()), [&](int i, ModelData& data) {
+      Eigen::MatrixXd curvature;
+      dynamicsCurvature(curved[i], mu[curved[i]], data, curvature);
+      Hz[curved[i]] += curvature;
+    });
   }
   for (size_t pi = 0; pi < points_.size(); ++pi) {
     const Point& p = points_[pi];
@@ -373,12 +376,12 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 
 SpacetimeProblem::~SpacetimeProblem() = default;
 
-void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Eigen::MatrixXd& H) const {
+void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data,
+                                         Eigen::MatrixXd& H) const {
   // phi(z) = mu^T tau(q, q', q''). tau is linear in q'' and q'' does not meet q' in it, so only
   // the (q, q), (q, q'), (q', q') and (q, q'') blocks are nonzero; the last is d(mu^T M(q))/dq.
   const PointValues& v = values_[pi];
   static const std::vector<MarkerForce> noForces;
-  ModelData& data = *data_;
   Eigen::VectorXd z(2 * n_), tau(n_);
   z << v.q, v.qd;
   auto phi = [&](const Eigen::VectorXd& at) {
@@ -544,32 +547,35 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   differentiate(v.qd, false, v.dTauDqd);
 }
 
+void SpacetimeProblem::forEachPoint(int count, const std::function<void(int, ModelData&)>& work) {
+  // Points are independent: contiguous blocks of them per thread, each with its own ModelData.
+  const int numThreads = std::min<int>(static_cast<int>(threadData_.size()), count);
+  if (numThreads <= 1) {
+    for (int i = 0; i < count; ++i) work(i, *threadData_.at(0));
+    return;
+  }
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> failures(numThreads);
+  for (int t = 0; t < numThreads; ++t) {
+    workers.emplace_back([&, t] {
+      try {
+        for (int i = t * count / numThreads; i < (t + 1) * count / numThreads; ++i) work(i, *threadData_[t]);
+      } catch (...) {
+        failures[t] = std::current_exception();
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  for (auto& f : failures)
+    if (f) std::rethrow_exception(f);
+}
+
 void SpacetimeProblem::evaluate(const Eigen::VectorXd& x, bool derivatives) {
   if (cacheValid_ && (cacheHasDerivatives_ || !derivatives) && x.size() == cachedX_.size() &&
       x == cachedX_)
     return;
-  // Points are independent: contiguous blocks of them per thread, each with its own ModelData.
-  const int numPoints = static_cast<int>(points_.size());
-  const int numThreads = std::min<int>(static_cast<int>(threadData_.size()), numPoints);
-  if (numThreads <= 1) {
-    for (int p = 0; p < numPoints; ++p) evaluatePoint(p, x, derivatives, *threadData_.at(0));
-  } else {
-    std::vector<std::thread> workers;
-    std::vector<std::exception_ptr> failures(numThreads);
-    for (int t = 0; t < numThreads; ++t) {
-      workers.emplace_back([&, t] {
-        try {
-          for (int p = t * numPoints / numThreads; p < (t + 1) * numPoints / numThreads; ++p)
-            evaluatePoint(p, x, derivatives, *threadData_[t]);
-        } catch (...) {
-          failures[t] = std::current_exception();
-        }
-      });
-    }
-    for (auto& w : workers) w.join();
-    for (auto& f : failures)
-      if (f) std::rethrow_exception(f);
-  }
+  forEachPoint(static_cast<int>(points_.size()),
+               [&](int p, ModelData& data) { evaluatePoint(p, x, derivatives, data); });
   cachedX_ = x;
   cacheValid_ = true;
   cacheHasDerivatives_ = derivatives;

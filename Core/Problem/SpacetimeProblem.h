@@ -1,5 +1,6 @@
 #pragma once
 /// @file The spacetime transcription: motion parameters -> a sparse nonlinear program.
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -137,7 +138,10 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::vector<int>> hessianIndex_;
   HessianKind hessianKind_ = HessianKind::GaussNewton;
   /// d^2 (mu^T tau) / dz^2 at point p, z = (q, q', q''), by second differences: 3n x 3n.
-  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, Eigen::MatrixXd& H) const;
+  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H) const;
+  /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,
+  /// each thread with its own ModelData. Rethrows the first failure.
+  void forEachPoint(int count, const std::function<void(int, ModelData&)>& work);
 
   // Evaluation cache: one x at a time.
   std::vector<PointValues> values_;

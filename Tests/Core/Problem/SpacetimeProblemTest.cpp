@@ -199,12 +199,15 @@ namespace {
 TEST(SpacetimeProblem, ResultsAreIdenticalForAnyThreadCount) {
   ParticleFixture f;
   const Eigen::VectorXd x = randomPoint(f.problem->numVariables(), 7);
-  Eigen::VectorXd g1, c1, j1, g3, c3, j3;
+  Eigen::VectorXd g1, c1, j1, h1, g3, c3, j3, h3;
+  const Eigen::VectorXd lambda = randomPoint(f.problem->numConstraints(), 8);
+  f.problem->setHessianKind(NonlinearProgram::HessianKind::Exact);
   f.problem->setNumThreads(1);
   const double f1 = f.problem->objective(x);
   f.problem->objectiveGradient(x, g1);
   f.problem->constraints(x, c1);
   f.problem->jacobianValues(x, j1);
+  f.problem->hessianValues(x, 0.5, lambda, h1);
   f.problem->setNumThreads(3);
   Eigen::VectorXd y = x;
   y[0] += 1;  // defeat the evaluation cache
@@ -213,7 +216,9 @@ TEST(SpacetimeProblem, ResultsAreIdenticalForAnyThreadCount) {
   f.problem->objectiveGradient(x, g3);
   f.problem->constraints(x, c3);
   f.problem->jacobianValues(x, j3);
+  f.problem->hessianValues(x, 0.5, lambda, h3);
   EXPECT_EQ(f1, f3);
+  EXPECT_EQ(h1, h3);
   EXPECT_EQ(g1, g3);
   EXPECT_EQ(c1, c3);
   EXPECT_EQ(j1, j3);
