@@ -14,11 +14,14 @@
 #include "Core/Common/Text.h"
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
+#include "Core/Model/TreeDynamics.h"
 
 namespace spacetime {
 
-/// Everything a query writes: one Simbody state plus Simbody-side scratch, sized once.
+/// Everything a query writes: one Simbody state, Simbody-side scratch and the tree's scratch,
+/// sized once.
 struct ModelData::Workspace {
+  RigidBodyTreeData tree;  ///< inverseDynamics and massMatrix
   SimTK::State state;
   SimTK::Vector zeroMobilityForces;  ///< nu zeros (inverse dynamics applies no mobility forces)
   SimTK::Vector mobilityForces;      ///< nu, forward dynamics' tau in Simbody order
@@ -53,6 +56,7 @@ struct Model::Impl {
   std::vector<int> qIndex;  ///< coordinate k -> index into State::getQ() and State::getU()
   std::vector<int> uIndex;  ///< coordinate k -> index among the matter subsystem's mobilities
   SimTK::State defaultState;  ///< realized to Model, coordinates at their default values
+  RigidBodyTree tree;  ///< the same model for inverseDynamics and massMatrix (TreeDynamics.h)
 };
 
 namespace {
@@ -250,6 +254,8 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
     for (size_t k = 0; k < i; ++k)
       if (m.coordinates[k].name == m.coordinates[i].name)
         throw InputError(d.file, 0, "", "duplicate coordinate name '" + m.coordinates[i].name + "'");
+  // Built from the description Simbody just accepted, so it has the same structure.
+  m.tree = RigidBodyTree::build(d);
   return std::unique_ptr<Model>(new Model(std::move(impl)));
 }
 
@@ -291,6 +297,7 @@ int Model::markerIndex(const std::string& name) const {
 
 std::unique_ptr<ModelData> Model::createData() const {
   auto ws = std::make_unique<ModelData::Workspace>();
+  ws->tree = RigidBodyTreeData(impl_->tree);
   ws->state = impl_->defaultState;
   const int nu = impl_->matter.getNumMobilities();
   const int nb = impl_->matter.getNumBodies();
@@ -341,19 +348,43 @@ void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd
 
 }  // namespace
 
-void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
-                            Eigen::VectorXd& tau) const {
-  const Impl& m = *impl_;
-  ModelData::Workspace& ws = workspace(data, "inverseDynamics");
-  const int n = numCoordinates();
+namespace {
+
+void checkInverseDynamicsArguments(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                                   int n, size_t numMarkers) {
   checkSize(q, n, "q", "inverseDynamics");
   checkSize(qd, n, "qd", "inverseDynamics");
   checkSize(qdd, n, "qdd", "inverseDynamics");
   for (const auto& f : forces)
-    if (f.marker < 0 || f.marker >= static_cast<int>(m.markers.size()))
+    if (f.marker < 0 || f.marker >= static_cast<int>(numMarkers))
       throw Error("Model::inverseDynamics: marker force on marker " + std::to_string(f.marker) +
                   ", which does not exist");
+}
+
+}  // namespace
+
+void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                            Eigen::VectorXd& tau) const {
+  ModelData::Workspace& ws = workspace(data, "inverseDynamics");
+  checkInverseDynamicsArguments(q, qd, qdd, forces, numCoordinates(), impl_->markers.size());
+  spacetime::inverseDynamics(impl_->tree, ws.tree, q, qd, qdd, forces, tau);
+}
+
+void Model::massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const {
+  ModelData::Workspace& ws = workspace(data, "massMatrix");
+  checkSize(q, numCoordinates(), "q", "massMatrix");
+  spacetime::massMatrix(impl_->tree, ws.tree, q, M);
+}
+
+void detail::simbodyInverseDynamics(const Model& model, ModelData& data, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                    const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau) {
+  const Model::Impl& m = *model.impl_;
+  ModelData::Workspace& ws = model.workspace(data, "inverseDynamics");
+  const int n = model.numCoordinates();
+  checkInverseDynamicsArguments(q, qd, qdd, forces, n, m.markers.size());
   setQ(ws.state, m.qIndex, q);
   setU(ws.state, m.qIndex, qd);
   m.system.realize(ws.state, SimTK::Stage::Velocity);
@@ -369,10 +400,11 @@ void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eig
   for (int k = 0; k < n; ++k) tau[k] = ws.residual[m.uIndex[k]];
 }
 
-void Model::massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const {
-  const Impl& m = *impl_;
-  ModelData::Workspace& ws = workspace(data, "massMatrix");
-  const int n = numCoordinates();
+void detail::simbodyMassMatrix(const Model& model, ModelData& data, const Eigen::VectorXd& q,
+                               Eigen::MatrixXd& M) {
+  const Model::Impl& m = *model.impl_;
+  ModelData::Workspace& ws = model.workspace(data, "massMatrix");
+  const int n = model.numCoordinates();
   checkSize(q, n, "q", "massMatrix");
   setQ(ws.state, m.qIndex, q);
   m.system.realize(ws.state, SimTK::Stage::Position);

@@ -3,8 +3,11 @@
 /// dynamics queries the spacetime method needs, in OpenSim's coordinate order.
 ///
 /// Pinocchio style: a Model is immutable once loaded; everything a query writes lives in a
-/// ModelData (one SimTK::State plus scratch vectors). One Model can serve many threads at once,
-/// each with its own ModelData.
+/// ModelData (one SimTK::State, the RigidBodyTree's scratch and scratch vectors). One Model can
+/// serve many threads at once, each with its own ModelData.
+///
+/// Inverse dynamics and the mass matrix, the optimizer's hot path, run on a RigidBodyTree built
+/// from the same description (TreeDynamics.h); everything else goes through Simbody.
 #include <limits>
 #include <memory>
 #include <string>
@@ -50,6 +53,20 @@ struct MarkerForce {
 };
 
 class Model;
+class ModelData;
+
+namespace detail {
+/// The Simbody implementations Model::inverseDynamics and Model::massMatrix used before
+/// TreeDynamics (Simbody's calcResidualForceIgnoringConstraints with gravity and marker
+/// station forces as applied body forces; calcM), same arguments, checks and results. Kept
+/// only as the reference the tests compare TreeDynamics with; not for production use (15 to 30
+/// times slower).
+void simbodyInverseDynamics(const Model& model, ModelData& data, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                            const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau);
+void simbodyMassMatrix(const Model& model, ModelData& data, const Eigen::VectorXd& q,
+                       Eigen::MatrixXd& M);
+}  // namespace detail
 
 /// Per-thread workspace of a Model: a SimTK::State and scratch vectors, so that queries allocate
 /// nothing. Create it with Model::createData(); use it only with the Model that created it, and
@@ -62,6 +79,10 @@ class ModelData {
 
  private:
   friend class Model;
+  friend void detail::simbodyInverseDynamics(const Model&, ModelData&, const Eigen::VectorXd&,
+                                             const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                             const std::vector<MarkerForce>&, Eigen::VectorXd&);
+  friend void detail::simbodyMassMatrix(const Model&, ModelData&, const Eigen::VectorXd&, Eigen::MatrixXd&);
   struct Workspace;
   ModelData(const Model* owner, std::unique_ptr<Workspace> workspace);
   const Model* owner_;
@@ -114,11 +135,14 @@ class Model {
 
   /// Inverse dynamics: tau = M(q) qdd + C(q, qd) - G(q) - sum_i J_i(q)^T F_i, the generalized
   /// forces (coordinate order) that produce accelerations qdd under gravity and the given
-  /// marker forces. `tau` is resized to numCoordinates().
+  /// marker forces. `tau` is resized to numCoordinates(). Computed by recursive Newton-Euler on
+  /// the model's RigidBodyTree (TreeDynamics.h), not through Simbody; allocates nothing once
+  /// `tau` has the right size.
   void inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                        const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                        Eigen::VectorXd& tau) const;
-  /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized.
+  /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized. Computed by
+  /// the composite rigid body algorithm on the model's RigidBodyTree (TreeDynamics.h).
   void massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const;
   /// Position of a marker in ground.
   Eigen::Vector3d markerPosition(ModelData& data, const Eigen::VectorXd& q, int marker) const;
@@ -145,6 +169,10 @@ class Model {
   int simbodyQIndex(int k) const;
 
  private:
+  friend void detail::simbodyInverseDynamics(const Model&, ModelData&, const Eigen::VectorXd&,
+                                             const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                             const std::vector<MarkerForce>&, Eigen::VectorXd&);
+  friend void detail::simbodyMassMatrix(const Model&, ModelData&, const Eigen::VectorXd&, Eigen::MatrixXd&);
   struct Impl;
   explicit Model(std::unique_ptr<Impl> impl);
   /// The workspace of `data`; throws Error if `data` was created by another Model.

@@ -247,6 +247,20 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       pairs_.push_back(std::move(pair));
     }
   }
+  if (times_.freeFinalTime) {
+    // The final time's row: it meets every variable (it scales every speed and acceleration).
+    const int t = numTrajectoryVariables_;
+    for (int j = 0; j <= t; ++j) {
+      const auto key = std::make_pair(t, j);
+      auto it = entries.find(key);
+      if (it == entries.end()) {
+        it = entries.emplace(key, static_cast<int>(hessianRows_.size())).first;
+        hessianRows_.push_back(t);
+        hessianCols_.push_back(j);
+      }
+      finalTimeHessianIndex_.push_back(it->second);
+    }
+  }
   initialGuess_ = generateInitialGuess();
 }
 
@@ -372,6 +386,28 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += Hx(i, j);
     }
   }
+  if (times_.freeFinalTime) {
+    // The final time's row and column: central differences, in tf alone, of the Lagrangian's
+    // gradient (the per-point terms above hold the duration fixed).
+    const int t = numTrajectoryVariables_;
+    const double h = 1e-6 * std::max(1.0, std::abs(x[t]));
+    std::vector<int> rows, cols;
+    jacobianStructure(rows, cols);
+    auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+      Eigen::VectorXd g, jacobian;
+      objectiveGradient(at, g);
+      g *= objectiveFactor;
+      jacobianValues(at, jacobian);
+      for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += multipliers[rows[k]] * jacobian[k];
+      return g;
+    };
+    Eigen::VectorXd plus = x, minus = x;
+    plus[t] += h;
+    minus[t] -= h;
+    const Eigen::VectorXd column = (lagrangianGradient(plus) - lagrangianGradient(minus)) / (2 * h);
+    for (int j = 0; j <= t; ++j) values[finalTimeHessianIndex_[j]] = column[j];
+    evaluate(x, true);  // leave the cache at x
+  }
 }
 
 SpacetimeProblem::~SpacetimeProblem() = default;
@@ -382,35 +418,38 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
   // the (q, q), (q, q'), (q', q') and (q, q'') blocks are nonzero; the last is d(mu^T M(q))/dq.
   const PointValues& v = values_[pi];
   static const std::vector<MarkerForce> noForces;
-  Eigen::VectorXd z(2 * n_), tau(n_);
-  z << v.q, v.qd;
-  auto phi = [&](const Eigen::VectorXd& at) {
-    model_.inverseDynamics(data, at.head(n_), at.tail(n_), v.qdd, noForces, tau);
+  // w = (q, q') perturbed in place: entry i < n is q_i, else q'_{i-n}.
+  Eigen::VectorXd wq = v.q, wqd = v.qd, tau(n_);
+  auto entry = [&](int i) -> double& { return i < n_ ? wq[i] : wqd[i - n_]; };
+  auto phi = [&] {
+    model_.inverseDynamics(data, wq, wqd, v.qdd, noForces, tau);
     return mu.dot(tau);
   };
   H.setZero(3 * n_, 3 * n_);
-  const double phi0 = phi(z);
-  std::vector<double> h(2 * n_);
-  for (int i = 0; i < 2 * n_; ++i) h[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
-  Eigen::VectorXd w = z;
+  const double phi0 = phi();
+  std::vector<double> z(2 * n_), h(2 * n_);
   for (int i = 0; i < 2 * n_; ++i) {
-    w[i] = z[i] + h[i];
-    const double plus = phi(w);
-    w[i] = z[i] - h[i];
-    const double minus = phi(w);
-    w[i] = z[i];
+    z[i] = entry(i);
+    h[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
+  }
+  for (int i = 0; i < 2 * n_; ++i) {
+    entry(i) = z[i] + h[i];
+    const double plus = phi();
+    entry(i) = z[i] - h[i];
+    const double minus = phi();
+    entry(i) = z[i];
     H(i, i) = (plus - 2 * phi0 + minus) / (h[i] * h[i]);
     for (int j = 0; j < i; ++j) {
       double corners[4];
       int c = 0;
       for (double si : {1.0, -1.0})
         for (double sj : {1.0, -1.0}) {
-          w[i] = z[i] + si * h[i];
-          w[j] = z[j] + sj * h[j];
-          corners[c++] = phi(w);
+          entry(i) = z[i] + si * h[i];
+          entry(j) = z[j] + sj * h[j];
+          corners[c++] = phi();
         }
-      w[i] = z[i];
-      w[j] = z[j];
+      entry(i) = z[i];
+      entry(j) = z[j];
       H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * h[i] * h[j]);
     }
   }

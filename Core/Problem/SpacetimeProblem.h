@@ -59,10 +59,11 @@ class SpacetimeProblem : public NonlinearProgram {
   /// The Hessian of the Lagrangian, per point: the local second derivatives of every term
   /// w.r.t. (q, q', q'', tau), chained through inverse dynamics' first derivatives and the
   /// parameterization's maps. By default (GaussNewton) it leaves out the curvature of inverse
-  /// dynamics itself and the terms of a free final time: exact when inverse dynamics is linear
-  /// in the motion (particles, sliders) and the final time fixed. With HessianKind::Exact it adds, per point, the curvature of inverse dynamics weighted by
+  /// dynamics itself: exact when inverse dynamics is linear in the motion (particles, sliders).
+  /// A free final time's row and column are central differences of the Lagrangian's gradient in
+  /// tf alone (one variable, never the whole vector). With HessianKind::Exact it adds, per point, the curvature of inverse dynamics weighted by
   /// the multipliers of everything that depends on tau there (second differences of that one
-  /// point's mu^T tau(q, q', q'')); still without the free-final-time terms.
+  /// point's mu^T tau(q, q', q'')).
   bool hasHessian() const override { return true; }
   void setHessianKind(HessianKind kind) override { hessianKind_ = kind; }
   void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
@@ -137,6 +138,7 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<int> hessianRows_, hessianCols_;
   std::vector<std::vector<int>> hessianIndex_;
   HessianKind hessianKind_ = HessianKind::GaussNewton;
+  std::vector<int> finalTimeHessianIndex_;  // entry (tf, j) for j = 0..tf
   /// d^2 (mu^T tau) / dz^2 at point p, z = (q, q', q''), by second differences: 3n x 3n.
   void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H) const;
   /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,

@@ -289,3 +289,68 @@ TEST(SpacetimeProblem, ExactHessianIncludesTheCurvatureOfInverseDynamics) {
 
 }  // namespace
 }  // namespace spacetime
+
+#include "Plugins/Objectives/FinalTime.h"
+
+namespace spacetime {
+namespace {
+
+TEST(SpacetimeProblem, HessianIncludesTheFreeFinalTimeRowAndColumn) {
+  // Minimum time on a slider: linear dynamics, so with tf's row the Hessian is exact.
+  auto model = Model::load(modelPath("sliding_mass.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 4;
+  FinalTime time;
+  Effort effort;
+  effort.weight = 1e-3;
+  GeneralizedForceBounds limits;
+  limits.coordinates = std::vector<std::string>{"x"};
+  limits.lower = std::vector<double>{-50};
+  limits.upper = std::vector<double>{50};
+  PoseAtTime start, end;
+  start.coordinates = std::vector<std::string>{"x"};
+  start.values = std::vector<double>{0};
+  start.speeds = std::vector<double>{0};
+  end.setName("end");
+  end.time = std::string("end");
+  end.coordinates = std::vector<std::string>{"x"};
+  end.values = std::vector<double>{1};
+  end.speeds = std::vector<double>{0};
+  SpacetimeProblem::TimeSettings times;
+  times.freeFinalTime = true;
+  times.finalTimeLower = 0.1;
+  times.finalTimeUpper = 2;
+  SpacetimeProblem problem(*model, mesh, {&time, &effort}, {&limits, &start, &end}, times);
+  NonlinearProgram& p = problem;
+  Eigen::VectorXd x = p.initialGuess() + 0.1 * randomPoint(p.numVariables(), 31);
+  const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 32);
+  std::vector<int> rows, cols;
+  p.hessianStructure(rows, cols);
+  Eigen::VectorXd values;
+  p.hessianValues(x, 0.8, lambda, values);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_GE(rows[k], cols[k]);
+    H(rows[k], cols[k]) += values[k];
+    if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
+  }
+  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g;
+    p.objectiveGradient(at, g);
+    return Eigen::VectorXd(0.8 * g + denseJacobian(p, at).transpose() * lambda);
+  };
+  for (int j = 0; j < x.size(); ++j) {
+    const double h = 1e-6, xj = x[j];
+    x[j] = xj + h;
+    const Eigen::VectorXd plus = lagrangianGradient(x);
+    x[j] = xj - h;
+    const Eigen::VectorXd minus = lagrangianGradient(x);
+    x[j] = xj;
+    const Eigen::VectorXd column = (plus - minus) / (2 * h);
+    EXPECT_LT((H.col(j) - column).cwiseAbs().maxCoeff(), 1e-4 * std::max(1.0, column.cwiseAbs().maxCoeff()))
+        << "column " << j << (j == p.numVariables() - 1 ? " (tf)" : "");
+  }
+}
+
+}  // namespace
+}  // namespace spacetime

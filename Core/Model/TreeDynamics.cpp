@@ -1,0 +1,331 @@
+#include "Core/Model/TreeDynamics.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "Core/Common/Error.h"
+#include "Core/Model/ModelDescription.h"
+
+namespace spacetime {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+/// a * b: the placement of frame C in A from B in A and C in B.
+TreePose compose(const TreePose& a, const TreePose& b) {
+  return {a.R * b.R, a.p + a.R * b.p};
+}
+
+TreePose inverse(const TreePose& x) {
+  const Matrix3d Rt = x.R.transpose();
+  return {Rt, -(Rt * x.p)};
+}
+
+TreePose poseOf(const BodyFrame& f) { return {f.rotation, f.translation}; }
+
+/// A body's mass properties (inertia about the mass center, body frame) in frame N, given the
+/// body's placement X_NB.
+TreeInertia inertiaIn(const TreePose& X_NB, const BodyDescription& b) {
+  const auto& J = b.inertia;  // Ixx Iyy Izz Ixy Ixz Iyz
+  Matrix3d aboutCom;
+  aboutCom << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+  const Vector3d c = X_NB.R * b.massCenter + X_NB.p;
+  TreeInertia out;
+  out.m = b.mass;
+  out.h = b.mass * c;
+  // Parallel axis theorem: I_o = I_c + m (|c|^2 1 - c c^T).
+  out.I = X_NB.R * aboutCom * X_NB.R.transpose() +
+          b.mass * (c.squaredNorm() * Matrix3d::Identity() - c * c.transpose());
+  return out;
+}
+
+/// Adds the inertia `Y` (in a child frame C) expressed in the parent frame P, given X_PC: the
+/// spatial transform X* Y X^-1 written out with h = m c, so zero mass needs no division.
+void addTransformedInertia(const TreePose& X, const TreeInertia& Y, TreeInertia& out) {
+  const Vector3d Rh = X.R * Y.h;
+  const Vector3d& p = X.p;
+  out.m += Y.m;
+  out.h += Rh + Y.m * p;
+  out.I.noalias() += X.R * Y.I * X.R.transpose();
+  out.I -= Rh * p.transpose() + p * Rh.transpose();
+  out.I.diagonal().array() += 2 * Rh.dot(p) + Y.m * p.squaredNorm();
+  out.I -= Y.m * (p * p.transpose());
+}
+
+void addInertia(const TreeInertia& Y, TreeInertia& out) {
+  out.m += Y.m;
+  out.h += Y.h;
+  out.I += Y.I;
+}
+
+/// The node's placement in its parent at coordinate value `q`: placement * X_J(q).
+void jointPlacement(const TreeNode& node, double q, TreePose& X) {
+  const Matrix3d& R0 = node.placement.R;
+  const Vector3d& p0 = node.placement.p;
+  if (node.axis == 2) {
+    const double c = std::cos(q), s = std::sin(q);
+    X.R.col(0) = c * R0.col(0) + s * R0.col(1);
+    X.R.col(1) = c * R0.col(1) - s * R0.col(0);
+    X.R.col(2) = R0.col(2);
+    X.p = p0;
+  } else {
+    X.R = R0;
+    X.p = p0 + q * R0.col(node.axis - 3);
+  }
+}
+
+/// A motion vector given in the parent frame, expressed in the child frame (X = X_PC).
+inline void motionToChild(const TreePose& X, const Vector6d& m, Vector6d& out) {
+  const Vector3d w = m.head<3>();
+  out.head<3>().noalias() = X.R.transpose() * w;
+  out.tail<3>().noalias() = X.R.transpose() * (m.tail<3>() - X.p.cross(w));
+}
+
+/// Adds a force vector given in the child frame, expressed in the parent frame (X = X_PC).
+inline void addForceToParent(const TreePose& X, const Vector6d& f, Vector6d& out) {
+  const Vector3d lin = X.R * f.tail<3>();
+  out.head<3>() += X.R * f.head<3>() + X.p.cross(lin);
+  out.tail<3>() += lin;
+}
+
+/// Spatial inertia times a motion vector: the momentum [I w + h x v; m v - h x w].
+inline void inertiaTimes(const TreeInertia& Y, const Vector6d& m, Vector6d& out) {
+  const Vector3d w = m.head<3>(), v = m.tail<3>();
+  out.head<3>().noalias() = Y.I * w;
+  out.head<3>() += Y.h.cross(v);
+  out.tail<3>() = Y.m * v - Y.h.cross(w);
+}
+
+}  // namespace
+
+RigidBodyTree RigidBodyTree::build(const ModelDescription& d) {
+  RigidBodyTree tree;
+  tree.gravity = d.gravity;
+  std::map<std::string, int> bodyIndex;
+  for (size_t i = 0; i < d.bodies.size(); ++i) bodyIndex.emplace(d.bodies[i].name, static_cast<int>(i));
+  auto indexOf = [&](const std::string& body) {
+    if (body == kGroundName) return -1;
+    const auto it = bodyIndex.find(body);
+    if (it == bodyIndex.end()) throw Error("RigidBodyTree: unknown body '" + body + "'");
+    return it->second;
+  };
+
+  // First coordinate of each joint: the file's joint order is the coordinate order.
+  std::vector<int> firstCoordinate(d.joints.size());
+  for (size_t j = 0; j < d.joints.size(); ++j) {
+    firstCoordinate[j] = tree.numCoordinates;
+    if (static_cast<int>(d.joints[j].coordinates.size()) != numCoordinatesOf(d.joints[j].type))
+      throw Error("RigidBodyTree: joint '" + d.joints[j].name + "' has the wrong number of coordinates");
+    tree.numCoordinates += numCoordinatesOf(d.joints[j].type);
+  }
+
+  // Per body: the node it moves with (-1 = ground) and its placement in that node's frame.
+  std::vector<int> nodeOf(d.bodies.size(), -1);
+  std::vector<TreePose> inNode(d.bodies.size());
+  std::vector<bool> placed(d.bodies.size(), false);
+  auto placeOfFrameOwner = [&](int body, int& node, TreePose& X) {
+    if (body < 0) {
+      node = -1;
+      X = TreePose{};
+    } else {
+      node = nodeOf[body];
+      X = inNode[body];
+    }
+  };
+  auto addNode = [&](int parent, int coordinate, int axis, const TreePose& placement) {
+    TreeNode n;
+    n.parent = parent;
+    n.coordinate = coordinate;
+    n.axis = axis;
+    n.placement = placement;
+    tree.nodes.push_back(n);
+    return static_cast<int>(tree.nodes.size()) - 1;
+  };
+
+  // Joints in topological order from ground (any file order), as Model::build does.
+  std::vector<bool> built(d.joints.size(), false);
+  size_t numBuilt = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (size_t j = 0; j < d.joints.size(); ++j) {
+      const JointDescription& joint = d.joints[j];
+      if (built[j]) continue;
+      const int parentBody = indexOf(joint.parent.body);
+      if (parentBody >= 0 && !placed[parentBody]) continue;
+      const int child = indexOf(joint.child.body);
+      if (child < 0) throw Error("RigidBodyTree: joint '" + joint.name + "' has ground as its child");
+      if (placed[child])
+        throw Error("RigidBodyTree: body '" + joint.child.body + "' is the child of two joints");
+      int parentNode;
+      TreePose X_nodeP;
+      placeOfFrameOwner(parentBody, parentNode, X_nodeP);
+      const TreePose X_nodeF = compose(X_nodeP, poseOf(joint.parent));  // parent joint frame F
+      const TreePose X_MB = inverse(poseOf(joint.child));
+      const int k = firstCoordinate[j];
+      switch (joint.type) {
+        case JointType::Pin:
+          nodeOf[child] = addNode(parentNode, k, 2, X_nodeF);
+          inNode[child] = X_MB;
+          break;
+        case JointType::Slider:
+          nodeOf[child] = addNode(parentNode, k, 3, X_nodeF);
+          inNode[child] = X_MB;
+          break;
+        case JointType::Planar: {
+          // Simbody's X_FM = (Rz(rz), (tx, ty, 0) in F) = translate along F's x, then F's y,
+          // then rotate about z.
+          const int tx = addNode(parentNode, k + 1, 3, X_nodeF);
+          const int ty = addNode(tx, k + 2, 4, TreePose{});
+          nodeOf[child] = addNode(ty, k, 2, TreePose{});
+          inNode[child] = X_MB;
+          break;
+        }
+        case JointType::Weld:
+          nodeOf[child] = parentNode;
+          inNode[child] = compose(X_nodeF, X_MB);
+          break;
+      }
+      placed[child] = true;
+      built[j] = true;
+      ++numBuilt;
+      progress = true;
+    }
+  }
+  if (numBuilt != d.joints.size())
+    throw Error("RigidBodyTree: model '" + d.name + "' has joints not connected to ground");
+  for (size_t b = 0; b < d.bodies.size(); ++b) {
+    if (!placed[b]) throw Error("RigidBodyTree: body '" + d.bodies[b].name + "' is not the child of any joint");
+    if (nodeOf[b] >= 0) addInertia(inertiaIn(inNode[b], d.bodies[b]), tree.nodes[nodeOf[b]].inertia);
+  }
+  for (const auto& marker : d.markers) {
+    MarkerSite site;
+    const int body = indexOf(marker.info.body);
+    TreePose X;
+    placeOfFrameOwner(body, site.node, X);
+    site.station = X.R * marker.info.location + X.p;
+    tree.markers.push_back(site);
+  }
+  return tree;
+}
+
+RigidBodyTreeData::RigidBodyTreeData(const RigidBodyTree& tree) {
+  const size_t n = tree.nodes.size();
+  placement.resize(n);
+  R0.resize(n);
+  v.resize(n);
+  a.resize(n);
+  f.resize(n);
+  composite.resize(n);
+}
+
+void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                     const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau) {
+  const int nn = static_cast<int>(tree.nodes.size());
+  const bool withForces = !forces.empty();
+  // Gravity as a base acceleration of -g (the standard trick, Featherstone 2008, ch. 5): every
+  // body then carries m g at its mass center without a separate gravity force.
+  Vector6d a0;
+  a0 << 0, 0, 0, -tree.gravity;
+  const Vector6d v0 = Vector6d::Zero();
+  Vector6d Iv;
+
+  // Forward pass: velocities, accelerations and the forces that produce them.
+  for (int i = 0; i < nn; ++i) {
+    const TreeNode& node = tree.nodes[i];
+    const int k = node.coordinate;
+    TreePose& X = data.placement[i];
+    jointPlacement(node, q[k], X);
+    const bool root = node.parent < 0;
+    Vector6d& v = data.v[i];
+    Vector6d& a = data.a[i];
+    motionToChild(X, root ? v0 : data.v[node.parent], v);
+    motionToChild(X, root ? a0 : data.a[node.parent], a);
+    v[node.axis] += qd[k];
+    a[node.axis] += qdd[k];
+    // + v x (S qd), S the constant unit vector e_axis (so there is no S-dot term).
+    const double u = qd[k];
+    if (node.axis == 2) {
+      // [w; v] x [u e_z; 0] = [w x u e_z; v x u e_z]
+      a[0] += u * v[1];
+      a[1] -= u * v[0];
+      a[3] += u * v[4];
+      a[4] -= u * v[3];
+    } else {
+      // [w; v] x [0; u e] = [0; w x u e]
+      const Vector3d w = v.head<3>();
+      Vector3d e = Vector3d::Zero();
+      e[node.axis - 3] = u;
+      a.tail<3>() += w.cross(e);
+    }
+    // f = I a + v x* (I v), with [w; v] x* [n; f] = [w x n + v x f; w x f].
+    Vector6d& f = data.f[i];
+    inertiaTimes(node.inertia, a, f);
+    inertiaTimes(node.inertia, v, Iv);
+    const Vector3d w = v.head<3>(), lin = v.tail<3>();
+    f.head<3>() += w.cross(Iv.head<3>()) + lin.cross(Iv.tail<3>());
+    f.tail<3>() += w.cross(Iv.tail<3>());
+    if (withForces) data.R0[i].noalias() = root ? X.R : Matrix3d(data.R0[node.parent] * X.R);
+  }
+  // External forces: a ground-frame force F at a station s of a node acts as [s x F_i; F_i]
+  // (F_i = F in the node's frame) and is subtracted (tau = ... - J^T F).
+  for (const MarkerForce& force : forces) {
+    const RigidBodyTree::MarkerSite& site = tree.markers[force.marker];
+    if (site.node < 0) continue;  // on ground: moves nothing
+    const Vector3d F = data.R0[site.node].transpose() * force.force;
+    data.f[site.node].head<3>() -= site.station.cross(F);
+    data.f[site.node].tail<3>() -= F;
+  }
+  // Backward pass: each joint takes its share, the rest goes to the parent.
+  tau.resize(tree.numCoordinates);
+  for (int i = nn - 1; i >= 0; --i) {
+    const TreeNode& node = tree.nodes[i];
+    tau[node.coordinate] = data.f[i][node.axis];
+    if (node.parent >= 0) addForceToParent(data.placement[i], data.f[i], data.f[node.parent]);
+  }
+}
+
+void massMatrix(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                Eigen::MatrixXd& M) {
+  const int nn = static_cast<int>(tree.nodes.size());
+  M.resize(tree.numCoordinates, tree.numCoordinates);
+  M.setZero();
+  for (int i = 0; i < nn; ++i) {
+    jointPlacement(tree.nodes[i], q[tree.nodes[i].coordinate], data.placement[i]);
+    data.composite[i] = tree.nodes[i].inertia;
+  }
+  for (int i = nn - 1; i >= 0; --i) {
+    const TreeNode& node = tree.nodes[i];
+    const TreeInertia& Yc = data.composite[i];  // complete: every descendant has a larger index
+    if (node.parent >= 0) addTransformedInertia(data.placement[i], Yc, data.composite[node.parent]);
+    // F = Ic S, S = e_axis.
+    Vector6d F;
+    if (node.axis == 2) {
+      F.head<3>() = Yc.I.col(2);
+      F.tail<3>() = -Yc.h.cross(Vector3d::UnitZ());
+    } else {
+      Vector3d e = Vector3d::Zero();
+      e[node.axis - 3] = 1;
+      F.head<3>() = Yc.h.cross(e);
+      F.tail<3>() = Yc.m * e;
+    }
+    const int ki = node.coordinate;
+    M(ki, ki) = F[node.axis];
+    // Carry F up to each ancestor j: M(i, j) = S_j^T F.
+    for (int j = i; tree.nodes[j].parent >= 0;) {
+      Vector6d up = Vector6d::Zero();
+      addForceToParent(data.placement[j], F, up);
+      F = up;
+      j = tree.nodes[j].parent;
+      const int kj = tree.nodes[j].coordinate;
+      M(ki, kj) = M(kj, ki) = F[tree.nodes[j].axis];
+    }
+  }
+}
+
+}  // namespace spacetime

@@ -1,0 +1,111 @@
+#pragma once
+/// @file A minimal rigid-body tree and the two textbook algorithms the optimizer calls most:
+/// inverse dynamics (recursive Newton-Euler) and the joint-space mass matrix (composite rigid
+/// body algorithm), after R. Featherstone, "Rigid Body Dynamics Algorithms", Springer 2008,
+/// chapters 5 and 6. Pinocchio style: RigidBodyTree is immutable once built; everything an
+/// algorithm writes lives in a RigidBodyTreeData (one per thread).
+///
+/// Why not Simbody (which Model still uses for everything else): Simbody's realize() machinery
+/// (state digests, stage bookkeeping, dynamic_casts) cost more than the arithmetic, ~5 us for
+/// a 2-link inverse dynamics, and the optimizer calls inverse dynamics 4n+1 times per point per
+/// iteration. Pinocchio, which does exactly this fast, is not packaged in Debian, so the
+/// algorithms are written here. They compute what Simbody computes for the same description
+/// (tested against Simbody for every shipped model to 1e-10).
+///
+/// The tree. Every joint is split into nodes of one degree of freedom whose motion subspace is
+/// a constant unit vector in the node's own frame:
+/// - Pin: one node whose frame is the child joint frame M, rotating about its z axis;
+/// - Slider: one node (frame M) translating along its x axis;
+/// - Planar (rz, tx, ty; Simbody's X_FM = (Rz(rz), (tx, ty, 0) in F)): two massless nodes
+///   translating along the parent joint frame's x and then y axis, then a node (frame M)
+///   rotating about z;
+/// - Weld: no node; the child body is merged into the node its parent body moves with (bodies
+///   welded to ground move with nothing and take no part).
+/// Each body's mass properties are expressed in its node's frame and summed per node; markers
+/// become stations in their node's frame. Nodes are in topological order (parents first), and
+/// each knows its coordinate (OpenSim coordinate order: the file's joint order), so tau and M
+/// come out in coordinate order directly.
+///
+/// Spatial vectors are 6-vectors [angular; linear] (Featherstone's and Simbody's order, not
+/// Pinocchio's), expressed in a node's frame about its origin.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "Core/Model/Model.h"
+
+namespace spacetime {
+
+struct ModelDescription;
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// A rigid transform: the placement of a frame C in a frame P. `R` holds C's axes in P, `p` is
+/// C's origin in P.
+struct TreePose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+
+/// A spatial inertia in some frame, about that frame's origin: mass `m`, first mass moment
+/// `h` = m c (c the mass center), rotational inertia `I` about the origin. Zero mass is fine.
+struct TreeInertia {
+  double m = 0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+};
+
+/// One degree of freedom of the tree.
+struct TreeNode {
+  int parent = -1;      ///< parent node, -1 for ground; always < this node's index
+  int coordinate = 0;   ///< index of its coordinate in q, qd, qdd, tau (coordinate order)
+  /// Its motion subspace: the unit spatial vector e_axis in its own frame, 2 = rotation about
+  /// z, 3 = translation along x, 4 = translation along y.
+  int axis = 2;
+  TreePose placement;   ///< the node's frame in its parent's at q = 0
+  TreeInertia inertia;  ///< every body moving with the node, in the node's frame
+};
+
+/// A rigid-body tree built once from a model description (see the file comment).
+struct RigidBodyTree {
+  /// Builds the tree from a description Model::build accepts (same bodies, joints, frames,
+  /// markers and coordinate order). Throws Error on a structure Model::build rejects (unknown
+  /// body, loop, body not connected to ground, wrong number of coordinates).
+  static RigidBodyTree build(const ModelDescription& description);
+
+  struct MarkerSite {
+    int node = -1;  ///< -1: the marker is on ground (or a body welded to it)
+    Eigen::Vector3d station = Eigen::Vector3d::Zero();  ///< in the node's frame
+  };
+
+  int numCoordinates = 0;
+  std::vector<TreeNode> nodes;  ///< topological order
+  std::vector<MarkerSite> markers;  ///< per marker, in the description's order
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< in ground
+};
+
+/// Per-thread workspace of a RigidBodyTree, one entry per node, sized once by its constructor.
+struct RigidBodyTreeData {
+  RigidBodyTreeData() = default;
+  explicit RigidBodyTreeData(const RigidBodyTree& tree);
+  std::vector<TreePose> placement;   ///< node in parent at the current q
+  std::vector<Eigen::Matrix3d> R0;   ///< node axes in ground (only with marker forces)
+  std::vector<Vector6d> v, a, f;     ///< velocity, acceleration (- gravity), force
+  std::vector<TreeInertia> composite;  ///< composite inertias (mass matrix)
+};
+
+/// Recursive Newton-Euler (Featherstone 2008, table 5.1, in node coordinates), gravity entering
+/// as a base acceleration of -g: tau = M(q) qdd + C(q, qd) - G(q) - sum_i J_i^T F_i, where F_i is
+/// a ground-frame force at marker `forces[i].marker`. `tau` is resized to numCoordinates. No
+/// argument checks (Model does them); q, qd, qdd have numCoordinates entries and marker indices
+/// are valid. Allocates nothing once `tau` has the right size.
+void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                     const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau);
+
+/// Joint-space mass matrix by the composite rigid body algorithm (Featherstone 2008, table
+/// 6.2). `M` is resized to n x n and allocates nothing once it has that size.
+void massMatrix(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                Eigen::MatrixXd& M);
+
+}  // namespace spacetime

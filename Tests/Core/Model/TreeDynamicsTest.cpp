@@ -1,0 +1,202 @@
+// Specification of TreeDynamics: the rigid-body tree's inverse dynamics (recursive Newton-Euler)
+// and mass matrix (composite rigid body algorithm) equal Simbody's for the same model, at random
+// states with random marker forces, for every shipped model, the conventions model and a
+// branching tree written here.
+#include "Core/Model/TreeDynamics.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <gtest/gtest.h>
+
+#include "Core/Model/Model.h"
+#include "Core/Model/ModelDescription.h"
+#include "Core/Model/OsimReader.h"
+#include "Tests/Core/Model/ModelTestSupport.h"
+
+namespace spacetime {
+namespace {
+
+constexpr double kRelTol = 1e-10;
+
+Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
+
+/// A tree with branches and every joint kind off the main line: a platform welded to ground
+/// (rotated), two branches from it (a pin and a planar joint), a slider and a massless body
+/// (Simbody wants no inertia then) on the pin's body, a weld at the end of the slider, a planar joint
+/// on the massless body; joints out of topological order; markers on ground, on the welded
+/// platform and on most bodies; gravity on three axes.
+std::string branchingModel() {
+  using namespace test;
+  const std::string bodies =
+      osimBody("platform", "3", "0.1 0.2 0.15 0.01 0 -0.02", "0.1 0 0.05") +
+      osimBody("a", "1.2", "0.02 0.03 0.04 0.001 -0.002 0.003", "0.3 0.02 -0.01") +
+      osimBody("b", "0.7", "0.01 0.01 0.015 0 0.001 0", "0 0.1 0") +
+      osimBody("c", "0.4", "0.003 0.004 0.005 0 0 0", "0.05 0 0") +
+      osimBody("d", "0") +
+      osimBody("e", "0.9", "0.02 0.02 0.02 0.002 0 0", "0 0 0.1") +
+      osimBody("f", "0.3", "0.001 0.002 0.002 0 0 0", "0.02 -0.03 0.01");
+  const std::string joints =
+      osimJoint("SliderJoint", "c_joint", "/bodyset/a", "/bodyset/c", osimCoordinate("c_x"), "0.2 0.1 0",
+                "0 0 0.05", "0.3 -0.2 0.5", "0 0.4 0") +
+      osimJoint("PlanarJoint", "f_joint", "/bodyset/d", "/bodyset/f",
+                osimCoordinate("f_rz") + osimCoordinate("f_tx") + osimCoordinate("f_ty"), "0.1 0 0",
+                "0 0.05 0", "0.2 0.1 -0.3", "-0.1 0 0.6") +
+      osimJoint("WeldJoint", "platform_joint", "/ground", "/bodyset/platform", "", "0.5 1 -0.2", "0 0 0",
+                "0.4 0.1 -0.7", "0.2 0 0") +
+      osimJoint("PinJoint", "a_joint", "/bodyset/platform", "/bodyset/a", osimCoordinate("a_q"), "0.3 0 0.1",
+                "-0.2 0 0", "0 0.5 0", "0.1 0.2 0.3") +
+      osimJoint("PlanarJoint", "b_joint", "/bodyset/platform", "/bodyset/b",
+                osimCoordinate("b_rz") + osimCoordinate("b_tx") + osimCoordinate("b_ty"), "-0.3 0.2 0",
+                "0.05 0 0", "1.0 0 0.2", "0 -0.3 0") +
+      osimJoint("PinJoint", "d_joint", "/bodyset/a", "/bodyset/d", osimCoordinate("d_q"), "0.4 0 0", "0 0 0",
+                "0 0 0.9", "0.3 0 0") +
+      osimJoint("WeldJoint", "e_joint", "/bodyset/c", "/bodyset/e", "", "0.1 0.2 0.3", "0 -0.1 0",
+                "0.5 0.5 0", "0 0 -0.4");
+  auto marker = [](const std::string& name, const std::string& frame, const std::string& at) {
+    return "<Marker name=\"" + name + "\">\n<socket_parent_frame>" + frame +
+           "</socket_parent_frame>\n<location>" + at + "</location>\n</Marker>\n";
+  };
+  const std::string markers = marker("m_ground", "/ground", "1 2 3") +
+                              marker("m_platform", "/bodyset/platform", "0.1 0.2 0.3") +
+                              marker("m_a", "/bodyset/a", "0.4 -0.1 0.2") + marker("m_b", "/bodyset/b", "0 0.3 0.1") +
+                              marker("m_d", "/bodyset/d", "0.2 0.2 0") + marker("m_e", "/bodyset/e", "-0.1 0 0.2") +
+                              marker("m_f", "/bodyset/f", "0.05 0.05 0.05");
+  return osimDocument(bodies, joints, "", markers, "1.1 -9.6 -0.7");
+}
+
+/// Every model the comparison runs on.
+std::vector<std::string> modelFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SPACETIME_SOURCE_DIR) + "/Models"))
+    if (entry.path().extension() == ".osim") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 5u);
+  files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim");
+  files.push_back(test::writeTempFile("branching.osim", branchingModel()));
+  return files;
+}
+
+double relativeError(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& reference) {
+  if (ours.rows() != reference.rows() || ours.cols() != reference.cols()) return INFINITY;
+  if (ours.size() == 0) return 0;
+  return (ours - reference).cwiseAbs().maxCoeff() / std::max(1.0, reference.cwiseAbs().maxCoeff());
+}
+
+TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
+  std::mt19937 rng(2024);
+  for (const std::string& file : modelFiles()) {
+    SCOPED_TRACE(file);
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    const int numMarkers = static_cast<int>(model->markers().size());
+    double worstTau = 0, worstM = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, n, M_PI);
+      const Eigen::VectorXd qd = randomVector(rng, n, 3);
+      const Eigen::VectorXd qdd = randomVector(rng, n, 10);
+      std::vector<MarkerForce> forces;
+      for (int k = 0; k < numMarkers; ++k) forces.push_back({k, randomVector(rng, 3, 20)});
+      // Without and with marker forces (a second force on marker 0 too: forces add up).
+      if (numMarkers > 0) forces.push_back({0, randomVector(rng, 3, 5)});
+      const std::vector<MarkerForce> none;
+      for (const std::vector<MarkerForce>* applied : {&none, const_cast<const std::vector<MarkerForce>*>(&forces)}) {
+        const auto& f = *applied;
+        Eigen::VectorXd tau, reference;
+        model->inverseDynamics(*data, q, qd, qdd, f, tau);
+        detail::simbodyInverseDynamics(*model, *data, q, qd, qdd, f, reference);
+        const double e = relativeError(tau, reference);
+        worstTau = std::max(worstTau, e);
+        ASSERT_LT(e, kRelTol) << "q = " << q.transpose() << "\nqd = " << qd.transpose()
+                              << "\nqdd = " << qdd.transpose() << "\nours " << tau.transpose()
+                              << "\nSimbody " << reference.transpose();
+      }
+      Eigen::MatrixXd M, reference;
+      model->massMatrix(*data, q, M);
+      detail::simbodyMassMatrix(*model, *data, q, reference);
+      const double e = relativeError(M, reference);
+      worstM = std::max(worstM, e);
+      ASSERT_LT(e, kRelTol) << "q = " << q.transpose() << "\nours\n" << M << "\nSimbody\n" << reference;
+    }
+    std::printf("  %-60s n = %d: worst relative difference tau %.1e, M %.1e\n",
+                std::filesystem::path(file).filename().c_str(), n, worstTau, worstM);
+  }
+}
+
+TEST(TreeDynamics, FreeFunctionsOnATreeBuiltFromTheDescriptionAgreeWithModel) {
+  const std::string file = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim";
+  const ModelDescription description = readOsim(file);
+  const RigidBodyTree tree = RigidBodyTree::build(description);
+  // Planar = 3 nodes, pin and slider 1 each, the weld none (merged into the slider's node).
+  EXPECT_EQ(tree.numCoordinates, 5);
+  EXPECT_EQ(tree.nodes.size(), 5u);
+  EXPECT_EQ(tree.markers.size(), 3u);
+  for (size_t i = 0; i < tree.nodes.size(); ++i) EXPECT_LT(tree.nodes[i].parent, static_cast<int>(i));
+  RigidBodyTreeData treeData(tree);
+  const auto model = Model::build(description);
+  auto data = model->createData();
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = randomVector(rng, 5, 2), qd = randomVector(rng, 5, 2), qdd = randomVector(rng, 5, 2);
+    const std::vector<MarkerForce> forces = {{2, randomVector(rng, 3, 10)}};
+    Eigen::VectorXd tau, expected;
+    inverseDynamics(tree, treeData, q, qd, qdd, forces, tau);
+    model->inverseDynamics(*data, q, qd, qdd, forces, expected);
+    EXPECT_EQ(tau, expected);
+    Eigen::MatrixXd M, expectedM;
+    massMatrix(tree, treeData, q, M);
+    model->massMatrix(*data, q, expectedM);
+    EXPECT_EQ(M, expectedM);
+  }
+}
+
+TEST(TreeDynamics, ResultsDoNotDependOnWhatTheWorkspaceComputedBefore) {
+  const auto model = Model::load(test::writeTempFile("branching.osim", branchingModel()));
+  auto used = model->createData();
+  const int n = model->numCoordinates();
+  std::mt19937 rng(11);
+  const Eigen::VectorXd q = randomVector(rng, n, 1), qd = randomVector(rng, n, 1), qdd = randomVector(rng, n, 1);
+  const std::vector<MarkerForce> forces = {{3, Eigen::Vector3d(1, 2, 3)}};
+  Eigen::VectorXd tau, scratch;
+  Eigen::MatrixXd M, scratchM;
+  for (int k = 0; k < 5; ++k) {
+    model->inverseDynamics(*used, randomVector(rng, n, 3), randomVector(rng, n, 3), randomVector(rng, n, 3),
+                           {{6, Eigen::Vector3d(4, 5, 6)}}, scratch);
+    model->massMatrix(*used, randomVector(rng, n, 3), scratchM);
+  }
+  model->inverseDynamics(*used, q, qd, qdd, forces, tau);
+  model->massMatrix(*used, q, M);
+  auto fresh = model->createData();
+  model->inverseDynamics(*fresh, q, qd, qdd, forces, scratch);
+  model->massMatrix(*fresh, q, scratchM);
+  EXPECT_EQ(tau, scratch);
+  EXPECT_EQ(M, scratchM);
+}
+
+TEST(TreeDynamics, MassMatrixIsSymmetricAndHasZerosBetweenBranches) {
+  const auto model = Model::load(test::writeTempFile("branching.osim", branchingModel()));
+  auto data = model->createData();
+  const int n = model->numCoordinates();
+  Eigen::MatrixXd M;
+  std::mt19937 rng(3);
+  model->massMatrix(*data, randomVector(rng, n, M_PI), M);
+  EXPECT_EQ(M, M.transpose());
+  // b_joint's coordinates (its own branch off the welded platform) couple to no other joint's.
+  const int b = model->coordinateIndex("b_rz");
+  for (int k = 0; k < n; ++k)
+    if (k < b || k > b + 2) {
+      for (int i = b; i < b + 3; ++i) EXPECT_EQ(M(i, k), 0) << i << "," << k;
+    }
+  EXPECT_GT(M.ldlt().vectorD().minCoeff(), 0);
+}
+
+}  // namespace
+}  // namespace spacetime
