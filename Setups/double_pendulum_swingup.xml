@@ -7,9 +7,13 @@
     <model_file>../Models/double_pendulum.osim</model_file>
     <time_range>0 1</time_range>
     <parameterization>
-        <HermiteSimpsonCollocation name="mesh">
-            <num_intervals>50</num_intervals>
-        </HermiteSimpsonCollocation>
+        <!-- A cubic B-spline on 50 knot spans, two Gauss points per span (the fewest that
+             integrate the squared accelerations exactly). -->
+        <BSpline name="mesh">
+            <degree>3</degree>
+            <num_control_points>53</num_control_points>
+            <points_per_span>2</points_per_span>
+        </BSpline>
     </parameterization>
     <objectives>
         <Effort name="effort"/>
@@ -34,6 +38,8 @@
         </GeneralizedForceBounds>
     </constraints>
     <solver>
-        <IpoptSolver name="ipopt"/>
+        <IpoptSolver name="ipopt">
+            <hessian_approximation>exact</hessian_approximation>
+        </IpoptSolver>
     </solver>
 </SpacetimeTool>

@@ -22,6 +22,7 @@
 #include "Plugins/Parameterizations/BSpline.h"
 #include "Plugins/Parameterizations/CubicBezier.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
+#include "Plugins/Solvers/IpoptSolver.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Parameterizations/TrapezoidalCollocation.h"
 
@@ -72,9 +73,15 @@ Solved solve(std::unique_ptr<TrajectoryParameterization> parameterization, const
 }
 
 /// The coarse Hermite-Simpson solution every scheme starts from: its folder's solution.sto.
+/// Solved with the Gauss-Newton Hessian, which from the generated guess reaches the 542.50
+/// optimum (the exact Hessian reaches the other one, 589.1, from there).
 std::string warmStart() {
   auto tool = readSetup(setupPath(), builtins());
-  dynamic_cast<HermiteSimpsonCollocation&>(tool->parameterization.get()).num_intervals = 20;
+  auto coarse = std::make_unique<HermiteSimpsonCollocation>();
+  coarse->num_intervals = 20;
+  coarse->setName("mesh");
+  tool->parameterization.set(std::move(coarse));
+  dynamic_cast<IpoptSolver&>(tool->solver.get()).hessian_approximation = std::string("gauss-newton");
   const auto folder = folderFor("guess");
   std::filesystem::remove_all(folder);
   const SpacetimeTool::Result r = tool->run(folder.string());
