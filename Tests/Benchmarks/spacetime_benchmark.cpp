@@ -53,6 +53,7 @@
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Parameterizations/TrapezoidalCollocation.h"
+#include "Plugins/Solvers/IpoptSolver.h"
 
 namespace {
 
@@ -131,7 +132,7 @@ double median(std::vector<double> values) {
 
 /// One row of the table.
 struct Row {
-  std::string problem, parameterization;
+  std::string problem, parameterization, hessian;
   int mesh = 0;
   int variables = 0, constraints = 0, iterations = 0;
   std::string status;
@@ -140,27 +141,29 @@ struct Row {
 };
 
 // Column layout, shared by the header and the rows.
-const char* const kHeaderFormat = "%-24s %-26s %5s %9s %11s %10s %-26s %16s %9s %8s\n";
-const char* const kRowFormat = "%-24s %-26s %5d %9d %11d %10d %-26s %16.9g %9.3f %8.2f\n";
+const char* const kHeaderFormat = "%-24s %-26s %5s %-14s %9s %11s %10s %-26s %16s %9s %8s\n";
+const char* const kRowFormat = "%-24s %-26s %5d %-14s %9d %11d %10d %-26s %16.9g %9.3f %8.2f\n";
 
 void printRow(const Row& r) {
   if (r.status == "error") {  // nothing was measured
-    std::printf(kHeaderFormat, r.problem.c_str(), r.parameterization.c_str(), std::to_string(r.mesh).c_str(), "-", "-",
-                "-", "error", "-", "-", "-");
+    std::printf(kHeaderFormat, r.problem.c_str(), r.parameterization.c_str(), std::to_string(r.mesh).c_str(),
+                r.hessian.c_str(), "-", "-", "-", "error", "-", "-", "-");
     std::fflush(stdout);
     return;
   }
   const double msPerIteration = r.iterations > 0 ? 1000 * r.seconds / r.iterations : 0;
-  std::printf(kRowFormat, r.problem.c_str(), r.parameterization.c_str(), r.mesh, r.variables, r.constraints,
+  std::printf(kRowFormat, r.problem.c_str(), r.parameterization.c_str(), r.mesh, r.hessian.c_str(), r.variables,
+              r.constraints,
               r.iterations, r.status.c_str(), r.objective, r.seconds, msPerIteration);
   std::fflush(stdout);
 }
 
 /// Solves one (setup, parameterization, mesh) `repeat` times. A setup that cannot be read or
 /// solved (an InputError, say) is a row with status "error" and the message on stderr.
-Row benchmark(Registry& registry, const std::string& setup, const std::string& type, int mesh, int repeat,
-              int threads, const std::string& resultsDir) {
+Row benchmark(Registry& registry, const std::string& setup, const std::string& type, int mesh,
+              const std::string& hessian, int repeat, int threads, const std::string& resultsDir) {
   Row row;
+  row.hessian = hessian.empty() ? "(setup's)" : hessian;
   row.problem = setup;
   row.parameterization = type;
   row.mesh = mesh;
@@ -168,7 +171,12 @@ Row benchmark(Registry& registry, const std::string& setup, const std::string& t
   try {
     for (int k = 0; k < repeat; ++k) {
       auto tool = readSetup(setupPath(setup), registry);
-      tool->parameterization.set(makeParameterization(type, mesh));
+      if (type != "setup") tool->parameterization.set(makeParameterization(type, mesh));
+      if (!hessian.empty()) {
+        auto* ipopt = dynamic_cast<IpoptSolver*>(&tool->solver.get());
+        if (!ipopt) throw Error("--hessians needs the setup's solver to be an IpoptSolver");
+        ipopt->hessian_approximation = hessian;
+      }
       if (threads >= 0) tool->num_threads = threads;
       const SpacetimeTool::Result result = tool->run(resultsDir);
       seconds.push_back(result.solver.seconds);
@@ -197,17 +205,27 @@ int run(int argc, char** argv) {
   std::vector<int> meshes = {25, 50, 100, 200};
   int repeat = 3;
   int threads = -1;
+  std::vector<std::string> hessians;
   app.add_option("--setup", setups,
                  "Setup to run, by name in Setups/ (without .xml) or as a path (repeatable; default "
                  "double_pendulum_swingup)");
-  app.add_option("--parameterizations", parameterizations, "Comma-separated parameterization types (default all five)")
+  app.add_option("--parameterizations", parameterizations, "Comma-separated parameterization types, or setup (keep the setup's own; mesh is then ignored); default all five")
       ->delimiter(',')
-      ->check(CLI::IsMember(kAllParameterizations));
+      ->check([](const std::string& type) {
+        if (type == "setup") return std::string();
+        for (const auto& known : kAllParameterizations)
+          if (type == known) return std::string();
+        return "unknown parameterization '" + type + "' (expected one of the five, or 'setup')";
+      });
   app.add_option("--meshes", meshes, "Comma-separated mesh sizes: intervals of [t0, tf] (default 25,50,100,200)")
       ->delimiter(',')
       ->check(CLI::Range(1, 1000000));
   app.add_option("--repeat", repeat, "Solves per row; the row reports the median solve time (default 3)")
       ->check(CLI::Range(1, 1000000));
+  app.add_option("--hessians", hessians,
+                 "Comma-separated IpoptSolver hessian_approximation values to compare (default: the setup's own)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
   app.add_option("--threads", threads, "num_threads for every setup (0: one per core; default: the setup's own)")
       ->check(CLI::Range(0, 1024));
   try {
@@ -229,16 +247,18 @@ int run(int argc, char** argv) {
   std::printf("# spacetime-benchmark, %s, %s, nproc %d, threads %s, median of %d solve%s\n", today().c_str(),
               cpuModel().c_str(), processorCount(),
               threads >= 0 ? std::to_string(threads).c_str() : "as in each setup", repeat, repeat == 1 ? "" : "s");
-  std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "variables", "constraints", "iterations",
+  if (hessians.empty()) hessians = {""};
+  std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "hessian", "variables", "constraints", "iterations",
               "status", "objective", "solve s", "ms/iter");
   bool allSucceeded = true;
   for (const std::string& setup : setups)
     for (const std::string& type : parameterizations)
-      for (int mesh : meshes) {
-        const Row row = benchmark(registry, setup, type, mesh, repeat, threads, resultsDir.string());
-        printRow(row);
-        allSucceeded = allSucceeded && row.status == "Solve_Succeeded";
-      }
+      for (int mesh : meshes)
+        for (const std::string& hessian : hessians) {
+          const Row row = benchmark(registry, setup, type, mesh, hessian, repeat, threads, resultsDir.string());
+          printRow(row);
+          allSucceeded = allSucceeded && row.status == "Solve_Succeeded";
+        }
   std::filesystem::remove_all(resultsDir);
   return allSucceeded ? 0 : 1;
 }
