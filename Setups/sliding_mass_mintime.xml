@@ -3,18 +3,17 @@
      actuator F) from x = 0 to x = 1 m, at rest at both ends, with |F| <= 50 N, in the least time.
      The final time is free in [0.1, 2] s (the 1 s of time_range is the guess).
      Continuous optimum: bang-bang, a = F / m = 25 m/s^2 for half the way and -25 for the other
-     half, tf = 2 sqrt(1 m / 25 m/s^2) = 0.4 s. On this 40-interval PiecewiseLinear mesh (39
-     interior nodes: 19 at +25, one at 0, 19 at -25) the discrete optimum is
-     tf = 40 / sqrt(25 * 380) = 0.41039 s (first-order mesh error).
-     L-BFGS: the Gauss-Newton Hessian leaves out the free final time's terms. -->
+     half, tf = 2 sqrt(1 m / 25 m/s^2) = 0.4 s, which Hermite-Simpson collocation reaches on 20
+     intervals (its piecewise-quadratic accelerations hold the switch exactly when it falls on a
+     node). -->
 <SpacetimeTool name="sliding_mass_mintime">
     <model_file>../Models/sliding_mass.osim</model_file>
     <time_range>0 1</time_range>
     <final_time_bounds>0.1 2</final_time_bounds>
     <parameterization>
-        <PiecewiseLinear name="mesh">
-            <num_intervals>40</num_intervals>
-        </PiecewiseLinear>
+        <HermiteSimpsonCollocation name="mesh">
+            <num_intervals>20</num_intervals>
+        </HermiteSimpsonCollocation>
     </parameterization>
     <objectives>
         <FinalTime name="time"/>
@@ -39,8 +38,6 @@
         </GeneralizedForceBounds>
     </constraints>
     <solver>
-        <IpoptSolver name="ipopt">
-            <hessian_approximation>limited-memory</hessian_approximation>
-        </IpoptSolver>
+        <IpoptSolver name="ipopt"/>
     </solver>
 </SpacetimeTool>
