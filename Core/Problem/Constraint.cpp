@@ -2,6 +2,8 @@
 
 #include "Core/Problem/PointDifferences.h"
 
+#include <limits>
+
 namespace spacetime {
 
 void Constraint::evaluate(const PointState&, Eigen::Ref<Eigen::VectorXd>) const {
@@ -50,6 +52,17 @@ void Constraint::hessian(const PointState& point, const Eigen::VectorXd& multipl
         g.tau = multipliers.transpose() * J.tau;
       },
       hessian);
+}
+
+void Constraint::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower = Eigen::VectorXd::Constant(numOwnVariables(), -std::numeric_limits<double>::infinity());
+  upper = Eigen::VectorXd::Constant(numOwnVariables(), std::numeric_limits<double>::infinity());
+}
+
+void Constraint::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  A.resize(0, numOwnVariables());
+  lower.resize(0);
+  upper.resize(0);
 }
 
 void Constraint::sparsity(int numCoordinates, PointSparsity& sparsity) const {

@@ -6,8 +6,16 @@
 #include "Core/Component/Component.h"
 #include "Core/Problem/PointState.h"
 #include "Core/Problem/ProblemInfo.h"
+#include "Core/Problem/TrajectoryParameterization.h"
 
 namespace spacetime {
+
+/// A force a constraint applies at a marker, linear in the constraint's own variables y:
+/// force (ground frame) = map * y, map being 3 x numOwnVariables().
+struct MarkerForceMap {
+  int marker = 0;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> map;
+};
 
 /// A value the generated initial guess should pass through (from pose constraints).
 struct GuessHint {
@@ -57,6 +65,25 @@ class Constraint : public ComponentOfKind<Constraint> {
   virtual std::string rowName(int row) const { return "row " + std::to_string(row); }
   /// Values the generated initial guess should pass through.
   virtual void guessHints(std::vector<GuessHint>& hints) const {}
+
+  /// For a path constraint: whether it applies at the evaluation point at `time` seconds
+  /// (e.g. a contact only during its interval). Default: everywhere.
+  virtual bool appliesAt(double time) const { return true; }
+
+  // Variables of its own (e.g. contact forces): the problem appends them to the decision vector.
+  /// How many.
+  virtual int numOwnVariables() const { return 0; }
+  /// Their bounds (default: none).
+  virtual void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Their values in the generated initial guess (default: zeros).
+  virtual Eigen::VectorXd ownInitialGuess() const { return Eigen::VectorXd::Zero(numOwnVariables()); }
+  /// Name of own variable i, for diagnostics.
+  virtual std::string ownVariableName(int i) const { return name() + " variable " + std::to_string(i); }
+  /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
+  virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Forces it applies at markers at `time` seconds, linear in its own variables; they enter
+  /// inverse dynamics at every point at that time (tau = ... - sum J^T F). Default: none.
+  virtual void markerForces(double time, std::vector<MarkerForceMap>& forces) const {}
 };
 
 }  // namespace spacetime

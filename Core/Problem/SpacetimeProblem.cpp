@@ -20,12 +20,21 @@ struct SpacetimeProblem::Point {
   std::vector<int> cols;
   Eigen::MatrixXd P, V, A;
   bool needsTau = false;
+  /// Forces constraints apply at markers here, linear in their own variables: F = map x[cols]
+  /// (3 x cols). Their columns come after every trajectory column (zero in P, V, A).
+  struct ForceTerm {
+    int marker;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> map;
+  };
+  std::vector<ForceTerm> forces;
 };
 
 /// The motion and inverse dynamics at a point, and their derivatives.
 struct SpacetimeProblem::PointValues {
   Eigen::VectorXd q, qd, qdd, tau;
   Eigen::MatrixXd M, dTauDq, dTauDqd;  // d tau / d q'' = M
+  std::vector<MarkerForce> forces;     // the point's marker forces at x
+  Eigen::MatrixXd dTauDx;              // tau's direct dependence on x[cols] (through the forces)
   // Scratch, kept per point so that evaluating it allocates nothing after the first time.
   Eigen::VectorXd xs, perturbed, tauPlus, tauMinus;
 };
@@ -112,6 +121,14 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   const ProblemInfo info{model_, times_.initialTime, times_.finalTime, times_.freeFinalTime};
   for (Objective* o : objectives_) o->initialize(info);
   for (Constraint* c : constraints_) c->initialize(info);
+  // Constraints' own variables (contact forces) follow the trajectory's and tf.
+  for (Constraint* c : constraints_) {
+    ownFirst_.push_back(numVariables_);
+    numVariables_ += c->numOwnVariables();
+    if (c->numOwnVariables() > 0 && times_.freeFinalTime)
+      throw c->error("a constraint with variables of its own (contact forces over a time interval) needs a fixed "
+                     "final time");
+  }
 
   // Evaluation points first (k = 0..K-1), so that path terms index them directly.
   const auto s = parameterization_.evaluationTimes();
@@ -138,15 +155,16 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
     points_.push_back(std::move(p));
   }
 
-  // Bind each constraint to its points and work out its structural nonzeros.
-  int row = 0;
-  for (Constraint* c : constraints_) {
+  // Points of point constraints, then the marker forces at every point, then the bindings.
+  std::vector<std::vector<int>> constraintPoints(constraints_.size());
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    Constraint* c = constraints_[ci];
     PointSparsity sp;
     c->sparsity(n_, sp);
-    const int m = c->numRows();
-    std::vector<int> pointIndices;
+    std::vector<int>& pointIndices = constraintPoints[ci];
     if (c->isPath()) {
-      for (int k = 0; k < numEvaluationPoints_; ++k) pointIndices.push_back(k);
+      for (int k = 0; k < numEvaluationPoints_; ++k)
+        if (c->appliesAt(pointTime(points_[k].s, times_.finalTime - times_.initialTime))) pointIndices.push_back(k);
     } else {
       for (const TimePoint& t : c->times()) {
         Point p;
@@ -157,6 +175,17 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
         points_.push_back(std::move(p));
       }
     }
+  }
+  attachMarkerForces();
+
+  // Bind each constraint to its points and work out its structural nonzeros.
+  int row = 0;
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    Constraint* c = constraints_[ci];
+    PointSparsity sp;
+    c->sparsity(n_, sp);
+    const int m = c->numRows();
+    const std::vector<int>& pointIndices = constraintPoints[ci];
     if (c->isJoint()) {
       jointBindings_.push_back(bindJointly(c, pointIndices, sp, row));
       row += m;
@@ -187,7 +216,7 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
     }
   }
   linearFirstRow_ = row;
-  parameterization_.linearConstraints(linearA_, linearLower_, linearUpper_);
+  assembleLinearConstraints();
   numConstraints_ = row + static_cast<int>(linearA_.rows());
   numJacobianEntries_ = static_cast<int>(linearA_.nonZeros());
   for (const Binding& b : bindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
@@ -274,14 +303,12 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   evaluate(x, true);
   values.setZero(static_cast<int>(hessianRows_.size()));
   const double D = duration(x);
-  // Per point, the Hessian over z = (q, q', q'') of everything evaluated there.
-  std::vector<Eigen::MatrixXd> Hz(points_.size(), Eigen::MatrixXd::Zero(3 * n_, 3 * n_));
-  std::vector<Eigen::MatrixXd> chain(points_.size());  // d(q, q', q'', tau) / dz: 4n x 3n
+  // Per point, the Hessian over its columns x[cols] of everything evaluated there, through
+  // G = d(q, q', q'', tau) / d x[cols].
+  std::vector<Eigen::MatrixXd> G(points_.size()), Hx(points_.size());
   for (size_t pi = 0; pi < points_.size(); ++pi) {
-    Eigen::MatrixXd& T = chain[pi];
-    T.setZero(4 * n_, 3 * n_);
-    T.topRows(3 * n_).setIdentity();
-    if (points_[pi].needsTau) T.bottomRows(n_) << values_[pi].dTauDq, values_[pi].dTauDqd, values_[pi].M;
+    G[pi] = inputsByColumns(points_[pi], values_[pi], D);
+    Hx[pi].setZero(G[pi].cols(), G[pi].cols());
   }
   // With the exact Hessian: per point, the weight mu of tau in the Lagrangian (d L / d tau).
   const bool exact = hessianKind_ == HessianKind::Exact;
@@ -295,7 +322,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
         const double c = objectiveFactor * o->weight * D * points_[k].weight;
         o->integrandHessian(state, L);
-        Hz[k] += c * chain[k].transpose() * L * chain[k];
+        Hx[k] += c * G[k].transpose() * L * G[k];
         if (exact && points_[k].needsTau) {
           o->integrandGradient(state, g);
           mu[k] += c * g.tau.row(0).transpose();
@@ -322,7 +349,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     const PointValues& v = values_[b.point];
     const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
     b.constraint->hessian(state, lambda, L);
-    Hz[b.point] += chain[b.point].transpose() * L * chain[b.point];
+    Hx[b.point] += G[b.point].transpose() * L * G[b.point];
     if (exact && points_[b.point].needsTau) {
       b.constraint->jacobian(state, J);
       mu[b.point] += J.tau.transpose() * lambda;
@@ -344,20 +371,18 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     forEachPoint(static_cast<int>(curved.size()), [&](int i, ModelData& data) {
       Eigen::MatrixXd curvature;
       dynamicsCurvature(curved[i], mu[curved[i]], data, curvature);
-      Hz[curved[i]] += curvature;
+      const Point& p = points_[curved[i]];
+      Eigen::MatrixXd Z(3 * n_, p.cols.size());
+      Z << p.P, p.V / D, p.A / (D * D);
+      Hx[curved[i]] += Z.transpose() * curvature * Z;
     });
   }
   for (size_t pi = 0; pi < points_.size(); ++pi) {
-    const Point& p = points_[pi];
-    const int nc = static_cast<int>(p.cols.size());
-    Eigen::MatrixXd Z(3 * n_, nc);
-    Z << p.P, p.V / D, p.A / (D * D);
-    const Eigen::MatrixXd Hx = Z.transpose() * Hz[pi] * Z;
+    const int nc = static_cast<int>(points_[pi].cols.size());
     for (int a = 0; a < nc; ++a)
       for (int c = 0; c <= a; ++c) {
         // cols are sorted and distinct: each unordered pair of variables once.
-        const int idx = hessianIndex_[pi][a * nc + c];
-        values[idx] += Hx(a, c);
+        values[hessianIndex_[pi][a * nc + c]] += Hx[pi](a, c);
       }
   }
   // Pair terms couple adjacent points: their Hessian runs over the union of both points' columns.
@@ -371,19 +396,16 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       o->pairHessian(a, b, pair.ds * D, L);
       // d(inputs of a, inputs of b) / d(union variables): blocks chain * Z per point.
       const int nu = static_cast<int>(pair.cols.size());
-      Eigen::MatrixXd G = Eigen::MatrixXd::Zero(8 * n_, nu);
+      Eigen::MatrixXd pairInputs = Eigen::MatrixXd::Zero(8 * n_, nu);
       for (int side = 0; side < 2; ++side) {
         const int pi = side == 0 ? pair.a : pair.b;
-        const Point& p = points_[pi];
-        Eigen::MatrixXd Z(3 * n_, p.cols.size());
-        Z << p.P, p.V / D, p.A / (D * D);
-        const Eigen::MatrixXd local = chain[pi] * Z;  // 4n x cols
         const std::vector<int>& where = side == 0 ? pair.localA : pair.localB;
-        for (size_t j = 0; j < p.cols.size(); ++j) G.block(4 * n_ * side, where[j], 4 * n_, 1) += local.col(j);
+        for (size_t j = 0; j < points_[pi].cols.size(); ++j)
+          pairInputs.block(4 * n_ * side, where[j], 4 * n_, 1) += G[pi].col(j);
       }
-      const Eigen::MatrixXd Hx = (objectiveFactor * o->weight) * G.transpose() * L * G;
+      const Eigen::MatrixXd H = (objectiveFactor * o->weight) * pairInputs.transpose() * L * pairInputs;
       for (int i = 0; i < nu; ++i)
-        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += Hx(i, j);
+        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += H(i, j);
     }
   }
   if (times_.freeFinalTime) {
@@ -412,17 +434,119 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 
 SpacetimeProblem::~SpacetimeProblem() = default;
 
+void SpacetimeProblem::attachMarkerForces() {
+  const double D = times_.finalTime - times_.initialTime;
+  std::vector<MarkerForceMap> maps;
+  for (Point& p : points_) {
+    // (marker, global column, 3-vector) of every force term at this point's time.
+    struct Entry {
+      int marker;
+      std::vector<std::pair<int, Eigen::Vector3d>> columns;
+    };
+    std::vector<Entry> entries;
+    std::set<int> extra;
+    for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+      if (constraints_[ci]->numOwnVariables() == 0) continue;
+      maps.clear();
+      constraints_[ci]->markerForces(pointTime(p.s, D), maps);
+      for (const MarkerForceMap& m : maps) {
+        Entry e{m.marker, {}};
+        for (int j = 0; j < m.map.cols(); ++j)
+          if (!m.map.col(j).isZero(0)) {
+            e.columns.emplace_back(ownFirst_[ci] + j, m.map.col(j));
+            extra.insert(ownFirst_[ci] + j);
+          }
+        if (!e.columns.empty()) entries.push_back(std::move(e));
+      }
+    }
+    if (entries.empty()) continue;
+    // Own variables come after every trajectory column: appending keeps cols sorted.
+    const int before = static_cast<int>(p.cols.size());
+    p.cols.insert(p.cols.end(), extra.begin(), extra.end());
+    const int nc = static_cast<int>(p.cols.size());
+    for (Eigen::MatrixXd* block : {&p.P, &p.V, &p.A}) {
+      block->conservativeResize(Eigen::NoChange, nc);
+      block->rightCols(nc - before).setZero();
+    }
+    for (const Entry& e : entries) {
+      Point::ForceTerm term{e.marker, Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nc)};
+      for (const auto& [column, coefficients] : e.columns) {
+        const int local = static_cast<int>(std::lower_bound(p.cols.begin(), p.cols.end(), column) - p.cols.begin());
+        term.map.col(local) += coefficients;
+      }
+      p.forces.push_back(std::move(term));
+    }
+  }
+}
+
+void SpacetimeProblem::assembleLinearConstraints() {
+  // The parameterization's rows, then each constraint's rows on its own variables.
+  SparseRows A;
+  Eigen::VectorXd lower, upper;
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<double> lo, hi;
+  int row = 0;
+  auto append = [&](const SparseRows& block, const Eigen::VectorXd& l, const Eigen::VectorXd& u, int firstColumn) {
+    for (int r = 0; r < block.outerSize(); ++r)
+      for (SparseRows::InnerIterator it(block, r); it; ++it)
+        triplets.emplace_back(row + r, firstColumn + static_cast<int>(it.col()), it.value());
+    lo.insert(lo.end(), l.data(), l.data() + l.size());
+    hi.insert(hi.end(), u.data(), u.data() + u.size());
+    row += static_cast<int>(block.rows());
+  };
+  parameterization_.linearConstraints(A, lower, upper);
+  append(A, lower, upper, 0);
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    ownLinearFirst_.push_back(row);
+    if (constraints_[ci]->numOwnVariables() == 0) continue;
+    constraints_[ci]->ownLinearConstraints(A, lower, upper);
+    append(A, lower, upper, ownFirst_[ci]);
+  }
+  linearA_.resize(row, numVariables_);
+  linearA_.setFromTriplets(triplets.begin(), triplets.end());
+  linearLower_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
+  linearUpper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
+}
+
+SpacetimeProblem::Chained SpacetimeProblem::chainRule(const Point& p, const PointValues& v, const PointJacobian& J,
+                                                      double D) const {
+  Eigen::MatrixXd eq = J.q, eqd = J.qd, eqdd = J.qdd;
+  if (p.needsTau) {
+    eq += J.tau * v.dTauDq;
+    eqd += J.tau * v.dTauDqd;
+    eqdd += J.tau * v.M;
+  }
+  Chained out;
+  out.columns = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
+  if (p.needsTau && !p.forces.empty()) out.columns += J.tau * v.dTauDx;
+  if (times_.freeFinalTime) out.finalTime = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
+  return out;
+}
+
+Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, double D) const {
+  // d(q, q', q'', tau) / d x[cols]: 4n x cols.
+  const int nc = static_cast<int>(p.cols.size());
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(4 * n_, nc);
+  G.topRows(n_) = p.P;
+  G.middleRows(n_, n_) = p.V / D;
+  G.middleRows(2 * n_, n_) = p.A / (D * D);
+  if (p.needsTau) {
+    G.bottomRows(n_) = v.dTauDq * p.P + v.dTauDqd * p.V / D + v.M * p.A / (D * D);
+    if (!p.forces.empty()) G.bottomRows(n_) += v.dTauDx;
+  }
+  return G;
+}
+
 void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data,
                                          Eigen::MatrixXd& H) const {
   // phi(z) = mu^T tau(q, q', q''). tau is linear in q'' and q'' does not meet q' in it, so only
   // the (q, q), (q, q'), (q', q') and (q, q'') blocks are nonzero; the last is d(mu^T M(q))/dq.
   const PointValues& v = values_[pi];
-  static const std::vector<MarkerForce> noForces;
   // w = (q, q') perturbed in place: entry i < n is q_i, else q'_{i-n}.
   Eigen::VectorXd wq = v.q, wqd = v.qd, tau(n_);
   auto entry = [&](int i) -> double& { return i < n_ ? wq[i] : wqd[i - n_]; };
   auto phi = [&] {
-    model_.inverseDynamics(data, wq, wqd, v.qdd, noForces, tau);
+    model_.inverseDynamics(data, wq, wqd, v.qdd, v.forces, tau);
     return mu.dot(tau);
   };
   H.setZero(3 * n_, 3 * n_);
@@ -561,10 +685,24 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
     v.tau.setZero(n_);
     return;
   }
-  static const std::vector<MarkerForce> noForces;
-  model_.inverseDynamics(data, v.q, v.qd, v.qdd, noForces, v.tau);
+  v.forces.resize(p.forces.size());
+  for (size_t f = 0; f < p.forces.size(); ++f) v.forces[f] = MarkerForce{p.forces[f].marker, p.forces[f].map * v.xs};
+  const std::vector<MarkerForce>& forces = v.forces;
+  model_.inverseDynamics(data, v.q, v.qd, v.qdd, forces, v.tau);
   if (!derivatives) return;
   model_.massMatrix(data, v.q, v.M);
+  if (!p.forces.empty()) {
+    // tau is linear in each force (tau = ... - J^T F): one unit step per axis is exact.
+    v.dTauDx.setZero(n_, static_cast<Eigen::Index>(p.cols.size()));
+    for (size_t f = 0; f < p.forces.size(); ++f)
+      for (int axis = 0; axis < 3; ++axis) {
+        if (p.forces[f].map.row(axis).isZero(0)) continue;
+        v.forces[f].force[axis] += 1;
+        model_.inverseDynamics(data, v.q, v.qd, v.qdd, forces, v.tauPlus);
+        v.forces[f].force[axis] -= 1;
+        v.dTauDx += (v.tauPlus - v.tau) * p.forces[f].map.row(axis);
+      }
+  }
   // d tau / d q and d tau / d q' by central differences of this point's inverse dynamics only.
   // `input` is v.q or v.qd; the perturbed copy stands in for it.
   auto differentiate = [&](const Eigen::VectorXd& input, bool isPosition, Eigen::MatrixXd& out) {
@@ -575,9 +713,9 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
     for (int i = 0; i < n_; ++i) {
       const double h = 6e-6 * std::max(1.0, std::abs(input[i]));
       v.perturbed[i] = input[i] + h;
-      model_.inverseDynamics(data, q, qd, v.qdd, noForces, v.tauPlus);
+      model_.inverseDynamics(data, q, qd, v.qdd, forces, v.tauPlus);
       v.perturbed[i] = input[i] - h;
-      model_.inverseDynamics(data, q, qd, v.qdd, noForces, v.tauMinus);
+      model_.inverseDynamics(data, q, qd, v.qdd, forces, v.tauMinus);
       v.perturbed[i] = input[i];
       out.col(i) = (v.tauPlus - v.tauMinus) / (2 * h);
     }
@@ -627,6 +765,14 @@ void SpacetimeProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& u
   if (times_.freeFinalTime) {
     lower[numTrajectoryVariables_] = times_.finalTimeLower;
     upper[numTrajectoryVariables_] = times_.finalTimeUpper;
+  }
+  Eigen::VectorXd l, u;
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m == 0) continue;
+    constraints_[ci]->ownVariableBounds(l, u);
+    lower.segment(ownFirst_[ci], m) = l;
+    upper.segment(ownFirst_[ci], m) = u;
   }
 }
 
@@ -702,20 +848,11 @@ void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::Vector
         const PointValues& v = values_[k];
         const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
         o->integrandGradient(state, g);
-        Eigen::RowVectorXd eq = g.q, eqd = g.qd, eqdd = g.qdd;
-        if (p.needsTau) {
-          eq += g.tau * v.dTauDq;
-          eqd += g.tau * v.dTauDqd;
-          eqdd += g.tau * v.M;
-        }
+        const Chained chained = chainRule(p, v, g, D);
         const double c = o->weight * D * p.weight;
-        const Eigen::RowVectorXd local = c * (eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D));
-        for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += local[j];
-        if (times_.freeFinalTime) {
-          gradient[numTrajectoryVariables_] +=
-              o->weight * p.weight * o->integrand(state) +
-              c * (eqd.dot(-v.qd / D) + eqdd.dot(-2 * v.qdd / D));
-        }
+        for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += c * chained.columns(0, j);
+        if (times_.freeFinalTime)
+          gradient[numTrajectoryVariables_] += o->weight * p.weight * o->integrand(state) + c * chained.finalTime[0];
       }
     }
     if (o->hasPairs()) {
@@ -731,16 +868,9 @@ void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::Vector
         for (int side = 0; side < 2; ++side) {
           const Point& p = points_[side == 0 ? pair.a : pair.b];
           const PointValues& v = side == 0 ? va : vb;
-          const PointJacobian& g = side == 0 ? ga : gb;
-          Eigen::RowVectorXd eq = g.q, eqd = g.qd, eqdd = g.qdd;
-          if (p.needsTau) {
-            eq += g.tau * v.dTauDq;
-            eqd += g.tau * v.dTauDqd;
-            eqdd += g.tau * v.M;
-          }
-          const Eigen::RowVectorXd local = o->weight * (eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D));
-          for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += local[j];
-          dT += o->weight * (eqd.dot(-v.qd / D) + eqdd.dot(-2 * v.qdd / D));
+          const Chained chained = chainRule(p, v, side == 0 ? ga : gb, D);
+          for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += o->weight * chained.columns(0, j);
+          if (times_.freeFinalTime) dT += o->weight * chained.finalTime[0];
         }
         if (times_.freeFinalTime) gradient[numTrajectoryVariables_] += dT;
       }
@@ -761,7 +891,7 @@ void SpacetimeProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& va
   }
   for (const JointBinding& b : jointBindings_)
     b.constraint->evaluateJoint(jointStates(b, D), values.segment(b.firstRow, b.rows));
-  values.segment(linearFirstRow_, linearA_.rows()) = linearA_ * x.head(numTrajectoryVariables_);
+  values.segment(linearFirstRow_, linearA_.rows()) = linearA_ * x;
 }
 
 void SpacetimeProblem::jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
@@ -797,17 +927,9 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     const PointValues& v = values_[b.point];
     const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
     b.constraint->jacobian(state, J);
-    Eigen::MatrixXd eq = J.q, eqd = J.qd, eqdd = J.qdd;
-    if (p.needsTau) {
-      eq += J.tau * v.dTauDq;
-      eqd += J.tau * v.dTauDqd;
-      eqdd += J.tau * v.M;
-    }
-    const Eigen::MatrixXd local = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
-    Eigen::VectorXd dT;
-    if (times_.freeFinalTime) dT = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
+    const Chained chained = chainRule(p, v, J, D);
     const int nc = static_cast<int>(p.cols.size());
-    for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? dT[r] : local(r, j);
+    for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
   }
   std::vector<PointJacobian> jacobians;
   for (const JointBinding& b : jointBindings_) {
@@ -818,16 +940,9 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     for (size_t kp = 0; kp < b.points.size(); ++kp) {
       const Point& p = points_[b.points[kp]];
       const PointValues& v = values_[b.points[kp]];
-      const PointJacobian& Jp = jacobians[kp];
-      Eigen::MatrixXd eq = Jp.q, eqd = Jp.qd, eqdd = Jp.qdd;
-      if (p.needsTau) {
-        eq += Jp.tau * v.dTauDq;
-        eqd += Jp.tau * v.dTauDqd;
-        eqdd += Jp.tau * v.M;
-      }
-      const Eigen::MatrixXd contribution = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
-      for (size_t j = 0; j < p.cols.size(); ++j) local.col(b.local[kp][j]) += contribution.col(j);
-      if (times_.freeFinalTime) local.col(nu) += eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
+      const Chained chained = chainRule(p, v, jacobians[kp], D);
+      for (size_t j = 0; j < p.cols.size(); ++j) local.col(b.local[kp][j]) += chained.columns.col(j);
+      if (times_.freeFinalTime) local.col(nu) += chained.finalTime;
     }
     for (const auto& [r, j] : b.pattern) values[k++] = local(r, j);
   }
@@ -853,12 +968,25 @@ std::string SpacetimeProblem::constraintName(int row) const {
     }
   }
   if (row >= linearFirstRow_ && row < numConstraints_)
-    return parameterization_.linearConstraintName(row - linearFirstRow_);
+  {
+    const int linearRow = row - linearFirstRow_;
+    for (size_t ci = constraints_.size(); ci-- > 0;)
+      if (constraints_[ci]->numOwnVariables() > 0 && linearRow >= ownLinearFirst_[ci])
+        return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "' linear row " +
+               std::to_string(linearRow - ownLinearFirst_[ci]);
+    return parameterization_.linearConstraintName(linearRow);
+  }
   return "constraint " + std::to_string(row);
 }
 
 std::string SpacetimeProblem::variableName(int i) const {
   if (i == numTrajectoryVariables_ && times_.freeFinalTime) return "final time";
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m > 0 && i >= ownFirst_[ci] && i < ownFirst_[ci] + m)
+      return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "': " +
+             constraints_[ci]->ownVariableName(i - ownFirst_[ci]);
+  }
   return parameterization_.variableName(i);
 }
 
@@ -901,6 +1029,9 @@ Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const {
   };
   Eigen::VectorXd x(numVariables_);
   x.head(numTrajectoryVariables_) = parameterization_.fit(q);
+  for (size_t ci = 0; ci < constraints_.size(); ++ci)
+    if (constraints_[ci]->numOwnVariables() > 0)
+      x.segment(ownFirst_[ci], constraints_[ci]->numOwnVariables()) = constraints_[ci]->ownInitialGuess();
   if (times_.freeFinalTime)
     x[numTrajectoryVariables_] = std::clamp(times_.finalTime, times_.finalTimeLower, times_.finalTimeUpper);
   return x;
@@ -933,8 +1064,31 @@ Eigen::VectorXd SpacetimeProblem::guessFromTrajectory(const Trajectory& trajecto
   return x;
 }
 
+std::vector<SpacetimeProblem::ContactForce> SpacetimeProblem::contactForcesAt(const Eigen::VectorXd& x,
+                                                                              double time) const {
+  std::vector<ContactForce> out;
+  std::vector<MarkerForceMap> maps;
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m == 0) continue;
+    maps.clear();
+    constraints_[ci]->markerForces(time, maps);
+    for (const MarkerForceMap& f : maps)
+      out.push_back({static_cast<int>(ci), f.marker, f.map * x.segment(ownFirst_[ci], m)});
+  }
+  return out;
+}
+
 Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
   const auto& coordinates = model_.coordinates();
+  const double D = duration(x);
+  const std::vector<double> times = parameterization_.outputTimes();
+  // Contact force columns: every (constraint, marker) that applies a force at some output time.
+  std::vector<std::pair<int, int>> contacts;
+  for (double s : times)
+    for (const ContactForce& f : contactForcesAt(x, pointTime(s, D)))
+      if (std::find(contacts.begin(), contacts.end(), std::make_pair(f.constraint, f.marker)) == contacts.end())
+        contacts.emplace_back(f.constraint, f.marker);
   std::vector<std::string> labels;
   for (const auto& c : coordinates) labels.push_back(c.path + "/value");
   for (const auto& c : coordinates) labels.push_back(c.path + "/speed");
@@ -942,19 +1096,25 @@ Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
   for (const auto& c : coordinates) labels.push_back(c.path + "/generalized_force");
   for (const auto& c : coordinates)
     if (c.actuated) labels.push_back("/forceset/" + c.actuator);
+  for (const auto& [ci, marker] : contacts)
+    for (const char* axis : {"x", "y", "z"})
+      labels.push_back(contactForceLabel(constraints_[ci]->name(), model_.markers()[marker].name, axis));
   Trajectory out(labels);
   out.name = "solution";
-  const double D = duration(x);
   const Eigen::VectorXd xt = x.head(numTrajectoryVariables_);
-  static const std::vector<MarkerForce> noForces;
   Eigen::VectorXd tau;
-  for (double s : parameterization_.outputTimes()) {
+  std::vector<MarkerForce> forces;
+  for (double s : times) {
+    const double t = pointTime(s, D);
     const KinematicMaps maps = parameterization_.mapsAt(s);
     const Eigen::VectorXd q = maps.position * xt;
     const Eigen::VectorXd qd = maps.velocity * xt / D;
     const Eigen::VectorXd qdd = maps.acceleration * xt / (D * D);
-    model_.inverseDynamics(*data_, q, qd, qdd, noForces, tau);
-    Eigen::VectorXd row(labels.size());
+    const std::vector<ContactForce> contactForces = contactForcesAt(x, t);
+    forces.clear();
+    for (const ContactForce& f : contactForces) forces.push_back(MarkerForce{f.marker, f.force});
+    model_.inverseDynamics(*data_, q, qd, qdd, forces, tau);
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(labels.size()));
     int j = 0;
     for (int i = 0; i < n_; ++i) row[j++] = q[i];
     for (int i = 0; i < n_; ++i) row[j++] = qd[i];
@@ -962,9 +1122,17 @@ Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
     for (int i = 0; i < n_; ++i) row[j++] = tau[i];
     for (int i = 0; i < n_; ++i)
       if (coordinates[i].actuated) row[j++] = tau[i] / coordinates[i].optimalForce;
-    out.appendRow(pointTime(s, D), row);
+    for (const ContactForce& f : contactForces) {
+      const auto at = std::find(contacts.begin(), contacts.end(), std::make_pair(f.constraint, f.marker));
+      row.segment(j + 3 * static_cast<int>(at - contacts.begin()), 3) += f.force;
+    }
+    out.appendRow(t, row);
   }
   return out;
+}
+
+std::string contactForceLabel(const std::string& constraint, const std::string& marker, const std::string& axis) {
+  return "/contactset/" + constraint + "/" + marker + "/force_" + axis;
 }
 
 }  // namespace spacetime

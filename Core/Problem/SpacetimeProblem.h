@@ -84,9 +84,18 @@ class SpacetimeProblem : public NonlinearProgram {
   /// The final time at x.
   double finalTime(const Eigen::VectorXd& x) const;
   /// The motion at the parameterization's output times: per coordinate `<path>/value`,
-  /// `/speed`, `/accel`, `/generalized_force`, and `/forceset/<actuator>` (the actuator's control,
-  /// tau / optimal_force).
+  /// `/speed`, `/accel`, `/generalized_force`, `/forceset/<actuator>` (the actuator's control,
+  /// tau / optimal_force), and the contact forces (contactForceLabel(), zero outside their phase).
   Trajectory solution(const Eigen::VectorXd& x);
+  /// A force a constraint applies at a marker (ground frame, N).
+  struct ContactForce {
+    int constraint;  ///< index into the constraints given to the constructor
+    int marker;
+    Eigen::Vector3d force;
+  };
+  /// The forces every constraint applies at markers at `time` seconds, at x.
+  std::vector<ContactForce> contactForcesAt(const Eigen::VectorXd& x, double time) const;
+
   /// Each objective's weighted value at x, by component name.
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
 
@@ -109,6 +118,16 @@ class SpacetimeProblem : public NonlinearProgram {
   double pointTime(double s, double duration) const;
   double duration(const Eigen::VectorXd& x) const;
   double toNormalized(const TimePoint& time, const Component& owner) const;
+  /// The columns of a term's rows at a point (rows x cols), and their derivative in tf.
+  struct Chained {
+    Eigen::MatrixXd columns;
+    Eigen::VectorXd finalTime;
+  };
+  Chained chainRule(const Point& p, const PointValues& v, const PointJacobian& J, double duration) const;
+  /// d(q, q', q'', tau) / d x[cols] at a point: 4n x cols.
+  Eigen::MatrixXd inputsByColumns(const Point& p, const PointValues& v, double duration) const;
+  void attachMarkerForces();
+  void assembleLinearConstraints();
   JointBinding bindJointly(Constraint* c, const std::vector<int>& pointIndices, const PointSparsity& sparsity,
                            int firstRow) const;
   std::vector<PointState> jointStates(const JointBinding& binding, double duration) const;
@@ -122,6 +141,8 @@ class SpacetimeProblem : public NonlinearProgram {
   TimeSettings times_;
   int n_ = 0;                 // coordinates
   int numTrajectoryVariables_ = 0;
+  std::vector<int> ownFirst_;        // per constraint: its first own variable
+  std::vector<int> ownLinearFirst_;  // per constraint: its first row among the linear rows
   int numVariables_ = 0;
   int numConstraints_ = 0;
   int numJacobianEntries_ = 0;
@@ -153,5 +174,9 @@ class SpacetimeProblem : public NonlinearProgram {
   std::unique_ptr<ModelData> data_;                       // for terms, on the calling thread
   std::vector<std::unique_ptr<ModelData>> threadData_;    // one per evaluation thread
 };
+
+/// The solution column of a contact force component: `/contactset/<constraint>/<marker>/force_<axis>`
+/// (axis x, y or z; ground frame, N).
+std::string contactForceLabel(const std::string& constraint, const std::string& marker, const std::string& axis);
 
 }  // namespace spacetime

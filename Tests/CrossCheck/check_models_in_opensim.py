@@ -78,6 +78,7 @@ CASES = [
     ("Models/block.osim", ["x"], block),
     ("Tests/Core/Model/data/conventions.osim",
      ["slide_x", "base_rz", "base_tx", "base_ty", "arm_q"], None),
+    ("Models/luxo.osim", ["base_rz", "base_tx", "base_ty", "q_lower", "q_upper", "q_head"], None),
 ]
 STATES_PER_MODEL = 3
 

@@ -64,6 +64,9 @@ Solved solve(std::unique_ptr<TrajectoryParameterization> parameterization, const
   auto tool = readSetup(setupPath(), builtins());
   parameterization->setName("mesh");
   tool->parameterization.set(std::move(parameterization));
+  // On 10^4 intervals the dual infeasibility stalls near 1e-8 (the floor of the per-point
+  // differences); the objective, which is what is measured, has converged long before.
+  dynamic_cast<IpoptSolver&>(tool->solver.get()).tolerance = 1e-7;
   if (!guess.empty()) tool->initial_guess.set(guess);
   const auto folder = folderFor(name);
   std::filesystem::remove_all(folder);
