@@ -1,5 +1,7 @@
 /// The built-in components, registered through the same entry point an outside plugin uses.
 #include "Core/Component/Plugin.h"
+#include "Plugins/Contact/ContactPhase.h"
+#include "Plugins/Contact/NonPenetration.h"
 #include "Plugins/Constraints/CoordinateBounds.h"
 #include "Plugins/Constraints/ForceMagnitudeLimit.h"
 #include "Plugins/Constraints/GeneralizedForceBounds.h"
@@ -27,6 +29,8 @@ SPACETIME_PLUGIN(registry) {
   registry.add<HermiteSimpsonCollocation>("q, dq/ds, d2q/ds2 at nodes and midpoints, Hermite-Simpson defects (fourth order).");
   registry.add<SmoothnessRegularizer>("Integral of the squared force rate or jerk of chosen coordinates (adjacent points).");
   registry.add<Effort>("Integral of weighted squared generalized forces of chosen coordinates.");
+  registry.add<ContactPhase>("Markers on the ground plane during an interval, with unknown unilateral contact forces inside the friction cone.");
+  registry.add<NonPenetration>("Markers stay above the ground plane outside given intervals.");
   registry.add<Periodicity>("Chosen coordinates end as they start (values and/or speeds, with optional offsets).");
   registry.add<PoseAtTime>("Values and/or speeds of chosen coordinates at a time.");
   registry.add<ForceMagnitudeLimit>("Magnitude of the generalized forces of chosen coordinates at most a limit.");

@@ -128,6 +128,8 @@ class Model {
   int markerIndex(const std::string& name) const;
   /// Gravity in ground (m/s^2).
   Eigen::Vector3d gravity() const;
+  /// The sum of every body's mass (kg).
+  double totalMass() const;
   /// Body names in the file's BodySet order (ground excluded); the index is bodyPose()'s `body`.
   std::vector<std::string> bodyNames() const;
   /// A fresh workspace for this model, its state at the coordinates' default values.

@@ -41,6 +41,8 @@ void Constraint::jacobian(const PointState& point, PointJacobian& jacobian) cons
 
 void Constraint::hessian(const PointState& point, const Eigen::VectorXd& multipliers,
                          Eigen::MatrixXd& hessian) const {
+  PointSparsity mask;
+  sparsity(static_cast<int>(point.q.size()), mask);
   hessianByDifferences(
       point,
       [this, &multipliers](const PointState& p, PointJacobian& g) {
@@ -51,7 +53,7 @@ void Constraint::hessian(const PointState& point, const Eigen::VectorXd& multipl
         g.qdd = multipliers.transpose() * J.qdd;
         g.tau = multipliers.transpose() * J.tau;
       },
-      hessian);
+      hessian, &mask);
 }
 
 void Constraint::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {

@@ -35,7 +35,7 @@ void centralDifferences(const PointState& point, int rows,
 
 void hessianByDifferences(const PointState& point,
                           const std::function<void(const PointState&, PointJacobian&)>& gradient,
-                          Eigen::MatrixXd& H) {
+                          Eigen::MatrixXd& H, const PointSparsity* mask) {
   const int n = static_cast<int>(point.q.size());
   H.setZero(4 * n, 4 * n);
   Eigen::VectorXd in[4] = {point.q, point.qd, point.qdd, point.tau};
@@ -47,8 +47,11 @@ void hessianByDifferences(const PointState& point,
     v << g.q.row(0).transpose(), g.qd.row(0).transpose(), g.qdd.row(0).transpose(), g.tau.row(0).transpose();
     return v;
   };
+  const PointSparsity::Mask* masks[4] = {mask ? &mask->q : nullptr, mask ? &mask->qd : nullptr,
+                                          mask ? &mask->qdd : nullptr, mask ? &mask->tau : nullptr};
   for (int b = 0; b < 4; ++b) {
     for (int i = 0; i < n; ++i) {
+      if (masks[b] && masks[b]->size() && !masks[b]->col(i).any()) continue;
       const double original = in[b][i];
       const double h = 6e-6 * std::max(1.0, std::abs(original));
       in[b][i] = original + h;

@@ -17,8 +17,10 @@ void centralDifferences(const PointState& point, int rows,
 
 /// Fills H (4n x 4n over the stacked inputs q, qd, qdd, tau) with central differences of a
 /// gradient given as a 1-row PointJacobian, symmetrized.
+/// Inputs no row depends on (per `mask`, when given) are not perturbed: their rows and columns
+/// of H are zero.
 void hessianByDifferences(const PointState& point,
                           const std::function<void(const PointState&, PointJacobian&)>& gradient,
-                          Eigen::MatrixXd& H);
+                          Eigen::MatrixXd& H, const PointSparsity* mask = nullptr);
 
 }  // namespace spacetime

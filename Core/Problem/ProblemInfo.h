@@ -1,6 +1,7 @@
 #pragma once
 /// @file What a component learns about the problem it is part of when it is initialized.
 #include <string>
+#include <vector>
 
 namespace spacetime {
 
@@ -12,6 +13,8 @@ struct ProblemInfo {
   double initialTime;   ///< seconds
   double finalTime;     ///< seconds (the guess, when the final time is free)
   bool freeFinalTime;   ///< true when final_time_bounds frees it
+  /// The parameterization's evaluation times in seconds, sorted (at the guess final time).
+  std::vector<double> evaluationTimes = {};
 };
 
 /// A time named in a setup: "start", "end", or a number of seconds.

@@ -118,7 +118,10 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   numTrajectoryVariables_ = parameterization_.numVariables();
   numVariables_ = numTrajectoryVariables_ + (times_.freeFinalTime ? 1 : 0);
 
-  const ProblemInfo info{model_, times_.initialTime, times_.finalTime, times_.freeFinalTime};
+  ProblemInfo info{model_, times_.initialTime, times_.finalTime, times_.freeFinalTime};
+  for (double s : parameterization_.evaluationTimes())
+    info.evaluationTimes.push_back(times_.initialTime + s * (times_.finalTime - times_.initialTime));
+  std::sort(info.evaluationTimes.begin(), info.evaluationTimes.end());
   for (Objective* o : objectives_) o->initialize(info);
   for (Constraint* c : constraints_) c->initialize(info);
   // Constraints' own variables (contact forces) follow the trajectory's and tf.
@@ -375,6 +378,13 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       Eigen::MatrixXd Z(3 * n_, p.cols.size());
       Z << p.P, p.V / D, p.A / (D * D);
       Hx[curved[i]] += Z.transpose() * curvature * Z;
+      if (!p.forces.empty()) {
+        // Contact forces: d^2(mu^T tau) / dq dy, tau = ... - J(q)^T F(y).
+        Eigen::MatrixXd cross;
+        forceCurvature(curved[i], mu[curved[i]], data, cross);
+        const Eigen::MatrixXd half = p.P.transpose() * cross;
+        Hx[curved[i]] += half + half.transpose();
+      }
     });
   }
   for (size_t pi = 0; pi < points_.size(); ++pi) {
@@ -535,6 +545,39 @@ Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointVal
     if (!p.forces.empty()) G.bottomRows(n_) += v.dTauDx;
   }
   return G;
+}
+
+void SpacetimeProblem::forceCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& C) const {
+  // Row i: d/dq_i of mu^T d tau / d x[cols] (its force columns), by central differences; each
+  // d tau / d F is exact by one unit step per axis (tau is linear in F).
+  const Point& p = points_[pi];
+  const PointValues& v = values_[pi];
+  const int nc = static_cast<int>(p.cols.size());
+  C.setZero(n_, nc);
+  std::vector<MarkerForce> forces = v.forces;
+  Eigen::VectorXd q = v.q, base(n_), stepped(n_);
+  auto muTauByForces = [&](Eigen::RowVectorXd& out) {
+    out.setZero(nc);
+    model_.inverseDynamics(data, q, v.qd, v.qdd, forces, base);
+    for (size_t f = 0; f < p.forces.size(); ++f)
+      for (int axis = 0; axis < 3; ++axis) {
+        if (p.forces[f].map.row(axis).isZero(0)) continue;
+        forces[f].force[axis] += 1;
+        model_.inverseDynamics(data, q, v.qd, v.qdd, forces, stepped);
+        forces[f].force[axis] -= 1;
+        out += mu.dot(stepped - base) * p.forces[f].map.row(axis);
+      }
+  };
+  Eigen::RowVectorXd plus, minus;
+  for (int i = 0; i < n_; ++i) {
+    const double h = 6e-6 * std::max(1.0, std::abs(v.q[i]));
+    q[i] = v.q[i] + h;
+    muTauByForces(plus);
+    q[i] = v.q[i] - h;
+    muTauByForces(minus);
+    q[i] = v.q[i];
+    C.row(i) = (plus - minus) / (2 * h);
+  }
 }
 
 void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data,
@@ -997,6 +1040,60 @@ void SpacetimeProblem::setInitialGuess(const Eigen::VectorXd& x) {
   initialGuess_ = x;
 }
 
+double SpacetimeProblem::Flight::progress(double t) const {
+  // Time as seen by a body that moves only in flight: total flight before t, scaled to the span.
+  double before = 0, total = 0;
+  for (const auto& [a, b] : gaps) {
+    total += b - a;
+    before += std::clamp(t, a, b) - a;
+  }
+  return start + (end - start) * before / total;
+}
+
+SpacetimeProblem::Flight SpacetimeProblem::findFlight() const {
+  Flight flight;
+  flight.start = times_.initialTime;
+  flight.end = times_.finalTime;
+  const double D = times_.finalTime - times_.initialTime;
+  // Contact at the evaluation points, in time order.
+  std::vector<std::pair<double, bool>> contact;
+  int marker = -1;
+  std::vector<MarkerForceMap> maps;
+  for (int k = 0; k < numEvaluationPoints_; ++k) {
+    const double t = pointTime(points_[k].s, D);
+    bool any = false;
+    for (const Constraint* c : constraints_) {
+      if (c->numOwnVariables() == 0) continue;
+      maps.clear();
+      c->markerForces(t, maps);
+      if (!maps.empty()) {
+        any = true;
+        marker = maps.front().marker;
+      }
+    }
+    contact.emplace_back(t, any);
+  }
+  if (marker < 0) return flight;
+  std::sort(contact.begin(), contact.end());
+  // Flight: a run of points without contact that has contact on both sides.
+  for (size_t k = 1; k < contact.size(); ++k) {
+    if (!(contact[k - 1].second && !contact[k].second)) continue;
+    size_t j = k;
+    while (j < contact.size() && !contact[j].second) ++j;
+    if (j < contact.size()) flight.gaps.emplace_back(contact[k - 1].first, contact[j].first);
+  }
+  if (flight.gaps.empty()) return flight;
+  // The vertical coordinate: unactuated, moving a contact marker straight up at unit rate.
+  const Eigen::Vector3d up = -model_.gravity().normalized();
+  Eigen::MatrixXd J;
+  Eigen::VectorXd q0(n_);
+  for (int i = 0; i < n_; ++i) q0[i] = model_.coordinates()[i].defaultValue;
+  model_.markerJacobian(*data_, q0, marker, J);
+  for (int i = 0; i < n_; ++i)
+    if (!model_.coordinates()[i].actuated && (J.col(i) - up).norm() < 1e-9) flight.vertical = i;
+  return flight;
+}
+
 Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const {
   // Per coordinate, the (time, value) pairs that pose constraints give, sorted by time.
   std::vector<std::map<double, double>> knots(n_);
@@ -1027,8 +1124,24 @@ Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const {
     }
     return out;
   };
+  // With contact: unactuated coordinates (a floating base) move only in flight, the vertical one
+  // on a free-fall arc, and stand still while their markers are held on the ground.
+  const Flight flight = findFlight();
+  auto guess = [&](double s) {
+    if (flight.gaps.empty()) return q(s);
+    const double D = times_.finalTime - times_.initialTime;
+    const double t = pointTime(s, D);
+    Eigen::VectorXd out = q(s);
+    const Eigen::VectorXd floating = q((flight.progress(t) - times_.initialTime) / D);
+    for (int i = 0; i < n_; ++i)
+      if (!coordinates[i].actuated) out[i] = floating[i];
+    if (flight.vertical >= 0)
+      for (const auto& [a, b] : flight.gaps)
+        if (t > a && t < b) out[flight.vertical] += 0.5 * model_.gravity().norm() * (t - a) * (b - t);
+    return out;
+  };
   Eigen::VectorXd x(numVariables_);
-  x.head(numTrajectoryVariables_) = parameterization_.fit(q);
+  x.head(numTrajectoryVariables_) = parameterization_.fit(guess);
   for (size_t ci = 0; ci < constraints_.size(); ++ci)
     if (constraints_[ci]->numOwnVariables() > 0)
       x.segment(ownFirst_[ci], constraints_[ci]->numOwnVariables()) = constraints_[ci]->ownInitialGuess();
@@ -1133,6 +1246,20 @@ Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
 
 std::string contactForceLabel(const std::string& constraint, const std::string& marker, const std::string& axis) {
   return "/contactset/" + constraint + "/" + marker + "/force_" + axis;
+}
+
+void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                                Eigen::VectorXd& qdd, Eigen::VectorXd& tau, std::vector<MarkerForce>& forces) {
+  const double D = duration(x);
+  const double s = std::clamp((t - times_.initialTime) / D, 0.0, 1.0);
+  const Eigen::VectorXd xt = x.head(numTrajectoryVariables_);
+  const KinematicMaps maps = parameterization_.mapsAt(s);
+  q = maps.position * xt;
+  qd = maps.velocity * xt / D;
+  qdd = maps.acceleration * xt / (D * D);
+  forces.clear();
+  for (const ContactForce& f : contactForcesAt(x, pointTime(s, D))) forces.push_back(MarkerForce{f.marker, f.force});
+  model_.inverseDynamics(*data_, q, qd, qdd, forces, tau);
 }
 
 }  // namespace spacetime

@@ -75,7 +75,11 @@ class SpacetimeProblem : public NonlinearProgram {
   /// Replaces the initial guess.
   void setInitialGuess(const Eigen::VectorXd& x);
   /// The guess the tool makes by itself: each coordinate interpolated linearly in time between
-  /// the values pose constraints give it (its default value where none do), then fitted.
+  /// the values pose constraints give it (its default value where none do), then fitted. With
+  /// contact phases, unactuated coordinates (a floating base) change only during flight (the
+  /// times no constraint applies a marker force between two that do), and the one that moves a
+  /// contact marker straight up follows a free-fall arc there; contact forces start at the
+  /// model's weight shared by the markers.
   Eigen::VectorXd generateInitialGuess() const;
   /// A guess fitted to a trajectory with columns `<coordinate path>/value` (missing ones keep
   /// the generated guess). Throws Error when no column matches.
@@ -87,6 +91,12 @@ class SpacetimeProblem : public NonlinearProgram {
   /// `/speed`, `/accel`, `/generalized_force`, `/forceset/<actuator>` (the actuator's control,
   /// tau / optimal_force), and the contact forces (contactForceLabel(), zero outside their phase).
   Trajectory solution(const Eigen::VectorXd& x);
+  /// The motion at any time t in [t0, tf(x)] (clamped): q, q', q'' from the parameterization's
+  /// maps at s = (t - t0) / (tf - t0), the constraints' marker forces (contactForcesAt) and tau by
+  /// inverse dynamics with them, computed exactly as solution() computes its rows (the
+  /// ForwardDynamicsVerifier replays it between the output times; keep the two in step).
+  void motionAt(const Eigen::VectorXd& x, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd,
+                Eigen::VectorXd& tau, std::vector<MarkerForce>& forces);
   /// A force a constraint applies at a marker (ground frame, N).
   struct ContactForce {
     int constraint;  ///< index into the constraints given to the constructor
@@ -127,6 +137,14 @@ class SpacetimeProblem : public NonlinearProgram {
   /// d(q, q', q'', tau) / d x[cols] at a point: 4n x cols.
   Eigen::MatrixXd inputsByColumns(const Point& p, const PointValues& v, double duration) const;
   void attachMarkerForces();
+  /// Flight intervals (between contact phases) and the vertical floating coordinate, for the guess.
+  struct Flight {
+    std::vector<std::pair<double, double>> gaps;
+    int vertical = -1;
+    double start = 0, end = 1;
+    double progress(double t) const;
+  };
+  Flight findFlight() const;
   void assembleLinearConstraints();
   JointBinding bindJointly(Constraint* c, const std::vector<int>& pointIndices, const PointSparsity& sparsity,
                            int firstRow) const;
@@ -162,6 +180,8 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<int> finalTimeHessianIndex_;  // entry (tf, j) for j = 0..tf
   /// d^2 (mu^T tau) / dz^2 at point p, z = (q, q', q''), by second differences: 3n x 3n.
   void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H) const;
+  /// d^2 (mu^T tau) / dq d x[cols] through the contact forces at point p: n x cols.
+  void forceCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& C) const;
   /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,
   /// each thread with its own ModelData. Rethrows the first failure.
   void forEachPoint(int count, const std::function<void(int, ModelData&)>& work);

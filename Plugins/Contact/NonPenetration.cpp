@@ -1,0 +1,49 @@
+#include "Plugins/Contact/NonPenetration.h"
+
+#include <limits>
+
+#include "Core/Model/Model.h"
+#include "Plugins/Contact/MarkerNames.h"
+
+namespace spacetime {
+
+namespace {
+constexpr double kTimeTolerance = 1e-9;  // points on an interval's ends belong to it
+}  // namespace
+
+void NonPenetration::initialize(const ProblemInfo& info) {
+  markerIndices_ = resolveMarkers(info.model, markers);
+  if (except_intervals.get().size() % 2 != 0)
+    throw except_intervals.error("expected pairs of numbers (start end), got " +
+                                 std::to_string(except_intervals.get().size()) + " numbers");
+}
+
+bool NonPenetration::appliesAt(double time) const {
+  const auto& e = except_intervals.get();
+  for (size_t k = 0; k + 1 < e.size(); k += 2)
+    if (time >= e[k] - kTimeTolerance && time <= e[k + 1] + kTimeTolerance) return false;
+  return true;
+}
+
+void NonPenetration::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower = Eigen::VectorXd::Zero(numRows());
+  upper = Eigen::VectorXd::Constant(numRows(), std::numeric_limits<double>::infinity());
+}
+
+void NonPenetration::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  for (size_t m = 0; m < markerIndices_.size(); ++m)
+    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markerIndices_[m]).y();
+}
+
+void NonPenetration::jacobian(const PointState& point, PointJacobian& J) const {
+  J.resize(numRows(), static_cast<int>(point.q.size()));
+  Eigen::MatrixXd markerJ;
+  for (size_t m = 0; m < markerIndices_.size(); ++m) {
+    point.model.markerJacobian(point.data, point.q, markerIndices_[m], markerJ);
+    J.q.row(static_cast<int>(m)) = markerJ.row(1);
+  }
+}
+
+void NonPenetration::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, false, false, false); }
+
+}  // namespace spacetime

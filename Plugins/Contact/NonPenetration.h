@@ -1,0 +1,29 @@
+#pragma once
+#include "Core/Problem/Constraint.h"
+
+namespace spacetime {
+
+/// Chosen markers stay on or above the ground plane (y >= 0) at every evaluation point outside
+/// the given contact phases (during them the phase itself holds the marker on the ground).
+class NonPenetration : public Constraint {
+ public:
+  std::string typeName() const override { return "NonPenetration"; }
+  Property<std::vector<std::string>> markers{this, "markers", {}, "Markers kept above the ground.", Required::Yes};
+  Property<std::vector<double>> except_intervals{
+      this, "except_intervals", {}, "Start and end times (s) of intervals to leave out, 2 numbers each."};
+
+  void initialize(const ProblemInfo& info) override;
+  bool isPath() const override { return true; }
+  bool appliesAt(double time) const override;
+  int numRows() const override { return static_cast<int>(markers.get().size()); }
+  void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+  void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
+  void jacobian(const PointState& point, PointJacobian& jacobian) const override;
+  void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
+  std::string rowName(int row) const override { return markers.get().at(row) + " height"; }
+
+ private:
+  std::vector<int> markerIndices_;
+};
+
+}  // namespace spacetime
