@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt), builds, then
 #   ./setup.sh run    runs the flagship setup and prints where its results went
-#   ./setup.sh test   runs the whole test suite (ctest)
+#   ./setup.sh test   runs the whole test suite (ctest), first creating the Python venv of the
+#                     OpenSim/Pinocchio cross-checks (Tests/CrossCheck/setup_venv.sh, pip from PyPI;
+#                     SPACETIME_NO_CROSSCHECK=1 leaves it out, and with it the crosscheck ctests)
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake ninja-build g++ pkg-config
   libsimbody-dev coinor-libipopt-dev libsundials-dev liburdfdom-dev libeigen3-dev libtinyxml2-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
-  pybind11-dev python3-dev)
+  pybind11-dev python3-dev python3-venv)
 FLAGSHIP=Setups/particle_A.xml
 BUILD_DIR=${SPACETIME_BUILD_DIR:-build}
 
@@ -25,6 +27,15 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# Before configuring: CMake registers the crosscheck ctests only where the venv exists.
+crosscheck_venv() {
+  if [ "${SPACETIME_NO_CROSSCHECK:-0}" = 1 ]; then
+    echo "setup: cross-check venv not created (SPACETIME_NO_CROSSCHECK=1)"
+    return 0
+  fi
+  Tests/CrossCheck/setup_venv.sh "$BUILD_DIR/crosscheck-venv"
+}
+
 build() {
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release > "$BUILD_DIR.configure.log" 2>&1 \
     || { cat "$BUILD_DIR.configure.log"; exit 1; }
@@ -39,6 +50,7 @@ case "${1:-}" in
     ;;
   test)
     install_missing
+    crosscheck_venv
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)"
     ;;

@@ -14,7 +14,7 @@ target_compile_definitions(spacetime PRIVATE
 # SUNDIALS static first, then Simbody; hide its symbols from Simbody's bundled CPodes (stack.md).
 target_link_libraries(spacetime
   PUBLIC Eigen3::Eigen ${Simbody_LIBRARIES} spdlog::spdlog
-  PRIVATE SUNDIALS::cvodes_static tinyxml2::tinyxml2 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE SUNDIALS::cvodes_static tinyxml2::tinyxml2 urdfdom::urdfdom_model nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 target_link_options(spacetime PRIVATE "LINKER:--exclude-libs,ALL")
 find_package(Threads REQUIRED)
 set_target_properties(spacetime PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

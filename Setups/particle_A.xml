@@ -30,4 +30,15 @@
     <solver>
         <IpoptSolver name="ipopt"/>
     </solver>
+    <!-- The forward-dynamics check, with this setup's documented tolerance. PiecewiseLinear's
+         "at rest at t = 0" (q_1 = q_0, the seed's) makes the velocity zero at t = h/2, not at
+         t = 0: the replay, starting from rest at t = 0 with the solution's forces, gains a_1 h/2
+         of speed on the nodes and drifts, max |q error| 0.108 m on 20 intervals (0.058, 0.030
+         and 0.015 m on 40, 80 and 160: first order). The tolerance allows that drift,
+         not a wrong force. -->
+    <verifier>
+        <ForwardDynamicsVerifier name="replay">
+            <max_coordinate_error>0.15</max_coordinate_error>
+        </ForwardDynamicsVerifier>
+    </verifier>
 </SpacetimeTool>

@@ -21,10 +21,10 @@ add_dependencies(spacetime_tests spacetime-tool spacetime_plugins spacetime_exam
 gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(Malformed)
+add_subdirectory(Verification)
 add_subdirectory(Install)
 
-# Optional cross-checks against OpenSim (Tests/CrossCheck/*.py run these; not part of ctest).
-add_executable(spacetime_sto_crosscheck CrossCheck/StoCrossCheck.cpp)
-target_link_libraries(spacetime_sto_crosscheck PRIVATE spacetime GTest::gtest_main)
-target_include_directories(spacetime_sto_crosscheck PRIVATE ${PROJECT_SOURCE_DIR})
+# Cross-checks against OpenSim and Pinocchio (ctests labelled crosscheck, registered only where
+# their Python venv exists; see Tests/CrossCheck/CMakeLists.txt).
+add_subdirectory(CrossCheck)
 add_subdirectory(Benchmarks)

@@ -15,6 +15,7 @@
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
 #include "Core/Model/TreeDynamics.h"
+#include "Core/Model/UrdfReader.h"
 
 namespace spacetime {
 
@@ -79,6 +80,8 @@ void checkMassProperties(const BodyDescription& b, const std::string& file) {
   };
   if (!std::isfinite(b.mass) || b.mass < 0) fail("mass must be finite and not negative");
   if (!b.massCenter.allFinite() || !b.inertia.allFinite()) fail("mass_center and inertia must be finite");
+  if (b.mass == 0 && !b.inertia.isZero(0))
+    fail("mass is zero but the inertia is not (a massless body has no rotational inertia)");
   const auto& I = b.inertia;
   Eigen::Matrix3d m;
   m << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
@@ -94,14 +97,18 @@ void checkMassProperties(const BodyDescription& b, const std::string& file) {
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::~Model() = default;
 
-std::unique_ptr<Model> Model::load(const std::string& path) {
+ModelDescription readModelDescription(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".osim")
-    throw InputError(path, 0, "",
-                     "unsupported model file kind '" + extension + "' (supported: .osim)");
-  const ModelDescription description = readOsim(path);
+  if (extension == ".osim") return readOsim(path);
+  if (extension == ".urdf") return readUrdf(path);
+  throw InputError(path, 0, "",
+                   "unsupported model file kind '" + extension + "' (supported: .osim, .urdf)");
+}
+
+std::unique_ptr<Model> Model::load(const std::string& path) {
+  const ModelDescription description = readModelDescription(path);
   auto model = build(description);
   if (!description.skipped.empty())
     spdlog::info("model '{}' ({}): skipped {}", description.name, path,

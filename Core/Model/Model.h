@@ -98,8 +98,8 @@ class ModelData {
 /// or body index is out of range, or if `data` was created by another Model.
 class Model {
  public:
-  /// Loads a model file, chosen by extension: ".osim" (OpenSim 4). Other kinds throw
-  /// InputError "unsupported model file kind". Throws Error if the file does not exist, and
+  /// Loads a model file, chosen by extension: ".osim" (OpenSim 4, OsimReader.h) or ".urdf"
+  /// (UrdfReader.h). Other kinds throw InputError "unsupported model file kind". Throws Error if the file does not exist, and
   /// InputError (file, line, element) for anything in it spacetime cannot read or build.
   /// Logs one spdlog info line listing the visual-only elements it skipped.
   static std::unique_ptr<Model> load(const std::string& path);

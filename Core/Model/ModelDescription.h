@@ -1,6 +1,6 @@
 #pragma once
 /// @file A format-neutral description of a model: what a model file says, with its file
-/// locations, before any Simbody object exists. OsimReader (and later a URDF reader) fills it;
+/// locations, before any Simbody object exists. OsimReader and UrdfReader fill it;
 /// Model builds the Simbody system from it and reports structural errors (loops, orphan
 /// bodies, ...) at the file line the description carries.
 #include <string>
@@ -85,5 +85,10 @@ struct ModelDescription {
   /// the one info line per model. Empty when nothing was skipped.
   std::vector<std::string> skipped;
 };
+
+/// Reads a model file into a description, chosen by extension (case-insensitive): ".osim"
+/// (readOsim) or ".urdf" (readUrdf). Other kinds throw InputError "unsupported model file kind".
+/// Model::load is readModelDescription + Model::build.
+ModelDescription readModelDescription(const std::string& path);
 
 }  // namespace spacetime

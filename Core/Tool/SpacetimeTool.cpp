@@ -34,6 +34,23 @@ void SpacetimeTool::validate() const {
   if (final_time_bounds.get().size() == 2 &&
       !(final_time_bounds.get()[0] > time_range.get()[0] && final_time_bounds.get()[1] >= final_time_bounds.get()[0]))
     throw final_time_bounds.error("expected initial time < lower <= upper");
+  if (verifier.has()) {
+    const double t0 = time_range.get()[0];
+    const double tf = final_time_bounds.get().size() == 2 ? final_time_bounds.get()[1] : time_range.get()[1];
+    for (double t : verifier->restart_times.get())
+      if (!(t > t0 && t < tf))
+        throw verifier->restart_times.error("restart time " + formatDouble(t) + " s is outside the motion's time range (" +
+                                            formatDouble(t0) + ", " + formatDouble(tf) + ") s");
+    const double step = verifier->output_step;
+    if (step > 0 && (tf - t0) / step > 2e6)
+      throw verifier->output_step.error("the output step " + formatDouble(step) + " s makes more than 2e6 grid points over " +
+                                        formatDouble(tf - t0) + " s; expected at least " + formatDouble((tf - t0) / 2e6));
+  }
+}
+
+const ForwardDynamicsVerifier& SpacetimeTool::activeVerifier() const {
+  static const ForwardDynamicsVerifier defaults;
+  return verifier.has() ? verifier.get() : defaults;
 }
 
 std::string SpacetimeTool::resolvedResultsDirectory() const {
@@ -45,6 +62,45 @@ std::string SpacetimeTool::resolvedResultsDirectory() const {
 }
 
 namespace {
+
+/// Loads the setup's model; errors about the file as a whole are located at <model_file>.
+std::unique_ptr<Model> loadModelOf(const PathProperty& model_file) {
+  try {
+    return Model::load(model_file.resolved());
+  } catch (const InputError& e) {
+    // An error at a line of the model is the model's; one about the file as a whole (its kind,
+    // an empty file) is located at the <model_file> that names it.
+    if (e.line() > 0) throw;
+    throw model_file.error(e.file() + ": " + e.message());
+  } catch (const Error& e) {
+    throw model_file.error(e.what());
+  }
+}
+
+/// The contact phases' start and end times: the 2-number `time_interval` of the constraints that
+/// have one (ContactPhase's), found by property so that Core names no plugin. The replay never
+/// steps across one (the contact forces jump there) and restarts there when asked to.
+std::vector<double> contactPhaseBoundaries(const ComponentListProperty<Constraint>& constraints) {
+  std::vector<double> out;
+  for (const auto& c : constraints.items()) {
+    const auto* p = dynamic_cast<const Property<std::vector<double>>*>(c->findProperty("time_interval"));
+    if (p && p->get().size() == 2) out.insert(out.end(), p->get().begin(), p->get().end());
+  }
+  return out;
+}
+
+/// The solution as the parameterization represents it, exact at any time.
+SolutionMotion parameterizedMotion(SpacetimeProblem& problem, const Eigen::VectorXd& x, const Trajectory& solution) {
+  SolutionMotion motion;
+  motion.initialTime = solution.times().front();
+  motion.finalTime = solution.times().back();
+  motion.breakpoints = solution.times();  // the output times: nodes (and midpoints, knots)
+  motion.source = "parameterization";
+  motion.evaluate = [&problem, &x](double t, MotionSample& out) {
+    problem.motionAt(x, t, out.q, out.qd, out.qdd, out.tau, out.markerForces);
+  };
+  return motion;
+}
 
 std::string historyCsv(const std::vector<IterationRecord>& history) {
   std::ostringstream out;
@@ -60,17 +116,7 @@ std::string historyCsv(const std::vector<IterationRecord>& history) {
 
 SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   const std::string modelPath = model_file.resolved();
-  std::unique_ptr<Model> model;
-  try {
-    model = Model::load(modelPath);
-  } catch (const InputError& e) {
-    // An error at a line of the model is the model's; one about the file as a whole (its kind,
-    // an empty file) is located at the <model_file> that names it.
-    if (e.line() > 0) throw;
-    throw model_file.error(e.file() + ": " + e.message());
-  } catch (const Error& e) {
-    throw model_file.error(e.what());
-  }
+  std::unique_ptr<Model> model = loadModelOf(model_file);
 
   SpacetimeProblem::TimeSettings times;
   times.initialTime = time_range.get()[0];
@@ -116,6 +162,14 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   const auto dir = std::filesystem::path(result.resultsDirectory);
   writeSto(result.solution, (dir / "solution.sto").string());
   writeFileAtomically((dir / "history.csv").string(), historyCsv(result.solver.history));
+  // The forward-dynamics replay of the solution, with the parameterization's exact forces.
+  const ForwardDynamicsVerifier& check = activeVerifier();
+  if (check.enabled) {
+    result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
+                                       contactPhaseBoundaries(constraints));
+    result.verified = true;
+    writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
+  }
 
   nlohmann::ordered_json summary;
   summary["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
@@ -134,8 +188,66 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   summary["final_time"] = result.finalTime;
   summary["model"] = modelPath;
   summary["files"] = {{"solution", "solution.sto"}, {"history", "history.csv"}};
+  if (result.verified) summary["files"]["verification"] = "verification.sto";
+  summary["verification"] = result.verified ? nlohmann::ordered_json::parse(verificationJson(result.verification))
+                                            : nlohmann::ordered_json{{"enabled", false}};
   writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   return result;
+}
+
+VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile, const std::string& outputDirectory) {
+  std::unique_ptr<Model> model = loadModelOf(model_file);
+  const std::string path = solutionFile.empty()
+                               ? (std::filesystem::path(resolvedResultsDirectory()) / "solution.sto").string()
+                               : std::filesystem::absolute(solutionFile).string();
+  if (!std::filesystem::is_regular_file(path))
+    throw Error("the solution file '" + path + "' does not exist" +
+                (solutionFile.empty() ? " (run the setup first, or give --solution FILE)" : ""));
+  const Trajectory trajectory = readSto(path, [&](const std::string& label) {
+    for (const auto& c : model->coordinates())
+      if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
+    return false;
+  });
+  SolutionMotion motion;
+  try {
+    motion = interpolateSolution(trajectory, *model);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw Error(path + ": error: " + e.what());
+  }
+  VerificationReport report = activeVerifier().verify(*model, motion, contactPhaseBoundaries(constraints));
+
+  // The file's time range must be the setup's (a shifted time column fails here even when the
+  // shift is a pure translation, which the time-invariant physics cannot see).
+  const double t0 = time_range.get()[0], tf = time_range.get()[1];
+  const double first = trajectory.times().front(), last = trajectory.times().back();
+  const double eps = 1e-9 * std::max({1.0, std::abs(t0), std::abs(tf)});
+  if (std::abs(first - t0) > eps)
+    report.problems.push_back("the solution's time column starts at t = " + formatDouble(first) +
+                              " s, not at the setup's initial time " + formatDouble(t0) + " s");
+  if (final_time_bounds.get().size() == 2) {
+    if (last < final_time_bounds.get()[0] - eps || last > final_time_bounds.get()[1] + eps)
+      report.problems.push_back("the solution's time column ends at t = " + formatDouble(last) +
+                                " s, outside the setup's final_time_bounds [" + formatDouble(final_time_bounds.get()[0]) +
+                                ", " + formatDouble(final_time_bounds.get()[1]) + "] s");
+  } else if (std::abs(last - tf) > eps) {
+    report.problems.push_back("the solution's time column ends at t = " + formatDouble(last) +
+                              " s, not at the setup's final time " + formatDouble(tf) + " s");
+  }
+  if (!report.problems.empty()) report.passed = false;
+
+  const std::filesystem::path dir =
+      outputDirectory.empty() ? std::filesystem::path(path).parent_path() : std::filesystem::path(outputDirectory);
+  std::filesystem::create_directories(dir);
+  writeSto(verificationTrajectory(report), (dir / "verification.sto").string());
+  nlohmann::ordered_json out;
+  out["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
+  out["solution"] = path;
+  out["model"] = model_file.resolved();
+  out["verification"] = nlohmann::ordered_json::parse(verificationJson(report));
+  writeFileAtomically((dir / "verification.json").string(), out.dump(2) + "\n");
+  return report;
 }
 
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry) {
@@ -165,6 +277,8 @@ std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& regi
 
 void registerCoreComponents(Registry& registry) {
   registry.add<SpacetimeTool>("A spacetime study: model, time range, parameterization, objectives, constraints, solver.");
+  registry.add<ForwardDynamicsVerifier>(
+      "Replays a solution's forces by forward dynamics (SUNDIALS CVODES) and compares the motion.");
 }
 
 }  // namespace spacetime

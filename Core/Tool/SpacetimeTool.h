@@ -11,14 +11,16 @@
 #include "Core/Problem/Solver.h"
 #include "Core/Problem/TrajectoryParameterization.h"
 #include "Core/Trajectory/Trajectory.h"
+#include "Core/Verification/ForwardDynamicsVerifier.h"
 
 namespace spacetime {
 
 class Registry;
 
 /// A spacetime study: a model, a time range, a trajectory parameterization, objectives,
-/// constraints and a solver. run() builds the SpacetimeProblem, solves it and writes into
-/// results_directory: `solution.sto`, `summary.json` and `history.csv`.
+/// constraints and a solver. run() builds the SpacetimeProblem, solves it, verifies the solution
+/// by forward dynamics (`verifier`) and writes into results_directory: `solution.sto`,
+/// `summary.json`, `history.csv` and `verification.sto`.
 class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
  public:
   static constexpr const char* kKind = "Tool";
@@ -47,6 +49,10 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
   Property<int> num_threads{this, "num_threads", 1,
                             "Threads evaluating the points (0: one per core); results do not depend on it."};
+  ComponentProperty<ForwardDynamicsVerifier> verifier{
+      this, "verifier",
+      "The forward-dynamics check run after each solve (absent: a default ForwardDynamicsVerifier, enabled).",
+      Required::No};
 
   void validate() const override;
 
@@ -59,6 +65,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     int numConstraints = 0;
     double finalTime = 0;
     Trajectory solution;
+    bool verified = false;  ///< the verifier ran (it is enabled)
+    VerificationReport verification;
   };
   /// Loads the model, solves, writes the results (each file atomically). `resultsDirectory`
   /// overrides the property when not empty. Throws Error/InputError on bad input; a failed
@@ -66,13 +74,23 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   Result run(const std::string& resultsDirectory = "");
   /// The folder results go to.
   std::string resolvedResultsDirectory() const;
+  /// `spacetime-tool verify`: checks a solution file already written, without solving: loads the
+  /// model, interpolates the file's samples (interpolateSolution) and runs the verifier (even when
+  /// it is not enabled), and checks the file's time range against time_range / final_time_bounds
+  /// (a mismatch is a failure, in VerificationReport::problems). `solutionFile` empty: the results
+  /// directory's solution.sto. Writes verification.sto and verification.json into
+  /// `outputDirectory` (empty: the solution file's folder). Throws Error/InputError on bad input
+  /// (a missing file or column); a failed check is a report with passed == false.
+  VerificationReport verifySolution(const std::string& solutionFile = "", const std::string& outputDirectory = "");
+  /// The verifier in use: `verifier`'s, or the default one when the setup has none.
+  const ForwardDynamicsVerifier& activeVerifier() const;
 };
 
 /// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then
 /// reads the whole file strictly. Throws Error/InputError.
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry);
 
-/// Registers the core's own component types (SpacetimeTool) in a registry.
+/// Registers the core's own component types (SpacetimeTool, ForwardDynamicsVerifier) in a registry.
 void registerCoreComponents(Registry& registry);
 
 }  // namespace spacetime

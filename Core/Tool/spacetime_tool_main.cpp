@@ -10,6 +10,7 @@
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
+#include "Core/Model/OsimWriter.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Core/Version.h"
 
@@ -30,7 +31,9 @@ void listTypes(const spacetime::Registry& registry) {
 
 int run(int argc, char** argv) {
   CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
-               "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv)."};
+               "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv, verification.sto).\n"
+               "Exit code: 0 success, 1 the solver did not succeed, 2 bad input, 4 the forward-dynamics\n"
+               "verification failed."};
   app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
   std::vector<std::string> libraries;
   std::string logLevel = "info";
@@ -45,6 +48,18 @@ int run(int argc, char** argv) {
   std::string printType;
   auto* printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
   printCommand->add_option("type", printType, "Component type (XML tag)")->required();
+  std::string convertIn, convertOut;
+  auto* convertCommand = app.add_subcommand("convert", "Convert a model file (.urdf or .osim) to an OpenSim .osim file");
+  convertCommand->add_option("in", convertIn, "Model file to read (.urdf, .osim)")->required();
+  convertCommand->add_option("out", convertOut, "OpenSim model file to write (.osim; written atomically)")->required();
+  std::string verifySetup, verifySolution;
+  auto* verifyCommand = app.add_subcommand(
+      "verify", "Check a solution already written by forward dynamics, without solving (exit 4 when it fails)");
+  verifyCommand->add_option("setup", verifySetup, "Setup file (its model, time range and verifier)")->required();
+  verifyCommand->add_option("--solution", verifySolution,
+                            "Solution .sto to check (default: the setup's results_directory/solution.sto); "
+                            "verification.sto and verification.json go next to it, or to --results-dir");
+  verifyCommand->fallthrough();  // --results-dir, --library after the subcommand too
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
 
@@ -65,6 +80,25 @@ int run(int argc, char** argv) {
     std::cout << spacetime::toXmlString(*component, true);
     return 0;
   }
+  if (*convertCommand) {
+    const auto r = spacetime::convertToOsim(convertIn, convertOut);
+    std::cout << "wrote " << convertOut << ": model '" << r.modelName << "', " << r.numBodies << " bodies, " << r.numJoints
+              << " joints, " << r.numCoordinates << " coordinates, " << r.numActuators << " actuators, " << r.numMarkers
+              << " markers; read back with the same dynamics at " << r.statesCompared
+              << " random states (worst relative difference " << r.worstRelativeDifference << ")\n";
+    for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+    return 0;
+  }
+  if (*verifyCommand) {
+    auto tool = spacetime::readSetup(verifySetup, registry);
+    const auto report = tool->verifySolution(verifySolution, resultsDir);
+    std::cout << tool->name() << ": verification " << spacetime::verificationSummaryLine(report) << "\n";
+    if (!report.passed) {
+      std::cerr << "error: verification failed: " << spacetime::verificationSummaryLine(report).substr(8) << "\n";
+      return 4;
+    }
+    return 0;
+  }
   if (setup.empty()) {
     std::cerr << app.help();
     std::cerr << "error: no setup file given\n";
@@ -76,11 +110,19 @@ int run(int argc, char** argv) {
             << ", " << result.solver.iterations << " iterations, " << result.solver.seconds << " s\n";
   for (const auto& [component, value] : result.objectiveBreakdown)
     std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
+  if (result.verified)
+    std::cout << "verification: " << spacetime::verificationSummaryLine(result.verification) << "\n";
   std::cout << "results: " << result.resultsDirectory << "\n";
   if (!result.solver.success) {
     std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "
               << result.resultsDirectory << "\n";
     return 1;
+  }
+  if (result.verified && !result.verification.passed) {
+    // "failed: ..." without its first word.
+    std::cerr << "error: verification failed: " << spacetime::verificationSummaryLine(result.verification).substr(8)
+              << " (see verification.sto in " << result.resultsDirectory << ")\n";
+    return 4;
   }
   return 0;
 }

@@ -231,6 +231,14 @@ def main():
                         [v for row in M for v in row], [v for row in M_c for v in row])
                 for name, p in sorted(markers_c.items()):
                     compare("state %d: marker %s vs closed form" % (k, name), markers[name], p)
+    # Every shipped .osim is one of CASES (a new model must be added there, and to the reference).
+    import glob
+    listed = {path for path, _, _ in CASES}
+    for path in sorted(glob.glob(os.path.join(ROOT, "Models", "*.osim"))):
+        if os.path.relpath(path, ROOT) not in listed:
+            failures += 1
+            print("MISSING %s is not in CASES of this script" % os.path.relpath(path, ROOT))
+    print("loaded %d models in OpenSim, compared %d states" % (len(CASES), len(records)))
     if args.write_reference:
         write_reference(records)
         print("wrote %s (%d states)" % (REFERENCE, len(records)))

@@ -33,4 +33,10 @@
     <solver>
         <IpoptSolver name="ipopt"/>
     </solver>
+    <!-- PiecewiseLinear replays to O(h): the tolerance of Setups/particle_A.xml, which explains it. -->
+    <verifier>
+        <ForwardDynamicsVerifier name="replay">
+            <max_coordinate_error>0.15</max_coordinate_error>
+        </ForwardDynamicsVerifier>
+    </verifier>
 </SpacetimeTool>

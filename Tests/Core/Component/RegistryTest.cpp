@@ -105,8 +105,9 @@ TEST(Registry, LoadBuiltinsTwiceIsANoOp) {
 TEST(Registry, CoreComponentsAreRegisteredSeparately) {
   Registry registry;
   registerCoreComponents(registry);
-  EXPECT_EQ(registry.kinds(), std::vector<std::string>{"Tool"});
+  EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Tool", "Verifier"}));
   EXPECT_EQ(registry.typeNames("Tool"), std::vector<std::string>{"SpacetimeTool"});
+  EXPECT_EQ(registry.typeNames("Verifier"), std::vector<std::string>{"ForwardDynamicsVerifier"});
   EXPECT_EQ(registry.find("SpacetimeTool")->library, "(in code)");
   // The global registry has them from the start.
   EXPECT_NE(Registry::global().find("SpacetimeTool"), nullptr);

@@ -369,17 +369,18 @@ TEST(ModelLoad, MissingFileThrowsErrorNamingIt) {
 
 TEST(ModelLoad, OtherFileKindsAreRejected) {
   try {
-    Model::load("robot.urdf");
+    Model::load("robot.sdf");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("robot.sdf"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("unsupported model file kind"), std::string::npos) << e.what();
   }
 }
 
 TEST(ModelLoad, EveryShippedModelLoads) {
   for (const std::string name :
-       {"particle.osim", "double_pendulum.osim", "pendulum.osim", "sliding_mass.osim", "block.osim"}) {
+       {"particle.osim", "double_pendulum.osim", "pendulum.osim", "sliding_mass.osim", "block.osim",
+        "double_pendulum.urdf", "panda_arm.urdf"}) {
     EXPECT_NO_THROW(Model::load(shippedModel(name))) << name;
   }
 }

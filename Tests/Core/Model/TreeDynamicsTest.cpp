@@ -76,10 +76,11 @@ std::string branchingModel() {
 std::vector<std::string> modelFiles() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SPACETIME_SOURCE_DIR) + "/Models"))
-    if (entry.path().extension() == ".osim") files.push_back(entry.path().string());
+    if (entry.path().extension() == ".osim" || entry.path().extension() == ".urdf") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   EXPECT_GE(files.size(), 5u);
   files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim");
+  files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/urdf_features.urdf");
   files.push_back(test::writeTempFile("branching.osim", branchingModel()));
   return files;
 }

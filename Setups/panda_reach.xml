@@ -1,0 +1,71 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Reach with the 7-link Panda arm (Models/panda_arm.urdf: Franka Emika's kinematics and limits,
+     the identified link inertias of Gaz et al. 2019), under gravity: from its "ready" pose at rest,
+     tool center point at (0.307, 0, 0.487) m, to a point 0.3 m to the left, 0.09 m further out and
+     0.19 m lower, (0.4, 0.3, 0.3) m, gripper pointing straight down (panda_link8 0.1034 m above
+     the tool center point), at rest, in 1 s.
+     Objective: effort normalized by each joint's torque limit (weights (87 / limit)^2: 1 for
+     joints 1-4, 52.5625 for the 12 N m wrist joints; without them the optimum swings the light
+     wrist through its whole range) plus a small jerk term, which keeps the redundant arm from
+     whipping between configurations that lower its gravity torques. (A torque-change term,
+     SmoothnessRegularizer force_rate, does the same but its gradient, through the differences of
+     finite-differenced forces of adjacent points, fails Ipopt's derivative checker here.) Joint
+     ranges (CoordinateBounds: the URDF's limits) and torque limits (GeneralizedForceBounds: the
+     URDF's effort limits) hold at every evaluation point. Hermite-Simpson collocation on 30
+     intervals, exact Hessian: 38 Ipopt iterations, about 2.5 s, objective 320.04.
+     The open-loop arm under gravity is unstable, so the forward-dynamics replay restarts from the
+     solution's state every 0.25 s; each stretch stays within 6e-5 rad of the solution (without
+     restarts the drift reaches 9e-3 rad by t = 1 s). -->
+<SpacetimeTool name="panda_reach">
+    <model_file>../Models/panda_arm.urdf</model_file>
+    <time_range>0 1</time_range>
+    <parameterization>
+        <HermiteSimpsonCollocation name="mesh">
+            <num_intervals>30</num_intervals>
+        </HermiteSimpsonCollocation>
+    </parameterization>
+    <objectives>
+        <Effort name="effort">
+            <coordinate_weights>1 1 1 1 52.5625 52.5625 52.5625</coordinate_weights>
+        </Effort>
+        <SmoothnessRegularizer name="smooth">
+            <weight>0.001</weight>
+            <quantity>jerk</quantity>
+        </SmoothnessRegularizer>
+    </objectives>
+    <constraints>
+        <PoseAtTime name="ready_at_rest">
+            <time>start</time>
+            <coordinates>panda_joint1 panda_joint2 panda_joint3 panda_joint4 panda_joint5 panda_joint6 panda_joint7</coordinates>
+            <values>0 -0.7853981633974483 0 -2.356194490192345 0 1.5707963267948966 0.7853981633974483</values>
+            <speeds>0 0 0 0 0 0 0</speeds>
+        </PoseAtTime>
+        <PoseAtTime name="at_rest_at_the_end">
+            <time>end</time>
+            <coordinates>panda_joint1 panda_joint2 panda_joint3 panda_joint4 panda_joint5 panda_joint6 panda_joint7</coordinates>
+            <speeds>0 0 0 0 0 0 0</speeds>
+        </PoseAtTime>
+        <MarkerAtTime name="reach">
+            <marker>panda_hand_tcp</marker>
+            <time>end</time>
+            <position>0.4 0.3 0.3</position>
+        </MarkerAtTime>
+        <MarkerAtTime name="gripper_down">
+            <marker>panda_link8</marker>
+            <time>end</time>
+            <position>0.4 0.3 0.4034</position>
+        </MarkerAtTime>
+        <CoordinateBounds name="joint_ranges"/>
+        <GeneralizedForceBounds name="torque_limits"/>
+    </constraints>
+    <solver>
+        <IpoptSolver name="ipopt">
+            <hessian_approximation>exact</hessian_approximation>
+        </IpoptSolver>
+    </solver>
+    <verifier>
+        <ForwardDynamicsVerifier name="replay">
+            <restart_times>0.25 0.5 0.75</restart_times>
+        </ForwardDynamicsVerifier>
+    </verifier>
+</SpacetimeTool>

@@ -1,0 +1,34 @@
+<!-- expect: line 31: restart time 1.5 s is outside the motion's time range (0, 1) s -->
+<SpacetimeTool name="verifier_restart_outside_range">
+    <model_file>../../Models/particle.osim</model_file>
+    <time_range>0 1</time_range>
+    <parameterization>
+        <PiecewiseLinear name="mesh">
+            <num_intervals>20</num_intervals>
+        </PiecewiseLinear>
+    </parameterization>
+    <objectives>
+        <Effort name="fuel"/>
+    </objectives>
+    <constraints>
+        <PoseAtTime name="start_at_a_at_rest">
+            <time>start</time>
+            <coordinates>tx ty</coordinates>
+            <values>0 0</values>
+            <speeds>0 0</speeds>
+        </PoseAtTime>
+        <PoseAtTime name="end_at_b">
+            <time>end</time>
+            <coordinates>tx ty</coordinates>
+            <values>1 0</values>
+        </PoseAtTime>
+    </constraints>
+    <solver>
+        <IpoptSolver name="ipopt"/>
+    </solver>
+    <verifier>
+        <ForwardDynamicsVerifier name="replay">
+            <restart_times>0.5 1.5</restart_times>
+        </ForwardDynamicsVerifier>
+    </verifier>
+</SpacetimeTool>
