@@ -2,9 +2,10 @@
 """Cross-checks spacetime's solutions with OpenSim 4.6: OpenSim's inverse dynamics on our solution
 trajectories equals our generalized forces, and OpenSim reads our solution files.
 
-  check_solutions_with_opensim.py --bin BUILD/bin [--setup NAME ...] [--write-reference]
+  check_solutions_with_opensim.py --bin BUILD/bin [--setup NAME ... | --experimental] [--write-reference]
 
-For every setup in Setups/ (or the ones named):
+For every setup in Setups/ (or the ones named; with --experimental, those in Setups/experimental/,
+e.g. the Luxo jump, whose flight phase is compared):
 1. runs `spacetime-tool --results-dir WORK/NAME Setups/NAME.xml` (a setup whose solver does not
    succeed is still compared, and says so: its forces are inverse dynamics of its motion all the
    same; that setups solve is the setup tests' business);
@@ -185,12 +186,15 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--bin", required=True, help="the build's bin folder (spacetime-tool)")
     parser.add_argument("--setup", action="append", help="a setup name in Setups/ (repeatable; default: all)")
+    parser.add_argument("--experimental", action="store_true", help="the setups in Setups/experimental/ instead")
     parser.add_argument("--write-reference", action="store_true", help="rewrite " + rel(REFERENCE))
     args = parser.parse_args()
     print("OpenSim %s" % osim.GetVersionAndDate())
-    setups = sorted(glob.glob(os.path.join(ROOT, "Setups", "*.xml")))
+    setups = sorted(glob.glob(os.path.join(ROOT, "Setups", "experimental" if args.experimental else "", "*.xml")))
     if args.setup:
         setups = [os.path.join(ROOT, "Setups", s + ".xml") for s in args.setup]
+    if not setups:
+        fail("no setups found")
     reference = []
     rows = 0
     with tempfile.TemporaryDirectory(prefix="spacetime_solutions_") as work:
