@@ -32,12 +32,33 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 option(SPACETIME_BUILD_TESTS "Build the test suite" ON)
 
+# Python bindings (Bindings/python): ON when pybind11 and Python's headers are found. Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise (not a pyenv shim on PATH: stack.md, 4).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python_FOUND AND pybind11_FOUND)
+  set(_spacetime_python_default ON)
+else()
+  set(_spacetime_python_default OFF)
+endif()
+option(SPACETIME_PYTHON "Build the Python module spacetime (Bindings/python)" ${_spacetime_python_default})
+
 add_subdirectory(Core)
 add_subdirectory(Plugins)
 add_subdirectory(Plugins/ExamplePlugin)
+if(SPACETIME_PYTHON)
+  add_subdirectory(Bindings/python)
+endif()
 if(SPACETIME_BUILD_TESTS)
   enable_testing()
   add_subdirectory(Tests)
+  if(SPACETIME_PYTHON)
+    add_subdirectory(Tests/Python)  # pytest over the bindings and the report (label python)
+  endif()
 endif()
 
 include(CMakePackageConfigHelpers)

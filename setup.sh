@@ -10,8 +10,9 @@ cd "$(dirname "$0")"
 PACKAGES=(cmake ninja-build g++ pkg-config
   libsimbody-dev coinor-libipopt-dev libsundials-dev liburdfdom-dev libeigen3-dev libtinyxml2-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
-  pybind11-dev python3-dev python3-venv)
-FLAGSHIP=Setups/particle_A.xml
+  pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest
+  chromium chromium-driver)
+FLAGSHIP=Setups/luxo_jump.xml
 BUILD_DIR=${SPACETIME_BUILD_DIR:-build}
 
 install_missing() {

@@ -2,6 +2,7 @@
 #include "Core/Component/Plugin.h"
 #include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Contact/NonPenetration.h"
+#include "Plugins/Constraints/MarkerHeightBound.h"
 #include "Plugins/Constraints/CoordinateBounds.h"
 #include "Plugins/Constraints/ForceMagnitudeLimit.h"
 #include "Plugins/Constraints/GeneralizedForceBounds.h"
@@ -19,6 +20,7 @@
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Parameterizations/TrapezoidalCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Plugins/Solvers/LbfgsPenaltySolver.h"
 
 SPACETIME_PLUGIN(registry) {
   using namespace spacetime;
@@ -31,6 +33,7 @@ SPACETIME_PLUGIN(registry) {
   registry.add<Effort>("Integral of weighted squared generalized forces of chosen coordinates.");
   registry.add<ContactPhase>("Markers on the ground plane during an interval, with unknown unilateral contact forces inside the friction cone.");
   registry.add<NonPenetration>("Markers stay above the ground plane outside given intervals.");
+  registry.add<MarkerHeightBound>("Markers stay at or above a height during a time interval (a hurdle).");
   registry.add<Periodicity>("Chosen coordinates end as they start (values and/or speeds, with optional offsets).");
   registry.add<PoseAtTime>("Values and/or speeds of chosen coordinates at a time.");
   registry.add<ForceMagnitudeLimit>("Magnitude of the generalized forces of chosen coordinates at most a limit.");
@@ -41,4 +44,5 @@ SPACETIME_PLUGIN(registry) {
   registry.add<GeneralizedForceBounds>("Generalized forces within bounds; default: the actuators' control limits.");
   registry.add<MarkerAtTime>("A marker at a position in ground (chosen axes) at a time.");
   registry.add<IpoptSolver>("Ipopt interior-point solver with exact sparse first derivatives.");
+  registry.add<LbfgsPenaltySolver>("Quadratic penalty method with L-BFGS-B and a growing penalty (the seed's method; baseline).");
 }

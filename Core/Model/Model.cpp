@@ -15,6 +15,7 @@
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
 #include "Core/Model/TreeDynamics.h"
+#include "Core/Model/TreeKinematics.h"
 #include "Core/Model/UrdfReader.h"
 
 namespace spacetime {
@@ -23,6 +24,7 @@ namespace spacetime {
 /// sized once.
 struct ModelData::Workspace {
   RigidBodyTreeData tree;  ///< inverseDynamics and massMatrix
+  TreeKinematicsData kinematics;  ///< marker queries
   SimTK::State state;
   SimTK::Vector zeroMobilityForces;  ///< nu zeros (inverse dynamics applies no mobility forces)
   SimTK::Vector mobilityForces;      ///< nu, forward dynamics' tau in Simbody order
@@ -31,7 +33,6 @@ struct ModelData::Workspace {
   SimTK::Vector_<SimTK::SpatialVec> bodyForces;  ///< one per mobilized body (incl. ground)
   SimTK::Vector_<SimTK::SpatialVec> A_GB;        ///< body accelerations (forward dynamics)
   SimTK::Matrix M;                   ///< nu x nu
-  SimTK::Matrix JS;                  ///< 3 x nu
 };
 
 ModelData::ModelData(const Model* owner, std::unique_ptr<Workspace> workspace)
@@ -209,6 +210,24 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
             mobod = planar;
             break;
           }
+          case JointType::Ball: {
+            // Gimbal, not Ball: its q are our body-fixed X-Y-Z angles and its u = q' (Ball's u
+            // is the angular velocity; see ModelDescription.h).
+            SimTK::MobilizedBody::Gimbal gimbal(parent, X_PF, body, X_BM);
+            gimbal.setDefaultQ(SimTK::Vec3(c[0].defaultValue, c[1].defaultValue, c[2].defaultValue));
+            mobod = gimbal;
+            break;
+          }
+          case JointType::Free: {
+            // Bushing, not Free: the Gimbal's angles plus translations in F, u = q' (Free's
+            // rotational u is the angular velocity, and it uses quaternions by default).
+            SimTK::MobilizedBody::Bushing bushing(parent, X_PF, body, X_BM);
+            SimTK::Vec6 q0;
+            for (int i = 0; i < 6; ++i) q0[i] = c[i].defaultValue;
+            bushing.setDefaultQ(q0);
+            mobod = bushing;
+            break;
+          }
           case JointType::Weld:
             mobod = SimTK::MobilizedBody::Weld(parent, X_PF, body, X_BM);
             break;
@@ -306,6 +325,7 @@ int Model::markerIndex(const std::string& name) const {
 std::unique_ptr<ModelData> Model::createData() const {
   auto ws = std::make_unique<ModelData::Workspace>();
   ws->tree = RigidBodyTreeData(impl_->tree);
+  ws->kinematics = TreeKinematicsData(impl_->tree);
   ws->state = impl_->defaultState;
   const int nu = impl_->matter.getNumMobilities();
   const int nb = impl_->matter.getNumBodies();
@@ -319,7 +339,6 @@ std::unique_ptr<ModelData> Model::createData() const {
   ws->bodyForces.resize(nb);
   ws->A_GB.resize(nb);
   ws->M.resize(nu, nu);
-  ws->JS.resize(3, nu);
   return std::unique_ptr<ModelData>(new ModelData(this, std::move(ws)));
 }
 
@@ -430,46 +449,44 @@ void checkMarker(int marker, size_t count, const char* query) {
 }
 }  // namespace
 
+// Marker queries run on the tree (TreeKinematics.h): contact constraints call them many times
+// per point, and a Simbody station query realizes the whole state each time.
 Eigen::Vector3d Model::markerPosition(ModelData& data, const Eigen::VectorXd& q, int marker) const {
-  const Impl& m = *impl_;
   ModelData::Workspace& ws = workspace(data, "markerPosition");
   checkSize(q, numCoordinates(), "q", "markerPosition");
-  checkMarker(marker, m.markers.size(), "markerPosition");
-  setQ(ws.state, m.qIndex, q);
-  m.system.realize(ws.state, SimTK::Stage::Position);
-  const SimTK::Vec3 p = m.matter.getMobilizedBody(m.markerMobod[marker])
-                            .findStationLocationInGround(ws.state, m.markerStation[marker]);
-  return {p[0], p[1], p[2]};
+  checkMarker(marker, impl_->markers.size(), "markerPosition");
+  return spacetime::markerPosition(impl_->tree, ws.kinematics, q, marker);
 }
 
 Eigen::Vector3d Model::markerVelocity(ModelData& data, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, int marker) const {
-  const Impl& m = *impl_;
   ModelData::Workspace& ws = workspace(data, "markerVelocity");
   checkSize(q, numCoordinates(), "q", "markerVelocity");
   checkSize(qd, numCoordinates(), "qd", "markerVelocity");
-  checkMarker(marker, m.markers.size(), "markerVelocity");
-  setQ(ws.state, m.qIndex, q);
-  setU(ws.state, m.qIndex, qd);
-  m.system.realize(ws.state, SimTK::Stage::Velocity);
-  const SimTK::Vec3 v = m.matter.getMobilizedBody(m.markerMobod[marker])
-                            .findStationVelocityInGround(ws.state, m.markerStation[marker]);
-  return {v[0], v[1], v[2]};
+  checkMarker(marker, impl_->markers.size(), "markerVelocity");
+  MarkerKinematics k;
+  spacetime::markerKinematics(impl_->tree, ws.kinematics, q, qd, qd, marker, k);
+  return k.velocity;
+}
+
+Eigen::Vector3d Model::markerAcceleration(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                          const Eigen::VectorXd& qdd, int marker) const {
+  ModelData::Workspace& ws = workspace(data, "markerAcceleration");
+  checkSize(q, numCoordinates(), "q", "markerAcceleration");
+  checkSize(qd, numCoordinates(), "qd", "markerAcceleration");
+  checkSize(qdd, numCoordinates(), "qdd", "markerAcceleration");
+  checkMarker(marker, impl_->markers.size(), "markerAcceleration");
+  MarkerKinematics k;
+  spacetime::markerKinematics(impl_->tree, ws.kinematics, q, qd, qdd, marker, k);
+  return k.acceleration;
 }
 
 void Model::markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                            Eigen::MatrixXd& J) const {
-  const Impl& m = *impl_;
   ModelData::Workspace& ws = workspace(data, "markerJacobian");
-  const int n = numCoordinates();
-  checkSize(q, n, "q", "markerJacobian");
-  checkMarker(marker, m.markers.size(), "markerJacobian");
-  setQ(ws.state, m.qIndex, q);
-  m.system.realize(ws.state, SimTK::Stage::Position);
-  m.matter.calcStationJacobian(ws.state, m.markerMobod[marker], m.markerStation[marker], ws.JS);
-  J.resize(3, n);
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < n; ++k) J(r, k) = ws.JS(r, m.uIndex[k]);
+  checkSize(q, numCoordinates(), "q", "markerJacobian");
+  checkMarker(marker, impl_->markers.size(), "markerJacobian");
+  spacetime::markerJacobian(impl_->tree, ws.kinematics, q, marker, J);
 }
 
 void Model::forwardDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -146,11 +146,15 @@ class Model {
   /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized. Computed by
   /// the composite rigid body algorithm on the model's RigidBodyTree (TreeDynamics.h).
   void massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const;
-  /// Position of a marker in ground.
+  /// Position of a marker in ground. The marker queries run on the rigid-body tree
+  /// (TreeKinematics.h) and allocate nothing.
   Eigen::Vector3d markerPosition(ModelData& data, const Eigen::VectorXd& q, int marker) const;
   /// Velocity of a marker in ground.
   Eigen::Vector3d markerVelocity(ModelData& data, const Eigen::VectorXd& q,
                                  const Eigen::VectorXd& qd, int marker) const;
+  /// Acceleration of a marker in ground: J(q) qdd + J'(q, qd) qd.
+  Eigen::Vector3d markerAcceleration(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                     const Eigen::VectorXd& qdd, int marker) const;
   /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
   void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                       Eigen::MatrixXd& J) const;

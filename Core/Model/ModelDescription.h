@@ -38,22 +38,49 @@ struct BodyFrame {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();     ///< R_BF: frame axes in the body frame
 };
 
-/// The joint kinds spacetime builds. Their mobilities, in coordinate order:
+/// The joint kinds spacetime builds. Their mobilities, in coordinate order (F: the parent joint
+/// frame, M: the child joint frame, which coincide at q = 0):
 /// Pin: rotation about the common z axis of the two joint frames;
 /// Slider: translation along the common x axis;
 /// Planar: rotation about z, then translation along x and y of the parent joint frame;
+/// Ball: body-fixed X-Y-Z Euler angles (rx, ry, rz) of M in F: R_FM = Rx(rx) Ry(ry) Rz(rz), i.e.
+///   rotation about F's x, then about the once-rotated y, then about the twice-rotated z;
+/// Free: the Ball's three angles, then the translation (tx, ty, tz) of M's origin in F:
+///   X_FM = ((tx, ty, tz) in F, Rx(rx) Ry(ry) Rz(rz));
 /// Weld: none.
-enum class JointType { Pin, Slider, Planar, Weld };
+/// Every coordinate's time derivative is its generalized speed (q' = u), so tau is the force
+/// dual to q'. Ball and Free have the coordinates of OpenSim's BallJoint and FreeJoint (OpenSim
+/// builds those with Euler angles), but not their speeds: OpenSim's speeds for the three angles
+/// are the angular velocity of M in F, expressed in F (Simbody's Ball and Free mobilizers), which
+/// equals (rx', ry', rz') only at zero angles. Simbody's Gimbal and Bushing mobilizers have
+/// exactly our coordinates and speeds, and Model builds those. The angles are singular
+/// (gimbal lock) at ry = +-pi/2, where the mass matrix is singular.
+enum class JointType { Pin, Slider, Planar, Ball, Free, Weld };
 
-/// Number of coordinates of a joint type (1, 1, 3, 0).
+/// Number of coordinates of a joint type (1, 1, 3, 3, 6, 0).
 inline int numCoordinatesOf(JointType type) {
   switch (type) {
     case JointType::Pin: return 1;
     case JointType::Slider: return 1;
     case JointType::Planar: return 3;
+    case JointType::Ball: return 3;
+    case JointType::Free: return 6;
     case JointType::Weld: return 0;
   }
   return 0;
+}
+
+/// Whether coordinate `i` of a joint of type `type` is an angle (else a length).
+inline bool isRotationalCoordinate(JointType type, int i) {
+  switch (type) {
+    case JointType::Pin: return true;
+    case JointType::Planar: return i == 0;
+    case JointType::Ball: return true;
+    case JointType::Free: return i < 3;
+    case JointType::Slider:
+    case JointType::Weld: return false;
+  }
+  return false;
 }
 
 /// A joint connecting the parent frame (on the parent body) to the child frame (on the child

@@ -338,11 +338,13 @@ class Reader {
       jd.type = JointType::Planar;
     } else if (type == "WeldJoint") {
       jd.type = JointType::Weld;
-    } else if (type == "FreeJoint" || type == "BallJoint") {
-      fail(e, type + " is not supported yet (supported joints: PinJoint, SliderJoint, PlanarJoint, "
-                     "WeldJoint)");
+    } else if (type == "BallJoint") {
+      jd.type = JointType::Ball;
+    } else if (type == "FreeJoint") {
+      jd.type = JointType::Free;
     } else {
-      const std::vector<std::string> known = {"PinJoint", "SliderJoint", "PlanarJoint", "WeldJoint"};
+      const std::vector<std::string> known = {"PinJoint", "SliderJoint", "PlanarJoint", "BallJoint", "FreeJoint",
+                                              "WeldJoint"};
       fail(e, "unsupported joint type <" + type + "> (supported: " + joinNames(known) + ")" +
                   didYouMean(type, known));
     }
@@ -384,10 +386,10 @@ class Reader {
            type + " '" + jd.name + "' needs " + std::to_string(needed) + " Coordinate" +
                (needed == 1 ? "" : "s") + " in <coordinates>, found " +
                std::to_string(jd.coordinates.size()));
-    // Rotational or translational, by position in the joint (PlanarJoint: rz, tx, ty).
+    // Rotational or translational, by position in the joint (PlanarJoint: rz, tx, ty;
+    // FreeJoint: rx, ry, rz, tx, ty, tz), as OpenSim decides it.
     for (size_t i = 0; i < jd.coordinates.size(); ++i)
-      jd.coordinates[i].rotational =
-          jd.type == JointType::Pin || (jd.type == JointType::Planar && i == 0);
+      jd.coordinates[i].rotational = isRotationalCoordinate(jd.type, static_cast<int>(i));
     return j;
   }
 

@@ -3,7 +3,9 @@
 /// ModelDescription.
 ///
 /// Supported: Model (gravity, Ground), BodySet/Body (mass, mass_center, inertia about the mass
-/// center), JointSet with PinJoint, SliderJoint, PlanarJoint, WeldJoint (frames: owned
+/// center), JointSet with PinJoint, SliderJoint, PlanarJoint, BallJoint, FreeJoint, WeldJoint
+/// (BallJoint and FreeJoint: OpenSim's coordinates, body-fixed X-Y-Z angles then translations in
+/// the parent frame, but speeds that are their derivatives; see JointType; frames: owned
 /// PhysicalOffsetFrames, translation + body-fixed XYZ orientation; sockets as relative or
 /// absolute component paths), Coordinate (default_value, range; clamped and the like ignored;
 /// locked or prescribed rejected), MarkerSet/Marker, ForceSet/CoordinateActuator (coordinate,

@@ -70,6 +70,8 @@ const char* jointTag(JointType type) {
     case JointType::Pin: return "PinJoint";
     case JointType::Slider: return "SliderJoint";
     case JointType::Planar: return "PlanarJoint";
+    case JointType::Ball: return "BallJoint";
+    case JointType::Free: return "FreeJoint";
     case JointType::Weld: return "WeldJoint";
   }
   return "WeldJoint";

@@ -5,10 +5,21 @@
 /// What is written: Model (name, gravity, Ground "ground"); a Body per body (mass, mass_center,
 /// inertia about the mass center); per joint a PinJoint, SliderJoint, PlanarJoint or WeldJoint
 /// with two PhysicalOffsetFrames (`<body>_offset` on the parent and child sides: translation and
-/// body-fixed XYZ orientation, the description's joint frames) and its Coordinates (default_value,
+/// body-fixed XYZ orientation, the description's joint frames; Ball and Free become BallJoint and
+/// FreeJoint) and its Coordinates (default_value,
 /// range when finite on either side, clamped false); a CoordinateActuator per actuated coordinate
 /// (optimal_force, min_control, max_control); a Marker per marker. Numbers are written with the
 /// shortest text that reads back to the same double.
+///
+/// BallJoint and FreeJoint have our coordinates (OpenSim builds them with body-fixed X-Y-Z Euler
+/// angles, translations in the parent frame), so poses, trajectories of values and the physics
+/// are the same; but OpenSim's speeds for their three angles are the angular velocity w of the
+/// child frame in the parent frame, expressed in the parent frame, where ours are the angles'
+/// derivatives: w = W(q) q' with W = [e_x, Rx(rx) e_y, Rx(rx) Ry(ry) e_z], so OpenSim's
+/// accelerations are W q'' + W' q', its generalized forces for the angles tau_OpenSim satisfy
+/// tau = W^T tau_OpenSim and its mass matrix M = W^T M_OpenSim W (the translations map one to
+/// one). Tests/CrossCheck maps them that way. A CustomJoint would match speeds too, but a
+/// FreeJoint is what OpenSim users expect for a floating base.
 #include <string>
 #include <vector>
 

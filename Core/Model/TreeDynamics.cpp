@@ -63,22 +63,6 @@ void addInertia(const TreeInertia& Y, TreeInertia& out) {
   out.I += Y.I;
 }
 
-/// The node's placement in its parent at coordinate value `q`: placement * X_J(q).
-void jointPlacement(const TreeNode& node, double q, TreePose& X) {
-  const Matrix3d& R0 = node.placement.R;
-  const Vector3d& p0 = node.placement.p;
-  if (node.axis == 2) {
-    const double c = std::cos(q), s = std::sin(q);
-    X.R.col(0) = c * R0.col(0) + s * R0.col(1);
-    X.R.col(1) = c * R0.col(1) - s * R0.col(0);
-    X.R.col(2) = R0.col(2);
-    X.p = p0;
-  } else {
-    X.R = R0;
-    X.p = p0 + q * R0.col(node.axis - 3);
-  }
-}
-
 /// A motion vector given in the parent frame, expressed in the child frame (X = X_PC).
 inline void motionToChild(const TreePose& X, const Vector6d& m, Vector6d& out) {
   const Vector3d w = m.head<3>();
@@ -101,7 +85,34 @@ inline void inertiaTimes(const TreeInertia& Y, const Vector6d& m, Vector6d& out)
   out.tail<3>() = Y.m * v - Y.h.cross(w);
 }
 
+/// The spatial unit vector e_axis (see TreeNode::axis) times u, split into its angular and
+/// linear parts (one of them zero).
+inline void axisVector(int axis, double u, Vector3d& angular, Vector3d& linear) {
+  angular.setZero();
+  linear.setZero();
+  if (axis < 3) angular[axis] = u;
+  else linear[axis - 3] = u;
+}
+
 }  // namespace
+
+void nodePlacement(const TreeNode& node, double q, TreePose& X) {
+  const Matrix3d& R0 = node.placement.R;
+  const Vector3d& p0 = node.placement.p;
+  if (node.axis < 3) {
+    // R0 Rot_i(q): column i is kept, columns j and k (the next two, cyclically) turn in their
+    // plane: Rot_i(q) e_j = c e_j + s e_k, Rot_i(q) e_k = c e_k - s e_j.
+    const int i = node.axis, j = (i + 1) % 3, k = (i + 2) % 3;
+    const double c = std::cos(q), s = std::sin(q);
+    X.R.col(i) = R0.col(i);
+    X.R.col(j) = c * R0.col(j) + s * R0.col(k);
+    X.R.col(k) = c * R0.col(k) - s * R0.col(j);
+    X.p = p0;
+  } else {
+    X.R = R0;
+    X.p = p0 + q * R0.col(node.axis - 3);
+  }
+}
 
 RigidBodyTree RigidBodyTree::build(const ModelDescription& d) {
   RigidBodyTree tree;
@@ -185,6 +196,27 @@ RigidBodyTree RigidBodyTree::build(const ModelDescription& d) {
           inNode[child] = X_MB;
           break;
         }
+        case JointType::Ball: {
+          // Simbody's Gimbal: R_FM = Rx(rx) Ry(ry) Rz(rz), each angle about the axis the
+          // previous rotations left.
+          const int rx = addNode(parentNode, k, 0, X_nodeF);
+          const int ry = addNode(rx, k + 1, 1, TreePose{});
+          nodeOf[child] = addNode(ry, k + 2, 2, TreePose{});
+          inNode[child] = X_MB;
+          break;
+        }
+        case JointType::Free: {
+          // Simbody's Bushing: translate M's origin along F's axes (the coordinates 3 to 5),
+          // then turn it as the Ball does (0 to 2).
+          const int tx = addNode(parentNode, k + 3, 3, X_nodeF);
+          const int ty = addNode(tx, k + 4, 4, TreePose{});
+          const int tz = addNode(ty, k + 5, 5, TreePose{});
+          const int rx = addNode(tz, k, 0, TreePose{});
+          const int ry = addNode(rx, k + 1, 1, TreePose{});
+          nodeOf[child] = addNode(ry, k + 2, 2, TreePose{});
+          inNode[child] = X_MB;
+          break;
+        }
         case JointType::Weld:
           nodeOf[child] = parentNode;
           inNode[child] = compose(X_nodeF, X_MB);
@@ -240,7 +272,7 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
     const TreeNode& node = tree.nodes[i];
     const int k = node.coordinate;
     TreePose& X = data.placement[i];
-    jointPlacement(node, q[k], X);
+    nodePlacement(node, q[k], X);
     const bool root = node.parent < 0;
     Vector6d& v = data.v[i];
     Vector6d& a = data.a[i];
@@ -248,26 +280,17 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
     motionToChild(X, root ? a0 : data.a[node.parent], a);
     v[node.axis] += qd[k];
     a[node.axis] += qdd[k];
-    // + v x (S qd), S the constant unit vector e_axis (so there is no S-dot term).
-    const double u = qd[k];
-    if (node.axis == 2) {
-      // [w; v] x [u e_z; 0] = [w x u e_z; v x u e_z]
-      a[0] += u * v[1];
-      a[1] -= u * v[0];
-      a[3] += u * v[4];
-      a[4] -= u * v[3];
-    } else {
-      // [w; v] x [0; u e] = [0; w x u e]
-      const Vector3d w = v.head<3>();
-      Vector3d e = Vector3d::Zero();
-      e[node.axis - 3] = u;
-      a.tail<3>() += w.cross(e);
-    }
+    // + v x (S qd), S the constant unit vector e_axis (so there is no S-dot term):
+    // [w; v] x [sw; sv] = [w x sw; w x sv + v x sw].
+    Vector3d sw, sv;
+    axisVector(node.axis, qd[k], sw, sv);
+    const Vector3d w = v.head<3>(), lin = v.tail<3>();
+    a.head<3>() += w.cross(sw);
+    a.tail<3>() += w.cross(sv) + lin.cross(sw);
     // f = I a + v x* (I v), with [w; v] x* [n; f] = [w x n + v x f; w x f].
     Vector6d& f = data.f[i];
     inertiaTimes(node.inertia, a, f);
     inertiaTimes(node.inertia, v, Iv);
-    const Vector3d w = v.head<3>(), lin = v.tail<3>();
     f.head<3>() += w.cross(Iv.head<3>()) + lin.cross(Iv.tail<3>());
     f.tail<3>() += w.cross(Iv.tail<3>());
     if (withForces) data.R0[i].noalias() = root ? X.R : Matrix3d(data.R0[node.parent] * X.R);
@@ -296,24 +319,18 @@ void massMatrix(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen:
   M.resize(tree.numCoordinates, tree.numCoordinates);
   M.setZero();
   for (int i = 0; i < nn; ++i) {
-    jointPlacement(tree.nodes[i], q[tree.nodes[i].coordinate], data.placement[i]);
+    nodePlacement(tree.nodes[i], q[tree.nodes[i].coordinate], data.placement[i]);
     data.composite[i] = tree.nodes[i].inertia;
   }
   for (int i = nn - 1; i >= 0; --i) {
     const TreeNode& node = tree.nodes[i];
     const TreeInertia& Yc = data.composite[i];  // complete: every descendant has a larger index
     if (node.parent >= 0) addTransformedInertia(data.placement[i], Yc, data.composite[node.parent]);
-    // F = Ic S, S = e_axis.
-    Vector6d F;
-    if (node.axis == 2) {
-      F.head<3>() = Yc.I.col(2);
-      F.tail<3>() = -Yc.h.cross(Vector3d::UnitZ());
-    } else {
-      Vector3d e = Vector3d::Zero();
-      e[node.axis - 3] = 1;
-      F.head<3>() = Yc.h.cross(e);
-      F.tail<3>() = Yc.m * e;
-    }
+    // F = Ic S, S = e_axis: the momentum of the composite body moving with unit speed.
+    Vector6d F, S;
+    S.setZero();
+    S[node.axis] = 1;
+    inertiaTimes(Yc, S, F);
     const int ki = node.coordinate;
     M(ki, ki) = F[node.axis];
     // Carry F up to each ancestor j: M(i, j) = S_j^T F.

@@ -19,8 +19,17 @@
 /// - Planar (rz, tx, ty; Simbody's X_FM = (Rz(rz), (tx, ty, 0) in F)): two massless nodes
 ///   translating along the parent joint frame's x and then y axis, then a node (frame M)
 ///   rotating about z;
+/// - Ball (rx, ry, rz; body-fixed X-Y-Z Euler angles, Simbody's Gimbal): two massless nodes
+///   rotating about the parent joint frame's x axis and then about the rotated y axis, then a
+///   node (frame M) rotating about the twice-rotated z axis;
+/// - Free (rx, ry, rz, tx, ty, tz; Simbody's Bushing: X_FM = ((tx, ty, tz) in F, Rx Ry Rz)):
+///   three massless nodes translating along F's x, y and z axes, then the Ball's three nodes;
 /// - Weld: no node; the child body is merged into the node its parent body moves with (bodies
 ///   welded to ground move with nothing and take no part).
+/// A chain of one-dof nodes is exactly the multi-dof joint: its coordinates are the joint's and
+/// their derivatives the speeds, since each node's q' is its own speed (Simbody's Bushing header
+/// says the same of translation + three pins). Massless nodes cost a few flops and need no
+/// special case in either algorithm.
 /// Each body's mass properties are expressed in its node's frame and summed per node; markers
 /// become stations in their node's frame. Nodes are in topological order (parents first), and
 /// each knows its coordinate (OpenSim coordinate order: the file's joint order), so tau and M
@@ -59,8 +68,8 @@ struct TreeInertia {
 struct TreeNode {
   int parent = -1;      ///< parent node, -1 for ground; always < this node's index
   int coordinate = 0;   ///< index of its coordinate in q, qd, qdd, tau (coordinate order)
-  /// Its motion subspace: the unit spatial vector e_axis in its own frame, 2 = rotation about
-  /// z, 3 = translation along x, 4 = translation along y.
+  /// Its motion subspace: the unit spatial vector e_axis in its own frame: 0, 1, 2 = rotation
+  /// about x, y, z; 3, 4, 5 = translation along x, y, z.
   int axis = 2;
   TreePose placement;   ///< the node's frame in its parent's at q = 0
   TreeInertia inertia;  ///< every body moving with the node, in the node's frame
@@ -93,6 +102,10 @@ struct RigidBodyTreeData {
   std::vector<Vector6d> v, a, f;     ///< velocity, acceleration (- gravity), force
   std::vector<TreeInertia> composite;  ///< composite inertias (mass matrix)
 };
+
+/// The node's placement in its parent at coordinate value `q`: placement * X_J(q), X_J the
+/// rotation about or translation along the node's axis by q. Allocates nothing.
+void nodePlacement(const TreeNode& node, double q, TreePose& X);
 
 /// Recursive Newton-Euler (Featherstone 2008, table 5.1, in node coordinates), gravity entering
 /// as a base acceleration of -g: tau = M(q) qdd + C(q, qd) - G(q) - sum_i J_i^T F_i, where F_i is

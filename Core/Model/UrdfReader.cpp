@@ -36,7 +36,6 @@ const std::map<std::string, std::string> kUnsupportedReason = {
     {"safety_controller", "joint safety controllers add soft limits and gains"},
     {"calibration", "joint calibration offsets"},
     {"dynamics", "joint damping and friction are forces spacetime does not model"},
-    {"floating", "floating joints (6 dof; OpenSim's FreeJoint) are not supported yet"},
     {"sensor", "sensors"},
     {"ros2_control", "ros2_control hardware descriptions"},
     {"attribute", "attributes URDF does not define (urdfdom would ignore them)"},
@@ -84,7 +83,7 @@ Eigen::Matrix3d rotationTaking(const Eigen::Vector3d& from, const Eigen::Vector3
 
 /// One unsupported feature found by the scan.
 struct Unsupported {
-  std::string tag;   ///< element tag, or "floating" for a floating joint
+  std::string tag;   ///< element tag, or "attribute" / "element" for unknown ones
   std::string what;  ///< e.g. "<mimic> in joint 'finger2'"
   int line = 0;
 };
@@ -282,7 +281,6 @@ class Reader {
     if (std::find(types.begin(), types.end(), type) == types.end())
       fail(e, "unknown joint type '" + type + "' of joint '" + name + "'; URDF joint types are " +
                   joinNames(types) + didYouMean(type, types));
-    if (type == "floating") unsupported("floating", "floating joint '" + name + "'", e);
     ScannedJoint& j = joints_[name];
     j.element = e;
     j.type = type;
@@ -466,6 +464,11 @@ class Reader {
         jd.type = JointType::Planar;
         R_axis = rotationTaking(z, axis, x);
         coordinateNames = {name + "_rz", name + "_tx", name + "_ty"};
+      } else if (s.type == "floating") {
+        // URDF gives no convention (and ignores the axis); ours is OpenSim's FreeJoint's with
+        // q' = u (JointType::Free), in the joint frame J.
+        jd.type = JointType::Free;
+        coordinateNames = {name + "_rx", name + "_ry", name + "_rz", name + "_tx", name + "_ty", name + "_tz"};
       } else {
         jd.type = JointType::Weld;
         coordinateNames.clear();
@@ -485,8 +488,8 @@ class Reader {
           if (limit->Attribute("upper")) upper = joint->limits->upper;
         } else if (hasRange && s.type == "continuous") {
           noteSkipped("position limits of continuous joints (they have none)");
-        } else if (hasRange && s.type == "planar") {
-          fail(limit, "planar joint '" + name + "': position limits are not defined for planar joints");
+        } else if (hasRange && (s.type == "planar" || s.type == "floating")) {
+          fail(limit, s.type + " joint '" + name + "': position limits are not defined for " + s.type + " joints");
         }
         if (jd.type == JointType::Weld && effort > 0) noteSkipped("effort limits of fixed joints");
       }
@@ -498,13 +501,13 @@ class Reader {
         c.name = coordinateNames[i];
         c.joint = name;
         c.path = "/jointset/" + name + "/" + c.name;
-        const bool planarTranslation = jd.type == JointType::Planar && i > 0;
-        if (!planarTranslation) {
+        // Only revolute and prismatic joints have a range (the others are unbounded above).
+        if (jd.type == JointType::Pin || jd.type == JointType::Slider) {
           c.rangeMin = lower;
           c.rangeMax = upper;
         }
         c.defaultValue = std::min(std::max(0.0, c.rangeMin), c.rangeMax);
-        c.rotational = jd.type == JointType::Pin || (jd.type == JointType::Planar && i == 0);
+        c.rotational = isRotationalCoordinate(jd.type, static_cast<int>(i));
         if (actuated) {
           c.actuated = true;
           c.actuator = c.name + "_actuator";

@@ -25,11 +25,17 @@
 ///     (rotation about the axis), <joint>_tx, <joint>_ty (translations along x and y of the
 ///     parent-side joint frame: J turned so that its z is the axis, J itself for axis z, as
 ///     Pinocchio, which ignores a planar axis, always has it);
+///   - floating -> Free (the axis is ignored, as URDF says), coordinates <joint>_rx, <joint>_ry,
+///     <joint>_rz (body-fixed X-Y-Z Euler angles of the child link in J) and <joint>_tx,
+///     <joint>_ty, <joint>_tz (its origin in J): OpenSim's FreeJoint coordinates, with q' = u
+///     (see JointType). Pinocchio's own floating joint is a free flyer (quaternion, body-frame
+///     velocity); the cross-check compares with its composite joint of a 3D translation and
+///     revolutes about x, y, z, which is the same joint;
 ///   - fixed -> Weld.
-///   floating joints (6 dof, OpenSim's FreeJoint) are not supported yet: an InputError names them.
 /// - <limit lower upper> of revolute and prismatic joints -> the coordinate's range (a limit with
 ///   neither attribute leaves the range unbounded: URDF's default of 0 0 would lock the joint);
-///   continuous joints have no range. Default values are 0, clamped into the range.
+///   continuous, planar and floating joints have no range (position limits on planar and
+///   floating joints are an InputError). Default values are 0, clamped into the range.
 /// - Actuation: a movable joint whose <limit effort> is > 0 is actuated: each of its coordinates
 ///   gets a CoordinateActuator named <coordinate>_actuator with optimal_force 1 and controls in
 ///   [-effort, effort] (so GeneralizedForceBounds defaults to |tau| <= effort). A joint without
@@ -46,8 +52,7 @@
 /// is accepted (spacetime keeps every frame anyway).
 ///
 /// Rejected with one InputError at the first offending element, naming every unsupported feature
-/// in the file with its line (grouped, the first four of each kind, then a count): floating
-/// joints, <mimic>, <transmission>, <gazebo>, <safety_controller>, <calibration>, <dynamics>
+/// in the file with its line (grouped, the first four of each kind, then a count): <mimic>, <transmission>, <gazebo>, <safety_controller>, <calibration>, <dynamics>
 /// with non-zero damping or friction, <sensor>, <ros2_control>, and any other element or
 /// attribute outside URDF's link and joint model, with a "did you mean" (urdfdom would ignore
 /// them silently: a misspelt <inertial> would make a link massless, a misspelt xyz a zero offset).

@@ -70,6 +70,11 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// (e.g. a contact only during its interval). Default: everywhere.
   virtual bool appliesAt(double time) const { return true; }
 
+  /// Constraints that come with this one and that the problem binds like any other (e.g. a
+  /// contact phase's position and speed rows at its first instant, next to its acceleration rows
+  /// at every point). Valid after initialize(); owned by this constraint; none by default.
+  virtual std::vector<Constraint*> companions() const { return {}; }
+
   // Variables of its own (e.g. contact forces): the problem appends them to the decision vector.
   /// How many.
   virtual int numOwnVariables() const { return 0; }

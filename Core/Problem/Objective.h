@@ -39,6 +39,13 @@ class Objective : public ComponentOfKind<Objective> {
   /// sum_k pairCost(a_k, b_k, dt_k) with dt_k = t_b - t_a: a difference quotient, e.g. the
   /// integral of the squared force rate ~ sum |tau_b - tau_a|^2 / dt.
   virtual bool hasPairs() const { return false; }
+  /// Which inputs of the two points its pair terms depend on (structural: the problem leaves the
+  /// others out of the pair's Hessian pattern, e.g. a jerk term meets only accelerations).
+  /// Default: all of them.
+  struct PairInputs {
+    bool q = true, qd = true, qdd = true, tau = true;
+  };
+  virtual PairInputs pairInputs() const { return {}; }
   virtual double pairCost(const PointState& a, const PointState& b, double dt) const { return 0; }
   /// Its derivatives w.r.t. both points' inputs (1 row each) and dt. Default: central differences.
   virtual void pairGradient(const PointState& a, const PointState& b, double dt, PointJacobian& gradientA,

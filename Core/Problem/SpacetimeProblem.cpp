@@ -124,6 +124,8 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   std::sort(info.evaluationTimes.begin(), info.evaluationTimes.end());
   for (Objective* o : objectives_) o->initialize(info);
   for (Constraint* c : constraints_) c->initialize(info);
+  for (size_t ci = 0, given = constraints_.size(); ci < given; ++ci)
+    for (Constraint* companion : constraints_[ci]->companions()) constraints_.push_back(companion);
   // Constraints' own variables (contact forces) follow the trajectory's and tf.
   for (Constraint* c : constraints_) {
     ownFirst_.push_back(numVariables_);
@@ -245,6 +247,15 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
     hessianIndex_.push_back(std::move(index));
   }
   if (anyPairs) {
+    Objective::PairInputs pairUses{false, false, false, false};
+    for (const Objective* o : objectives_) {
+      if (!o->hasPairs()) continue;
+      const Objective::PairInputs u = o->pairInputs();
+      pairUses.q |= u.q;
+      pairUses.qd |= u.qd;
+      pairUses.qdd |= u.qdd;
+      pairUses.tau |= u.tau;
+    }
     std::vector<int> order(numEvaluationPoints_);
     for (int k = 0; k < numEvaluationPoints_; ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return points_[i].s < points_[j].s; });
@@ -254,15 +265,25 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       pair.b = order[k + 1];
       pair.ds = points_[pair.b].s - points_[pair.a].s;
       if (!(pair.ds > 1e-12)) continue;  // coincident points have no difference quotient
-      std::set<int> all(points_[pair.a].cols.begin(), points_[pair.a].cols.end());
-      all.insert(points_[pair.b].cols.begin(), points_[pair.b].cols.end());
-      pair.cols.assign(all.begin(), all.end());
-      auto place = [&](const std::vector<int>& cols, std::vector<int>& local) {
-        for (int c : cols)
-          local.push_back(static_cast<int>(std::lower_bound(pair.cols.begin(), pair.cols.end(), c) - pair.cols.begin()));
+      // The union of the columns the pair terms can meet (all of a point's when one uses tau).
+      auto meets = [&](const Point& p, int j) {
+        return pairUses.tau || (pairUses.q && !p.P.col(j).isZero(0)) || (pairUses.qd && !p.V.col(j).isZero(0)) ||
+               (pairUses.qdd && !p.A.col(j).isZero(0));
       };
-      place(points_[pair.a].cols, pair.localA);
-      place(points_[pair.b].cols, pair.localB);
+      std::set<int> all;
+      for (int pi : {pair.a, pair.b})
+        for (size_t j = 0; j < points_[pi].cols.size(); ++j)
+          if (meets(points_[pi], static_cast<int>(j))) all.insert(points_[pi].cols[j]);
+      pair.cols.assign(all.begin(), all.end());
+      auto place = [&](const Point& p, std::vector<int>& local) {
+        for (size_t j = 0; j < p.cols.size(); ++j)
+          local.push_back(meets(p, static_cast<int>(j))
+                              ? static_cast<int>(std::lower_bound(pair.cols.begin(), pair.cols.end(), p.cols[j]) -
+                                                 pair.cols.begin())
+                              : -1);  // a column the pair terms do not meet
+      };
+      place(points_[pair.a], pair.localA);
+      place(points_[pair.b], pair.localB);
       const int nu = static_cast<int>(pair.cols.size());
       pair.hessianIndex.assign(nu * nu, -1);
       for (int i = 0; i < nu; ++i)
@@ -411,7 +432,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         const int pi = side == 0 ? pair.a : pair.b;
         const std::vector<int>& where = side == 0 ? pair.localA : pair.localB;
         for (size_t j = 0; j < points_[pi].cols.size(); ++j)
-          pairInputs.block(4 * n_ * side, where[j], 4 * n_, 1) += G[pi].col(j);
+          if (where[j] >= 0) pairInputs.block(4 * n_ * side, where[j], 4 * n_, 1) += G[pi].col(j);
       }
       const Eigen::MatrixXd H = (objectiveFactor * o->weight) * pairInputs.transpose() * L * pairInputs;
       for (int i = 0; i < nu; ++i)

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+
+#include "Core/Verification/PhysicalSoundness.h"
 #include <sstream>
 
 #include "Core/Common/Text.h"
@@ -89,6 +91,18 @@ std::vector<double> contactPhaseBoundaries(const ComponentListProperty<Constrain
   return out;
 }
 
+/// Every marker a constraint names in a `markers` property (contacts, non-penetration): the
+/// markers whose height the soundness check watches.
+std::vector<int> namedMarkers(const ComponentListProperty<Constraint>& constraints, const Model& model) {
+  std::vector<int> out;
+  for (const auto& c : constraints.items()) {
+    const auto* p = dynamic_cast<const Property<std::vector<std::string>>*>(c->findProperty("markers"));
+    if (!p) continue;
+    for (const std::string& name : p->get()) out.push_back(model.markerIndex(name));
+  }
+  return out;
+}
+
 /// The solution as the parameterization represents it, exact at any time.
 SolutionMotion parameterizedMotion(SpacetimeProblem& problem, const Eigen::VectorXd& x, const Trajectory& solution) {
   SolutionMotion motion;
@@ -100,6 +114,16 @@ SolutionMotion parameterizedMotion(SpacetimeProblem& problem, const Eigen::Vecto
     problem.motionAt(x, t, out.q, out.qd, out.qdd, out.tau, out.markerForces);
   };
   return motion;
+}
+
+/// A .sto of this model's motion: columns under a rotational coordinate's path are in degrees
+/// when the file says inDegrees=yes.
+Trajectory readMotionSto(const std::string& path, const Model& model) {
+  return readSto(path, [&](const std::string& label) {
+    for (const auto& c : model.coordinates())
+      if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
+    return false;
+  });
 }
 
 std::string historyCsv(const std::vector<IterationRecord>& history) {
@@ -114,10 +138,19 @@ std::string historyCsv(const std::vector<IterationRecord>& history) {
 
 }  // namespace
 
-SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
-  const std::string modelPath = model_file.resolved();
-  std::unique_ptr<Model> model = loadModelOf(model_file);
+Eigen::VectorXd SpacetimeTool::guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
+                                             const PropertyBase* owner) const {
+  try {
+    return problem.guessFromTrajectory(readMotionSto(file, model));
+  } catch (const InputError&) {
+    throw;  // located in the .sto file
+  } catch (const Error& e) {
+    if (owner) throw owner->error(e.what());
+    throw Error(file + ": error: " + e.what());
+  }
+}
 
+std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model) {
   SpacetimeProblem::TimeSettings times;
   times.initialTime = time_range.get()[0];
   times.finalTime = time_range.get()[1];
@@ -130,22 +163,18 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   for (const auto& o : objectives.items()) objectiveList.push_back(o.get());
   std::vector<Constraint*> constraintList;
   for (const auto& c : constraints.items()) constraintList.push_back(c.get());
-  SpacetimeProblem problem(*model, parameterization.get(), objectiveList, constraintList, times);
-  problem.setNumThreads(num_threads);
-  if (!initial_guess.text().empty()) {
-    try {
-      const Trajectory guess = readSto(initial_guess.resolved(), [&](const std::string& label) {
-        for (const auto& c : model->coordinates())
-          if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
-        return false;
-      });
-      problem.setInitialGuess(problem.guessFromTrajectory(guess));
-    } catch (const InputError&) {
-      throw;  // located in the .sto file
-    } catch (const Error& e) {
-      throw initial_guess.error(e.what());
-    }
-  }
+  auto problem = std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, constraintList, times);
+  problem->setNumThreads(num_threads);
+  if (!initial_guess.text().empty())
+    problem->setInitialGuess(guessFromFile(*problem, model, initial_guess.resolved(), &initial_guess));
+  return problem;
+}
+
+SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
+  const std::string modelPath = model_file.resolved();
+  std::unique_ptr<Model> model = loadModelOf(model_file);
+  const std::unique_ptr<SpacetimeProblem> built = buildProblem(*model);
+  SpacetimeProblem& problem = *built;
   spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
                problem.numConstraints(), problem.numEvaluationPoints());
 
@@ -155,6 +184,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   result.numConstraints = problem.numConstraints();
   result.finalTime = problem.finalTime(result.solver.x);
   result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
+  result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
   result.solution = problem.solution(result.solver.x);
   result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
 
@@ -171,6 +201,10 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
     writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
   }
 
+  // The law and the contact conditions between the evaluation points (issue 4's soundness figures).
+  result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
+                                             namedMarkers(constraints, *model));
+
   nlohmann::ordered_json summary;
   summary["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
   summary["name"] = name();
@@ -183,12 +217,17 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   summary["iterations"] = result.solver.iterations;
   summary["solve_seconds"] = result.solver.seconds;
   summary["primal_infeasibility"] = result.solver.primalInfeasibility;
+  nlohmann::ordered_json violations = nlohmann::ordered_json::array();
+  for (const auto& v : result.worstViolations)
+    violations.push_back({{"constraint", v.name}, {"row", v.row}, {"violation", v.violation}, {"value", v.value}});
+  summary["worst_violations"] = violations;
   summary["num_variables"] = result.numVariables;
   summary["num_constraints"] = result.numConstraints;
   summary["final_time"] = result.finalTime;
   summary["model"] = modelPath;
   summary["files"] = {{"solution", "solution.sto"}, {"history", "history.csv"}};
   if (result.verified) summary["files"]["verification"] = "verification.sto";
+  summary["physical_soundness"] = nlohmann::ordered_json::parse(physicalSoundnessJson(result.soundness));
   summary["verification"] = result.verified ? nlohmann::ordered_json::parse(verificationJson(result.verification))
                                             : nlohmann::ordered_json{{"enabled", false}};
   writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
@@ -203,11 +242,7 @@ VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile
   if (!std::filesystem::is_regular_file(path))
     throw Error("the solution file '" + path + "' does not exist" +
                 (solutionFile.empty() ? " (run the setup first, or give --solution FILE)" : ""));
-  const Trajectory trajectory = readSto(path, [&](const std::string& label) {
-    for (const auto& c : model->coordinates())
-      if (label.rfind(c.path + "/", 0) == 0) return c.rotational;
-    return false;
-  });
+  const Trajectory trajectory = readMotionSto(path, *model);
   SolutionMotion motion;
   try {
     motion = interpolateSolution(trajectory, *model);
@@ -248,6 +283,19 @@ VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile
   out["verification"] = nlohmann::ordered_json::parse(verificationJson(report));
   writeFileAtomically((dir / "verification.json").string(), out.dump(2) + "\n");
   return report;
+}
+
+DerivativeCheckReport SpacetimeTool::checkDerivatives(const std::string& solutionFile,
+                                                     const DerivativeCheckOptions& options) {
+  std::unique_ptr<Model> model = loadModelOf(model_file);
+  const std::unique_ptr<SpacetimeProblem> problem = buildProblem(*model);
+  Eigen::VectorXd x = problem->initialGuess();
+  if (!solutionFile.empty()) {
+    if (!std::filesystem::is_regular_file(solutionFile))
+      throw Error("the solution file '" + solutionFile + "' does not exist");
+    x = guessFromFile(*problem, *model, std::filesystem::absolute(solutionFile).string(), nullptr);
+  }
+  return spacetime::checkDerivatives(*problem, x, options);
 }
 
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry) {

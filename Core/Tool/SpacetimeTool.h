@@ -10,12 +10,16 @@
 #include "Core/Problem/Objective.h"
 #include "Core/Problem/Solver.h"
 #include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Tool/Diagnostics.h"
 #include "Core/Trajectory/Trajectory.h"
 #include "Core/Verification/ForwardDynamicsVerifier.h"
+#include "Core/Verification/PhysicalSoundness.h"
 
 namespace spacetime {
 
+class Model;
 class Registry;
+class SpacetimeProblem;
 
 /// A spacetime study: a model, a time range, a trajectory parameterization, objectives,
 /// constraints and a solver. run() builds the SpacetimeProblem, solves it, verifies the solution
@@ -67,6 +71,11 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     Trajectory solution;
     bool verified = false;  ///< the verifier ran (it is enabled)
     VerificationReport verification;
+    /// The law and the contact conditions on a 1 ms grid (summary.json's `physical_soundness`).
+    PhysicalSoundness soundness;
+    /// The 10 constraint rows furthest outside their bounds at the solution (worst first; empty
+    /// when every row holds), by component, time and row (also in summary.json).
+    std::vector<ConstraintViolation> worstViolations;
   };
   /// Loads the model, solves, writes the results (each file atomically). `resultsDirectory`
   /// overrides the property when not empty. Throws Error/InputError on bad input; a failed
@@ -84,6 +93,20 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   VerificationReport verifySolution(const std::string& solutionFile = "", const std::string& outputDirectory = "");
   /// The verifier in use: `verifier`'s, or the default one when the setup has none.
   const ForwardDynamicsVerifier& activeVerifier() const;
+  /// `spacetime-tool check-derivatives`: builds the problem without solving and compares its
+  /// objective gradient and constraint Jacobian with central differences of the whole program
+  /// (checkDerivatives in Diagnostics.h) at the initial guess (initial_guess, or the generated
+  /// one), or at the motion of `solutionFile` (a .sto fitted like initial_guess) when given.
+  /// Throws Error/InputError on bad input.
+  DerivativeCheckReport checkDerivatives(const std::string& solutionFile = "",
+                                         const DerivativeCheckOptions& options = {});
+
+ private:
+  /// The problem this setup transcribes, over `model`, with its initial guess.
+  std::unique_ptr<SpacetimeProblem> buildProblem(const Model& model);
+  /// A guess fitted to a .sto file's coordinate columns; errors located in `owner` (a property) or the file.
+  Eigen::VectorXd guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
+                                const PropertyBase* owner) const;
 };
 
 /// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then

@@ -3,7 +3,13 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "Core/Common/Error.h"
@@ -29,11 +35,32 @@ void listTypes(const spacetime::Registry& registry) {
   }
 }
 
+/// `spacetime-tool report RESULTS_DIR`: becomes `python3 -m spacetime.report RESULTS_DIR`, with the
+/// interpreter and the package the Python bindings were built for (the definitions come from
+/// Bindings/python/CMakeLists.txt; the installed package next to this tool wins over the build's).
+int runReport(const std::string& resultsDir) {
+#ifdef SPACETIME_PYTHON_EXECUTABLE
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / SPACETIME_PYTHON_INSTALL_PATH;
+  const std::string package = fs::exists(installed / "spacetime" / "report.py") ? installed.string() : SPACETIME_PYTHON_BUILD_PATH;
+  const char* previous = std::getenv("PYTHONPATH");
+  setenv("PYTHONPATH", (package + (previous && *previous ? std::string(":") + previous : "")).c_str(), 1);
+  const char* python = SPACETIME_PYTHON_EXECUTABLE;
+  execl(python, python, "-m", "spacetime.report", resultsDir.c_str(), static_cast<char*>(nullptr));
+  std::cerr << "error: cannot run " << python << ": " << std::strerror(errno) << "\n";
+#else
+  std::cerr << "error: report needs the Python bindings (" << resultsDir
+            << "): configure with -DSPACETIME_PYTHON=ON (Debian: pybind11-dev python3-dev python3-matplotlib)\n";
+#endif
+  return 2;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
                "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv, verification.sto).\n"
                "Exit code: 0 success, 1 the solver did not succeed, 2 bad input, 4 the forward-dynamics\n"
-               "verification failed."};
+               "verification failed, 5 check-derivatives found derivatives that disagree."};
   app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
   std::vector<std::string> libraries;
   std::string logLevel = "info";
@@ -44,6 +71,10 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--results-dir", resultsDir, "Write results here instead of the setup's results_directory");
   app.add_option("setup", setup, "Setup file to run");
+  bool diagnostics = false;
+  app.add_flag("--diagnostics", diagnostics,
+               "After the solve, print the 10 worst constraint violations even when the solver succeeded "
+               "(they are printed after every failed solve)");
   auto* listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
   std::string printType;
   auto* printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
@@ -60,6 +91,28 @@ int run(int argc, char** argv) {
                             "Solution .sto to check (default: the setup's results_directory/solution.sto); "
                             "verification.sto and verification.json go next to it, or to --results-dir");
   verifyCommand->fallthrough();  // --results-dir, --library after the subcommand too
+  std::string checkSetup, checkSolution;
+  spacetime::DerivativeCheckOptions checkOptions;
+  auto* checkCommand = app.add_subcommand(
+      "check-derivatives",
+      "Compare the problem's objective gradient and constraint Jacobian with central differences of the whole "
+      "problem at the initial guess (or a solution) and name the worst entries (exit 5 above the tolerance)");
+  checkCommand->add_option("setup", checkSetup, "Setup file (its problem is built, not solved)")->required();
+  checkCommand->add_option("--solution", checkSolution, "Check at this solution .sto instead of the initial guess");
+  checkCommand->add_option("--tolerance", checkOptions.tolerance,
+                           "Largest relative error |analytic - differenced| / max(1, |differenced|) accepted "
+                           "(default 1e-5)")
+      ->check(CLI::PositiveNumber);
+  checkCommand->add_option("--step", checkOptions.relativeStep,
+                           "Central-difference step relative to max(1, |x_j|) (default 1e-6)")
+      ->check(CLI::PositiveNumber);
+  checkCommand->add_option("--worst", checkOptions.worstCount, "How many of the worst entries to list (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  checkCommand->fallthrough();
+  std::string reportDir;
+  auto* reportCommand = app.add_subcommand(
+      "report", "Write RESULTS_DIR/report.html: plots and an animation of a results folder (python3 -m spacetime.report)");
+  reportCommand->add_option("results_dir", reportDir, "A results folder (solution.sto, summary.json, ...)")->required();
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
 
@@ -67,6 +120,7 @@ int run(int argc, char** argv) {
   spdlog::set_pattern("[%l] %v");
   spdlog::set_level(spdlog::level::from_str(logLevel));
 
+  if (*reportCommand) return runReport(reportDir);
   spacetime::Registry& registry = spacetime::Registry::global();
   registry.loadBuiltins();
   for (const auto& library : libraries) registry.loadLibrary(library);
@@ -99,6 +153,23 @@ int run(int argc, char** argv) {
     }
     return 0;
   }
+  if (*checkCommand) {
+    auto tool = spacetime::readSetup(checkSetup, registry);
+    const auto report = tool->checkDerivatives(checkSolution, checkOptions);
+    std::cout << tool->name() << ": derivative check at the "
+              << (checkSolution.empty() ? "initial guess" : "solution " + checkSolution) << " "
+              << spacetime::formatDerivativeCheck(report, checkOptions.tolerance);
+    if (!report.passed) {
+      std::cerr << "error: the derivative check failed: " << report.entriesAboveTolerance
+                << " entries differ from central differences by more than " << checkOptions.tolerance
+                << (report.worst.empty() ? "" : " (worst: " + (report.worst.front().row < 0 ? std::string("objective gradient")
+                                                                                          : report.worst.front().rowName) +
+                                                    " / " + report.worst.front().variableName + ")")
+                << "\n";
+      return 5;
+    }
+    return 0;
+  }
   if (setup.empty()) {
     std::cerr << app.help();
     std::cerr << "error: no setup file given\n";
@@ -112,6 +183,21 @@ int run(int argc, char** argv) {
     std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
   if (result.verified)
     std::cout << "verification: " << spacetime::verificationSummaryLine(result.verification) << "\n";
+  {
+    const auto& s = result.soundness;
+    std::cout << "physics between points (" << s.samples << " samples): max unactuated residual "
+              << spacetime::formatDouble(s.maxUnactuatedResidual);
+    if (s.hasContact)
+      std::cout << ", min normal force " << spacetime::formatDouble(s.minNormalForce) << " N, max friction cone ratio "
+                << spacetime::formatDouble(s.maxFrictionConeRatio) << ", max penetration "
+                << spacetime::formatDouble(s.maxPenetration) << " m";
+    std::cout << "\n";
+  }
+  if (diagnostics || !result.solver.success) {
+    std::cout << "worst constraint violations (of " << result.numConstraints << " rows):\n";
+    std::cout << (result.worstViolations.empty() ? std::string("  none: every row is within its bounds\n")
+                                                 : spacetime::formatViolations(result.worstViolations));
+  }
   std::cout << "results: " << result.resultsDirectory << "\n";
   if (!result.solver.success) {
     std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "

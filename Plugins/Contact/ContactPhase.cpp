@@ -32,6 +32,8 @@ void ContactPhase::initialize(const ProblemInfo& info) {
     throw time_interval.error("the contact [" + formatDouble(startTime()) + ", " + formatDouble(endTime()) +
                               "] s lies outside the problem's time range [" + formatDouble(info.initialTime) + ", " +
                               formatDouble(info.finalTime) + "]");
+  opensAfterStart_ = zero_force_at_transitions && startTime() > info.initialTime + kTimeTolerance;
+  closesBeforeEnd_ = zero_force_at_transitions && endTime() < info.finalTime - kTimeTolerance;
   nodes_.clear();
   if (num_force_intervals > 0) {
     for (int j = 0; j <= num_force_intervals; ++j)
@@ -44,14 +46,25 @@ void ContactPhase::initialize(const ProblemInfo& info) {
   rows_.clear();
   std::vector<std::string> bodies;
   for (size_t m = 0; m < markerIndices_.size(); ++m) {
-    const std::string& body = info.model.markers()[markerIndices_[m]].body;
+    const int marker = markerIndices_[m];
+    const std::string& body = info.model.markers()[marker].body;
     const bool first = std::find(bodies.begin(), bodies.end(), body) == bodies.end();
     bodies.push_back(body);
-    rows_.push_back({static_cast<int>(m), 1});
-    if (!first) continue;
-    rows_.push_back({static_cast<int>(m), 0});
-    if (!planar) rows_.push_back({static_cast<int>(m), 2});
+    std::vector<int> axes{1};
+    if (first) axes.push_back(0);
+    if (first && !planar) axes.push_back(2);
+    for (int axis : axes) {
+      ContactRow row{marker, markers.get()[m], axis, 0.0, false};
+      if (axis != 1) {
+        row.free = freeGroundPoints();
+        if (!row.free) row.target = ground_points.get()[2 * m + (axis == 2)];
+      }
+      rows_.push_back(row);
+    }
   }
+  touchdown_ = std::make_unique<ContactTouchdown>(name(), startTime(), rows_);
+  hints_.clear();
+  if (!freeGroundPoints()) placeOnGroundPoints(info.model);
   weightPerMarker_ = info.model.totalMass() * info.model.gravity().norm() / static_cast<double>(markerIndices_.size());
 }
 
@@ -63,65 +76,164 @@ int ContactPhase::numRows() const { return static_cast<int>(rows_.size()); }
 
 void ContactPhase::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower = Eigen::VectorXd::Zero(numRows());
-  if (!freeGroundPoints())
-    for (size_t r = 0; r < rows_.size(); ++r)
-      if (rows_[r].axis != 1) lower[static_cast<int>(r)] = ground_points.get()[2 * rows_[r].marker + (rows_[r].axis == 2)];
   upper = lower;
 }
 
-// A height row is the marker's y; a tangential row its x (or z): its position at the ground
-// point, or, for a free ground point, its speed (no slip).
+// Every row is a marker's acceleration along its axis (zero: the marker stays where it touched
+// down, see the class comment).
 void ContactPhase::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    const int marker = markerIndices_[rows_[r].marker];
-    const int axis = rows_[r].axis;
-    const bool speed = axis != 1 && freeGroundPoints();
-    values[static_cast<int>(r)] = speed ? point.model.markerVelocity(point.data, point.q, point.qd, marker)[axis]
-                                        : point.model.markerPosition(point.data, point.q, marker)[axis];
-  }
+  for (size_t r = 0; r < rows_.size(); ++r)
+    values[static_cast<int>(r)] =
+        point.model.markerAcceleration(point.data, point.q, point.qd, point.qdd, rows_[r].marker)[rows_[r].axis];
 }
 
 void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
+  // a = J(q) q'' + J'(q, q') q': d a / d q'' = J exactly; d a / d q and d a / d q' by central
+  // differences of a on the tree (a few dozen flops per evaluation), once per marker for all of
+  // its rows.
   const int n = static_cast<int>(point.q.size());
   J.resize(numRows(), n);
   Eigen::MatrixXd markerJ;
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    const int row = static_cast<int>(r);
-    const int marker = markerIndices_[rows_[r].marker];
-    const int axis = rows_[r].axis;
+  Eigen::VectorXd q = point.q, qd = point.qd;
+  for (size_t first = 0; first < rows_.size();) {
+    size_t last = first;  // rows [first, last) share a marker (initialize() keeps them together)
+    while (last < rows_.size() && rows_[last].marker == rows_[first].marker) ++last;
+    const int marker = rows_[first].marker;
     point.model.markerJacobian(point.data, point.q, marker, markerJ);
-    if (axis == 1 || !freeGroundPoints()) {
-      J.q.row(row) = markerJ.row(axis);
-      continue;
-    }
-    // Marker speed v = J(q) q': d v / d q' = J; d v / d q by central differences of v.
-    J.qd.row(row) = markerJ.row(axis);
-    Eigen::VectorXd q = point.q;
+    for (size_t r = first; r < last; ++r) J.qdd.row(static_cast<int>(r)) = markerJ.row(rows_[r].axis);
     for (int i = 0; i < n; ++i) {
-      const double h = 6e-6 * std::max(1.0, std::abs(q[i]));
-      q[i] = point.q[i] + h;
-      const double plus = point.model.markerVelocity(point.data, q, point.qd, marker)[axis];
-      q[i] = point.q[i] - h;
-      const double minus = point.model.markerVelocity(point.data, q, point.qd, marker)[axis];
+      const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
+      q[i] = point.q[i] + hq;
+      const Eigen::Vector3d qPlus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
+      q[i] = point.q[i] - hq;
+      const Eigen::Vector3d qMinus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
       q[i] = point.q[i];
-      J.q(row, i) = (plus - minus) / (2 * h);
+      const double hv = 6e-6 * std::max(1.0, std::abs(qd[i]));
+      qd[i] = point.qd[i] + hv;
+      const Eigen::Vector3d vPlus = point.model.markerAcceleration(point.data, point.q, qd, point.qdd, marker);
+      qd[i] = point.qd[i] - hv;
+      const Eigen::Vector3d vMinus = point.model.markerAcceleration(point.data, point.q, qd, point.qdd, marker);
+      qd[i] = point.qd[i];
+      for (size_t r = first; r < last; ++r) {
+        const int axis = rows_[r].axis;
+        J.q(static_cast<int>(r), i) = (qPlus[axis] - qMinus[axis]) / (2 * hq);
+        J.qd(static_cast<int>(r), i) = (vPlus[axis] - vMinus[axis]) / (2 * hv);
+      }
     }
+    first = last;
   }
 }
 
-void ContactPhase::sparsity(int n, PointSparsity& s) const {
-  s.fill(numRows(), n, true, false, false, false);
-  if (freeGroundPoints())
-    for (size_t r = 0; r < rows_.size(); ++r)
-      if (rows_[r].axis != 1) s.qd.row(static_cast<int>(r)).setConstant(true);
+void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) const {
+  // L = sum_r multipliers_r a_r = sum over markers of w_m . a_m(q, q', q''), linear in q''
+  // (a = J(q) q'' + J'(q, q') q'): its q''-q'' block is zero, its q-q'' block d(J^T w)/dq by
+  // central differences of J, and its (q, q') block by second central differences of L alone
+  // (a few hundred marker evaluations, where differencing jacobian() would take thousands).
+  const int n = static_cast<int>(point.q.size());
+  H.setZero(4 * n, 4 * n);
+  std::vector<std::pair<int, Eigen::Vector3d>> weights;  // (marker, weight per axis)
+  for (size_t r = 0; r < rows_.size(); ++r) {
+    if (weights.empty() || weights.back().first != rows_[r].marker) weights.emplace_back(rows_[r].marker, Eigen::Vector3d::Zero());
+    weights.back().second[rows_[r].axis] += multipliers[static_cast<int>(r)];
+  }
+  Eigen::VectorXd x(2 * n);  // (q, q')
+  x << point.q, point.qd;
+  Eigen::VectorXd q(n), qd(n);
+  auto L = [&](const Eigen::VectorXd& at) {
+    q = at.head(n);
+    qd = at.tail(n);
+    double sum = 0;
+    for (const auto& [marker, w] : weights) sum += w.dot(point.model.markerAcceleration(point.data, q, qd, point.qdd, marker));
+    return sum;
+  };
+  Eigen::VectorXd step(2 * n);
+  for (int i = 0; i < 2 * n; ++i) step[i] = 1e-4 * std::max(1.0, std::abs(x[i]));
+  const double L0 = L(x);
+  Eigen::VectorXd y = x;
+  for (int i = 0; i < 2 * n; ++i) {
+    y[i] = x[i] + step[i];
+    const double plus = L(y);
+    y[i] = x[i] - step[i];
+    const double minus = L(y);
+    y[i] = x[i];
+    H(i, i) = (plus - 2 * L0 + minus) / (step[i] * step[i]);
+    for (int j = 0; j < i; ++j) {
+      double corners[4];
+      int c = 0;
+      for (double si : {1.0, -1.0})
+        for (double sj : {1.0, -1.0}) {
+          y[i] = x[i] + si * step[i];
+          y[j] = x[j] + sj * step[j];
+          corners[c++] = L(y);
+        }
+      y[i] = x[i];
+      y[j] = x[j];
+      H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * step[i] * step[j]);
+    }
+  }
+  // d(J^T w)/dq: the q-q'' block and its transpose.
+  Eigen::MatrixXd Jp, Jm;
+  q = point.q;
+  for (int i = 0; i < n; ++i) {
+    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
+    Eigen::VectorXd column = Eigen::VectorXd::Zero(n);
+    for (const auto& [marker, w] : weights) {
+      q[i] = point.q[i] + h;
+      point.model.markerJacobian(point.data, q, marker, Jp);
+      q[i] = point.q[i] - h;
+      point.model.markerJacobian(point.data, q, marker, Jm);
+      q[i] = point.q[i];
+      column += (Jp - Jm).transpose() * w / (2 * h);
+    }
+    H.block(2 * n, i, n, 1) = column;
+    H.block(i, 2 * n, 1, n) = column.transpose();
+  }
 }
 
+void ContactPhase::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, true, true, false); }
+
 std::string ContactPhase::rowName(int row) const {
-  const Row& r = rows_.at(row);
-  const std::string& marker = markers.get().at(r.marker);
-  if (r.axis == 1) return marker + " height";
-  return marker + (freeGroundPoints() ? " speed along " : " position along ") + (r.axis == 0 ? "x" : "z");
+  const ContactRow& r = rows_.at(row);
+  return r.name + " acceleration along " + "xyz"[r.axis];
 }
+
+std::vector<Constraint*> ContactPhase::companions() const { return {touchdown_.get()}; }
+
+void ContactPhase::placeOnGroundPoints(const Model& model) {
+  // Gauss-Newton on the unactuated coordinates (a floating base), the others at their default
+  // values, so that the rows' markers sit at their ground points: the pose the generated guess
+  // passes through during the phase. A guess only: it stops after a fixed number of steps.
+  const int n = model.numCoordinates();
+  std::vector<int> free;
+  for (int i = 0; i < n; ++i)
+    if (!model.coordinates()[i].actuated) free.push_back(i);
+  if (free.empty()) return;
+  auto data = model.createData();
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = model.coordinates()[i].defaultValue;
+  const int m = numRows();
+  Eigen::VectorXd r(m);
+  Eigen::MatrixXd Jr(m, static_cast<int>(free.size())), markerJ;
+  for (int step = 0; step < 30; ++step) {
+    for (int k = 0; k < m; ++k) {
+      const ContactRow& row = rows_[k];
+      r[k] = model.markerPosition(*data, q, row.marker)[row.axis] - row.target;
+      model.markerJacobian(*data, q, row.marker, markerJ);
+      for (size_t j = 0; j < free.size(); ++j) Jr(k, static_cast<int>(j)) = markerJ(row.axis, free[j]);
+    }
+    if (r.norm() < 1e-12) break;
+    const Eigen::VectorXd dq = Jr.completeOrthogonalDecomposition().solve(-r);
+    for (size_t j = 0; j < free.size(); ++j) q[free[j]] += dq[static_cast<int>(j)];
+  }
+  for (double t : {startTime(), endTime()})
+    for (int i : free) {
+      TimePoint when;
+      when.seconds = t;
+      hints_.push_back({i, when, q[i]});
+    }
+}
+
+void ContactPhase::guessHints(std::vector<GuessHint>& hints) const { hints.insert(hints.end(), hints_.begin(), hints_.end()); }
 
 int ContactPhase::numOwnVariables() const { return static_cast<int>(markers.get().size()) * numNodes() * 3; }
 
@@ -134,13 +246,25 @@ void ContactPhase::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
       lower[forceIndex(static_cast<int>(m), j, 1)] = 0;  // unilateral: the ground only pushes
       if (planar) lower[forceIndex(static_cast<int>(m), j, 2)] = upper[forceIndex(static_cast<int>(m), j, 2)] = 0;
     }
+  // Where the contact begins or ends inside the problem (touchdown, takeoff), the force is zero:
+  // the motion's accelerations are continuous there, so a force that jumped would break the
+  // physical law just outside the phase (the replay would feel the jump).
+  for (int j : {0, numNodes() - 1}) {
+    const bool inside = j == 0 ? opensAfterStart_ : closesBeforeEnd_;
+    if (!inside) continue;
+    for (size_t m = 0; m < markers.get().size(); ++m)
+      for (int axis = 0; axis < 3; ++axis)
+        lower[forceIndex(static_cast<int>(m), j, axis)] = upper[forceIndex(static_cast<int>(m), j, axis)] = 0;
+  }
 }
 
 Eigen::VectorXd ContactPhase::ownInitialGuess() const {
   // The model's weight shared by the markers: standing still on the ground.
   Eigen::VectorXd y = Eigen::VectorXd::Zero(numOwnVariables());
   for (size_t m = 0; m < markers.get().size(); ++m)
-    for (int j = 0; j < numNodes(); ++j) y[forceIndex(static_cast<int>(m), j, 1)] = weightPerMarker_;
+    for (int j = 0; j < numNodes(); ++j)
+      if (!((j == 0 && opensAfterStart_) || (j == numNodes() - 1 && closesBeforeEnd_)))
+        y[forceIndex(static_cast<int>(m), j, 1)] = weightPerMarker_;  // (zero at a touchdown or takeoff)
   return y;
 }
 

@@ -1,23 +1,43 @@
 #pragma once
+#include <memory>
+
 #include "Core/Problem/Constraint.h"
+#include "Plugins/Contact/ContactTouchdown.h"
 
 namespace spacetime {
 
 /// Markers in contact with the ground plane y = 0 during a time interval (Witkin and Kass 1988's
 /// Luxo stance phases), with the contact forces as unknowns.
 ///
-/// During [start, end] each marker stays at its ground point: y = 0 and x (and z unless planar)
-/// equal to the given ground point, or, when no ground points are given, a free point on the
-/// plane held by zero tangential marker speed (no slip). A second marker on the same body gets
-/// its height row only: with the first marker's rows it already fixes a rigid body in the plane,
-/// and a tangential row more would repeat a constraint (a rank-deficient Jacobian). The contact force at each marker is an
-/// unknown, piecewise linear in time over the interval (as the seed did), with a node at every
-/// evaluation point in the interval (so the physical law there sees a free force, and no more
-/// unknowns than it can use) or at `num_force_intervals` + 1 uniform nodes; it enters inverse dynamics through the marker Jacobian (tau = ... - J^T F). It is
-/// unilateral (F_y >= 0) and inside the Coulomb friction cone |F_t| <= mu F_y, imposed at the
-/// force nodes, which makes it hold at every time in between (a linear interpolation of points
-/// inside a convex cone stays inside): exact in 2D (planar), a pyramid inside the cone in 3D.
-/// Outside the interval the markers carry no force. Several phases make a contact schedule.
+/// Kinematics, as in index reduction of a differential-algebraic system (Hairer and Wanner 1996,
+/// "Solving Ordinary Differential Equations II", sec. VII.1; the acceleration-level contact of
+/// Posa, Kuindersma and Tedrake 2016, "Optimization and stabilization of trajectories for
+/// constrained dynamical systems", ICRA): during [start, end] each marker's acceleration is zero
+/// at every evaluation point, and at the first instant (a companion point constraint,
+/// ContactTouchdown) its position is on the ground (y = 0, and x, z at the given ground point if
+/// any) and its velocity zero. Why not the position rows at every point: with collocation, a
+/// marker pinned only at the nodes and midpoints may still oscillate between them, its velocity
+/// and acceleration zigzagging, and the physical law then sees accelerations that no ground contact
+/// gives (a forward replay of such a solution drifts by centimetres). The acceleration rows make
+/// the marker's motion exactly the collocation's integral of zero, so it stays put to the
+/// transcription's accuracy (O(h^4) for Hermite-Simpson). A second marker on the same body gets
+/// the height rows only: with the first marker's rows they already fix a rigid body in the plane,
+/// and a tangential row more would repeat a constraint (a rank-deficient Jacobian). Without ground
+/// points the contact point is free on the plane (found by the optimizer) and no slip holds through
+/// the zero velocity and acceleration. Don't also pose the coordinates the contact fixes (e.g. a
+/// PoseAtTime of a base's height and angle at the contact's start): the rows would repeat.
+///
+/// Forces: the contact force at each marker is an unknown, piecewise linear in time over the
+/// interval (as the seed did), with a node at every evaluation point in the interval (so the
+/// physical law there sees a free force, and no more unknowns than it can use) or at
+/// `num_force_intervals` + 1 uniform nodes; it enters inverse dynamics through the marker Jacobian
+/// (tau = ... - J^T F). It is unilateral (F_y >= 0) and inside the Coulomb friction cone
+/// |F_t| <= mu F_y, imposed at the force nodes, which makes it hold at every time in between (a
+/// linear interpolation of points inside a convex cone stays inside): exact in 2D (planar), a
+/// pyramid inside the cone in 3D. Outside the interval the markers carry no force. Several phases
+/// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
+/// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
+/// the motion (and with a soft, impact-free landing: the markers touch down at rest).
 class ContactPhase : public Constraint {
  public:
   std::string typeName() const override { return "ContactPhase"; }
@@ -30,6 +50,9 @@ class ContactPhase : public Constraint {
   Property<int> num_force_intervals{
       this, "num_force_intervals", 0,
       "Pieces of the piecewise linear contact force; 0: a node at every evaluation point in the interval."};
+  Property<bool> zero_force_at_transitions{
+      this, "zero_force_at_transitions", false,
+      "Zero force where the contact begins or ends inside the problem's time range (touchdown, takeoff)."};
   Property<bool> planar{this, "planar", true,
                         "Motion in the x-y plane: no force along z, no z rows, the cone exact in 2D."};
 
@@ -41,8 +64,13 @@ class ContactPhase : public Constraint {
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
   void jacobian(const PointState& point, PointJacobian& jacobian) const override;
+  void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const override;
   void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
   std::string rowName(int row) const override;
+  std::vector<Constraint*> companions() const override;
+  /// With ground points: the unactuated coordinates (a floating base) that put the markers there,
+  /// at the phase's start and end.
+  void guessHints(std::vector<GuessHint>& hints) const override;
 
   int numOwnVariables() const override;
   void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
@@ -56,18 +84,17 @@ class ContactPhase : public Constraint {
   const std::vector<int>& markerIndices() const { return markerIndices_; }
 
  private:
-  /// One row: a marker's height (axis 1) or its tangential position/speed along axis 0 or 2.
-  struct Row {
-    int marker;  // slot in markers
-    int axis;
-  };
   bool freeGroundPoints() const { return ground_points.get().empty(); }
   /// Index of force component `axis` of marker m at node j among the own variables.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   int forceIndex(int m, int node, int axis) const { return (m * numNodes() + node) * 3 + axis; }
   std::vector<double> nodes_;  // force node times (s)
   std::vector<int> markerIndices_;
-  std::vector<Row> rows_;
+  std::vector<ContactRow> rows_;
+  std::unique_ptr<ContactTouchdown> touchdown_;
+  std::vector<GuessHint> hints_;
+  bool opensAfterStart_ = false, closesBeforeEnd_ = false;  // touchdown / takeoff inside the problem
+  void placeOnGroundPoints(const Model& model);
   double weightPerMarker_ = 0;  // the guess: the model's weight shared by the markers
 };
 

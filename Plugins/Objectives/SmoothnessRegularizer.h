@@ -20,6 +20,7 @@ class SmoothnessRegularizer : public Objective {
   void initialize(const ProblemInfo& info) override;
   bool hasIntegral() const override { return false; }
   bool hasPairs() const override { return true; }
+  PairInputs pairInputs() const override { return {false, false, !forceRate(), forceRate()}; }
   double pairCost(const PointState& a, const PointState& b, double dt) const override;
   void pairGradient(const PointState& a, const PointState& b, double dt, PointJacobian& gradientA,
                     PointJacobian& gradientB, double& gradientDt) const override;

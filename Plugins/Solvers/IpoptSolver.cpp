@@ -165,6 +165,18 @@ const char* statusName(Ipopt::ApplicationReturnStatus status) {
   return "Unknown_Ipopt_Status";
 }
 
+/// The Ipopt options the typed properties set, with the property that sets each.
+const std::vector<std::pair<std::string, std::string>> kTypedOptions{
+    {"max_iter", "max_iterations"},
+    {"tol", "tolerance"},
+    {"constr_viol_tol", "constraint_tolerance"},
+    {"hessian_approximation", "hessian_approximation"},
+    {"linear_solver", "linear_solver"},
+    {"print_level", "print_level"},
+    {"derivative_test", "derivative_test"},
+    {"output_file", "output_file"},
+    {"file_print_level", "file_print_level"}};
+
 }  // namespace
 
 void IpoptSolver::validate() const {
@@ -185,6 +197,7 @@ void IpoptSolver::validate() const {
   if (file_print_level < 0 || file_print_level > 12) throw file_print_level.error("expected 0 to 12");
   if (!output_file.text().empty() && std::filesystem::is_directory(output_file.resolved()))
     throw output_file.error("'" + output_file.resolved() + "' is a folder; expected a file name");
+  options.validateAgainstIpopt(kTypedOptions);
 }
 
 SolverResult IpoptSolver::solve(NonlinearProgram& program) {
@@ -222,6 +235,7 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
     ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
   }
   if (!ok) throw error("Ipopt rejected an option");
+  options.applyTo(o);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     if (!outputFile.empty()) throw output_file.error("Ipopt failed to initialize (can it write '" + outputFile + "'?)");
     throw error("Ipopt failed to initialize");

@@ -1,5 +1,6 @@
 #pragma once
 #include "Core/Problem/Solver.h"
+#include "Plugins/Solvers/IpoptOptions.h"
 
 namespace spacetime {
 
@@ -7,8 +8,17 @@ namespace spacetime {
 /// interior-point filter line-search algorithm for large-scale nonlinear programming", Math.
 /// Prog. 106) through Ipopt, with the problem's exact sparse constraint Jacobian and gradient.
 ///
-/// Options are checked before the solve: Debian's Ipopt has MUMPS only, and asking it for
-/// another linear solver fails or aborts the process (stack.md), so that is an InputError here.
+/// Options are checked before the solve (validate(), called right after reading): Debian's Ipopt
+/// has MUMPS only, and asking it for another linear solver fails or aborts the process
+/// (stack.md), so that is an InputError here. Any other Ipopt option goes in `options`, checked
+/// against Ipopt's own registry (name, type, bounds, listed values).
+///
+/// Output: by default (print_level 0) one compact progress line per iteration (iteration,
+/// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
+/// info, from Ipopt's intermediate callback; print_level > 0 brings Ipopt's own output back.
+///
+/// Throws InputError from validate() for a bad property or option (located at its element);
+/// solve() never throws for a solve that fails (the result says success = false).
 class IpoptSolver : public Solver {
  public:
   std::string typeName() const override { return "IpoptSolver"; }
@@ -31,6 +41,11 @@ class IpoptSolver : public Solver {
   Property<int> file_print_level{this, "file_print_level", 5,
                                  "Ipopt's file_print_level, 0-12: how much of Ipopt's output goes to output_file "
                                  "(5: iterations and the derivative checker's report)."};
+
+  IpoptOptionList options{this, "options",
+                           "Any other Ipopt option, as <option name=\"mu_strategy\" value=\"adaptive\"/> "
+                           "children; names, types and values are checked against Ipopt's registered options "
+                           "before the solve (options the properties above set are refused here)."};
 
   void validate() const override;
   SolverResult solve(NonlinearProgram& program) override;

@@ -1,52 +1,72 @@
-/// spacetime-benchmark: problem sizes, iterations and solve times per parameterization and mesh
-/// size, printed as a table (one row per solve). Not a test: it asserts nothing, and its times
-/// depend on the machine. Tests/Benchmarks/RESULTS.md holds a measured table.
+/// spacetime-benchmark: problem sizes, iterations, solve times and where the time goes, per
+/// problem, mesh and solver, printed as a table (one row per solve). Not a test: it asserts
+/// nothing, and its times depend on the machine. Tests/Benchmarks/RESULTS.md holds measured tables.
 ///
-///     build/bin/spacetime-benchmark                                  # the defaults below
+///     build/bin/spacetime-benchmark                       # the scaling suite (below)
 ///     build/bin/spacetime-benchmark --setup block_move --setup double_pendulum_swingup \
 ///         --parameterizations CubicBezier,HermiteSimpsonCollocation --meshes 25,50 --repeat 5
 ///
-/// For every (setup, parameterization, mesh) it reads the setup from Setups/ (a fresh copy per
-/// solve), replaces the setup's parameterization by a new one of that type (its other properties
-/// at their defaults) with that mesh, and runs the setup with its own objectives, constraints
-/// and solver. What "mesh" M means, per parameterization (M intervals of [t0, tf] in each case):
+/// The scaling suite (no --setup): the double pendulum swing-up as Setups/double_pendulum_swingup.xml
+/// states it (its own parameterization, objectives, constraints and Ipopt options) with the mesh
+/// changed to each of --meshes (default 25 to 800 intervals), then planar chains of 2 to 12 links
+/// (--links) that this program generates (chainModel: uniform 0.5 m, 1 kg rods on pin joints, each
+/// driven) swung from hanging to horizontal at rest in 1 s on the pendulum setup's parameterization
+/// at --chain-mesh intervals. Each with --solvers (default: the setup's Ipopt and the penalty
+/// solver, the latter only up to --penalty-max-mesh intervals and --penalty-max-links links: beyond
+/// them it runs for minutes). After the table: the fitted exponent b of time per iteration ~ mesh^b
+/// (least squares in log-log over the pendulum rows) and ~ links^b over the chain rows, per solver.
+///
+/// With --setup: per (setup, parameterization, mesh, hessian) as before: the setup's
+/// parameterization replaced by a new one of that type (its other properties at their defaults)
+/// with that mesh, or kept (`setup`) with only its mesh changed. What "mesh" M means (M intervals
+/// of [t0, tf] in each case):
 ///
 ///   PiecewiseLinear            num_intervals = M         (M + 1 nodes)
 ///   CubicBezier                num_segments = M          (M cubic segments)
-///   BSpline                    num_control_points = M + degree (M knot spans; degree 3)
+///   BSpline                    num_control_points = M + degree (M knot spans)
 ///   TrapezoidalCollocation     num_intervals = M
 ///   HermiteSimpsonCollocation  num_intervals = M         (M intervals, 2 M + 1 points)
 ///
-/// Columns: the setup's name, the parameterization, M, the NLP's variables and constraints, the
-/// solver's iterations, status and final objective, the solve time in seconds (the solver's own
-/// clock: Solver::solve, which includes every evaluation of the problem but not reading the
-/// setup, loading the model or building the problem) and that time per iteration in ms. With
-/// --repeat K each row is solved K times and the time is the median of the K solve times (the
-/// mean of the two middle ones for even K); the other columns come from the first solve (a solve
-/// is deterministic, so they are the same every time).
+/// Columns: the problem, the parameterization, M, the solver (and Hessian), the NLP's variables and
+/// constraints, iterations (Ipopt's; for the penalty solver the total L-BFGS iterations), status,
+/// final objective, total solve seconds (the solver's own clock: Solver::solve, which includes every
+/// evaluation of the problem but not reading the setup, loading the model or building the problem),
+/// the largest constraint violation at the end ("max viol"), ms per iteration, and the share of the solve spent evaluating the problem ("eval %": objective,
+/// gradient, constraints, Jacobian and Hessian, i.e. inverse dynamics, terms and chain rule,
+/// measured by wrapping the NonlinearProgram the solver sees); the rest is the solver itself
+/// (Ipopt's iterations and MUMPS, or L-BFGS's two-loop recursion and line search). With --repeat K
+/// each row is solved K times (penalty-solver rows --penalty-repeat times, default once: they run
+/// for seconds to minutes, capped by --penalty-max-iterations) and the times are the median (of the solve time; the share is from
+/// the same solve); the other columns come from the first solve (a solve is deterministic).
 ///
-/// Results (solution.sto, ...) go to a temporary folder, removed at the end; nothing is written
-/// into Setups/. Exit code: 0 when every solve reported Solve_Succeeded, 1 otherwise (including
-/// Solved_To_Acceptable_Level and rows with status "error", whose message goes to stderr), 2 for
-/// bad arguments.
+/// The forward-dynamics verification after each solve is switched off (it is not what is measured).
+/// Results go to a temporary folder, removed at the end; nothing is written into Setups/. Exit
+/// code: 0 when every solve succeeded, 1 otherwise (including rows with status "error", whose
+/// message goes to stderr), 2 for bad arguments.
 #include <sched.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
+#include "Core/Component/XmlIO.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Plugins/Parameterizations/BSpline.h"
 #include "Plugins/Parameterizations/CubicBezier.h"
@@ -54,6 +74,7 @@
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Parameterizations/TrapezoidalCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Plugins/Solvers/LbfgsPenaltySolver.h"
 
 namespace {
 
@@ -94,6 +115,21 @@ std::unique_ptr<TrajectoryParameterization> makeParameterization(const std::stri
   return result;
 }
 
+/// Sets the mesh of a setup's own parameterization to M intervals, keeping its other properties
+/// (a B-spline's degree and points per span). Throws Error for a type without a mesh property.
+void setMesh(TrajectoryParameterization& p, int mesh) {
+  auto intProperty = [&](const char* name) { return dynamic_cast<Property<int>*>(p.findProperty(name)); };
+  if (auto* controlPoints = intProperty("num_control_points"); controlPoints && intProperty("degree"))
+    controlPoints->set(mesh + intProperty("degree")->get());
+  else if (auto* intervals = intProperty("num_intervals"))
+    intervals->set(mesh);
+  else if (auto* segments = intProperty("num_segments"))
+    segments->set(mesh);
+  else
+    throw Error(p.typeName() + " has no mesh property (num_intervals, num_segments, num_control_points)");
+  p.validate();
+}
+
 /// A setup argument: an existing file as given, otherwise Setups/NAME.xml of the source tree.
 std::string setupPath(const std::string& nameOrPath) {
   if (std::filesystem::is_regular_file(nameOrPath)) return nameOrPath;
@@ -124,6 +160,176 @@ std::string today() {
   return text;
 }
 
+// ---- Where the time goes ------------------------------------------------------------------------
+
+/// The program a solver sees, forwarding every call and adding up the time spent evaluating it.
+class TimedProgram : public NonlinearProgram {
+ public:
+  explicit TimedProgram(NonlinearProgram& inner) : inner_(inner) {}
+  double seconds = 0;
+
+  int numVariables() const override { return inner_.numVariables(); }
+  int numConstraints() const override { return inner_.numConstraints(); }
+  void variableBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override { inner_.variableBounds(l, u); }
+  void constraintBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override { inner_.constraintBounds(l, u); }
+  Eigen::VectorXd initialGuess() const override { return inner_.initialGuess(); }
+  double objective(const Eigen::VectorXd& x) override {
+    return timed([&] { return inner_.objective(x); });
+  }
+  void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+    timed([&] { inner_.objectiveGradient(x, g); });
+  }
+  void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& c) override {
+    timed([&] { inner_.constraints(x, c); });
+  }
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const override {
+    inner_.jacobianStructure(rows, cols);
+  }
+  void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& v) override {
+    timed([&] { inner_.jacobianValues(x, v); });
+  }
+  void setHessianKind(HessianKind kind) override { inner_.setHessianKind(kind); }
+  bool hasHessian() const override { return inner_.hasHessian(); }
+  void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override {
+    inner_.hessianStructure(rows, cols);
+  }
+  void hessianValues(const Eigen::VectorXd& x, double factor, const Eigen::VectorXd& multipliers,
+                     Eigen::VectorXd& values) override {
+    timed([&] { inner_.hessianValues(x, factor, multipliers, values); });
+  }
+  std::string constraintName(int row) const override { return inner_.constraintName(row); }
+  std::string variableName(int i) const override { return inner_.variableName(i); }
+
+ private:
+  template <class F>
+  std::invoke_result_t<F> timed(F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    struct Add {
+      double& total;
+      std::chrono::steady_clock::time_point start;
+      ~Add() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+    } add{seconds, start};
+    return f();
+  }
+  NonlinearProgram& inner_;
+};
+
+/// A solver that hands its inner solver a TimedProgram, and keeps the evaluation time.
+class TimingSolver : public Solver {
+ public:
+  explicit TimingSolver(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) { setName(inner_->name()); }
+  std::string typeName() const override { return inner_->typeName(); }
+  SolverResult solve(NonlinearProgram& program) override {
+    TimedProgram timed(program);
+    SolverResult r = inner_->solve(timed);
+    evaluationSeconds = timed.seconds;
+    return r;
+  }
+  double evaluationSeconds = 0;
+
+ private:
+  std::unique_ptr<Solver> inner_;
+};
+
+// ---- Problems -----------------------------------------------------------------------------------
+
+/// A planar chain of `links` uniform rods (0.5 m, 1 kg, inertia m L^2 / 12 about the mass center)
+/// on pin joints about z, each driven by a CoordinateActuator; hanging along -y by default.
+std::string chainModel(int links) {
+  std::ostringstream bodies, joints, actuators;
+  const double length = 0.5, mass = 1, inertia = mass * length * length / 12;
+  for (int i = 1; i <= links; ++i) {
+    const std::string body = "link" + std::to_string(i);
+    const std::string parent = i == 1 ? "/ground" : "/bodyset/link" + std::to_string(i - 1);
+    bodies << "<Body name=\"" << body << "\"><mass>" << mass << "</mass><mass_center>" << -length / 2
+           << " 0 0</mass_center><inertia>0 " << inertia << ' ' << inertia << " 0 0 0</inertia></Body>\n";
+    joints << "<PinJoint name=\"joint" << i << "\"><socket_parent_frame>parent_offset</socket_parent_frame>"
+           << "<socket_child_frame>child_offset</socket_child_frame><coordinates><Coordinate name=\"q" << i
+           << "\"><default_value>" << (i == 1 ? "-1.5707963267948966" : "0")
+           << "</default_value><range>-6.2831853071795862 6.2831853071795862</range></Coordinate></coordinates>"
+           << "<frames><PhysicalOffsetFrame name=\"parent_offset\"><socket_parent>" << parent
+           << "</socket_parent><translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>"
+           << "<PhysicalOffsetFrame name=\"child_offset\"><socket_parent>/bodyset/" << body
+           << "</socket_parent><translation>" << -length
+           << " 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame></frames></PinJoint>\n";
+    actuators << "<CoordinateActuator name=\"tau" << i << "\"><coordinate>q" << i
+              << "</coordinate><optimal_force>1</optimal_force></CoordinateActuator>\n";
+  }
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSimDocument Version=\"40000\"><Model name=\"chain" +
+         std::to_string(links) + "\"><gravity>0 -9.81 0</gravity><Ground name=\"ground\"/>\n" +
+         "<BodySet name=\"bodyset\"><objects>\n" + bodies.str() + "</objects></BodySet>\n" +
+         "<JointSet name=\"jointset\"><objects>\n" + joints.str() + "</objects></JointSet>\n" +
+         "<ForceSet name=\"forceset\"><objects>\n" + actuators.str() + "</objects></ForceSet>\n" +
+         "</Model></OpenSimDocument>\n";
+}
+
+/// The chain's setup: from hanging (q1 = -pi/2, the rest 0) to horizontal (all 0), at rest at both
+/// ends, in 1 s, least effort, on `parameterizationXml` (the pendulum setup's, written out).
+std::string chainSetup(int links, const std::string& modelFile, const std::string& parameterizationXml) {
+  std::string coordinates, start, end, zeros;
+  for (int i = 1; i <= links; ++i) {
+    coordinates += (i > 1 ? " q" : "q") + std::to_string(i);
+    start += i == 1 ? "-1.5707963267948966" : " 0";
+    end += i == 1 ? "0" : " 0";
+    zeros += i == 1 ? "0" : " 0";
+  }
+  return "<SpacetimeTool name=\"chain_" + std::to_string(links) + "_links\">\n<model_file>" + modelFile +
+         "</model_file>\n<time_range>0 1</time_range>\n<parameterization>" + parameterizationXml +
+         "</parameterization>\n<objectives><Effort name=\"effort\"/></objectives>\n<constraints>\n"
+         "<PoseAtTime name=\"hanging_at_rest\"><time>start</time><coordinates>" + coordinates +
+         "</coordinates><values>" + start + "</values><speeds>" + zeros + "</speeds></PoseAtTime>\n"
+         "<PoseAtTime name=\"horizontal_at_rest\"><time>end</time><coordinates>" + coordinates +
+         "</coordinates><values>" + end + "</values><speeds>" + zeros + "</speeds></PoseAtTime>\n"
+         "</constraints>\n<solver><IpoptSolver name=\"ipopt\"><hessian_approximation>exact</hessian_approximation>"
+         "</IpoptSolver></solver>\n</SpacetimeTool>\n";
+}
+
+/// An element's XML without the declaration, to paste into another file.
+std::string elementXml(const Component& c) {
+  std::string xml = toXmlString(c);
+  if (xml.rfind("<?xml", 0) == 0) xml = xml.substr(xml.find("?>") + 2);
+  return xml;
+}
+
+// ---- Solvers ------------------------------------------------------------------------------------
+
+/// What --solvers names: "ipopt" (the setup's IpoptSolver as it is), "ipopt:HESSIAN" (with that
+/// hessian_approximation), "penalty" (LbfgsPenaltySolver at its defaults but max_iterations).
+struct SolverChoice {
+  std::string spec;
+  int penaltyMaxIterations = 20000;
+  bool penalty() const { return spec == "penalty"; }
+  std::string label(const Solver& setupSolver) const {
+    if (penalty()) return "lbfgs-penalty";
+    const auto* ipopt = dynamic_cast<const IpoptSolver*>(&setupSolver);
+    const std::string hessian = spec.size() > 6 ? spec.substr(6) : (ipopt ? ipopt->hessian_approximation.get() : "?");
+    return "ipopt " + hessian;
+  }
+};
+
+/// The solver a row runs: a copy of the setup's (through its XML, so every property and option
+/// comes along) or a new penalty solver. Throws Error when the setup's solver is not an IpoptSolver
+/// and a Hessian is asked for.
+std::unique_ptr<Solver> makeSolver(const SolverChoice& choice, const Solver& setupSolver, Registry& registry) {
+  if (choice.penalty()) {
+    auto p = std::make_unique<LbfgsPenaltySolver>();
+    p->setName("penalty");
+    p->max_iterations = choice.penaltyMaxIterations;
+    return p;
+  }
+  auto copy = readComponentString(toXmlString(setupSolver), "(the setup's solver)", "Solver", registry);
+  std::unique_ptr<Solver> solver(static_cast<Solver*>(copy.release()));
+  if (choice.spec.size() > 6) {
+    auto* ipopt = dynamic_cast<IpoptSolver*>(solver.get());
+    if (!ipopt) throw Error("--solvers " + choice.spec + " needs the setup's solver to be an IpoptSolver");
+    ipopt->hessian_approximation = choice.spec.substr(6);
+    ipopt->validate();
+  }
+  return solver;
+}
+
+// ---- Rows ---------------------------------------------------------------------------------------
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
@@ -132,84 +338,135 @@ double median(std::vector<double> values) {
 
 /// One row of the table.
 struct Row {
-  std::string problem, parameterization, hessian;
-  int mesh = 0;
+  std::string problem, parameterization, solver;
+  int mesh = 0, links = 0;
   int variables = 0, constraints = 0, iterations = 0;
   std::string status;
+  bool success = false;
   double objective = 0;
-  double seconds = 0;  ///< median solve time
+  double infeasibility = 0;     ///< largest constraint violation at the end
+  double seconds = 0;           ///< median solve time
+  double evaluationShare = 0;   ///< of the median solve
 };
 
 // Column layout, shared by the header and the rows.
-const char* const kHeaderFormat = "%-24s %-26s %5s %-14s %9s %11s %10s %-26s %16s %9s %8s\n";
-const char* const kRowFormat = "%-24s %-26s %5d %-14s %9d %11d %10d %-26s %16.9g %9.3f %8.2f\n";
+const char* const kHeaderFormat = "%-24s %-22s %5s %-14s %9s %11s %10s %-27s %14s %9s %9s %8s %6s\n";
+const char* const kRowFormat = "%-24s %-22s %5d %-14s %9d %11d %10d %-27s %14.8g %9.1e %9.3f %8.2f %6.1f\n";
+
+void printHeader() {
+  std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "solver", "variables", "constraints", "iterations",
+              "status", "objective", "max viol", "total s", "ms/iter", "eval %");
+}
 
 void printRow(const Row& r) {
   if (r.status == "error") {  // nothing was measured
     std::printf(kHeaderFormat, r.problem.c_str(), r.parameterization.c_str(), std::to_string(r.mesh).c_str(),
-                r.hessian.c_str(), "-", "-", "-", "error", "-", "-", "-");
-    std::fflush(stdout);
-    return;
+                r.solver.c_str(), "-", "-", "-", "error", "-", "-", "-", "-", "-");
+  } else {
+    const double msPerIteration = r.iterations > 0 ? 1000 * r.seconds / r.iterations : 0;
+    std::printf(kRowFormat, r.problem.c_str(), r.parameterization.c_str(), r.mesh, r.solver.c_str(), r.variables,
+                r.constraints, r.iterations, r.status.c_str(), r.objective, r.infeasibility, r.seconds, msPerIteration,
+                100 * r.evaluationShare);
   }
-  const double msPerIteration = r.iterations > 0 ? 1000 * r.seconds / r.iterations : 0;
-  std::printf(kRowFormat, r.problem.c_str(), r.parameterization.c_str(), r.mesh, r.hessian.c_str(), r.variables,
-              r.constraints,
-              r.iterations, r.status.c_str(), r.objective, r.seconds, msPerIteration);
   std::fflush(stdout);
 }
 
-/// Solves one (setup, parameterization, mesh) `repeat` times. A setup that cannot be read or
+/// How a row's setup is prepared before each solve (its parameterization, mesh, threads).
+using Prepare = std::function<void(SpacetimeTool&)>;
+
+/// Solves `setupFile` `repeat` times with the chosen solver. A setup that cannot be read or
 /// solved (an InputError, say) is a row with status "error" and the message on stderr.
-Row benchmark(Registry& registry, const std::string& setup, const std::string& type, int mesh,
-              const std::string& hessian, int repeat, int threads, const std::string& resultsDir) {
-  Row row;
-  row.hessian = hessian.empty() ? "(setup's)" : hessian;
-  row.problem = setup;
-  row.parameterization = type;
-  row.mesh = mesh;
-  std::vector<double> seconds;
+Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& prepare, const SolverChoice& choice,
+              Row row, int repeat, const std::string& resultsDir) {
+  std::vector<std::pair<double, double>> times;  // (solve seconds, evaluation share)
   try {
     for (int k = 0; k < repeat; ++k) {
-      auto tool = readSetup(setupPath(setup), registry);
-      if (type != "setup") tool->parameterization.set(makeParameterization(type, mesh));
-      if (!hessian.empty()) {
-        auto* ipopt = dynamic_cast<IpoptSolver*>(&tool->solver.get());
-        if (!ipopt) throw Error("--hessians needs the setup's solver to be an IpoptSolver");
-        ipopt->hessian_approximation = hessian;
-      }
-      if (threads >= 0) tool->num_threads = threads;
+      auto tool = readSetup(setupFile, registry);
+      prepare(*tool);
+      row.solver = choice.label(tool->solver.get());
+      auto timing = std::make_unique<TimingSolver>(makeSolver(choice, tool->solver.get(), registry));
+      TimingSolver* timer = timing.get();
+      tool->solver.set(std::move(timing));
+      auto verifier = std::make_unique<ForwardDynamicsVerifier>();
+      verifier->enabled = false;
+      tool->verifier.set(std::move(verifier));
       const SpacetimeTool::Result result = tool->run(resultsDir);
-      seconds.push_back(result.solver.seconds);
+      times.emplace_back(result.solver.seconds, timer->evaluationSeconds / std::max(1e-12, result.solver.seconds));
       if (k == 0) {
         row.problem = tool->name();
         row.variables = result.numVariables;
         row.constraints = result.numConstraints;
         row.iterations = result.solver.iterations;
         row.status = result.solver.status;
+        row.success = result.solver.success;
         row.objective = result.solver.objective;
+        row.infeasibility = result.solver.primalInfeasibility;
       }
     }
+    std::sort(times.begin(), times.end());
+    std::vector<double> seconds;
+    for (const auto& t : times) seconds.push_back(t.first);
     row.seconds = median(seconds);
+    row.evaluationShare = times[times.size() / 2].second;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s, %s, mesh %d: %s\n", setup.c_str(), type.c_str(), mesh, e.what());
+    std::fprintf(stderr, "%s, %s, mesh %d: %s\n", row.problem.c_str(), row.parameterization.c_str(), row.mesh, e.what());
     row.status = "error";
+    row.success = false;
   }
   return row;
 }
 
+/// The exponent b of y ~ x^b, least squares in log-log; NaN with fewer than two usable points.
+double fittedExponent(const std::vector<std::pair<double, double>>& points) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& [x, y] : points) {
+    if (!(x > 0 && y > 0)) continue;
+    const double lx = std::log(x), ly = std::log(y);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+    ++n;
+  }
+  if (n < 2) return std::nan("");
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+/// Prints, per solver, the fitted exponent of ms/iteration against `x` of the rows.
+void printExponents(const std::vector<Row>& rows, const std::string& what, int Row::*x) {
+  std::map<std::string, std::vector<std::pair<double, double>>> bySolver;
+  std::map<std::string, std::pair<int, int>> range;
+  for (const Row& r : rows) {
+    if (r.status == "error" || r.iterations <= 0) continue;
+    bySolver[r.solver].emplace_back(r.*x, r.seconds / r.iterations);
+    auto& [lo, hi] = range.try_emplace(r.solver, r.*x, r.*x).first->second;
+    lo = std::min(lo, r.*x);
+    hi = std::max(hi, r.*x);
+  }
+  for (const auto& [solver, points] : bySolver)
+    std::printf("# fitted exponent of time per iteration vs %s (%d..%d), %s: %.3f\n", what.c_str(), range[solver].first,
+                range[solver].second, solver.c_str(), fittedExponent(points));
+}
+
 int run(int argc, char** argv) {
-  CLI::App app{"spacetime-benchmark: solves setups per parameterization and mesh size and prints a table of "
-               "sizes, iterations, objectives and solve times."};
+  CLI::App app{"spacetime-benchmark: solves problems per mesh, size and solver and prints a table of sizes, "
+               "iterations, solve times and the share of time spent evaluating the problem."};
   std::vector<std::string> setups;
-  std::vector<std::string> parameterizations = kAllParameterizations;
-  std::vector<int> meshes = {25, 50, 100, 200};
+  std::vector<std::string> parameterizations = {"setup"};
+  std::vector<int> meshes;
+  std::vector<int> links = {2, 3, 4, 6, 8, 10, 12};
+  int chainMesh = 50;
   int repeat = 3;
   int threads = -1;
-  std::vector<std::string> hessians;
+  int penaltyMaxMesh = 50, penaltyMaxLinks = 4, penaltyMaxIterations = 20000, penaltyRepeat = 1;
+  std::vector<std::string> solverSpecs = {"ipopt", "penalty"};
   app.add_option("--setup", setups,
-                 "Setup to run, by name in Setups/ (without .xml) or as a path (repeatable; default "
-                 "double_pendulum_swingup)");
-  app.add_option("--parameterizations", parameterizations, "Comma-separated parameterization types, or setup (keep the setup's own; mesh is then ignored); default all five")
+                 "Setup to run, by name in Setups/ (without .xml) or as a path (repeatable); without it, the "
+                 "scaling suite (double pendulum meshes, then chains)");
+  app.add_option("--parameterizations", parameterizations,
+                 "With --setup: comma-separated parameterization types, or setup (keep the setup's own with "
+                 "only its mesh changed; the default)")
       ->delimiter(',')
       ->check([](const std::string& type) {
         if (type == "setup") return std::string();
@@ -217,15 +474,34 @@ int run(int argc, char** argv) {
           if (type == known) return std::string();
         return "unknown parameterization '" + type + "' (expected one of the five, or 'setup')";
       });
-  app.add_option("--meshes", meshes, "Comma-separated mesh sizes: intervals of [t0, tf] (default 25,50,100,200)")
+  app.add_option("--meshes", meshes,
+                 "Comma-separated mesh sizes: intervals of [t0, tf] (default: 25,50,100,200,400,800 for the "
+                 "suite, 25,50,100,200 with --setup)")
       ->delimiter(',')
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--links", links, "Chain lengths of the suite (default 2,3,4,6,8,10,12; empty: no chains)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 100));
+  app.add_option("--chain-mesh", chainMesh, "Intervals of the chains' mesh (default 50)")->check(CLI::Range(1, 100000));
+  app.add_option("--solvers", solverSpecs,
+                 "Comma-separated: ipopt (the setup's), ipopt:exact, ipopt:gauss-newton, ipopt:limited-memory, "
+                 "penalty (LbfgsPenaltySolver); default ipopt,penalty")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"ipopt", "ipopt:exact", "ipopt:gauss-newton", "ipopt:limited-memory", "penalty"}));
+  app.add_option("--penalty-max-mesh", penaltyMaxMesh,
+                 "The penalty solver runs only on meshes up to this many intervals (default 50)")
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--penalty-max-links", penaltyMaxLinks,
+                 "The penalty solver runs only on chains up to this many links (default 4)")
+      ->check(CLI::Range(0, 100));
+  app.add_option("--penalty-max-iterations", penaltyMaxIterations,
+                 "The penalty solver's max_iterations (default 20000; the solver's own default is 100000)")
+      ->check(CLI::Range(1, 100000000));
+  app.add_option("--penalty-repeat", penaltyRepeat,
+                 "Solves per penalty-solver row (default 1: its rows take seconds to minutes)")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--repeat", repeat, "Solves per row; the row reports the median solve time (default 3)")
       ->check(CLI::Range(1, 1000000));
-  app.add_option("--hessians", hessians,
-                 "Comma-separated IpoptSolver hessian_approximation values to compare (default: the setup's own)")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"exact", "gauss-newton", "limited-memory"}));
   app.add_option("--threads", threads, "num_threads for every setup (0: one per core; default: the setup's own)")
       ->check(CLI::Range(0, 1024));
   try {
@@ -233,33 +509,96 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad arguments: the message and 2
   }
-  if (setups.empty()) setups = {"double_pendulum_swingup"};
+  const bool suite = setups.empty();
+  if (meshes.empty()) meshes = suite ? std::vector<int>{25, 50, 100, 200, 400, 800} : std::vector<int>{25, 50, 100, 200};
+  std::vector<SolverChoice> solvers;
+  for (const auto& s : solverSpecs) solvers.push_back({s, penaltyMaxIterations});
+  auto repeatsOf = [&](const SolverChoice& c) { return c.penalty() ? penaltyRepeat : repeat; };
 
-  // The table is the output: the solver's per-iteration progress lines would bury it.
+  // The table is the output: the solvers' per-iteration progress lines would bury it.
   spdlog::set_level(spdlog::level::warn);
   Registry registry;
   registerCoreComponents(registry);
   registry.loadBuiltins();
 
-  const auto resultsDir =
-      std::filesystem::temp_directory_path() / ("spacetime-benchmark-" + std::to_string(::getpid()));
+  const auto scratch = std::filesystem::temp_directory_path() / ("spacetime-benchmark-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  const std::string resultsDir = (scratch / "results").string();
 
   std::printf("# spacetime-benchmark, %s, %s, nproc %d, threads %s, median of %d solve%s\n", today().c_str(),
               cpuModel().c_str(), processorCount(),
               threads >= 0 ? std::to_string(threads).c_str() : "as in each setup", repeat, repeat == 1 ? "" : "s");
-  if (hessians.empty()) hessians = {""};
-  std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "hessian", "variables", "constraints", "iterations",
-              "status", "objective", "solve s", "ms/iter");
+  printHeader();
   bool allSucceeded = true;
-  for (const std::string& setup : setups)
-    for (const std::string& type : parameterizations)
-      for (int mesh : meshes)
-        for (const std::string& hessian : hessians) {
-          const Row row = benchmark(registry, setup, type, mesh, hessian, repeat, threads, resultsDir.string());
-          printRow(row);
-          allSucceeded = allSucceeded && row.status == "Solve_Succeeded";
-        }
-  std::filesystem::remove_all(resultsDir);
+  auto record = [&](const Row& row, std::vector<Row>& into) {
+    printRow(row);
+    into.push_back(row);
+    allSucceeded = allSucceeded && row.success;
+  };
+  auto withThreads = [threads](SpacetimeTool& tool) {
+    if (threads >= 0) tool.num_threads = threads;
+  };
+
+  if (!suite) {
+    std::vector<Row> rows;
+    for (const std::string& setup : setups)
+      for (const std::string& type : parameterizations)
+        for (int mesh : meshes)
+          for (const SolverChoice& solver : solvers) {
+            Row row;
+            row.problem = setup;
+            row.parameterization = type;
+            row.mesh = mesh;
+            const Prepare prepare = [&](SpacetimeTool& tool) {
+              if (type == "setup") setMesh(tool.parameterization.get(), mesh);
+              else tool.parameterization.set(makeParameterization(type, mesh));
+              withThreads(tool);
+            };
+            record(benchmark(registry, setupPath(setup), prepare, solver, row, repeatsOf(solver), resultsDir), rows);
+          }
+    std::filesystem::remove_all(scratch);
+    return allSucceeded ? 0 : 1;
+  }
+
+  // The double pendulum, as its setup states it, on every mesh.
+  const std::string pendulum = setupPath("double_pendulum_swingup");
+  std::vector<Row> pendulumRows, chainRows;
+  for (int mesh : meshes)
+    for (const SolverChoice& solver : solvers) {
+      if (solver.penalty() && mesh > penaltyMaxMesh) continue;
+      Row row;
+      row.problem = "double_pendulum_swingup";
+      row.mesh = mesh;
+      const Prepare prepare = [&](SpacetimeTool& tool) {
+        setMesh(tool.parameterization.get(), mesh);
+        withThreads(tool);
+      };
+      row.parameterization = readSetup(pendulum, registry)->parameterization->typeName() + " (setup's)";
+      record(benchmark(registry, pendulum, prepare, solver, row, repeatsOf(solver), resultsDir), pendulumRows);
+    }
+
+  // Chains on the pendulum setup's parameterization at chainMesh intervals.
+  auto pendulumTool = readSetup(pendulum, registry);
+  setMesh(pendulumTool->parameterization.get(), chainMesh);
+  const std::string parameterizationXml = elementXml(pendulumTool->parameterization.get());
+  for (int n : links) {
+    const auto model = scratch / ("chain_" + std::to_string(n) + ".osim");
+    std::ofstream(model) << chainModel(n);
+    const auto setup = scratch / ("chain_" + std::to_string(n) + ".xml");
+    std::ofstream(setup) << chainSetup(n, model.string(), parameterizationXml);
+    for (const SolverChoice& solver : solvers) {
+      if (solver.penalty() && (n > penaltyMaxLinks || chainMesh > penaltyMaxMesh)) continue;
+      Row row;
+      row.problem = "chain_" + std::to_string(n) + "_links";
+      row.parameterization = pendulumTool->parameterization->typeName() + " (pendulum's)";
+      row.mesh = chainMesh;
+      row.links = n;
+      record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir), chainRows);
+    }
+  }
+  printExponents(pendulumRows, "intervals", &Row::mesh);
+  printExponents(chainRows, "links", &Row::links);
+  std::filesystem::remove_all(scratch);
   return allSucceeded ? 0 : 1;
 }
 

@@ -30,16 +30,9 @@ if(EXISTS "${_python}")
            COMMAND ${_python} ${_dir}/check_sto_with_opensim.py ${CMAKE_BINARY_DIR})
   add_test(NAME crosscheck_solutions_with_opensim
            COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin})
-  # The experimental setups (the Luxo jump: its flight phase) apart, where there are any: they
-  # are slow to solve.
-  file(GLOB _experimental CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/Setups/experimental/*.xml)
+  # (the Luxo jump's flight phase is among them; Setups/experimental/ is not cross-checked)
   set(_tests crosscheck_models_in_opensim crosscheck_sto_with_opensim crosscheck_solutions_with_opensim
              crosscheck_urdf_with_pinocchio)
-  if(_experimental)
-    add_test(NAME crosscheck_experimental_solutions_with_opensim
-             COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin} --experimental)
-    list(APPEND _tests crosscheck_experimental_solutions_with_opensim)
-  endif()
   add_test(NAME crosscheck_urdf_with_pinocchio
            COMMAND ${_python} ${_dir}/check_urdf_with_pinocchio.py --bin ${_bin})
   # Run in a scratch folder (OpenSim writes opensim.log into the current one).

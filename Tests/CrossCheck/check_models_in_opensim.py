@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Cross-checks spacetime's model files in OpenSim itself (optional; not part of the core build).
 
-For every shipped model (Models/*.osim) and the conventions test model
-(Tests/Core/Model/data/conventions.osim), this script
+For every shipped model (Models/*.osim) and the test models Tests/Core/Model/data/conventions.osim
+and free_and_ball.osim (FreeJoint, BallJoint), this script
   1. loads it with opensim.Model(path) and calls initSystem() (so every model file is proven to
      load unchanged in OpenSim 4.x),
   2. checks OpenSim's coordinate order against the file's joint order,
   3. computes, at a few fixed pseudo-random states, OpenSim's inverse dynamics
      (InverseDynamicsSolver: M qdd + C - G), mass matrix (calcM) and marker positions, in
-     coordinate order,
+     coordinate order and in spacetime's speeds (the coordinates' derivatives: OpenSim's speeds
+     for BallJoint and FreeJoint angles are the angular velocity in the parent frame, mapped
+     exactly by euler_angles.py),
   4. compares them with the closed-form formulas the model files claim (point-mass pendulums,
      particle, sliding blocks), and
   5. compares them with the stored reference values Tests/Core/Model/data/opensim_reference.txt,
@@ -28,6 +30,11 @@ import math
 import os
 import random
 import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import euler_angles  # noqa: E402 (next to this script)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REFERENCE = os.path.join(ROOT, "Tests", "Core", "Model", "data", "opensim_reference.txt")
@@ -79,34 +86,72 @@ CASES = [
     ("Tests/Core/Model/data/conventions.osim",
      ["slide_x", "base_rz", "base_tx", "base_ty", "arm_q"], None),
     ("Models/luxo.osim", ["base_rz", "base_tx", "base_ty", "q_lower", "q_upper", "q_head"], None),
+    ("Tests/Core/Model/data/free_and_ball.osim",
+     ["base_rx", "base_ry", "base_rz", "base_tx", "base_ty", "base_tz", "shoulder_rx", "shoulder_ry", "shoulder_rz",
+      "wrist_rx", "wrist_ry", "wrist_rz", "hand_q", "load_rx", "load_ry", "load_rz", "load_tx", "load_ty", "load_tz",
+      "tail_rz", "tail_tx", "tail_ty"], None),
+    ("Models/luxo_heavy_base.osim", ["base_rz", "base_tx", "base_ty", "q_lower", "q_upper", "q_head"], None),
 ]
 STATES_PER_MODEL = 3
 
 # ---------- OpenSim side ----------
 
 
-def opensim_values(osim, model, state, q_index, q, qd, qdd):
-    """OpenSim's tau, M (coordinate order) and marker positions at (q, qd, qdd)."""
+class CoordinateMap:
+    """Where each coordinate (OpenSim's coordinate order) sits in Simbody's state, and which of
+    them are the Euler angles of a BallJoint or FreeJoint, whose OpenSim speeds are the angular
+    velocity in the parent frame rather than the angles' derivatives (see euler_angles.py)."""
+
+    def __init__(self, model, state):
+        self.q_index = simbody_q_index(model, state)
+        self.u_index = simbody_u_index(model, state)
+        coordinates = model.getCoordinateSet()
+        position = {coordinates.get(i).getName(): i for i in range(coordinates.getSize())}
+        self.euler = []  # index triples (coordinate order) of the three angles of such a joint
+        joints = model.getJointSet()
+        for j in range(joints.getSize()):
+            joint = joints.get(j)
+            if joint.getConcreteClassName() in ("BallJoint", "FreeJoint"):
+                self.euler.append([position[joint.get_coordinates(k).getName()] for k in range(3)])
+
+    def speeds(self, q, qd, qdd):
+        """OpenSim's u and u' for (q, q', q''), and T with u = T q' (so tau = T^T tau_OpenSim)."""
+        n = len(q)
+        T = np.eye(n)
+        u, udot = np.array(qd, dtype=float), np.array(qdd, dtype=float)
+        for idx in self.euler:
+            angles, rates = [q[k] for k in idx], [qd[k] for k in idx]
+            W, dW = euler_angles.parent_frame_rates(angles, rates)
+            u[idx] = W @ np.array(rates)
+            udot[idx] = W @ np.array([qdd[k] for k in idx]) + dW @ np.array(rates)
+            T[np.ix_(idx, idx)] = W
+        return u, udot, T
+
+
+def opensim_values(osim, model, state, index, q, qd, qdd):
+    """OpenSim's tau, M (coordinate order) and marker positions at (q, qd, qdd), in spacetime's
+    coordinates' derivatives (mapped from OpenSim's speeds by `index`, a CoordinateMap)."""
     coordinates = model.getCoordinateSet()
     n = coordinates.getSize()
+    u, udot_ours, T = index.speeds(q, qd, qdd)
     for i in range(n):
         coordinates.get(i).setValue(state, q[i], False)
-        coordinates.get(i).setSpeedValue(state, qd[i])
+        coordinates.get(i).setSpeedValue(state, u[i])
     model.realizeVelocity(state)
-    udot = osim.Vector(n, 0.0)
+    udot = osim.Vector(state.getNU(), 0.0)
     for i in range(n):
-        udot.set(q_index[i], qdd[i])
+        udot.set(index.u_index[i], udot_ours[i])
     residual = osim.InverseDynamicsSolver(model).solve(state, udot)
-    tau = [residual.get(q_index[i]) for i in range(n)]
+    tau = T.T @ np.array([residual.get(index.u_index[i]) for i in range(n)])
     mass = osim.Matrix()
     model.getMatterSubsystem().calcM(state, mass)
-    M = [[mass.get(q_index[i], q_index[j]) for j in range(n)] for i in range(n)]
+    M = T.T @ np.array([[mass.get(index.u_index[i], index.u_index[j]) for j in range(n)] for i in range(n)]) @ T
     markers = {}
     marker_set = model.getMarkerSet()
     for k in range(marker_set.getSize()):
         p = marker_set.get(k).getLocationInGround(state)
         markers[marker_set.get(k).getName()] = [p.get(0), p.get(1), p.get(2)]
-    return tau, M, markers
+    return list(tau), [list(row) for row in M], markers
 
 
 def simbody_q_index(model, state):
@@ -125,6 +170,24 @@ def simbody_q_index(model, state):
     return index
 
 
+def simbody_u_index(model, state):
+    """Index into State.getU() of each coordinate's speed (differs from its q index after a
+    FreeJoint or BallJoint: their mobilizers keep a fourth q slot for a quaternion)."""
+    coordinates = model.getCoordinateSet()
+    nu = state.getNU()
+    index = []
+    for i in range(coordinates.getSize()):
+        for k in range(nu):
+            state.updU().set(k, 0.0)
+        coordinates.get(i).setSpeedValue(state, 1.0)
+        hits = [k for k in range(nu) if state.getU().get(k) == 1.0]
+        if len(hits) != 1:
+            raise RuntimeError("cannot locate the speed of coordinate %s in the Simbody state"
+                               % coordinates.get(i).getName())
+        index.append(hits[0])
+    return index
+
+
 # ---------- reference file ----------
 
 
@@ -138,7 +201,9 @@ def write_reference(records):
                   "# Tests/CrossCheck/check_models_in_opensim.py --write-reference (%s).\n"
                   "# Read by Tests/Core/Model/OpenSimReferenceTest.cpp. Per block: the model file\n"
                   "# (relative to the repository root), coordinate names in coordinate order, the state,\n"
-                  "# OpenSim's inverse dynamics tau, its mass matrix M (row-major) and marker positions.\n"
+                  "# OpenSim's inverse dynamics tau, its mass matrix M (row-major) and marker positions. For\n"
+                  "# BallJoint and FreeJoint angles, whose OpenSim speeds are the angular velocity in the parent\n"
+                  "# frame (u = W q'), mapped to the angles' derivatives: tau = W^T tau_OpenSim, M = W^T M W.\n"
                   % osim_version)
         for r in records:
             out.write("model %s\n" % r["model"])
@@ -215,7 +280,7 @@ def main():
             print("  coordinate order MISMATCH: OpenSim %s, file %s" % (names, expected_coordinates))
             continue
         print("  loads and initSystem()s; coordinates in file order: %s" % " ".join(names))
-        q_index = simbody_q_index(model, state)
+        q_index = CoordinateMap(model, state)
         n = len(names)
         for k in range(STATES_PER_MODEL):
             q = [rng.uniform(-1.5, 1.5) for _ in range(n)]

@@ -14,17 +14,24 @@ OpenSim). Needs the venv Tests/CrossCheck/setup_venv.sh makes (pin, opensim, exa
    unsupported. The UR5 (gazebo and transmission elements) and the Panda (a mimic joint,
    safety controllers, joint friction) must be rejected naming those features; at least
    MIN_EXTERNAL_LOADED robots must load and agree.
+   Then the legged robots of FLOATING_BASE on a floating joint (a world link and a `floating`
+   joint to their root link added to the file), compared the same way at N states each.
 3. Every URDF of part 1 (N states) and every example-robot-data URDF that loads
    (EXTERNAL_CONVERTED_STATES states) converted by `spacetime-tool convert` to .osim: OpenSim 4.6
    loads it and its inverse dynamics, mass matrix and marker positions equal Pinocchio's on the
    URDF (1e-9).
---write-reference rewrites Tests/Core/Model/data/pinocchio_reference.txt (REFERENCE_STATES states
-per model of part 1, Pinocchio's values in spacetime's coordinate order), which the C++ test
-PinocchioReference.* compares with spacetime's Model without Python.
+--write-reference rewrites Tests/Core/Model/data/solo12_floating.urdf (the first FLOATING_BASE
+robot without geometry, on a floating joint: part 1 covers it) and
+Tests/Core/Model/data/pinocchio_reference.txt (REFERENCE_STATES states per model of part 1,
+Pinocchio's values in spacetime's coordinate order), which the C++ test PinocchioReference.*
+compares with spacetime's Model without Python. Without it, the stored solo12_floating.urdf must
+be what it would write.
 
 Coordinates: Pinocchio's continuous joints have q = (cos, sin) and its planar joints
 q = (x, y, cos, sin) with the velocity in the child frame; spacetime's have the angle and
-(rz, tx, ty) with q' = u. The script maps states (v = T q', a = T q'' + T' q') and forces
+(rz, tx, ty) with q' = u. Pinocchio reads a URDF floating joint as a free flyer: q = (t,
+quaternion), v = (R^T t', w in the child frame); spacetime's are the body-fixed X-Y-Z angles and t
+with q' = u (euler_angles.py has the exact maps). The script maps states (v = T q', a = T q'' + T' q') and forces
 (tau = T^T tau_pin, M = T^T M_pin T). Pinocchio ignores a planar joint's axis (it uses z), so
 planar joints are compared only with axis z.
 
@@ -42,8 +49,10 @@ import tempfile
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import euler_angles  # noqa: E402 (next to this script)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REFERENCE = os.path.join(ROOT, "Tests", "Core", "Model", "data", "pinocchio_reference.txt")
 TOLERANCE = 1e-9
 REFERENCE_STATES = 10
@@ -54,6 +63,19 @@ MUST_REJECT = [
     ("ur_description/urdf/ur5_robot.urdf", ["<transmission>", "<gazebo>"]),
     ("panda_description/urdf/panda.urdf", ["<mimic>", "<safety_controller>", "<dynamics>"]),
 ]
+
+# example-robot-data robots (of those spacetime loads) compared again with a floating base (a `floating` joint from a world
+# link to their root link, as Pinocchio's root_joint=JointModelFreeFlyer() gives them).
+FLOATING_BASE = [
+    "solo_description/robots/solo12.urdf",
+    "a1_description/urdf/a1.urdf",
+    "go2_description/urdf/go2.urdf",
+    "g1_description/urdf/g1_29dof_rev_1_0.urdf",  # a humanoid
+]
+# The first of them, without its geometry, as a test model of the repository (so the stored
+# reference values and the C++ tests cover a floating base without Python); --write-reference
+# writes it, the check compares it with what it would write.
+FLOATING_TEST_MODEL = os.path.join(ROOT, "Tests", "Core", "Model", "data", "solo12_floating.urdf")
 
 try:
     import pinocchio as pin
@@ -124,6 +146,8 @@ class PinocchioModel:
                 kind, names = "continuous", [name]
             elif "Planar" in short:
                 kind, names = "planar", [name + "_rz", name + "_tx", name + "_ty"]
+            elif "FreeFlyer" in short:  # a URDF floating joint
+                kind, names = "floating", [name + suffix for suffix in ("_rx", "_ry", "_rz", "_tx", "_ty", "_tz")]
             else:
                 raise RuntimeError("joint %s: Pinocchio joint %s is not mapped" % (name, short))
             missing = [c for c in names if c not in ours]
@@ -157,6 +181,24 @@ class PinocchioModel:
                 qp[iq], qp[iq + 1] = math.cos(q[k]), math.sin(q[k])
                 v[iv], a[iv] = qd[k], qdd[k]
                 T[iv, k] = 1
+            elif kind == "floating":
+                # Ours: body-fixed X-Y-Z angles r and the translation t in the parent joint frame,
+                # q' = u. Pinocchio's free flyer: q (t, quaternion x y z w), v (R^T t', w) in the
+                # child frame, a = v'.
+                r, t = idx[:3], idx[3:]
+                angles, rates = [q[k] for k in r], [qd[k] for k in r]
+                R = euler_angles.body_xyz(angles)
+                E, dE = euler_angles.child_frame_rates(angles, rates)
+                td, tdd = np.array([qd[k] for k in t]), np.array([qdd[k] for k in t])
+                w = E @ np.array(rates)
+                qp[iq:iq + 3] = [q[k] for k in t]
+                qp[iq + 3:iq + 7] = pin.Quaternion(R).coeffs()
+                v[iv:iv + 3] = R.T @ td
+                v[iv + 3:iv + 6] = w
+                a[iv:iv + 3] = R.T @ tdd - euler_angles.skew(w) @ (R.T @ td)  # d/dt R^T = -[w] R^T
+                a[iv + 3:iv + 6] = E @ np.array([qdd[k] for k in r]) + dE @ np.array(rates)
+                T[iv:iv + 3, t] = R.T
+                T[iv + 3:iv + 6, r] = E
             else:  # planar: ours (rz, tx, ty), Pinocchio q (x, y, cos, sin), v (vx, vy, w) in the child frame
                 kr, kx, ky = idx
                 th, c, s = q[kr], math.cos(q[kr]), math.sin(q[kr])
@@ -260,7 +302,7 @@ def opensim_name(name):
 
 def compare_converted_in_opensim(bin_dir, path, label, count, rng, work):
     import opensim as osim
-    from check_models_in_opensim import opensim_values, simbody_q_index
+    from check_models_in_opensim import CoordinateMap, opensim_values
     osim.Logger.setLevelString("warn")
     out = os.path.join(work, os.path.splitext(os.path.basename(path))[0] + ".osim")
     run = subprocess.run([os.path.join(bin_dir, "spacetime-tool"), "--log-level", "warn", "convert", path, out],
@@ -287,7 +329,7 @@ def compare_converted_in_opensim(bin_dir, path, label, count, rng, work):
     if names != [opensim_name(c["name"]) for c in coordinates]:
         fail("%s: OpenSim's coordinates %s differ from spacetime's" % (label, names))
         return 0
-    q_index = simbody_q_index(model, state)
+    q_index = CoordinateMap(model, state)
     marker_names = [m["name"] for m in info["markers"]]
     worst_tau = worst_M = worst_markers = 0.0
     states = random_states(coordinates, count, rng)
@@ -305,6 +347,46 @@ def compare_converted_in_opensim(bin_dir, path, label, count, rng, work):
     else:
         fail(line)
     return len(states)
+
+
+# ---------- floating-base variants ----------
+
+
+def with_floating_base(path, strip_geometry=False, comment=None):
+    """The URDF text of `path` with a massless link `world` and a floating joint `root_joint`
+    from it to the root link; without <visual>, <collision> and <material> when
+    `strip_geometry` (they change nothing in the dynamics)."""
+    import xml.etree.ElementTree as ET
+    robot = ET.parse(path).getroot()
+    children = {j.find("child").get("link") for j in robot.findall("joint")}
+    roots = [link.get("name") for link in robot.findall("link") if link.get("name") not in children]
+    if len(roots) != 1:
+        raise RuntimeError("%s: expected one root link, found %s" % (path, roots))
+    if strip_geometry:
+        for element in list(robot):
+            if element.tag == "material":
+                robot.remove(element)
+        for link in robot.findall("link"):
+            for element in list(link):
+                if element.tag in ("visual", "collision"):
+                    link.remove(element)
+    joint = ET.Element("joint", {"name": "root_joint", "type": "floating"})
+    ET.SubElement(joint, "parent", {"link": "world"})
+    ET.SubElement(joint, "child", {"link": roots[0]})
+    robot.insert(0, joint)
+    robot.insert(0, ET.Element("link", {"name": "world"}))
+    ET.indent(robot)
+    header = '<?xml version="1.0"?>\n' + ("<!-- %s -->\n" % comment if comment else "")
+    return header + ET.tostring(robot, encoding="unicode") + "\n"
+
+
+def floating_test_model_text():
+    source = FLOATING_BASE[0]
+    return with_floating_base(
+        os.path.join(robots_folder(), source), strip_geometry=True,
+        comment="Written by Tests/CrossCheck/check_urdf_with_pinocchio.py --write-reference from %s of "
+                "example-robot-data 6.0.0 (BSD-3-Clause; Solo: Open Dynamic Robot Initiative, BSD-3-Clause): "
+                "the robot without its geometry, on a floating joint from a world link." % source)
 
 
 # ---------- the reference file ----------
@@ -341,6 +423,13 @@ def main():
     args = parser.parse_args()
     rng = random.Random(20240607)
     print("Pinocchio %s" % pin.__version__)
+    expected_text = floating_test_model_text()
+    if args.write_reference:
+        with open(FLOATING_TEST_MODEL, "w") as out:
+            out.write(expected_text)
+        print("wrote %s" % rel(FLOATING_TEST_MODEL))
+    elif not os.path.exists(FLOATING_TEST_MODEL) or open(FLOATING_TEST_MODEL).read() != expected_text:
+        fail("%s is not what --write-reference makes from %s" % (rel(FLOATING_TEST_MODEL), FLOATING_BASE[0]))
 
     # 1. Our URDFs.
     print("-- spacetime's URDF models vs Pinocchio")
@@ -395,6 +484,19 @@ def main():
         fail("only %d example-robot-data URDFs loaded (expected at least %d)" % (len(loaded), MIN_EXTERNAL_LOADED))
     print("example-robot-data: %d URDFs, %d load and were compared at %d states in all, %d rejected by name"
           % (len(files), len(loaded), external_states, len(rejected)))
+
+    # 2b. Floating-base variants.
+    print("-- example-robot-data's legged robots on a floating joint")
+    floating_states = 0
+    with tempfile.TemporaryDirectory() as work:
+        for label in FLOATING_BASE:
+            path = os.path.join(work, os.path.basename(label))
+            with open(path, "w") as out:
+                out.write(with_floating_base(os.path.join(robots, label)))
+            result = compare_with_pinocchio(args.bin, path, label + " on a floating joint", args.states, rng)
+            if result:
+                floating_states += result[0]
+    print("floating base: %d robots compared at %d states in all" % (len(FLOATING_BASE), floating_states))
 
     # 3. Converted .osim in OpenSim.
     print("-- spacetime-tool convert: the .osim files in OpenSim vs Pinocchio on the URDFs")

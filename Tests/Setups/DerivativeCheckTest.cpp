@@ -17,20 +17,13 @@
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 
 namespace spacetime {
 namespace {
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 std::vector<std::filesystem::path> allSetups() {
   std::vector<std::filesystem::path> files;

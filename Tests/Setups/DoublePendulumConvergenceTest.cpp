@@ -19,6 +19,7 @@
 
 #include "Core/Component/Registry.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Parameterizations/BSpline.h"
 #include "Plugins/Parameterizations/CubicBezier.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
@@ -31,15 +32,7 @@ namespace {
 
 constexpr double kOptimum = 542.50;  // the setup's converged continuous optimum (542.4972 here)
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 std::string setupPath() { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/double_pendulum_swingup.xml"; }
 

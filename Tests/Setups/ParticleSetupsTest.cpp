@@ -10,6 +10,7 @@
 
 #include "Core/Component/Registry.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Tests/Support/ParticleReference.h"
 
@@ -18,15 +19,7 @@ namespace {
 
 std::string setupPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name; }
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 std::string freshFolder(const std::string& name) {
   // Unique per test and process: ctest runs tests in parallel processes.

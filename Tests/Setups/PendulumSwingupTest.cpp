@@ -12,6 +12,7 @@
 
 #include "Core/Component/Registry.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Parameterizations/BSpline.h"
 
 namespace spacetime {
@@ -21,15 +22,7 @@ namespace {
 constexpr double m = 1, l = 1, g = 9.81;
 constexpr double kFrom = -M_PI / 2, kTo = M_PI / 2, kDuration = 1;
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 std::string freshFolder(const std::string& name) {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();

@@ -9,20 +9,13 @@
 
 #include "Core/Component/Registry.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 
 namespace spacetime {
 namespace {
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 SpacetimeTool::Result solve(std::unique_ptr<TrajectoryParameterization> replacement, const std::string& name) {
   auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", builtins());

@@ -10,19 +10,12 @@
 #include "Core/Component/Registry.h"
 #include "Core/Model/Model.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
 
 namespace spacetime {
 namespace {
 
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 SpacetimeTool::Result runSetup(const std::string& name) {
   auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name + ".xml", builtins());

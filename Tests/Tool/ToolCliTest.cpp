@@ -103,7 +103,8 @@ TEST(ToolCli, VersionPrintsTheVersion) {
 TEST(ToolCli, HelpExitsZeroAndNamesTheCommands) {
   const ToolRun run = runTool("--help");
   EXPECT_EQ(run.exitCode, 0) << run.err;
-  for (const char* part : {"list-types", "print-xml", "--results-dir", "--library", "--log-level", "setup"})
+  for (const char* part : {"list-types", "print-xml", "check-derivatives", "--diagnostics", "--results-dir", "--library",
+                           "--log-level", "setup"})
     EXPECT_CONTAINS(run.out, part);
 }
 
@@ -250,6 +251,63 @@ TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
   EXPECT_EQ(summary["iterations"], 1);
   EXPECT_GT(summary["primal_infeasibility"].get<double>(), 0);
   EXPECT_CONTAINS(run.out, "particle_B: Maximum_Iterations_Exceeded, objective ");
+  // A failed solve says where it is infeasible: the worst rows by component, time and row, on
+  // stdout and in the summary.
+  EXPECT_CONTAINS(run.out, "worst constraint violations (of ");
+  ASSERT_TRUE(summary["worst_violations"].is_array());
+  ASSERT_FALSE(summary["worst_violations"].empty());
+  const auto& worst = summary["worst_violations"][0];
+  EXPECT_GT(worst["violation"].get<double>(), 0);
+  const std::string name = worst["constraint"];
+  EXPECT_NE(name.find("' at t = "), std::string::npos) << name;
+  EXPECT_CONTAINS(run.out, name);
+  EXPECT_LE(summary["worst_violations"].size(), 10u);
+}
+
+TEST(ToolCli, DiagnosticsFlagPrintsTheViolationsAfterASuccessfulSolveToo) {
+  const fs::path results = freshFolder() / "results";
+  const std::string setup = quoted(kSource + "/Setups/particle_A.xml");
+  const ToolRun plain = runTool("--log-level warn --results-dir " + quoted(results.string()) + " " + setup);
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("worst constraint violations"), std::string::npos) << plain.out;
+  const ToolRun asked = runTool("--log-level warn --diagnostics --results-dir " + quoted(results.string()) + " " + setup);
+  ASSERT_EQ(asked.exitCode, 0) << asked.err;
+  EXPECT_CONTAINS(asked.out, "worst constraint violations (of ");
+}
+
+TEST(ToolCli, CheckDerivativesPassesOnAShippedSetup) {
+  const ToolRun run = runTool("check-derivatives " + quoted(kSource + "/Setups/double_pendulum_swingup.xml"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_CONTAINS(run.out, "double_pendulum_swingup: derivative check at the initial guess passed: 106 gradient entries");
+  EXPECT_CONTAINS(run.out, " 0 above the tolerance 1e-05");
+  EXPECT_TRUE(errorLines(run.err).empty()) << run.err;
+}
+
+TEST(ToolCli, CheckDerivativesExitsFiveAboveItsToleranceNamingTheWorstEntry) {
+  // No derivative matches differences to 1e-300: rounding alone fails it, which exercises the
+  // failure path end to end (DiagnosticsTest names a deliberately wrong term).
+  const ToolRun run =
+      runTool("check-derivatives --tolerance 1e-300 --worst 3 " + quoted(kSource + "/Setups/particle_A.xml"));
+  EXPECT_EQ(run.exitCode, 5) << run.out << run.err;
+  EXPECT_CONTAINS(run.out, "FAILED");
+  EXPECT_CONTAINS(run.out, "worst entries (relative error, analytic vs differenced, where):");
+  const auto errors = errorLines(run.err);
+  ASSERT_EQ(errors.size(), 1u) << run.err;
+  EXPECT_EQ(errors[0].rfind("error: the derivative check failed: ", 0), 0u) << errors[0];
+  EXPECT_CONTAINS(errors[0], "(worst: ");
+}
+
+TEST(ToolCli, CheckDerivativesAtASolutionFile) {
+  const fs::path results = freshFolder() / "results";
+  const std::string setup = quoted(kSource + "/Setups/particle_A.xml");
+  ASSERT_EQ(runTool("--log-level warn --results-dir " + quoted(results.string()) + " " + setup).exitCode, 0);
+  const ToolRun run =
+      runTool("check-derivatives " + setup + " --solution " + quoted((results / "solution.sto").string()));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_CONTAINS(run.out, "derivative check at the solution " + (results / "solution.sto").string() + " passed");
+  const ToolRun missing = runTool("check-derivatives " + setup + " --solution " + quoted((results / "nope.sto").string()));
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_CONTAINS(missing.err, "nope.sto' does not exist");
 }
 
 TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {

@@ -198,11 +198,38 @@ TEST(OsimReaderErrors, UnknownJointType) {
                    "unsupported joint type <UniversalJoint>");
 }
 
-TEST(OsimReaderErrors, FreeAndBallJointsAreNotSupportedYet) {
+TEST(OsimReader, FreeAndBallJointsHaveTheirCoordinatesInOpenSimsOrder) {
+  // FreeJoint: rx ry rz (rotational) then tx ty tz; BallJoint: three rotations.
+  const std::string joints =
+      osimJoint("FreeJoint", "free", "/ground", "/bodyset/link1",
+                osimCoordinate("rx") + osimCoordinate("ry") + osimCoordinate("rz", "<default_value>0.3</default_value>\n") +
+                    osimCoordinate("tx") + osimCoordinate("ty") + osimCoordinate("tz")) +
+      osimJoint("BallJoint", "ball", "/bodyset/link1", "/bodyset/link2",
+                osimCoordinate("b1") + osimCoordinate("b2") + osimCoordinate("b3"));
+  const ModelDescription d =
+      readOsim(writeTempFile("free_ball.osim", osimDocument(validBodies() + osimBody("link2"), joints)));
+  ASSERT_EQ(d.joints.size(), 2u);
+  EXPECT_EQ(d.joints[0].type, JointType::Free);
+  EXPECT_EQ(d.joints[1].type, JointType::Ball);
+  std::vector<std::string> names;
+  std::vector<bool> rotational;
+  for (const auto& j : d.joints)
+    for (const auto& c : j.coordinates) {
+      names.push_back(c.name);
+      rotational.push_back(c.rotational);
+    }
+  EXPECT_EQ(names, (std::vector<std::string>{"rx", "ry", "rz", "tx", "ty", "tz", "b1", "b2", "b3"}));
+  EXPECT_EQ(rotational, (std::vector<bool>{true, true, true, false, false, false, true, true, true}));
+  EXPECT_EQ(d.joints[0].coordinates[2].defaultValue, 0.3);
+  const auto model = Model::build(d);
+  EXPECT_EQ(model->numCoordinates(), 9);
+}
+
+TEST(OsimReaderErrors, FreeAndBallJointsNeedAllTheirCoordinates) {
   for (const std::string type : {"FreeJoint", "BallJoint"}) {
-    const std::string joints = osimJoint(type, "j", "/ground", "/bodyset/link1", "");
-    expectInputError(type + ".osim", osimDocument(validBodies(), joints), "<" + type,
-                     type + " is not supported yet");
+    const std::string joints = osimJoint(type, "j", "/ground", "/bodyset/link1", osimCoordinate("a") + osimCoordinate("b"));
+    expectInputError(type + ".osim", osimDocument(validBodies(), joints), "<coordinates>",
+                     type + " 'j' needs " + (type == "FreeJoint" ? "6" : "3") + " Coordinates in <coordinates>, found 2");
   }
 }
 

@@ -36,7 +36,7 @@ std::vector<std::string> everyModel() {
   for (const auto& e : fs::directory_iterator(std::string(SPACETIME_SOURCE_DIR) + "/Models"))
     if (e.path().extension() == ".osim" || e.path().extension() == ".urdf") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  for (const char* f : {"conventions.osim", "urdf_features.urdf"})
+  for (const char* f : {"conventions.osim", "free_and_ball.osim", "solo12_floating.urdf", "urdf_features.urdf"})
     files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/" + f);
   return files;
 }
@@ -124,6 +124,17 @@ TEST(OsimWriter, WritesOpenSim4ElementsWithRoundTripNumbers) {
         "<clamped>false</clamped>", "<CoordinateActuator name=\"shoulder_actuator\">", "<min_control>-200</min_control>",
         "<socket_parent>/ground</socket_parent>", "<Marker name=\"tip\">", "<!-- a - - comment -->"})
     EXPECT_NE(text.find(part), std::string::npos) << part;
+}
+
+TEST(OsimWriter, FloatingAndBallJointsBecomeFreeAndBallJoints) {
+  const std::string urdf = osimText(readModelDescription(std::string(SPACETIME_SOURCE_DIR) +
+                                                         "/Tests/Core/Model/data/solo12_floating.urdf"));
+  for (const char* part : {"<FreeJoint name=\"root_joint\">", "<Coordinate name=\"root_joint_rx\">",
+                           "<Coordinate name=\"root_joint_tz\">"})
+    EXPECT_NE(urdf.find(part), std::string::npos) << part;
+  const std::string osim = osimText(readOsim(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/free_and_ball.osim"));
+  for (const char* part : {"<FreeJoint name=\"base_joint\">", "<BallJoint name=\"shoulder\">"})
+    EXPECT_NE(osim.find(part), std::string::npos) << part;
 }
 
 TEST(OsimWriter, ConvertWritesAtomicallyAndLeavesNothingBehindOnError) {

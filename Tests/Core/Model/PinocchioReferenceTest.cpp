@@ -1,7 +1,8 @@
 // Specification: spacetime's Model computes what Pinocchio computes for the same URDF files. The
 // reference values in data/pinocchio_reference.txt were produced by Pinocchio itself (rnea, crba,
 // frame placements; Tests/CrossCheck/check_urdf_with_pinocchio.py --write-reference, which maps
-// Pinocchio's continuous and planar joint coordinates to spacetime's), so this test needs no
+// Pinocchio's continuous, planar and free-flyer joint coordinates to spacetime's; the solo12
+// quadruped on a floating joint is one of the models), so this test needs no
 // Python. The cross-check compares 100 random states per model live; this keeps 10.
 #include <cstdio>
 #include <map>
@@ -53,6 +54,7 @@ TEST(PinocchioReference, InverseDynamicsMassMatrixAndLinkOriginsMatchPinocchio) 
                 worstTau[file], worstM[file], worstMarker[file]);
   // Every URDF the cross-check covers is in the reference file.
   std::set<std::string> expected = {"Models/double_pendulum.urdf", "Models/panda_arm.urdf",
+                                    "Tests/Core/Model/data/solo12_floating.urdf",
                                     "Tests/Core/Model/data/urdf_features.urdf"};
   for (const auto& file : expected) EXPECT_TRUE(states.count(file)) << file;
 }

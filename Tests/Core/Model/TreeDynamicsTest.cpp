@@ -72,6 +72,12 @@ std::string branchingModel() {
   return osimDocument(bodies, joints, "", markers, "1.1 -9.6 -0.7");
 }
 
+/// Free and ball joints: a base on a FreeJoint from ground (rotated offset frames on both sides),
+/// a BallJoint to an arm, a BallJoint to a massless body and a pin after it, a FreeJoint between
+/// two moving bodies, a PlanarJoint; markers on every body, gravity on three axes. OpenSim's
+/// values for it are in data/opensim_reference.txt.
+const std::string kFreeAndBall = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/free_and_ball.osim";
+
 /// Every model the comparison runs on.
 std::vector<std::string> modelFiles() {
   std::vector<std::string> files;
@@ -82,6 +88,7 @@ std::vector<std::string> modelFiles() {
   files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim");
   files.push_back(std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/urdf_features.urdf");
   files.push_back(test::writeTempFile("branching.osim", branchingModel()));
+  files.push_back(kFreeAndBall);
   return files;
 }
 
@@ -156,6 +163,94 @@ TEST(TreeDynamics, FreeFunctionsOnATreeBuiltFromTheDescriptionAgreeWithModel) {
     massMatrix(tree, treeData, q, M);
     model->massMatrix(*data, q, expectedM);
     EXPECT_EQ(M, expectedM);
+  }
+}
+
+TEST(TreeDynamics, FreeAndBallJointsAreChainsOfOneDofNodesInCoordinateOrder) {
+  const RigidBodyTree tree = RigidBodyTree::build(readOsim(kFreeAndBall));
+  // 6 + 3 + 3 + 1 + 6 + 3 nodes, one per coordinate.
+  EXPECT_EQ(tree.numCoordinates, 22);
+  ASSERT_EQ(tree.nodes.size(), 22u);
+  // The base's FreeJoint: translations along x, y, z of the parent frame (coordinates 3 to 5),
+  // then rotations about x, y, z (coordinates 0 to 2), each node the child of the one before.
+  const std::vector<int> axes = {3, 4, 5, 0, 1, 2}, coordinates = {3, 4, 5, 0, 1, 2};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(tree.nodes[i].axis, axes[i]) << i;
+    EXPECT_EQ(tree.nodes[i].coordinate, coordinates[i]) << i;
+    EXPECT_EQ(tree.nodes[i].parent, i - 1) << i;
+    // Only the last node carries the base's mass.
+    EXPECT_EQ(tree.nodes[i].inertia.m, i == 5 ? 5.0 : 0.0) << i;
+  }
+}
+
+/// Kinetic energy of every body from Simbody's body poses alone: the body's velocity by central
+/// differences of its pose along q + t qd (so qd is taken as dq/dt, whatever the joint's speeds).
+double kineticEnergyFromPoses(const Model& model, ModelData& data, const ModelDescription& d,
+                              const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const double h = 1e-6;
+  double T = 0;
+  for (int b = 0; b < static_cast<int>(d.bodies.size()); ++b) {
+    Eigen::Vector3d pp, pm, p;
+    Eigen::Matrix3d Rp, Rm, R;
+    model.bodyPose(data, q + h * qd, b, pp, Rp);
+    model.bodyPose(data, q - h * qd, b, pm, Rm);
+    model.bodyPose(data, q, b, p, R);
+    const Eigen::Matrix3d Rdot = (Rp - Rm) / (2 * h);
+    const Eigen::Matrix3d W = Rdot * R.transpose();  // [w]x in ground
+    const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
+    const BodyDescription& body = d.bodies[b];
+    const Eigen::Vector3d vc = (pp - pm) / (2 * h) + Rdot * body.massCenter;
+    const auto& J = body.inertia;
+    Eigen::Matrix3d Ic;
+    Ic << J[0], J[3], J[4], J[3], J[1], J[5], J[4], J[5], J[2];
+    T += 0.5 * body.mass * vc.squaredNorm() + 0.5 * w.dot(R * Ic * R.transpose() * w);
+  }
+  return T;
+}
+
+TEST(TreeDynamics, TheMassMatrixOfFreeAndBallJointsIsInTheCoordinatesDerivatives) {
+  // 1/2 qd^T M qd is the kinetic energy when qd = dq/dt: the speeds of Free and Ball joints are
+  // the Euler angles' derivatives (not the angular velocity, as OpenSim's and Simbody's Free and
+  // Ball mobilizers have it). Checked against the bodies' motion alone.
+  const ModelDescription d = readOsim(kFreeAndBall);
+  const auto model = Model::build(d);
+  auto data = model->createData();
+  std::mt19937 rng(17);
+  const int n = model->numCoordinates();
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = randomVector(rng, n, 1.2), qd = randomVector(rng, n, 2);
+    Eigen::MatrixXd M;
+    model->massMatrix(*data, q, M);
+    const double T = kineticEnergyFromPoses(*model, *data, d, q, qd);
+    const double e = std::abs(0.5 * qd.dot(M * qd) - T) / T;
+    worst = std::max(worst, e);
+    EXPECT_LT(e, 1e-7) << "q = " << q.transpose() << "\nqd = " << qd.transpose();
+  }
+  std::printf("  kinetic energy 1/2 qd^T M qd vs the bodies' motion, 20 states: worst relative %.1e\n", worst);
+}
+
+TEST(TreeDynamics, AFreeBodyInFreeFallNeedsNoForce) {
+  // Translating with the parent frame's gravity and not rotating: every particle falls with g.
+  const std::string joint =
+      test::osimJoint("FreeJoint", "j", "/ground", "/bodyset/b",
+                      test::osimCoordinate("rx") + test::osimCoordinate("ry") + test::osimCoordinate("rz") +
+                          test::osimCoordinate("tx") + test::osimCoordinate("ty") + test::osimCoordinate("tz"),
+                      "0 1 0", "0.1 0 0", "0.4 0 0.2", "0 0.3 0");
+  const std::string text = test::osimDocument(test::osimBody("b", "2", "0.1 0.2 0.15 0.01 0 0", "0.2 0.1 -0.1"),
+                                              joint, "", "", "0.5 -9.8 0.3");
+  const ModelDescription d = readOsim(test::writeTempFile("free_fall.osim", text));
+  const auto model = Model::build(d);
+  auto data = model->createData();
+  const Eigen::Matrix3d R_GF = d.joints[0].parent.rotation;
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q = randomVector(rng, 6, 1.3), qd = randomVector(rng, 6, 2), qdd(6);
+    qd.head<3>().setZero();
+    qdd << 0, 0, 0, R_GF.transpose() * d.gravity;
+    Eigen::VectorXd tau;
+    model->inverseDynamics(*data, q, qd, qdd, {}, tau);
+    EXPECT_LT(tau.cwiseAbs().maxCoeff(), 1e-12) << tau.transpose();
   }
 }
 

@@ -264,6 +264,55 @@ TEST(UrdfReader, PlanarJointsMoveInThePlaneNormalToTheirAxis) {
   }
 }
 
+TEST(UrdfReader, FloatingJointsHaveOpenSimsFreeJointCoordinatesInTheJointFrame) {
+  // The root link "world" is ground; the base floats in the frame J of the joint's <origin>.
+  const std::string text =
+      robot("<link name=\"world\"/>\n" + link("base") + link("arm") +
+            joint("root", "floating", "world", "base",
+                  "<origin xyz=\"0.1 0.2 0.3\" rpy=\"0.3 -0.2 0.5\"/>\n<axis xyz=\"0 0 0\"/>\n") +
+            joint("elbow", "revolute", "base", "arm", "<origin xyz=\"0.4 0 0\"/>\n" + kLimit));
+  const ModelDescription d = readUrdf(writeTempFile("floating.urdf", text));
+  ASSERT_EQ(d.joints.size(), 2u);
+  EXPECT_EQ(d.joints[0].type, JointType::Free);
+  EXPECT_EQ(d.joints[0].parent.body, kGroundName);
+  std::vector<std::string> names;
+  for (const auto& c : d.joints[0].coordinates) {
+    names.push_back(c.name);
+    EXPECT_EQ(c.rangeMin, -INFINITY) << c.name;
+    EXPECT_EQ(c.rangeMax, INFINITY) << c.name;
+    EXPECT_FALSE(c.actuated) << c.name;  // no <limit effort>: a passive floating base
+    EXPECT_EQ(c.rotational, names.size() <= 3) << c.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"root_rx", "root_ry", "root_rz", "root_tx", "root_ty", "root_tz"}));
+  const auto model = Model::build(d);
+  auto data = model->createData();
+  const Eigen::Matrix3d R_J = rpy(0.3, -0.2, 0.5);
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = randomVector(rng, 7, 1.5);
+    Eigen::Vector3d p;
+    Eigen::Matrix3d R;
+    model->bodyPose(*data, q, 0, p, R);
+    // Body-fixed X-Y-Z angles, then the translation along J's axes.
+    const Eigen::Matrix3d expectedR = R_J * (Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitX()) *
+                                             Eigen::AngleAxisd(q[1], Eigen::Vector3d::UnitY()) *
+                                             Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()))
+                                                .toRotationMatrix();
+    EXPECT_LT((R - expectedR).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((p - (Eigen::Vector3d(0.1, 0.2, 0.3) + R_J * q.segment<3>(3))).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
+
+TEST(UrdfReader, FloatingJointsHaveNoPositionLimits) {
+  const std::string text = robot("<link name=\"world\"/>\n" + link("base") +
+                                 joint("root", "floating", "world", "base", kLimit));
+  const InputError e = loadError("floating_limits.urdf", text);
+  EXPECT_EQ(e.line(), lineOf(text, "<limit"));
+  EXPECT_NE(e.message().find("floating joint 'root': position limits are not defined for floating joints"),
+            std::string::npos)
+      << e.what();
+}
+
 TEST(UrdfReader, DefaultValuesAreZeroClampedIntoTheRange) {
   const auto model = Model::load(shippedModel("panda_arm.urdf"));
   const auto& c = model->coordinates();
@@ -293,7 +342,7 @@ TEST(UrdfReader, EveryUnsupportedFeatureIsNamedWithItsLineInOneError) {
             kLimit + "<dynamics damping=\"0.5\" friction=\"0\"/>\n<safety_controller soft_lower_limit=\"-1\" "
                      "soft_upper_limit=\"1\" k_position=\"10\" k_velocity=\"1\"/>\n") +
       joint("j2", "revolute", "a", "b", kLimit + "<mimic joint=\"j1\" multiplier=\"1\"/>\n<calibration rising=\"0\"/>\n") +
-      joint("j3", "floating", "b", "c") + joint("j4", "fixed", "c", "d", "<dynamics damping=\"0\"/>\n") +
+      joint("j3", "continuous", "b", "c", "<mimic joint=\"j1\"/>\n") + joint("j4", "fixed", "c", "d", "<dynamics damping=\"0\"/>\n") +
       "<transmission name=\"t1\"><type>transmission_interface/SimpleTransmission</type></transmission>\n"
       "<gazebo reference=\"a\"><mu1>0.2</mu1></gazebo>\n";
   const std::string text = robot(body);
@@ -306,13 +355,12 @@ TEST(UrdfReader, EveryUnsupportedFeatureIsNamedWithItsLineInOneError) {
            {"<safety_controller> in joint 'j1'", "<safety_controller"},
            {"<mimic> in joint 'j2'", "<mimic"},
            {"<calibration> in joint 'j2'", "<calibration"},
-           {"floating joint 'j3'", "name=\"j3\""},
+           {"<mimic> in joint 'j3'", "<mimic joint=\"j1\"/>"},
            {"<transmission> 't1'", "<transmission"},
            {"<gazebo>", "<gazebo"}})
     EXPECT_NE(m.find(what + " (line " + std::to_string(lineOf(text, needle)) + ")"), std::string::npos)
         << what << "\n" << m;
   EXPECT_NE(m.find("[7 in all]"), std::string::npos) << m;
-  EXPECT_NE(m.find("FreeJoint"), std::string::npos) << m;
   // A <dynamics> with zero damping and friction is fine (j4): not listed.
   EXPECT_EQ(m.find("joint 'j4'"), std::string::npos) << m;
 }

@@ -1,4 +1,6 @@
 // ContactPhase: markers held on the ground with unknown unilateral forces inside the friction cone.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "Core/Model/Model.h"
@@ -68,15 +70,127 @@ TEST(ContactPhase, ConeAndUnilateralityAreLinearRowsAndBounds) {
   EXPECT_EQ(yu[2], 0);
 }
 
-TEST(ContactPhase, TheToeOnTheHeelsBodyGetsItsHeightRowOnly) {
+TEST(ContactPhase, AccelerationRowsAtEveryPointAndTouchdownRowsAtTheStart) {
+  // Heel x and y, toe y (the toe's x would repeat: the base is rigid), as accelerations at every
+  // point of the phase; the same rows as positions and velocities at its first instant.
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stance(c, 0.2, 1, -0.1);
+  c.initialize(ProblemInfo{*model, 0, 1, false});
+  ASSERT_EQ(c.numRows(), 3);
+  EXPECT_EQ(c.rowName(0), "heel acceleration along y");
+  EXPECT_EQ(c.rowName(1), "heel acceleration along x");
+  EXPECT_EQ(c.rowName(2), "toe acceleration along y");
+  const std::vector<Constraint*> companions = c.companions();
+  ASSERT_EQ(companions.size(), 1u);
+  const Constraint& touchdown = *companions[0];
+  EXPECT_FALSE(touchdown.isPath());
+  ASSERT_EQ(touchdown.times().size(), 1u);
+  EXPECT_DOUBLE_EQ(touchdown.times()[0].seconds, 0.2);
+  ASSERT_EQ(touchdown.numRows(), 6);
+  EXPECT_EQ(touchdown.rowName(1), "heel position along x at touchdown (0.2 s)");
+  EXPECT_EQ(touchdown.rowName(5), "toe speed along y at touchdown (0.2 s)");
+  Eigen::VectorXd lower, upper;
+  touchdown.bounds(lower, upper);
+  EXPECT_EQ(lower, upper);
+  EXPECT_DOUBLE_EQ(lower[1], -0.1);  // the heel's ground point
+  EXPECT_EQ(lower.tail(3), Eigen::Vector3d::Zero());  // at rest
+
+  // Values at a state: the marker's acceleration, position and velocity.
+  auto data = model->createData();
+  Eigen::VectorXd q(6), qd(6), qdd(6), tau = Eigen::VectorXd::Zero(6);
+  q << 0.1, 0.2, 0.05, 1.0, 1.6, -2.6;
+  qd << 0.3, -0.2, 0.4, 1.0, -2.0, 0.5;
+  qdd << 2.0, 1.0, -3.0, 4.0, 5.0, -6.0;
+  const PointState point{0.5, q, qd, qdd, tau, *model, *data};
+  Eigen::VectorXd rows(3), touch(6);
+  c.evaluate(point, rows);
+  touchdown.evaluate(point, touch);
+  const int heel = model->markerIndex("heel"), toe = model->markerIndex("toe");
+  EXPECT_NEAR(rows[1], model->markerAcceleration(*data, q, qd, qdd, heel).x(), 1e-12);
+  EXPECT_NEAR(rows[2], model->markerAcceleration(*data, q, qd, qdd, toe).y(), 1e-12);
+  EXPECT_NEAR(touch[1], model->markerPosition(*data, q, heel).x(), 1e-12);
+  EXPECT_NEAR(touch[5], model->markerVelocity(*data, q, qd, toe).y(), 1e-12);
+}
+
+TEST(ContactPhase, JacobianAndHessianAreTheDerivativesOfItsRows) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
   stance(c, 0, 1, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
-  ASSERT_EQ(c.numRows(), 3);  // heel height and x, toe height: a rigid base fixed, nothing twice
-  EXPECT_EQ(c.rowName(0), "heel height");
-  EXPECT_EQ(c.rowName(1), "heel position along x");
-  EXPECT_EQ(c.rowName(2), "toe height");
+  auto data = model->createData();
+  Eigen::VectorXd x(18), tau = Eigen::VectorXd::Zero(6);  // (q, qd, qdd)
+  x << 0.1, 0.2, 0.05, 1.0, 1.6, -2.6, 0.3, -0.2, 0.4, 1.0, -2.0, 0.5, 2.0, 1.0, -3.0, 4.0, 5.0, -6.0;
+  auto rowsAt = [&](const Eigen::VectorXd& at) {
+    const Eigen::VectorXd q = at.segment(0, 6), qd = at.segment(6, 6), qdd = at.segment(12, 6);
+    Eigen::VectorXd v(3);
+    c.evaluate(PointState{0.5, q, qd, qdd, tau, *model, *data}, v);
+    return v;
+  };
+  const Eigen::VectorXd q = x.segment(0, 6), qd = x.segment(6, 6), qdd = x.segment(12, 6);
+  const PointState point{0.5, q, qd, qdd, tau, *model, *data};
+  PointJacobian J;
+  c.jacobian(point, J);
+  Eigen::MatrixXd analytic(3, 18);
+  analytic << J.q, J.qd, J.qdd;
+  const Eigen::Vector3d w(0.7, -1.3, 2.1);  // multipliers
+  Eigen::MatrixXd H;
+  c.hessian(point, w, H);
+  ASSERT_EQ(H.rows(), 24);
+  // Second derivatives of w . rows by central differences of the gradient the Jacobian gives.
+  Eigen::MatrixXd H18(18, 18);
+  const double h = 1e-5;
+  for (int i = 0; i < 18; ++i) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    const Eigen::VectorXd column = (rowsAt(xp) - rowsAt(xm)) / (2 * h);
+    EXPECT_LT((analytic.col(i) - column).norm(), 1e-6 * (1 + column.norm())) << "input " << i;
+    auto gradientAt = [&](const Eigen::VectorXd& at) {
+      const Eigen::VectorXd qa = at.segment(0, 6), qda = at.segment(6, 6), qdda = at.segment(12, 6);
+      PointJacobian Ja;
+      c.jacobian(PointState{0.5, qa, qda, qdda, tau, *model, *data}, Ja);
+      Eigen::MatrixXd all(3, 18);
+      all << Ja.q, Ja.qd, Ja.qdd;
+      return Eigen::VectorXd(all.transpose() * w);
+    };
+    H18.col(i) = (gradientAt(xp) - gradientAt(xm)) / (2 * h);
+  }
+  EXPECT_LT((H.topLeftCorner(18, 18) - H18).cwiseAbs().maxCoeff(), 1e-4 * (1 + H18.cwiseAbs().maxCoeff()));
+  EXPECT_LT(H.block(12, 12, 6, 6).cwiseAbs().maxCoeff(), 1e-12);  // linear in qdd
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stance(c, 0, 0.4, -0.1);  // starts with the problem, ends inside it (a takeoff)
+  c.zero_force_at_transitions = true;
+  c.initialize(ProblemInfo{*model, 0, 1, false});
+  Eigen::VectorXd lower, upper;
+  c.ownVariableBounds(lower, upper);
+  const int nodes = 5, last = nodes - 1;
+  for (int m = 0; m < 2; ++m)
+    for (int axis = 0; axis < 2; ++axis) {
+      EXPECT_EQ(upper[(m * nodes + last) * 3 + axis], 0);  // takeoff
+      EXPECT_EQ(lower[(m * nodes + last) * 3 + axis], 0);
+      EXPECT_TRUE(std::isinf(upper[(m * nodes + 0) * 3 + axis]));  // the problem's start: free
+    }
+  EXPECT_EQ(c.ownInitialGuess()[(0 * nodes + last) * 3 + 1], 0);  // the guess obeys it
+}
+
+TEST(ContactPhase, TheGuessPlacesTheFloatingBaseOnTheGroundPoints) {
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stance(c, 0.8, 1.2, 0.3);  // heel at 0.3, toe at 0.5: the base at x = 0.4
+  c.initialize(ProblemInfo{*model, 0, 1.2, false});
+  std::vector<GuessHint> hints;
+  c.guessHints(hints);
+  ASSERT_EQ(hints.size(), 6u);  // base_rz, base_tx, base_ty at the start and the end
+  for (const GuessHint& h : hints) {
+    const std::string& name = model->coordinates()[h.coordinate].name;
+    EXPECT_NEAR(h.value, name == "base_tx" ? 0.4 : 0.0, 1e-9) << name;
+  }
 }
 
 TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {

@@ -1,5 +1,5 @@
-// IpoptSolver's own options: output_file and file_print_level (the rest is exercised by every
-// setup test; bad values are in Tests/Malformed).
+// IpoptSolver's own options: output_file and file_print_level, and that <options> reach Ipopt (the
+// rest is exercised by every setup test and IpoptOptionsTest; bad values are in Tests/Malformed).
 #include "Plugins/Solvers/IpoptSolver.h"
 
 #include <gtest/gtest.h>
@@ -94,6 +94,24 @@ TEST(IpoptSolver, FilePrintLevelZeroWritesNothingAndOutOfRangeIsAnInputError) {
   solver.output_file.set(folder.string());
   EXPECT_THROW(solver.validate(), InputError);  // a folder
   std::filesystem::remove_all(folder);
+}
+
+TEST(IpoptOptions, TheOptionsReachIpopt) {
+  // A CPU-time limit too small for any iteration: the status shows Ipopt applied it.
+  IpoptSolver limited;
+  limited.hessian_approximation = std::string("limited-memory");
+  limited.options.set("max_cpu_time", "1e-12");
+  SmallProgram program;
+  EXPECT_EQ(limited.solve(program).status, "Maximum_CpuTime_Exceeded");
+  // Set in code, checked the same way.
+  IpoptSolver solver;
+  solver.hessian_approximation = std::string("limited-memory");
+  solver.options.set("mu_strategy", "adaptive");
+  EXPECT_NO_THROW(solver.validate());
+  EXPECT_TRUE(solver.solve(program).success);
+  solver.options.set("mu_strategy", "quick");
+  EXPECT_THROW(solver.validate(), InputError);
+  EXPECT_THROW(solver.solve(program), InputError);  // solve validates first
 }
 
 }  // namespace

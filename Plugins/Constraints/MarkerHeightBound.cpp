@@ -1,0 +1,45 @@
+#include "Plugins/Constraints/MarkerHeightBound.h"
+
+#include <limits>
+
+#include "Core/Common/Text.h"
+#include "Core/Model/Model.h"
+#include "Plugins/Contact/MarkerNames.h"
+
+namespace spacetime {
+
+void MarkerHeightBound::initialize(const ProblemInfo& info) {
+  markerIndices_ = resolveMarkers(info.model, markers);
+  if (!(time_interval.get()[1] >= time_interval.get()[0]))
+    throw time_interval.error("the end must not come before the start");
+  if (time_interval.get()[0] < info.initialTime - 1e-9 || time_interval.get()[1] > info.finalTime + 1e-9)
+    throw time_interval.error("[" + formatDouble(time_interval.get()[0]) + ", " + formatDouble(time_interval.get()[1]) +
+                              "] s lies outside the problem's time range");
+}
+
+bool MarkerHeightBound::appliesAt(double time) const {
+  return time >= time_interval.get()[0] - 1e-9 && time <= time_interval.get()[1] + 1e-9;
+}
+
+void MarkerHeightBound::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower = Eigen::VectorXd::Constant(numRows(), min_height);
+  upper = Eigen::VectorXd::Constant(numRows(), std::numeric_limits<double>::infinity());
+}
+
+void MarkerHeightBound::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  for (size_t m = 0; m < markerIndices_.size(); ++m)
+    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markerIndices_[m]).y();
+}
+
+void MarkerHeightBound::jacobian(const PointState& point, PointJacobian& J) const {
+  J.resize(numRows(), static_cast<int>(point.q.size()));
+  Eigen::MatrixXd markerJ;
+  for (size_t m = 0; m < markerIndices_.size(); ++m) {
+    point.model.markerJacobian(point.data, point.q, markerIndices_[m], markerJ);
+    J.q.row(static_cast<int>(m)) = markerJ.row(1);
+  }
+}
+
+void MarkerHeightBound::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, false, false, false); }
+
+}  // namespace spacetime

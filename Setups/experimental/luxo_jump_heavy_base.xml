@@ -1,0 +1,80 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The Luxo jump (Setups/luxo_jump.xml, whose comments explain every element) with the base's
+     mass doubled (Models/luxo_heavy_base.osim: 2.0 kg): Witkin and Kass (1988) report that a
+     heavier base exaggerates the motion, the arm swinging harder to lift it. Same task, contact
+     schedule, objective, friction and verification. -->
+<SpacetimeTool name="luxo_jump_heavy_base">
+    <num_threads>2</num_threads>
+    <model_file>../../Models/luxo_heavy_base.osim</model_file>
+    <time_range>0 1.2</time_range>
+    <parameterization>
+        <HermiteSimpsonCollocation name="mesh">
+            <num_intervals>60</num_intervals>
+        </HermiteSimpsonCollocation>
+    </parameterization>
+    <objectives>
+        <JointSpringEffort name="spring_effort">
+            <coordinates>q_lower q_upper q_head</coordinates>
+            <stiffness>1 1 1</stiffness>
+            <rest_values>1.0 1.6 -2.6</rest_values>
+        </JointSpringEffort>
+        <SmoothnessRegularizer name="smoothness">
+            <quantity>jerk</quantity>
+            <weight>1e-9</weight>
+        </SmoothnessRegularizer>
+    </objectives>
+    <constraints>
+        <UnactuatedDynamics name="physics"/>
+        <PoseAtTime name="crouched_at_rest">
+            <time>start</time>
+            <coordinates>q_lower q_upper q_head</coordinates>
+            <values>1.0 1.6 -2.6</values>
+            <speeds>0 0 0</speeds>
+        </PoseAtTime>
+        <PoseAtTime name="landed_crouched_at_rest">
+            <time>end</time>
+            <coordinates>q_lower q_upper q_head</coordinates>
+            <values>1.0 1.6 -2.6</values>
+            <speeds>0 0 0</speeds>
+        </PoseAtTime>
+        <ContactPhase name="takeoff">
+            <markers>heel toe</markers>
+            <time_interval>0 0.4</time_interval>
+            <ground_points>-0.1 0 0.1 0</ground_points>
+            <friction_coefficient>0.8</friction_coefficient>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+        </ContactPhase>
+        <ContactPhase name="landing">
+            <markers>heel toe</markers>
+            <time_interval>0.8 1.2</time_interval>
+            <ground_points>0.3 0 0.5 0</ground_points>
+            <friction_coefficient>0.8</friction_coefficient>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+        </ContactPhase>
+        <NonPenetration name="feet_above_ground">
+            <markers>heel toe</markers>
+            <except_intervals>0 0.4 0.8 1.2</except_intervals>
+        </NonPenetration>
+        <NonPenetration name="head_above_ground">
+            <markers>head</markers>
+        </NonPenetration>
+    </constraints>
+    <verifier>
+        <ForwardDynamicsVerifier name="replay">
+            <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
+            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
+            <max_coordinate_error>0.15</max_coordinate_error>
+        </ForwardDynamicsVerifier>
+    </verifier>
+    <solver>
+        <IpoptSolver name="ipopt">
+            <max_iterations>500</max_iterations>
+            <hessian_approximation>exact</hessian_approximation>
+            <options>
+                <!-- The step for the constraint multipliers that keeps the dual infeasibility
+                     smallest: 68 iterations here against 188 with Ipopt's default (primal). -->
+                <option name="alpha_for_y" value="min-dual-infeas"/>
+            </options>
+        </IpoptSolver>
+    </solver>
+</SpacetimeTool>

@@ -1,0 +1,190 @@
+"""The Python bindings of setups, properties, runs, results and the model."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import spacetime
+from conftest import DOUBLE_PENDULUM, SOURCE_DIR
+
+HALF_PI = math.pi / 2
+
+
+def test_list_types_names_every_kind_with_documented_properties():
+    types = {t["type"]: t for t in spacetime.list_types()}
+    for tag, kind in [("Effort", "Objective"), ("PoseAtTime", "Constraint"), ("BSpline", "TrajectoryParameterization"),
+                      ("IpoptSolver", "Solver"), ("SpacetimeTool", "Tool"), ("ForwardDynamicsVerifier", "Verifier")]:
+        assert types[tag]["kind"] == kind
+        assert types[tag]["doc"]
+    pose = {p["name"]: p for p in types["PoseAtTime"]["properties"]}
+    assert pose["coordinates"]["required"] and pose["coordinates"]["type"].startswith("list of")
+    assert all(p["doc"] for p in pose.values())
+    assert "Effort" in spacetime.type_names("Objective") and "Effort" not in spacetime.type_names("Constraint")
+
+
+def test_properties_of_a_loaded_setup_read_and_change_by_name():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    assert tool.name == "double_pendulum_swingup" and tool.type_name == "SpacetimeTool"
+    assert tool["time_range"] == [0.0, 1.0]
+    assert tool.text("time_range") == "0 1"
+    assert tool["model_file"] == "../Models/double_pendulum.osim"
+    # Nested components are references into the tree.
+    mesh = tool["parameterization"]
+    assert mesh.type_name == "BSpline" and mesh["num_control_points"] == 53
+    assert [c.name for c in tool["constraints"]] == ["hanging_at_rest", "upright_at_rest", "torque_limits"]
+    limits = tool["constraints"][2]
+    limits["upper"] = [150, 150]  # typed
+    limits["lower"] = "-150 -150"  # XML text
+    assert tool["constraints"][2]["upper"] == [150.0, 150.0] and limits["lower"] == [-150.0, -150.0]
+    assert "<upper>150 150</upper>" in tool.to_xml()
+    tool["num_threads"] = 2
+    assert tool["num_threads"] == 2
+    with pytest.raises(spacetime.Error, match="did you mean 'time_range'"):
+        tool["tim_range"] = [0, 2]
+    with pytest.raises(spacetime.Error, match="time_range"):
+        tool["time_range"] = "0 x"
+    with pytest.raises(spacetime.Error, match="2 numbers"):
+        tool["time_range"] = [0, 1, 2]
+    with pytest.raises(spacetime.Error, match="integer"):
+        tool["num_threads"] = "two"
+    with pytest.raises(spacetime.Error, match="holds kind Constraint"):
+        tool.add("constraints", spacetime.create("Effort"))
+
+
+def test_a_bad_setup_file_raises_input_error_with_file_and_line(tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text(DOUBLE_PENDULUM.read_text().replace("../Models/double_pendulum.osim",
+                                                       str(SOURCE_DIR / "Models" / "double_pendulum.osim"))
+                   .replace("<degree>3</degree>", "<degre>3</degre>"))
+    with pytest.raises(spacetime.InputError, match=r"bad.xml:\d+: error: .*did you mean 'degree'"):
+        spacetime.load_setup(str(bad))
+
+
+def test_run_gives_the_solution_history_and_verification_as_arrays(double_pendulum_result, tmp_path):
+    r = double_pendulum_result
+    assert r.success and r.status == "Solve_Succeeded"
+    # The setup's documented optimum (its comment: 542.50).
+    assert r.objective == pytest.approx(542.50, rel=1e-4)
+    assert r.objective_breakdown == {"effort": pytest.approx(r.objective, rel=1e-12)}
+    # Arrays agree with the files the run wrote.
+    folder = r.results_directory
+    written = spacetime.read_sto(folder + "/solution.sto")
+    assert np.array_equal(written.times, r.times)
+    assert np.allclose(written.data, r.solution.data, rtol=1e-15, atol=0)
+    assert r.q.shape == (len(r.times), 2) and r.tau.shape == (len(r.times), 2)
+    assert r.q[0] == pytest.approx([-HALF_PI, 0], abs=1e-9) and r.q[-1] == pytest.approx([HALF_PI, 0], abs=1e-9)
+    assert np.max(np.abs(r.tau)) <= 200 + 1e-6
+    assert np.array_equal(r.solution.column("/jointset/shoulder/q1/generalized_force"), r.tau[:, 0])
+    assert r.contact_forces == {}  # no contact in this setup
+    summary = json.load(open(folder + "/summary.json"))
+    assert summary["objective"] == r.objective and summary["iterations"] == r.iterations
+    h = r.history
+    assert len(h["iteration"]) == r.iterations + 1 and h["objective"][-1] == pytest.approx(r.objective, rel=1e-12)
+    assert r.verified and r.verification["passed"] and r.verification == summary["verification"]
+    v = r.verification_trajectory
+    deviation = np.abs(v.column("/jointset/shoulder/q1/value") - v.column("/jointset/shoulder/q1/replayed_value"))
+    assert deviation.max() == pytest.approx(r.verification["coordinates"]["/jointset/shoulder/q1"]["max_error"], rel=1e-9)
+    assert v.times[-1] == pytest.approx(1.0)
+    # `spacetime-tool verify` of the written file: the interpolated samples replay too.
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    report = tool.verify(folder + "/solution.sto", str(tmp_path))
+    assert report["passed"] and report["source"] != r.verification["source"]
+    assert (tmp_path / "verification.json").is_file()
+
+
+def test_a_setup_built_from_scratch_solves_like_the_file(double_pendulum_result, tmp_path):
+    tool = spacetime.SpacetimeTool()
+    tool.name = "from_python"
+    tool["model_file"] = str(SOURCE_DIR / "Models" / "double_pendulum.osim")
+    tool["time_range"] = [0, 1]
+    tool["parameterization"] = spacetime.create("BSpline", "mesh", degree=3, num_control_points=53, points_per_span=2)
+    tool.add("objectives", spacetime.create("Effort", "effort"))
+    tool.add("constraints", spacetime.create("PoseAtTime", "hanging_at_rest", time="start", coordinates=["q1", "q2"],
+                                             values=[-HALF_PI, 0], speeds=[0, 0]))
+    tool.add("constraints", spacetime.create("PoseAtTime", "upright_at_rest", time="end", coordinates="q1 q2",
+                                             values=[HALF_PI, 0], speeds=[0, 0]))
+    tool.add("constraints", spacetime.create("GeneralizedForceBounds", "torque_limits", coordinates=["q1", "q2"],
+                                             lower=[-200, -200], upper=[200, 200]))
+    tool["solver"] = spacetime.create("IpoptSolver", "ipopt", hessian_approximation="exact")
+    result = tool.run(str(tmp_path))
+    assert result.success
+    assert result.objective == pytest.approx(double_pendulum_result.objective, rel=1e-9)
+    # Written out, it reads back as the same setup.
+    tool.write(str(tmp_path / "setup.xml"))
+    again = spacetime.load_setup(str(tmp_path / "setup.xml"))
+    assert again.to_xml() == tool.to_xml()
+
+
+def test_a_setup_missing_a_required_property_is_refused():
+    tool = spacetime.SpacetimeTool()
+    tool["time_range"] = [0, 1]
+    with pytest.raises(spacetime.Error, match="missing required property 'model_file'"):
+        tool.run()
+
+
+def test_components_added_to_a_setup_keep_it_alive_and_cannot_be_added_twice():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    effort = tool.add("objectives", spacetime.create("Effort", "second", weight=2))
+    with pytest.raises(spacetime.Error, match="already belongs"):
+        spacetime.SpacetimeTool().add("objectives", effort)
+    with pytest.raises(spacetime.Error, match="names must be unique"):
+        tool.add("objectives", spacetime.create("Effort", "second"))
+    del tool
+    assert effort["weight"] == 2.0  # the setup lives as long as its components are referenced
+
+
+def test_model_dynamics_match_the_double_pendulum_formulas():
+    """Two 1 kg point masses on massless 1 m links (Models/double_pendulum.osim)."""
+    model = spacetime.Model(str(SOURCE_DIR / "Models" / "double_pendulum.osim"))
+    assert model.coordinate_names == ["q1", "q2"] and model.num_coordinates == 2
+    assert [c.actuated for c in model.coordinates] == [True, True]
+    g = -model.gravity[1]
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        q, qd, qdd = rng.uniform(-2, 2, 2), rng.uniform(-2, 2, 2), rng.uniform(-2, 2, 2)
+        c2, s2 = math.cos(q[1]), math.sin(q[1])
+        M = model.mass_matrix(q)
+        assert M == pytest.approx(np.array([[3 + 2 * c2, 1 + c2], [1 + c2, 1]]), abs=1e-12)
+        # Lagrange's equations of the double pendulum (angles from the horizontal x axis).
+        coriolis = np.array([-s2 * (2 * qd[0] * qd[1] + qd[1] ** 2), s2 * qd[0] ** 2])
+        gravity = g * np.array([2 * math.cos(q[0]) + math.cos(q[0] + q[1]), math.cos(q[0] + q[1])])
+        tau = model.inverse_dynamics(q, qd, qdd)
+        assert tau == pytest.approx(M @ qdd + coriolis + gravity, abs=1e-10)
+        assert model.forward_dynamics(q, qd, tau) == pytest.approx(qdd, abs=1e-9)
+        tip = model.marker_position(q, "tip")
+        assert tip[:2] == pytest.approx([math.cos(q[0]) + math.cos(q[0] + q[1]),
+                                         math.sin(q[0]) + math.sin(q[0] + q[1])], abs=1e-12)
+        # A force at the tip enters as -J^T F.
+        force = np.array([3.0, -1.0, 0.0])
+        J = model.marker_jacobian(q, "tip")
+        assert model.inverse_dynamics(q, qd, qdd, {"tip": force}) == pytest.approx(tau - J.T @ force, abs=1e-10)
+    joints = model.joints()
+    assert [(j["name"], j["parent_body"], j["child_body"]) for j in joints] == [
+        ("shoulder", "ground", "link1"), ("elbow", "link1", "link2")]
+    p, R = model.body_pose(np.array([0.0, 0.0]), "link2")
+    assert p[:2] == pytest.approx([2, 0], abs=1e-12) and R == pytest.approx(np.eye(3), abs=1e-12)
+    with pytest.raises(spacetime.Error, match="did you mean"):
+        model.marker_position(np.zeros(2), "tipp")
+    with pytest.raises(spacetime.Error):
+        model.mass_matrix(np.zeros(3))
+
+
+def test_the_readme_script_solves_a_setup_and_prints_its_objective(double_pendulum_result, tmp_path):
+    """README.md's Python script, on the double pendulum (its Luxo jump takes minutes)."""
+    readme = (SOURCE_DIR / "README.md").read_text()
+    section = readme[readme.index("## Python"):]
+    script = section[section.index("```python\n") + len("```python\n"):section.index("```\n", 10)]
+    assert len(script.strip().splitlines()) <= 10 and '"Setups/luxo_jump.xml"' in script
+    script = script.replace('"Setups/luxo_jump.xml"', repr(str(DOUBLE_PENDULUM)))
+    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True,
+                          env=os.environ.copy())
+    assert done.returncode == 0, done.stderr
+    first = done.stdout.splitlines()[0].split()
+    assert first[0] == "Solve_Succeeded" and first[1] == "objective"
+    assert float(first[2]) == pytest.approx(double_pendulum_result.objective, rel=1e-12)
+    assert (tmp_path / "results" / "luxo_jump" / "summary.json").is_file()
+    assert "verification: passed" in done.stdout
