@@ -10,17 +10,19 @@
      Objective: the seed's metric, the torque the joint springs do not supply,
      integral of sum_j (tau_j + k (q_j - q_rest,j))^2, with k = 1 N m/rad and the rest angles of
      the crouch (Models/luxo.osim's default pose: q_lower 1.0, q_upper 1.6, q_head -2.6 rad),
-     plus a small jerk regularizer (weight 1e-9, about an eighth of the optimum's objective):
+     plus a small jerk regularizer (weight 1e-8, about a sixth of the optimum's objective):
      without it the optimum exploits Hermite-Simpson's freedom to let accelerations alternate
      between nodes and midpoints (1000 rad/s^2 whips at takeoff that satisfy the law only at the
-     points; the verifier saw residuals of 144 N between them), and Ipopt needs ~110 iterations.
+     points; the soundness check saw residuals of 144 N between them; with 1e-9 still 7 N and
+     replay deviations of 0.14 rad, with 1e-8 5.6 N and 0.04 rad).
      Friction mu = 0.8. The initial guess is generated (the poses below interpolated in time).
      Verification: the open-loop replay of a stance on prescribed forces is unstable (a light base
      under a tall arm: deviations e-fold in a few hundredths of a second), so the verifier restarts
-     from the solution's state every 0.05 s and at the phase boundaries; the tolerance below is
-     what this mesh (h = 0.02 s) meets: within most 0.05 s windows the replay stays within a few
-     milliradians, but in the windows next to takeoff and touchdown, where the force ramps within
-     one mesh interval, it reaches about 0.13 rad (summary.json's verification.segments). -->
+     from the solution's state every 0.05 s and at the phase boundaries, and each window must stay
+     within 0.05 rad (measured: 0.039 rad at most, in the window after touchdown; most windows
+     below 0.01). The takeoff and touchdown forces are zero (zero_force_at_transitions), as the
+     motion's continuous accelerations require.
+     Ipopt: 70 iterations to Solve_Succeeded (alpha_for_y below). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -38,7 +40,7 @@
         </JointSpringEffort>
         <SmoothnessRegularizer name="smoothness">
             <quantity>jerk</quantity>
-            <weight>1e-9</weight>
+            <weight>1e-8</weight>
         </SmoothnessRegularizer>
     </objectives>
     <constraints>
@@ -81,7 +83,7 @@
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
             <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
-            <max_coordinate_error>0.15</max_coordinate_error>
+            <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
     <solver>

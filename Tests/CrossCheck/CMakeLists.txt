@@ -30,7 +30,7 @@ if(EXISTS "${_python}")
            COMMAND ${_python} ${_dir}/check_sto_with_opensim.py ${CMAKE_BINARY_DIR})
   add_test(NAME crosscheck_solutions_with_opensim
            COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin})
-  # (the Luxo jump's flight phase is among them; Setups/experimental/ is not cross-checked)
+  # (the Luxo setups among them: their flight phases are compared)
   set(_tests crosscheck_models_in_opensim crosscheck_sto_with_opensim crosscheck_solutions_with_opensim
              crosscheck_urdf_with_pinocchio)
   add_test(NAME crosscheck_urdf_with_pinocchio

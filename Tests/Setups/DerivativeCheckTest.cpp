@@ -2,6 +2,10 @@
 // file) through Ipopt's own derivative checker (derivative_test first-order, no iterations, its
 // report read back from output_file), and through central differences of the whole decision
 // vector at a far-from-the-guess point. See IpoptSolver.cpp for the checker's perturbation.
+// Ipopt 3.11's checker compares every perturbed column with the whole Jacobian (O(variables x
+// nonzeros): 50 s for the 2498 variables of luxo_jump), so it runs on the setups up to
+// kIpoptCheckerMaxVariables; the central differences below cover every setup, the Luxo ones
+// included.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -83,11 +87,39 @@ CheckerReport checkWithIpopt(std::unique_ptr<SpacetimeTool> tool, const std::str
   ipopt->derivative_test = std::string("first-order");
   ipopt->max_iterations = 0;
   ipopt->output_file.set(report.string());
+  // The guess is no solution: replaying it would only cost time.
+  if (!tool->verifier.has()) tool->verifier.set(std::make_unique<ForwardDynamicsVerifier>());
+  tool->verifier->enabled = false;
   tool->run((folder / "results").string());  // Maximum_Iterations_Exceeded: no iterations asked for
   CheckerReport r = parseReport(report);
   std::filesystem::remove_all(folder);
   return r;
 }
+
+/// The problem a tool builds, built here to evaluate it directly.
+struct BuiltProblem {
+  std::unique_ptr<SpacetimeTool> tool;
+  std::unique_ptr<Model> model;
+  std::unique_ptr<SpacetimeProblem> problem;
+  explicit BuiltProblem(const std::string& file) : tool(readSetup(file, builtins())) {
+    model = Model::load(tool->model_file.resolved());
+    SpacetimeProblem::TimeSettings times;
+    times.initialTime = tool->time_range.get()[0];
+    times.finalTime = tool->time_range.get()[1];
+    if (tool->final_time_bounds.get().size() == 2) {
+      times.freeFinalTime = true;
+      times.finalTimeLower = tool->final_time_bounds.get()[0];
+      times.finalTimeUpper = tool->final_time_bounds.get()[1];
+    }
+    std::vector<Objective*> objectives;
+    for (const auto& o : tool->objectives.items()) objectives.push_back(o.get());
+    std::vector<Constraint*> constraints;
+    for (const auto& c : tool->constraints.items()) constraints.push_back(c.get());
+    problem = std::make_unique<SpacetimeProblem>(*model, tool->parameterization.get(), objectives, constraints, times);
+  }
+};
+
+constexpr int kIpoptCheckerMaxVariables = 1500;
 
 TEST(DerivativeCheck, IpoptsCheckerFindsNoErrorInAnySetup) {
   const auto setups = allSetups();
@@ -95,6 +127,11 @@ TEST(DerivativeCheck, IpoptsCheckerFindsNoErrorInAnySetup) {
   for (const auto& file : setups) {
     const std::string name = file.stem().string();
     SCOPED_TRACE(name);
+    if (BuiltProblem(file.string()).problem->numVariables() > kIpoptCheckerMaxVariables) {
+      std::printf("%-26s larger than %d variables: central differences only (next test)\n", name.c_str(),
+                  kIpoptCheckerMaxVariables);
+      continue;
+    }
     const CheckerReport r = checkWithIpopt(readSetup(file.string(), builtins()), name);
     ASSERT_TRUE(r.started) << "the checker did not run";
     ASSERT_GT(r.variables, 0);
@@ -167,29 +204,6 @@ TEST(DerivativeCheck, TheCheckerAndTheParseSeeAWrongGradientEntry) {
   EXPECT_EQ(r.inequalityEntries, 0);
   std::filesystem::remove_all(folder);
 }
-
-/// The problem a tool builds, built here to evaluate it directly.
-struct BuiltProblem {
-  std::unique_ptr<SpacetimeTool> tool;
-  std::unique_ptr<Model> model;
-  std::unique_ptr<SpacetimeProblem> problem;
-  explicit BuiltProblem(const std::string& file) : tool(readSetup(file, builtins())) {
-    model = Model::load(tool->model_file.resolved());
-    SpacetimeProblem::TimeSettings times;
-    times.initialTime = tool->time_range.get()[0];
-    times.finalTime = tool->time_range.get()[1];
-    if (tool->final_time_bounds.get().size() == 2) {
-      times.freeFinalTime = true;
-      times.finalTimeLower = tool->final_time_bounds.get()[0];
-      times.finalTimeUpper = tool->final_time_bounds.get()[1];
-    }
-    std::vector<Objective*> objectives;
-    for (const auto& o : tool->objectives.items()) objectives.push_back(o.get());
-    std::vector<Constraint*> constraints;
-    for (const auto& c : tool->constraints.items()) constraints.push_back(c.get());
-    problem = std::make_unique<SpacetimeProblem>(*model, tool->parameterization.get(), objectives, constraints, times);
-  }
-};
 
 TEST(DerivativeCheck, GradientAndJacobianEqualCentralDifferencesFarFromTheGuessInEverySetup) {
   // Where Ipopt's forward differences cannot tell (its default point, the guess +-10 in every

@@ -1,8 +1,8 @@
 // Corrupted solutions must fail `spacetime-tool verify` (exit 4) with one line that names the
 // coordinate that diverged first and when: generalized forces scaled by 5%, the time column
 // shifted by one sample, the model's masses changed by 5%, a solution stopped early (Ipopt
-// max_iterations 3), and a contact force dropped (on a hand-made held pendulum until a contact
-// setup exists: then add the same test on its solution). Each corrupts a solution the same
+// max_iterations 3), and a contact force dropped (on a hand-made held pendulum, and on the Luxo
+// jump's solution). Each corrupts a solution the same
 // command first passes. And what a verified run writes (summary.json's verification object,
 // verification.sto), a disabled verifier. Run as the user runs the tool, a separate process
 // (label verification).
@@ -302,9 +302,8 @@ TEST(CorruptedSolution, ASolutionStoppedEarlyFails) {
 }
 
 TEST(CorruptedSolution, AContactForceDroppedFails) {
-  // No setup has contact yet: the pendulum without its actuator, held on a swing by a force at
-  // its tip given in the solution's contact force columns. (Once a contact setup exists, add
-  // this test on its solution: drop one /contactset/<phase>/<marker>/force_* triple.)
+  // The pendulum without its actuator, held on a swing by a force at its tip given in the
+  // solution's contact force columns (a motion made by hand: the force is known exactly).
   const fs::path dir = freshFolder("held");
   test::writeUnactuatedCopy(kSource + "/Models/pendulum.osim", (dir / "pendulum.osim").string());
   const auto model = Model::load((dir / "pendulum.osim").string());
@@ -322,6 +321,19 @@ TEST(CorruptedSolution, AContactForceDroppedFails) {
     if (label.rfind("/contactset/hold/tip/", 0) == 0) c.setZero();
   });
   expectDivergence(verify(setup, dropped), kPendulum);
+}
+
+TEST(CorruptedSolution, ALuxoContactForceDroppedFails) {
+  // The flagship's own solution: without the heel's force during takeoff the lamp falls over.
+  const fs::path solution = solve("luxo_jump");
+  const fs::path setup = kSource + "/Setups/luxo_jump.xml";
+  expectPasses(verify(setup, solution));
+  const fs::path dropped = corrupt(solution, "dropped", [](const std::string& label, Eigen::VectorXd& c) {
+    if (label.rfind("/contactset/takeoff/heel/", 0) == 0) c.setZero();
+  });
+  expectDivergence(verify(setup, dropped),
+                   {"/jointset/base_joint/base_rz", "/jointset/base_joint/base_tx", "/jointset/base_joint/base_ty",
+                    "/jointset/lower_joint/q_lower", "/jointset/upper_joint/q_upper", "/jointset/head_joint/q_head"});
 }
 
 TEST(CorruptedSolution, VerifyWithoutASolutionOrItsForcesIsAnInputError) {

@@ -3,10 +3,12 @@
      phases, stance [0, 0.4] s, flight [0.4, 0.8], stance [0.8, 1.2], flight [1.2, 1.6], stance
      [1.6, 2.0], each jump 0.4 m forward (the base at x = 0, 0.4 and 0.8 m); in the middle stance
      the lamp lands and takes off again without coming to rest. The same mesh spacing as the single
-     jump (100 intervals over 2 s). -->
+     jump (100 intervals over 2 s).
+     Verification as in luxo_jump, with four more restarts (every 0.01 s) after the first
+     touchdown, where the replay otherwise reaches 0.2 rad within 0.05 s. -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
-    <model_file>../../Models/luxo.osim</model_file>
+    <model_file>../Models/luxo.osim</model_file>
     <time_range>0 2.0</time_range>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
@@ -21,7 +23,7 @@
         </JointSpringEffort>
         <SmoothnessRegularizer name="smoothness">
             <quantity>jerk</quantity>
-            <weight>1e-9</weight>
+            <weight>1e-8</weight>
         </SmoothnessRegularizer>
     </objectives>
     <constraints>
@@ -70,8 +72,8 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.85 0.90 0.95 1.00 1.05 1.10 1.15 1.25 1.30 1.35 1.40 1.45 1.50 1.55 1.65 1.70 1.75 1.80 1.85 1.90 1.95</restart_times>
-            <max_coordinate_error>0.15</max_coordinate_error>
+            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
+            <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
     <solver>

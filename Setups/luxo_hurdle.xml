@@ -4,7 +4,7 @@
      plain jump it passes at about 0.32 m), a marker path constraint (MarkerHeightBound). -->
 <SpacetimeTool name="luxo_hurdle">
     <num_threads>2</num_threads>
-    <model_file>../../Models/luxo.osim</model_file>
+    <model_file>../Models/luxo.osim</model_file>
     <time_range>0 1.2</time_range>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
@@ -19,7 +19,7 @@
         </JointSpringEffort>
         <SmoothnessRegularizer name="smoothness">
             <quantity>jerk</quantity>
-            <weight>1e-9</weight>
+            <weight>1e-8</weight>
         </SmoothnessRegularizer>
     </objectives>
     <constraints>
@@ -67,7 +67,7 @@
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
             <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
-            <max_coordinate_error>0.15</max_coordinate_error>
+            <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
     <solver>
