@@ -366,19 +366,30 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       }
     }
   }
-  PointJacobian J;
-  for (const Binding& b : bindings_) {
-    const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
-    if (lambda.isZero(0)) continue;
-    const PointValues& v = values_[b.point];
-    const PointState state{pointTime(points_[b.point].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
-    b.constraint->hessian(state, lambda, L);
-    Hx[b.point] += G[b.point].transpose() * L * G[b.point];
-    if (exact && points_[b.point].needsTau) {
-      b.constraint->jacobian(state, J);
-      mu[b.point] += J.tau.transpose() * lambda;
+  // Constraint rows, per point in parallel (each point's Hx and mu are its own; a constraint's
+  // hessian() and jacobian() see only the point and that thread's ModelData).
+  std::vector<std::vector<const Binding*>> bound(points_.size());
+  for (const Binding& b : bindings_)
+    if (!multipliers.segment(b.firstRow, b.rows).isZero(0)) bound[b.point].push_back(&b);
+  std::vector<int> withRows;
+  for (size_t pi = 0; pi < points_.size(); ++pi)
+    if (!bound[pi].empty()) withRows.push_back(static_cast<int>(pi));
+  forEachPoint(static_cast<int>(withRows.size()), [&](int i, ModelData& data) {
+    const int pi = withRows[i];
+    const PointValues& v = values_[pi];
+    const PointState state{pointTime(points_[pi].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
+    Eigen::MatrixXd Lc;
+    PointJacobian J;
+    for (const Binding* b : bound[pi]) {
+      const Eigen::VectorXd lambda = multipliers.segment(b->firstRow, b->rows);
+      b->constraint->hessian(state, lambda, Lc);
+      Hx[pi] += G[pi].transpose() * Lc * G[pi];
+      if (exact && points_[pi].needsTau) {
+        b->constraint->jacobian(state, J);
+        mu[pi] += J.tau.transpose() * lambda;
+      }
     }
-  }
+  });
   std::vector<PointJacobian> jointJacobians;
   for (const JointBinding& b : jointBindings_) {
     if (!exact) break;

@@ -95,15 +95,16 @@ def chromium(*arguments):
 def test_the_page_runs_in_chromium_without_console_messages(report):
     url = "file://" + report
     doms = {}
-    for budget in (400, 1300):
+    for budget in (400, 900):
         dom, log = chromium(f"--virtual-time-budget={budget}", "--dump-dom", url)
         # The page writes nothing to the console; an uncaught error would be a CONSOLE line.
         assert [line for line in log.splitlines() if "CONSOLE" in line] == []
         assert re.search(r'<body[^>]* data-ready="1"', dom) and not re.search(r"<html[^>]* data-errors=", dom)
         assert re.search(rf'<body[^>]* data-plots-loaded="{len(PLOTS)}"', dom)
         doms[budget] = int(re.search(r'<canvas id="animation"[^>]* data-frame="(\d+)"', dom).group(1))
-    # Playing at 30 frames per second: about 12 frames at 0.4 s, 39 at 1.3 s (31 frames, looping).
-    assert doms[400] > 0 and doms[1300] > 0 and doms[400] != doms[1300]
+    # Playing at 30 frames per second: about frame 12 at 0.4 s and 27 at 0.9 s (31 frames, looping;
+    # half a loop apart, so a page load slowed by a busy machine cannot line the two up).
+    assert doms[400] > 0 and doms[900] > 0 and doms[400] != doms[900]
     # "#t=0.5" opens paused at t = 0.5 s (what the time slider does): frame 15 of 0..30, still there later.
     dom, _ = chromium("--virtual-time-budget=1500", "--dump-dom", url + "#t=0.5")
     assert re.search(r'<canvas id="animation"[^>]* data-frame="15"', dom)
