@@ -1206,7 +1206,44 @@ Eigen::VectorXd SpacetimeProblem::guessFromTrajectory(const Trajectory& trajecto
     return out;
   };
   x.head(numTrajectoryVariables_) = parameterization_.fit(q);
+  fitOwnVariables(trajectory, x);
   return x;
+}
+
+void SpacetimeProblem::fitOwnVariables(const Trajectory& trajectory, Eigen::VectorXd& x) const {
+  // The contact forces a constraint applies are linear in its own variables (F(t) = map(t) y):
+  // least squares of the trajectory's force columns at the evaluation points, drawn weakly
+  // (1e-6) toward the generated guess so that variables no column determines keep it.
+  const double D = times_.finalTime - times_.initialTime;
+  std::vector<MarkerForceMap> maps;
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m == 0) continue;
+    const Eigen::VectorXd y0 = x.segment(ownFirst_[ci], m);
+    Eigen::MatrixXd normal = 1e-6 * Eigen::MatrixXd::Identity(m, m);
+    Eigen::VectorXd rhs = 1e-6 * y0;
+    bool any = false;
+    for (int k = 0; k < numEvaluationPoints_; ++k) {
+      const double t = pointTime(points_[k].s, D);
+      maps.clear();
+      constraints_[ci]->markerForces(t, maps);
+      for (const MarkerForceMap& f : maps) {
+        Eigen::Vector3d F;
+        bool found = true;
+        for (int axis = 0; axis < 3 && found; ++axis) {
+          const std::string label = contactForceLabel(constraints_[ci]->name(), model_.markers()[f.marker].name,
+                                                      std::string("xyz").substr(axis, 1));
+          found = trajectory.hasColumn(label);
+          if (found) F[axis] = trajectory.interpolate(trajectory.columnIndex(label), t);
+        }
+        if (!found) continue;
+        any = true;
+        normal += f.map.transpose() * f.map;
+        rhs += f.map.transpose() * F;
+      }
+    }
+    if (any) x.segment(ownFirst_[ci], m) = normal.ldlt().solve(rhs);
+  }
 }
 
 std::vector<SpacetimeProblem::ContactForce> SpacetimeProblem::contactForcesAt(const Eigen::VectorXd& x,

@@ -82,7 +82,9 @@ class SpacetimeProblem : public NonlinearProgram {
   /// model's weight shared by the markers.
   Eigen::VectorXd generateInitialGuess() const;
   /// A guess fitted to a trajectory with columns `<coordinate path>/value` (missing ones keep
-  /// the generated guess). Throws Error when no column matches.
+  /// the generated guess), and the constraints' own variables (contact forces) to its
+  /// `/contactset/<constraint>/<marker>/force_<axis>` columns where it has them (a previous
+  /// solution: warm starts, mesh continuation). Throws Error when no coordinate column matches.
   Eigen::VectorXd guessFromTrajectory(const Trajectory& trajectory) const;
 
   /// The final time at x.
@@ -117,6 +119,8 @@ class SpacetimeProblem : public NonlinearProgram {
   int numThreads() const { return static_cast<int>(threadData_.size()); }
 
  private:
+  /// Least squares of the constraints' own variables to a trajectory's contact force columns.
+  void fitOwnVariables(const Trajectory& trajectory, Eigen::VectorXd& x) const;
   struct Point;
   struct PointValues;
   struct Binding;

@@ -48,6 +48,12 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   virtual std::vector<double> outputTimes() const = 0;
   /// Human-readable name of variable i, for diagnostics.
   virtual std::string variableName(int i) const;
+  /// The mesh: how many intervals (segments, knot spans) split [t0, tf]. Mesh continuation solves
+  /// on coarser meshes first (SpacetimeTool's mesh_continuation).
+  virtual int meshSize() const = 0;
+  /// Sets the mesh size (takes effect at the next initialize()). Throws InputError when the
+  /// scheme cannot have that many (e.g. a B-spline needs at least one span).
+  virtual void setMeshSize(int intervals) = 0;
 };
 
 }  // namespace spacetime

@@ -31,6 +31,17 @@ void SpacetimeTool::validate() const {
   for (double t : time_range.get())
     if (!std::isfinite(t)) throw time_range.error("expected finite times, got " + formatDouble(t));
   if (num_threads < 0) throw num_threads.error("expected 0 (one per core) or a positive count");
+  const std::vector<int>& meshes = mesh_continuation.get();
+  for (size_t k = 0; k < meshes.size(); ++k) {
+    if (meshes[k] < 1) throw mesh_continuation.error("expected mesh sizes of at least 1, got " + std::to_string(meshes[k]));
+    if (k > 0 && meshes[k] <= meshes[k - 1])
+      throw mesh_continuation.error("expected increasing mesh sizes (coarse to fine), got " +
+                                    std::to_string(meshes[k - 1]) + " then " + std::to_string(meshes[k]));
+  }
+  if (!meshes.empty() && parameterization.has() && meshes.back() >= parameterization->meshSize())
+    throw mesh_continuation.error("expected mesh sizes below the parameterization's own (" +
+                                  std::to_string(parameterization->meshSize()) + "), got " +
+                                  std::to_string(meshes.back()));
   if (time_range.get()[1] <= time_range.get()[0])
     throw time_range.error("the final time must exceed the initial time");
   if (final_time_bounds.get().size() == 2 &&
@@ -173,12 +184,26 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
 SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   const std::string modelPath = model_file.resolved();
   std::unique_ptr<Model> model = loadModelOf(model_file);
+  Result result;
+  // Mesh continuation: the coarse solves, each starting from the previous one's motion and forces.
+  Trajectory previous;
+  const int ownMesh = parameterization->meshSize();
+  for (int mesh : mesh_continuation.get()) {
+    parameterization->setMeshSize(mesh);
+    const std::unique_ptr<SpacetimeProblem> coarse = buildProblem(*model);
+    if (previous.numRows() > 0) coarse->setInitialGuess(coarse->guessFromTrajectory(previous));
+    spdlog::info("{}: mesh continuation, {} intervals: {} variables, {} constraints", name(), mesh,
+                 coarse->numVariables(), coarse->numConstraints());
+    result.continuation.push_back({mesh, solver->solve(*coarse)});
+    previous = coarse->solution(result.continuation.back().solver.x);
+  }
+  parameterization->setMeshSize(ownMesh);
   const std::unique_ptr<SpacetimeProblem> built = buildProblem(*model);
   SpacetimeProblem& problem = *built;
+  if (previous.numRows() > 0) problem.setInitialGuess(problem.guessFromTrajectory(previous));
   spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
                problem.numConstraints(), problem.numEvaluationPoints());
 
-  Result result;
   result.solver = solver->solve(problem);
   result.numVariables = problem.numVariables();
   result.numConstraints = problem.numConstraints();
@@ -215,6 +240,16 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   for (const auto& [component, value] : result.objectiveBreakdown) breakdown[component] = value;
   summary["objective_breakdown"] = breakdown;
   summary["iterations"] = result.solver.iterations;
+  if (!result.continuation.empty()) {
+    nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+    for (const Result::Stage& stage : result.continuation)
+      stages.push_back({{"mesh", stage.meshSize},
+                        {"status", stage.solver.status},
+                        {"objective", stage.solver.objective},
+                        {"iterations", stage.solver.iterations},
+                        {"solve_seconds", stage.solver.seconds}});
+    summary["mesh_continuation"] = stages;
+  }
   summary["solve_seconds"] = result.solver.seconds;
   summary["primal_infeasibility"] = result.solver.primalInfeasibility;
   nlohmann::ordered_json violations = nlohmann::ordered_json::array();

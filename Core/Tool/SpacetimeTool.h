@@ -46,6 +46,10 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
                              "A .sto trajectory to start from; empty: generated from the pose constraints."};
   ComponentProperty<TrajectoryParameterization> parameterization{
       this, "parameterization", "How the motion q(t) is represented."};
+  Property<std::vector<int>> mesh_continuation{
+      this, "mesh_continuation", {},
+      "Coarser mesh sizes (intervals) solved first, in order, each from the previous solution; the "
+      "parameterization's own mesh last, from the last of them. Empty: one solve."};
   ComponentListProperty<Objective> objectives{this, "objectives", "Terms of the performance metric.",
                                               Required::Yes};
   ComponentListProperty<Constraint> constraints{this, "constraints",
@@ -73,6 +77,12 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     VerificationReport verification;
     /// The law and the contact conditions on a 1 ms grid (summary.json's `physical_soundness`).
     PhysicalSoundness soundness;
+    /// With mesh_continuation: one per coarse solve, in order (the final solve is `solver`).
+    struct Stage {
+      int meshSize = 0;
+      SolverResult solver;
+    };
+    std::vector<Stage> continuation;
     /// The 10 constraint rows furthest outside their bounds at the solution (worst first; empty
     /// when every row holds), by component, time and row (also in summary.json).
     std::vector<ConstraintViolation> worstViolations;

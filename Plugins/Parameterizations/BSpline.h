@@ -53,6 +53,9 @@ class BSpline : public TrajectoryParameterization {
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;
+  /// Knot spans: num_control_points - degree.
+  int meshSize() const override { return num_control_points - degree; }
+  void setMeshSize(int spans) override { num_control_points = spans + degree; }
 
   /// Number of knot spans L = m - p.
   int numSpans() const { return num_control_points - degree; }

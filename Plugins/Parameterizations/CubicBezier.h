@@ -49,6 +49,8 @@ class CubicBezier : public TrajectoryParameterization {
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;
+  int meshSize() const override { return num_segments; }
+  void setMeshSize(int intervals) override { num_segments = intervals; }
 
  private:
   int n_ = 0;

@@ -44,6 +44,8 @@ class TrapezoidalCollocation : public TrajectoryParameterization {
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;
+  int meshSize() const override { return num_intervals; }
+  void setMeshSize(int intervals) override { num_intervals = intervals; }
 
  private:
   int n_ = 0;

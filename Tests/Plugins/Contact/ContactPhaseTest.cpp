@@ -11,6 +11,7 @@
 #include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Contact/NonPenetration.h"
 #include "Plugins/Objectives/Effort.h"
+#include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 
@@ -238,6 +239,42 @@ TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
     EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/base_joint/base_ty/value")), 0, 1e-9);
     EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/lower_joint/q_lower/value")), 1.0, 1e-6);
   }
+}
+
+TEST(ContactPhase, AGuessFromATrajectoryTakesItsContactForceColumns) {
+  // Warm starts and mesh continuation: the forces of a previous solution become the new guess's
+  // own variables (least squares at the evaluation points; exact for a linear force).
+  auto model = Model::load(modelPath("luxo.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 10;
+  Effort effort;
+  UnactuatedDynamics physics;
+  ContactPhase ground;
+  stance(ground, 0, 0.5, -0.1);
+  ground.num_force_intervals = 0;
+  SpacetimeProblem problem(*model, mesh, {&effort}, {&physics, &ground}, SpacetimeProblem::TimeSettings{});
+  Trajectory previous({"/jointset/base_joint/base_ty/value", "/contactset/contactPhase/heel/force_x",
+                       "/contactset/contactPhase/heel/force_y", "/contactset/contactPhase/heel/force_z"});
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k / 20.0;
+    Eigen::VectorXd row(4);
+    row << 0.0, 0.5 * t, 3 + t, 0.0;
+    previous.appendRow(t, row);
+  }
+  const Eigen::VectorXd x = problem.guessFromTrajectory(previous);
+  int checked = 0;
+  for (double t : {0.0, 0.15, 0.3, 0.5}) {
+    for (const auto& f : problem.contactForcesAt(x, t)) {
+      if (f.marker != model->markerIndex("heel")) {
+        EXPECT_NEAR(f.force.y(), model->totalMass() * 9.81 / 2, 1e-3) << "the toe keeps the generated guess";
+        continue;
+      }
+      EXPECT_NEAR(f.force.x(), 0.5 * t, 1e-5) << "t = " << t;
+      EXPECT_NEAR(f.force.y(), 3 + t, 1e-5) << "t = " << t;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4);
 }
 
 TEST(NonPenetration, AppliesOutsideItsExceptedIntervalsOnly) {

@@ -1,0 +1,63 @@
+// Specification: mesh continuation (SpacetimeTool's mesh_continuation). Coarser meshes are solved
+// first, each from the previous solution (motion and contact forces), then the setup's own mesh;
+// the final answer is the direct solve's (the same optimum), each stage is reported, and bad
+// stage lists are input errors at their element.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "Core/Common/Error.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
+
+namespace spacetime {
+namespace {
+
+std::filesystem::path folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_continuation_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string setup(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name + ".xml"; }
+
+TEST(MeshContinuation, CoarseThenFineReachesTheDirectSolvesOptimumAndReportsEachStage) {
+  auto direct = readSetup(setup("pendulum_swingup"), test::builtinRegistry());
+  const SpacetimeTool::Result once = direct->run(folder("direct").string());
+  ASSERT_EQ(once.solver.status, "Solve_Succeeded");
+  EXPECT_TRUE(once.continuation.empty());
+
+  auto staged = readSetup(setup("pendulum_swingup"), test::builtinRegistry());
+  staged->mesh_continuation = std::vector<int>{10, 25};
+  const SpacetimeTool::Result r = staged->run(folder("staged").string());
+  ASSERT_EQ(r.continuation.size(), 2u);
+  EXPECT_EQ(r.continuation[0].meshSize, 10);
+  EXPECT_EQ(r.continuation[1].meshSize, 25);
+  for (const auto& stage : r.continuation) EXPECT_TRUE(stage.solver.success) << stage.solver.status;
+  ASSERT_EQ(r.solver.status, "Solve_Succeeded");
+  EXPECT_EQ(staged->parameterization->meshSize(), 50);  // the setup's own mesh, restored
+  EXPECT_NEAR(r.solver.objective, once.solver.objective, 1e-6 * std::abs(once.solver.objective));
+  // The final solve starts from the coarse solution, far closer to feasible than the generated
+  // guess (Ipopt starts each solve with its barrier again, so iterations need not drop).
+  ASSERT_FALSE(r.solver.history.empty());
+  ASSERT_FALSE(once.solver.history.empty());
+  EXPECT_LT(r.solver.history.front().primalInfeasibility, 0.1 * once.solver.history.front().primalInfeasibility);
+  std::cout << "[ continuation ] direct " << once.solver.iterations << " iterations; stages "
+            << r.continuation[0].solver.iterations << " + " << r.continuation[1].solver.iterations << " + "
+            << r.solver.iterations << "; initial infeasibility " << once.solver.history.front().primalInfeasibility
+            << " direct, " << r.solver.history.front().primalInfeasibility << " after the stages\n";
+}
+
+TEST(MeshContinuation, StagesMustBeIncreasingAndCoarserThanTheMesh) {
+  for (const std::vector<int>& bad : {std::vector<int>{25, 10}, std::vector<int>{0}, std::vector<int>{50}}) {
+    auto tool = readSetup(setup("pendulum_swingup"), test::builtinRegistry());
+    tool->mesh_continuation = bad;
+    EXPECT_THROW(tool->validate(), InputError) << bad.front();
+  }
+}
+
+}  // namespace
+}  // namespace spacetime
