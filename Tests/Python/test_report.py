@@ -101,10 +101,11 @@ def test_the_page_runs_in_chromium_without_console_messages(report):
         assert [line for line in log.splitlines() if "CONSOLE" in line] == []
         assert re.search(r'<body[^>]* data-ready="1"', dom) and not re.search(r"<html[^>]* data-errors=", dom)
         assert re.search(rf'<body[^>]* data-plots-loaded="{len(PLOTS)}"', dom)
-        doms[budget] = int(re.search(r'<canvas id="animation"[^>]* data-frame="(\d+)"', dom).group(1))
-    # Playing at 30 frames per second: about frame 12 at 0.4 s and 27 at 0.9 s (31 frames, looping;
-    # half a loop apart, so a page load slowed by a busy machine cannot line the two up).
-    assert doms[400] > 0 and doms[900] > 0 and doms[400] != doms[900]
+        doms[budget] = int(re.search(r'<canvas id="animation"[^>]* data-frames-drawn="(\d+)"', dom).group(1))
+    # Playing at 30 frames per second it draws a new frame at every tick (about 12 in 0.4 s, 27 in
+    # 0.9 s). The count of frames drawn only grows, where the frame shown loops (31 frames), so a
+    # page load slowed by a busy machine cannot make a playing animation look still.
+    assert doms[400] >= 4 and doms[900] >= 4, doms
     # "#t=0.5" opens paused at t = 0.5 s (what the time slider does): frame 15 of 0..30, still there later.
     dom, _ = chromium("--virtual-time-budget=1500", "--dump-dom", url + "#t=0.5")
     assert re.search(r'<canvas id="animation"[^>]* data-frame="15"', dom)

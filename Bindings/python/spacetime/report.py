@@ -366,11 +366,13 @@ SCRIPT = r"""
     ctx.fillStyle = "#222"; ctx.font = "14px sans-serif";
     ctx.fillText("t = " + data.times[frame].toFixed(3) + " s", 10, 20);
     canvas.setAttribute("data-frame", String(frame));
+    drawn += 1;  // frames drawn since the page opened (for tests: it only grows)
+    canvas.setAttribute("data-frames-drawn", String(drawn));
     slider.value = String(frame);
     label.textContent = "t = " + data.times[frame].toFixed(3) + " s";
   }
 
-  var playing = true, elapsed = 0, last = performance.now(), frame = 0;
+  var playing = true, elapsed = 0, last = performance.now(), frame = 0, drawn = 0;
   function frameAt(seconds) { return Math.min(n - 1, Math.round((seconds / Math.max(duration, 1e-9)) * (n - 1))); }
   function tick() {
     var now = performance.now();
