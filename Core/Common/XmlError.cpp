@@ -37,4 +37,15 @@ std::string xmlErrorMessage(const tinyxml2::XMLDocument& document) {
   return "malformed XML: " + what;
 }
 
+std::string xmlElementPath(const tinyxml2::XMLElement* element) {
+  std::string path;
+  for (const tinyxml2::XMLNode* n = element; n && n->ToElement(); n = n->Parent()) {
+    const tinyxml2::XMLElement* e = n->ToElement();
+    std::string part = e->Value();
+    if (const char* name = e->Attribute("name")) part += std::string("[name=") + name + "]";
+    path = path.empty() ? part : part + "/" + path;
+  }
+  return path;
+}
+
 }  // namespace spacetime

@@ -120,16 +120,7 @@ class Reader {
     throw InputError(file_, e ? e->GetLineNum() : 0, e ? pathOf(e) : "", message);
   }
 
-  static std::string pathOf(const XMLElement* e) {
-    std::string path;
-    for (const tinyxml2::XMLNode* n = e; n && n->ToElement(); n = n->Parent()) {
-      const XMLElement* el = n->ToElement();
-      std::string part = el->Value();
-      if (const char* name = el->Attribute("name")) part += std::string("[name=") + name + "]";
-      path = path.empty() ? part : part + "/" + path;
-    }
-    return path;
-  }
+  static std::string pathOf(const XMLElement* e) { return xmlElementPath(e); }
 
   static SourceLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
 

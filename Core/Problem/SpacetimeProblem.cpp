@@ -46,6 +46,7 @@ struct SpacetimeProblem::Binding {
   int point = 0;
   int firstRow = 0;
   int rows = 0;
+  bool usesTau = false;  ///< some row depends on tau (its sparsity says so)
   std::vector<std::pair<int, int>> pattern;
 };
 
@@ -203,6 +204,7 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       b.point = pi;
       b.firstRow = row;
       b.rows = m;
+      b.usesTau = sp.needsTau();
       const int nc = static_cast<int>(p.cols.size());
       for (int r = 0; r < m; ++r) {
         const bool anyTau = sp.tau.row(r).any();
@@ -220,6 +222,10 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       bindings_.push_back(std::move(b));
     }
   }
+  bindingsAtPoint_.assign(points_.size(), {});
+  for (size_t bi = 0; bi < bindings_.size(); ++bi) bindingsAtPoint_[bindings_[bi].point].push_back(static_cast<int>(bi));
+  for (size_t pi = 0; pi < points_.size(); ++pi)
+    if (!bindingsAtPoint_[pi].empty()) pointsWithBindings_.push_back(static_cast<int>(pi));
   linearFirstRow_ = row;
   assembleLinearConstraints();
   numConstraints_ = row + static_cast<int>(linearA_.rows());
@@ -368,23 +374,19 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   }
   // Constraint rows, per point in parallel (each point's Hx and mu are its own; a constraint's
   // hessian() and jacobian() see only the point and that thread's ModelData).
-  std::vector<std::vector<const Binding*>> bound(points_.size());
-  for (const Binding& b : bindings_)
-    if (!multipliers.segment(b.firstRow, b.rows).isZero(0)) bound[b.point].push_back(&b);
-  std::vector<int> withRows;
-  for (size_t pi = 0; pi < points_.size(); ++pi)
-    if (!bound[pi].empty()) withRows.push_back(static_cast<int>(pi));
-  forEachPoint(static_cast<int>(withRows.size()), [&](int i, ModelData& data) {
-    const int pi = withRows[i];
+  forEachPoint(static_cast<int>(pointsWithBindings_.size()), [&](int i, ModelData& data) {
+    const int pi = pointsWithBindings_[i];
     const PointValues& v = values_[pi];
     const PointState state{pointTime(points_[pi].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
     Eigen::MatrixXd Lc;
     PointJacobian J;
-    for (const Binding* b : bound[pi]) {
+    for (int bi : bindingsAtPoint_[pi]) {
+      const Binding* b = &bindings_[bi];
       const Eigen::VectorXd lambda = multipliers.segment(b->firstRow, b->rows);
+      if (lambda.isZero(0)) continue;
       b->constraint->hessian(state, lambda, Lc);
       Hx[pi] += G[pi].transpose() * Lc * G[pi];
-      if (exact && points_[pi].needsTau) {
+      if (exact && b->usesTau) {  // its weight on tau (a kinematic row has none)
         b->constraint->jacobian(state, J);
         mu[pi] += J.tau.transpose() * lambda;
       }

@@ -82,9 +82,12 @@ void ContactPhase::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const 
 // Every row is a marker's acceleration along its axis (zero: the marker stays where it touched
 // down, see the class comment).
 void ContactPhase::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  for (size_t r = 0; r < rows_.size(); ++r)
-    values[static_cast<int>(r)] =
-        point.model.markerAcceleration(point.data, point.q, point.qd, point.qdd, rows_[r].marker)[rows_[r].axis];
+  Eigen::Vector3d a;
+  for (size_t r = 0; r < rows_.size(); ++r) {
+    if (r == 0 || rows_[r].marker != rows_[r - 1].marker)  // once per marker (its rows are together)
+      a = point.model.markerAcceleration(point.data, point.q, point.qd, point.qdd, rows_[r].marker);
+    values[static_cast<int>(r)] = a[rows_[r].axis];
+  }
 }
 
 void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {

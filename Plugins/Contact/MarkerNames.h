@@ -1,10 +1,12 @@
 #pragma once
-/// @file Resolving marker names given in a setup against the model.
+/// @file Resolving marker names given in a setup against the model, and the marker-height rows
+/// that NonPenetration and MarkerHeightBound share.
 #include <string>
 #include <vector>
 
 #include "Core/Component/Property.h"
 #include "Core/Model/Model.h"
+#include "Core/Problem/PointState.h"
 
 namespace spacetime {
 
@@ -21,6 +23,22 @@ inline std::vector<int> resolveMarkers(const Model& model, const Property<std::v
   }
   if (out.empty()) throw names.error("expected at least one marker name");
   return out;
+}
+
+/// One row per marker: its ground height y at the point.
+inline void markerHeights(const PointState& point, const std::vector<int>& markers, Eigen::Ref<Eigen::VectorXd> values) {
+  for (size_t m = 0; m < markers.size(); ++m)
+    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markers[m]).y();
+}
+
+/// Their Jacobian: the markers' Jacobians' y rows, in the q block.
+inline void markerHeightJacobian(const PointState& point, const std::vector<int>& markers, PointJacobian& J) {
+  J.resize(static_cast<int>(markers.size()), static_cast<int>(point.q.size()));
+  Eigen::MatrixXd markerJ;
+  for (size_t m = 0; m < markers.size(); ++m) {
+    point.model.markerJacobian(point.data, point.q, markers[m], markerJ);
+    J.q.row(static_cast<int>(m)) = markerJ.row(1);
+  }
 }
 
 }  // namespace spacetime

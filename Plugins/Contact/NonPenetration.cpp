@@ -31,17 +31,11 @@ void NonPenetration::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) cons
 }
 
 void NonPenetration::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  for (size_t m = 0; m < markerIndices_.size(); ++m)
-    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markerIndices_[m]).y();
+  markerHeights(point, markerIndices_, values);
 }
 
 void NonPenetration::jacobian(const PointState& point, PointJacobian& J) const {
-  J.resize(numRows(), static_cast<int>(point.q.size()));
-  Eigen::MatrixXd markerJ;
-  for (size_t m = 0; m < markerIndices_.size(); ++m) {
-    point.model.markerJacobian(point.data, point.q, markerIndices_[m], markerJ);
-    J.q.row(static_cast<int>(m)) = markerJ.row(1);
-  }
+  markerHeightJacobian(point, markerIndices_, J);
 }
 
 void NonPenetration::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, false, false, false); }
