@@ -4,8 +4,9 @@
      [1.6, 2.0], each jump 0.4 m forward (the base at x = 0, 0.4 and 0.8 m); in the middle stance
      the lamp lands and takes off again without coming to rest. The same mesh spacing as the single
      jump (100 intervals over 2 s).
-     Verification as in luxo_jump, with four more restarts (every 0.01 s) after the first
-     touchdown, where the replay otherwise reaches 0.2 rad within 0.05 s. -->
+     Verification as in luxo_jump, with four more restarts (every 0.01 s) after each touchdown
+     (0.8 and 1.6 s), where the replay otherwise reaches 0.2 rad (first) and 0.13 rad (second)
+     within 0.05 s. -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -65,14 +66,18 @@
             <markers>heel toe</markers>
             <except_intervals>0 0.4 0.8 1.2 1.6 2.0</except_intervals>
         </NonPenetration>
+        <!-- The head keeps 3 mm off the ground at the evaluation points: the optimum bends it
+             down to skim the floor, and the head dips 3.3 mm into the ground between points
+             without it (in the middle stance), 0.08 mm with it. -->
         <NonPenetration name="head_above_ground">
             <markers>head</markers>
+            <clearance>0.003</clearance>
         </NonPenetration>
     </constraints>
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
+            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.61 1.62 1.63 1.64 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
@@ -82,8 +87,14 @@
             <hessian_approximation>exact</hessian_approximation>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest: 68 iterations here against 188 with Ipopt's default (primal). -->
+                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
+                <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
+                     2009), as in luxo_jump, but not its other two options: the double hop's
+                     optimum moves with small changes of the path (31.7 in 301 iterations here;
+                     without the option 143.6 in 334; with luxo_jump's three 32.7 in 344, the
+                     replay then 0.0485 rad against the tolerance 0.05). -->
+                <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>
     </solver>

@@ -76,7 +76,9 @@
             <hessian_approximation>exact</hessian_approximation>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest: 68 iterations here against 188 with Ipopt's default (primal). -->
+                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once).
+                     Unlike the other Luxo setups, no adaptive barrier update, MUMPS scaling off
+                     or max_soc 0: here 161 iterations with them against 136 without. -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
             </options>
         </IpoptSolver>

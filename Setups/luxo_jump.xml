@@ -22,7 +22,7 @@
      within 0.05 rad (measured: 0.039 rad at most, in the window after touchdown; most windows
      below 0.01). The takeoff and touchdown forces are zero (zero_force_at_transitions), as the
      motion's continuous accelerations require.
-     Ipopt: 70 iterations to Solve_Succeeded (alpha_for_y below). -->
+     Ipopt: 52 iterations to Solve_Succeeded (the options below). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -92,8 +92,16 @@
             <hessian_approximation>exact</hessian_approximation>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest: 68 iterations here against 188 with Ipopt's default (primal). -->
+                     smallest (Ipopt's default, primal, needed 188 iterations here once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
+                <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
+                     (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
+                     probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
+                     factorization of this KKT system against 7.3 ms with it), no second-order
+                     correction steps. Here 52 iterations against 60 without the three. -->
+                <option name="mu_strategy" value="adaptive"/>
+                <option name="mumps_scaling" value="0"/>
+                <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>
     </solver>

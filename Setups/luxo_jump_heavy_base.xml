@@ -57,8 +57,12 @@
             <markers>heel toe</markers>
             <except_intervals>0 0.4 0.8 1.2</except_intervals>
         </NonPenetration>
+        <!-- The head keeps 3 mm off the ground at the evaluation points: the optimum bends it
+             down to skim the floor, and the head dips 1.1 mm into the ground between points
+             without it, 0.03 mm with it. -->
         <NonPenetration name="head_above_ground">
             <markers>head</markers>
+            <clearance>0.003</clearance>
         </NonPenetration>
     </constraints>
     <verifier>
@@ -74,8 +78,16 @@
             <hessian_approximation>exact</hessian_approximation>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest: 68 iterations here against 188 with Ipopt's default (primal). -->
+                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
+                <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
+                     (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
+                     probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
+                     factorization of this KKT system against 7.3 ms with it), no second-order
+                     correction steps. Here 51 iterations against 103 without the three. -->
+                <option name="mu_strategy" value="adaptive"/>
+                <option name="mumps_scaling" value="0"/>
+                <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>
     </solver>

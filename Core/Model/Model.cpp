@@ -59,6 +59,7 @@ struct Model::Impl {
   std::vector<int> uIndex;  ///< coordinate k -> index among the matter subsystem's mobilities
   SimTK::State defaultState;  ///< realized to Model, coordinates at their default values
   RigidBodyTree tree;  ///< the same model for inverseDynamics and massMatrix (TreeDynamics.h)
+  std::vector<std::vector<int>> markerCoordinates;  ///< per marker: its ancestors' coordinates
 };
 
 namespace {
@@ -282,6 +283,13 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
         throw InputError(d.file, 0, "", "duplicate coordinate name '" + m.coordinates[i].name + "'");
   // Built from the description Simbody just accepted, so it has the same structure.
   m.tree = RigidBodyTree::build(d);
+  for (const RigidBodyTree::MarkerSite& site : m.tree.markers) {
+    std::vector<int> coordinates;
+    for (int node = site.node; node >= 0; node = m.tree.nodes[node].parent)
+      coordinates.push_back(m.tree.nodes[node].coordinate);
+    std::sort(coordinates.begin(), coordinates.end());
+    m.markerCoordinates.push_back(std::move(coordinates));
+  }
   return std::unique_ptr<Model>(new Model(std::move(impl)));
 }
 
@@ -397,6 +405,22 @@ void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eig
   ModelData::Workspace& ws = workspace(data, "inverseDynamics");
   checkInverseDynamicsArguments(q, qd, qdd, forces, numCoordinates(), impl_->markers.size());
   spacetime::inverseDynamics(impl_->tree, ws.tree, q, qd, qdd, forces, tau);
+}
+
+void Model::inverseDynamicsGradient(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                    const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                                    const Eigen::VectorXd& mu, Eigen::VectorXd& gq, Eigen::VectorXd& gqd,
+                                    Eigen::VectorXd& gqdd, std::vector<Eigen::Vector3d>& gF) const {
+  ModelData::Workspace& ws = workspace(data, "inverseDynamicsGradient");
+  checkInverseDynamicsArguments(q, qd, qdd, forces, numCoordinates(), impl_->markers.size());
+  checkSize(mu, numCoordinates(), "mu", "inverseDynamicsGradient");
+  spacetime::inverseDynamicsGradient(impl_->tree, ws.tree, q, qd, qdd, forces, mu, gq, gqd, gqdd, gF);
+}
+
+const std::vector<int>& Model::markerCoordinates(int marker) const {
+  if (marker < 0 || marker >= static_cast<int>(impl_->markerCoordinates.size()))
+    throw Error("Model::markerCoordinates: marker " + std::to_string(marker) + " does not exist");
+  return impl_->markerCoordinates[marker];
 }
 
 void Model::massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const {

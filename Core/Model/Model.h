@@ -143,6 +143,14 @@ class Model {
   void inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                        const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                        Eigen::VectorXd& tau) const;
+  /// The gradient of mu^T tau(q, qd, qdd, F) with respect to q, qd, qdd and every force in
+  /// `forces` (ground frame, one 3-vector each), tau as inverseDynamics computes it, by reverse
+  /// mode on the tree (inverseDynamicsGradient in TreeDynamics.h: about three inverse dynamics'
+  /// cost). The outputs are resized; `mu` has numCoordinates() entries.
+  void inverseDynamicsGradient(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                               const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                               const Eigen::VectorXd& mu, Eigen::VectorXd& gq, Eigen::VectorXd& gqd,
+                               Eigen::VectorXd& gqdd, std::vector<Eigen::Vector3d>& gF) const;
   /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized. Computed by
   /// the composite rigid body algorithm on the model's RigidBodyTree (TreeDynamics.h).
   void massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const;
@@ -155,6 +163,10 @@ class Model {
   /// Acceleration of a marker in ground: J(q) qdd + J'(q, qd) qd.
   Eigen::Vector3d markerAcceleration(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                      const Eigen::VectorXd& qdd, int marker) const;
+  /// The coordinates a marker's motion depends on (those of the joints between it and ground),
+  /// ascending. Every derivative of its position, velocity or acceleration with respect to any
+  /// other coordinate (or its speed or acceleration) is exactly zero.
+  const std::vector<int>& markerCoordinates(int marker) const;
   /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
   void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                       Eigen::MatrixXd& J) const;

@@ -94,6 +94,38 @@ inline void axisVector(int axis, double u, Vector3d& angular, Vector3d& linear) 
   else linear[axis - 3] = u;
 }
 
+/// e_axis x m, the motion cross product of the node's unit motion (TreeNode::axis) with m.
+inline Vector6d axisCross(int axis, const Vector6d& m) {
+  Vector6d out = Vector6d::Zero();
+  if (axis < 3) {
+    Vector3d e = Vector3d::Zero();
+    e[axis] = 1;
+    out.head<3>() = e.cross(m.head<3>());
+    out.tail<3>() = e.cross(m.tail<3>());
+  } else {
+    Vector3d e = Vector3d::Zero();
+    e[axis - 3] = 1;
+    out.tail<3>() = e.cross(m.head<3>());
+  }
+  return out;
+}
+
+/// m x n for motions: [w x nw; w x nv + v x nw].
+inline Vector6d motionCross(const Vector6d& m, const Vector6d& n) {
+  Vector6d out;
+  out.head<3>() = m.head<3>().cross(n.head<3>());
+  out.tail<3>() = m.head<3>().cross(n.tail<3>()) + m.tail<3>().cross(n.head<3>());
+  return out;
+}
+
+/// m x* f for a motion m and a force f: [w x n + v x f; w x f].
+inline Vector6d forceCross(const Vector6d& m, const Vector6d& f) {
+  Vector6d out;
+  out.head<3>() = m.head<3>().cross(f.head<3>()) + m.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = m.head<3>().cross(f.tail<3>());
+  return out;
+}
+
 }  // namespace
 
 void nodePlacement(const TreeNode& node, double q, TreePose& X) {
@@ -253,6 +285,11 @@ RigidBodyTreeData::RigidBodyTreeData(const RigidBodyTree& tree) {
   a.resize(n);
   f.resize(n);
   composite.resize(n);
+  parentV.resize(n);
+  parentA.resize(n);
+  omega.resize(n);
+  vBar.resize(n);
+  aBar.resize(n);
 }
 
 void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
@@ -310,6 +347,87 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
     const TreeNode& node = tree.nodes[i];
     tau[node.coordinate] = data.f[i][node.axis];
     if (node.parent >= 0) addForceToParent(data.placement[i], data.f[i], data.f[node.parent]);
+  }
+}
+
+void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                             const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
+                             Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
+                             std::vector<Eigen::Vector3d>& gF) {
+  // Recursive Newton-Euler first: placements, v, a, R0 and, after its backward pass, data.f[i]
+  // is the total force node i transmits (its own plus its subtree's).
+  inverseDynamics(tree, data, q, qd, qdd, forces, data.tauScratch);
+  const int nn = static_cast<int>(tree.nodes.size());
+  const int n = tree.numCoordinates;
+  gq.setZero(n);
+  gqd.setZero(n);
+  gqdd.setZero(n);
+  Vector6d a0;
+  a0 << 0, 0, 0, -tree.gravity;
+  Vector6d Iv, Iw;
+  // Forward: omega (the adjoint of the backward pass), the backward pass's share of d phi/dq
+  // (d(X_i^T f)/dq_i paired with omega_parent: -(e_axis x omega_i) . f_i), and the local
+  // adjoints of f_i = I a_i + v_i x* (I v_i): aBar = I omega, vBar = I (omega x v) - omega x* (I v).
+  for (int i = 0; i < nn; ++i) {
+    const TreeNode& node = tree.nodes[i];
+    const int k = node.coordinate;
+    const TreePose& X = data.placement[i];
+    const bool root = node.parent < 0;
+    Vector6d& w = data.omega[i];
+    if (root) {
+      w.setZero();
+      data.parentV[i].setZero();
+      motionToChild(X, a0, data.parentA[i]);
+    } else {
+      motionToChild(X, data.omega[node.parent], w);
+      motionToChild(X, data.v[node.parent], data.parentV[i]);
+      motionToChild(X, data.a[node.parent], data.parentA[i]);
+    }
+    w[node.axis] += mu[k];
+    gq[k] -= axisCross(node.axis, w).dot(data.f[i]);
+    inertiaTimes(node.inertia, w, data.aBar[i]);
+    inertiaTimes(node.inertia, data.v[i], Iv);
+    inertiaTimes(node.inertia, motionCross(w, data.v[i]), Iw);
+    data.vBar[i] = Iw - forceCross(w, Iv);
+  }
+  // Backward: the adjoints of a_i = X_i a_p + S qdd + v_i x (S qd) and v_i = X_i v_p + S qd,
+  // each node's complete before it passes them to its parent (children have larger indices).
+  for (int i = nn - 1; i >= 0; --i) {
+    const TreeNode& node = tree.nodes[i];
+    const int k = node.coordinate;
+    const TreePose& X = data.placement[i];
+    const Vector6d& aBar = data.aBar[i];
+    Vector6d& vBar = data.vBar[i];
+    gqdd[k] += aBar[node.axis];
+    Vector6d s = Vector6d::Zero();
+    s[node.axis] = 1;
+    gqd[k] += motionCross(data.v[i], s).dot(aBar);
+    s[node.axis] = qd[k];
+    vBar += forceCross(s, aBar);
+    gq[k] -= aBar.dot(axisCross(node.axis, data.parentA[i]));
+    gqd[k] += vBar[node.axis];
+    gq[k] -= vBar.dot(axisCross(node.axis, data.parentV[i]));
+    if (node.parent >= 0) {
+      addForceToParent(X, aBar, data.aBar[node.parent]);
+      addForceToParent(X, vBar, data.vBar[node.parent]);
+    }
+  }
+  // Marker forces: phi has -F . u, u = R0_j (w x s + v) the station's virtual velocity in
+  // ground (omega_j = [w; v]), so gF = -u; F's direction in node j's frame turns with every
+  // rotating ancestor i of j, which adds -(R0_i e_axis) . (F x gF) to d phi / dq_i.
+  gF.resize(forces.size());
+  for (size_t m = 0; m < forces.size(); ++m) {
+    const RigidBodyTree::MarkerSite& site = tree.markers[forces[m].marker];
+    gF[m].setZero();
+    if (site.node < 0) continue;
+    const Vector6d& w = data.omega[site.node];
+    gF[m] = -(data.R0[site.node] * (w.head<3>().cross(site.station) + w.tail<3>()));
+    const Vector3d Fxg = forces[m].force.cross(gF[m]);
+    for (int i = site.node; i >= 0; i = tree.nodes[i].parent) {
+      const TreeNode& node = tree.nodes[i];
+      if (node.axis < 3) gq[node.coordinate] -= data.R0[i].col(node.axis).dot(Fxg);
+    }
   }
 }
 

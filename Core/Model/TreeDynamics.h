@@ -101,6 +101,10 @@ struct RigidBodyTreeData {
   std::vector<Eigen::Matrix3d> R0;   ///< node axes in ground (only with marker forces)
   std::vector<Vector6d> v, a, f;     ///< velocity, acceleration (- gravity), force
   std::vector<TreeInertia> composite;  ///< composite inertias (mass matrix)
+  /// inverseDynamicsGradient only: the parent's velocity and acceleration in the node's frame,
+  /// the virtual velocity omega, and the adjoints of v and a.
+  std::vector<Vector6d> parentV, parentA, omega, vBar, aBar;
+  Eigen::VectorXd tauScratch;
 };
 
 /// The node's placement in its parent at coordinate value `q`: placement * X_J(q), X_J the
@@ -115,6 +119,30 @@ void nodePlacement(const TreeNode& node, double q, TreePose& X);
 void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                      const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau);
+
+/// The gradient of phi = mu^T tau(q, qd, qdd, F) (tau as inverseDynamics computes it) with
+/// respect to every input: gq, gqd, gqdd (each numCoordinates) and gF (per entry of `forces`,
+/// d phi / d F in ground), by reverse-mode differentiation of recursive Newton-Euler written out
+/// by hand, in O(nodes) like inverseDynamics itself (about three times its cost).
+///
+/// Why by hand: no automatic differentiation library in Debian reaches native speed on code
+/// this small (CppAD and ADOL-C interpret a tape), and this gradient is what the exact Hessian
+/// of the Lagrangian differences: 4n gradients per point instead of ~(2n)^2 inverse dynamics,
+/// which makes the Hessian O(n^2) per point instead of O(n^3).
+///
+/// The derivation: with omega_i = X_i omega_parent + S_i mu_i (the velocity the tree would
+/// have at speeds mu), phi = sum_i omega_i^T f_i, f_i a node's own net force (the adjoint of
+/// the backward pass is the forward recursion for omega). Each joint transform depends on its
+/// own coordinate only, d(X_i m)/dq_i = -S_i x (X_i m) (Featherstone 2008, eq. 3.33 and
+/// section 3.9 for motion transforms), so the adjoint sweep is one more backward pass over
+/// the tree. A ground-frame force F at station s of node j adds -F . (R0_j (w x s + v)) for
+/// omega_j = [w; v], and its direction in the node's frame turns with every rotating ancestor.
+/// Tested against central differences of inverseDynamics for every shipped model.
+void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                             const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
+                             Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
+                             std::vector<Eigen::Vector3d>& gF);
 
 /// Joint-space mass matrix by the composite rigid body algorithm (Featherstone 2008, table
 /// 6.2). `M` is resized to n x n and allocates nothing once it has that size.

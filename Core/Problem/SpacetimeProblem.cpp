@@ -333,11 +333,14 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   evaluate(x, true);
   values.setZero(static_cast<int>(hessianRows_.size()));
   const double D = duration(x);
-  // Per point, the Hessian over its columns x[cols] of everything evaluated there, through
-  // G = d(q, q', q'', tau) / d x[cols].
-  std::vector<Eigen::MatrixXd> G(points_.size()), Hx(points_.size());
+  // Per point, the Hessian over its columns x[cols] of everything evaluated there: Lin over the
+  // point's inputs u = (q, q', q'', tau), summed over its terms first, then carried to the
+  // columns once, Hx = G^T Lin G with G = du / d x[cols], plus what depends on x[cols] otherwise
+  // (the contact forces' cross term).
+  std::vector<Eigen::MatrixXd> G(points_.size()), Lin(points_.size()), Hx(points_.size());
   for (size_t pi = 0; pi < points_.size(); ++pi) {
     G[pi] = inputsByColumns(points_[pi], values_[pi], D);
+    Lin[pi].setZero(G[pi].rows(), G[pi].rows());
     Hx[pi].setZero(G[pi].cols(), G[pi].cols());
   }
   // With the exact Hessian: per point, the weight mu of tau in the Lagrangian (d L / d tau).
@@ -352,7 +355,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
         const double c = objectiveFactor * o->weight * D * points_[k].weight;
         o->integrandHessian(state, L);
-        Hx[k] += c * G[k].transpose() * L * G[k];
+        Lin[k] += c * L;
         if (exact && points_[k].needsTau) {
           o->integrandGradient(state, g);
           mu[k] += c * g.tau.row(0).transpose();
@@ -385,7 +388,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       const Eigen::VectorXd lambda = multipliers.segment(b->firstRow, b->rows);
       if (lambda.isZero(0)) continue;
       b->constraint->hessian(state, lambda, Lc);
-      Hx[pi] += G[pi].transpose() * Lc * G[pi];
+      Lin[pi] += Lc;
       if (exact && b->usesTau) {  // its weight on tau (a kinematic row has none)
         b->constraint->jacobian(state, J);
         mu[pi] += J.tau.transpose() * lambda;
@@ -406,21 +409,20 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     for (size_t pi = 0; pi < points_.size(); ++pi)
       if (points_[pi].needsTau && !mu[pi].isZero(0)) curved.push_back(static_cast<int>(pi));
     forEachPoint(static_cast<int>(curved.size()), [&](int i, ModelData& data) {
-      Eigen::MatrixXd curvature;
-      dynamicsCurvature(curved[i], mu[curved[i]], data, curvature);
+      Eigen::MatrixXd curvature, cross;
+      dynamicsCurvature(curved[i], mu[curved[i]], data, curvature, cross);
       const Point& p = points_[curved[i]];
-      Eigen::MatrixXd Z(3 * n_, p.cols.size());
-      Z << p.P, p.V / D, p.A / (D * D);
-      Hx[curved[i]] += Z.transpose() * curvature * Z;
+      Lin[curved[i]].topLeftCorner(3 * n_, 3 * n_) += curvature;  // G's first 3n rows: (P, V / D, A / D^2)
       if (!p.forces.empty()) {
         // Contact forces: d^2(mu^T tau) / dq dy, tau = ... - J(q)^T F(y).
-        Eigen::MatrixXd cross;
-        forceCurvature(curved[i], mu[curved[i]], data, cross);
         const Eigen::MatrixXd half = p.P.transpose() * cross;
         Hx[curved[i]] += half + half.transpose();
       }
     });
   }
+  forEachPoint(static_cast<int>(points_.size()), [&](int pi, ModelData&) {
+    if (!Lin[pi].isZero(0)) Hx[pi].noalias() += G[pi].transpose() * Lin[pi] * G[pi];
+  });
   for (size_t pi = 0; pi < points_.size(); ++pi) {
     const int nc = static_cast<int>(points_[pi].cols.size());
     for (int a = 0; a < nc; ++a)
@@ -581,93 +583,41 @@ Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointVal
   return G;
 }
 
-void SpacetimeProblem::forceCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& C) const {
-  // Row i: d/dq_i of mu^T d tau / d x[cols] (its force columns), by central differences; each
-  // d tau / d F is exact by one unit step per axis (tau is linear in F).
+void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H,
+                                         Eigen::MatrixXd& C) const {
+  // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree); one
+  // central difference of that gradient per entry of (q, q') gives every second derivative:
+  // phi is linear in q'' and in F, so their rows follow from symmetry (the (q'', q'') and
+  // (q'', q') blocks are zero; q' does not meet F in tau = ... - J(q)^T F).
   const Point& p = points_[pi];
   const PointValues& v = values_[pi];
   const int nc = static_cast<int>(p.cols.size());
-  C.setZero(n_, nc);
-  std::vector<MarkerForce> forces = v.forces;
-  Eigen::VectorXd q = v.q, base(n_), stepped(n_);
-  auto muTauByForces = [&](Eigen::RowVectorXd& out) {
-    out.setZero(nc);
-    model_.inverseDynamics(data, q, v.qd, v.qdd, forces, base);
-    for (size_t f = 0; f < p.forces.size(); ++f)
-      for (int axis = 0; axis < 3; ++axis) {
-        if (p.forces[f].map.row(axis).isZero(0)) continue;
-        forces[f].force[axis] += 1;
-        model_.inverseDynamics(data, q, v.qd, v.qdd, forces, stepped);
-        forces[f].force[axis] -= 1;
-        out += mu.dot(stepped - base) * p.forces[f].map.row(axis);
-      }
-  };
-  Eigen::RowVectorXd plus, minus;
-  for (int i = 0; i < n_; ++i) {
-    const double h = 6e-6 * std::max(1.0, std::abs(v.q[i]));
-    q[i] = v.q[i] + h;
-    muTauByForces(plus);
-    q[i] = v.q[i] - h;
-    muTauByForces(minus);
-    q[i] = v.q[i];
-    C.row(i) = (plus - minus) / (2 * h);
-  }
-}
-
-void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data,
-                                         Eigen::MatrixXd& H) const {
-  // phi(z) = mu^T tau(q, q', q''). tau is linear in q'' and q'' does not meet q' in it, so only
-  // the (q, q), (q, q'), (q', q') and (q, q'') blocks are nonzero; the last is d(mu^T M(q))/dq.
-  const PointValues& v = values_[pi];
-  // w = (q, q') perturbed in place: entry i < n is q_i, else q'_{i-n}.
-  Eigen::VectorXd wq = v.q, wqd = v.qd, tau(n_);
-  auto entry = [&](int i) -> double& { return i < n_ ? wq[i] : wqd[i - n_]; };
-  auto phi = [&] {
-    model_.inverseDynamics(data, wq, wqd, v.qdd, v.forces, tau);
-    return mu.dot(tau);
-  };
   H.setZero(3 * n_, 3 * n_);
-  const double phi0 = phi();
-  std::vector<double> z(2 * n_), h(2 * n_);
+  C.setZero(p.forces.empty() ? 0 : n_, p.forces.empty() ? 0 : nc);
+  Eigen::VectorXd wq = v.q, wqd = v.qd;
+  auto entry = [&](int i) -> double& { return i < n_ ? wq[i] : wqd[i - n_]; };
+  Eigen::VectorXd gq[2], gqd[2], gqdd[2];
+  std::vector<Eigen::Vector3d> gF[2];
   for (int i = 0; i < 2 * n_; ++i) {
-    z[i] = entry(i);
-    h[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
-  }
-  for (int i = 0; i < 2 * n_; ++i) {
-    entry(i) = z[i] + h[i];
-    const double plus = phi();
-    entry(i) = z[i] - h[i];
-    const double minus = phi();
-    entry(i) = z[i];
-    H(i, i) = (plus - 2 * phi0 + minus) / (h[i] * h[i]);
-    for (int j = 0; j < i; ++j) {
-      double corners[4];
-      int c = 0;
-      for (double si : {1.0, -1.0})
-        for (double sj : {1.0, -1.0}) {
-          entry(i) = z[i] + si * h[i];
-          entry(j) = z[j] + sj * h[j];
-          corners[c++] = phi();
-        }
-      entry(i) = z[i];
-      entry(j) = z[j];
-      H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * h[i] * h[j]);
+    const double z = entry(i);
+    const double h = 1e-5 * std::max(1.0, std::abs(z));
+    for (int side = 0; side < 2; ++side) {
+      entry(i) = side == 0 ? z + h : z - h;
+      model_.inverseDynamicsGradient(data, wq, wqd, v.qdd, v.forces, mu, gq[side], gqd[side], gqdd[side], gF[side]);
+    }
+    entry(i) = z;
+    H.block(i, 0, 1, n_) = ((gq[0] - gq[1]) / (2 * h)).transpose();
+    H.block(i, n_, 1, n_) = ((gqd[0] - gqd[1]) / (2 * h)).transpose();
+    if (i < n_) {
+      H.block(i, 2 * n_, 1, n_) = ((gqdd[0] - gqdd[1]) / (2 * h)).transpose();  // d(mu^T M)/dq_i
+      for (size_t f = 0; f < p.forces.size(); ++f)
+        C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
     }
   }
-  // (q, q'') block: d/dq of mu^T M(q), by central differences of the mass matrix.
-  Eigen::MatrixXd Mplus, Mminus;
-  Eigen::VectorXd q = v.q;
-  for (int i = 0; i < n_; ++i) {
-    const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
-    q[i] = v.q[i] + hq;
-    model_.massMatrix(data, q, Mplus);
-    q[i] = v.q[i] - hq;
-    model_.massMatrix(data, q, Mminus);
-    q[i] = v.q[i];
-    const Eigen::VectorXd row = ((Mplus - Mminus).transpose() * mu) / (2 * hq);  // d(mu^T M)/dq_i
-    H.block(2 * n_, i, n_, 1) = row;
-    H.block(i, 2 * n_, 1, n_) = row.transpose();
-  }
+  // The differenced (q, q') block is symmetric up to the differences' error: average it.
+  const Eigen::MatrixXd W = H.topLeftCorner(2 * n_, 2 * n_);
+  H.topLeftCorner(2 * n_, 2 * n_) = (W + W.transpose()) / 2;
+  H.block(2 * n_, 0, n_, n_) = H.block(0, 2 * n_, n_, n_).transpose();
 }
 
 SpacetimeProblem::JointBinding SpacetimeProblem::bindJointly(Constraint* c, const std::vector<int>& pointIndices,

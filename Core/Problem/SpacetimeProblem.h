@@ -62,8 +62,8 @@ class SpacetimeProblem : public NonlinearProgram {
   /// dynamics itself: exact when inverse dynamics is linear in the motion (particles, sliders).
   /// A free final time's row and column are central differences of the Lagrangian's gradient in
   /// tf alone (one variable, never the whole vector). With HessianKind::Exact it adds, per point, the curvature of inverse dynamics weighted by
-  /// the multipliers of everything that depends on tau there (second differences of that one
-  /// point's mu^T tau(q, q', q'')).
+  /// the multipliers of everything that depends on tau there (central differences of the
+  /// analytic gradient of that one point's mu^T tau(q, q', q'', F): dynamicsCurvature).
   bool hasHessian() const override { return true; }
   void setHessianKind(HessianKind kind) override { hessianKind_ = kind; }
   void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
@@ -184,10 +184,12 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::vector<int>> hessianIndex_;
   HessianKind hessianKind_ = HessianKind::GaussNewton;
   std::vector<int> finalTimeHessianIndex_;  // entry (tf, j) for j = 0..tf
-  /// d^2 (mu^T tau) / dz^2 at point p, z = (q, q', q''), by second differences: 3n x 3n.
-  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H) const;
-  /// d^2 (mu^T tau) / dq d x[cols] through the contact forces at point p: n x cols.
-  void forceCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& C) const;
+  /// The curvature of mu^T tau at point p: H = d^2 / dz^2 over z = (q, q', q'') (3n x 3n) and,
+  /// with contact forces, C = d^2 / dq d x[cols] through them (n x cols; empty without). Central
+  /// differences in (q, q') of Model::inverseDynamicsGradient (analytic, reverse mode): 4n
+  /// gradients, O(n^2) per point. Exact in q'' and F, where tau is linear.
+  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H,
+                         Eigen::MatrixXd& C) const;
   /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,
   /// each thread with its own ModelData. Rethrows the first failure.
   void forEachPoint(int count, const std::function<void(int, ModelData&)>& work);

@@ -132,52 +132,64 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   // (a = J(q) q'' + J'(q, q') q'): its q''-q'' block is zero, its q-q'' block d(J^T w)/dq by
   // central differences of J, and its (q, q') block by second central differences of L alone
   // (a few hundred marker evaluations, where differencing jacobian() would take thousands).
+  // Only the coordinates the markers hang from enter (for a lamp's feet: the base's three of
+  // six); every other row and column is exactly zero.
   const int n = static_cast<int>(point.q.size());
   H.setZero(4 * n, 4 * n);
   std::vector<std::pair<int, Eigen::Vector3d>> weights;  // (marker, weight per axis)
+  std::vector<int> used;  // coordinates of the weighted markers' joints, ascending
   for (size_t r = 0; r < rows_.size(); ++r) {
-    if (weights.empty() || weights.back().first != rows_[r].marker) weights.emplace_back(rows_[r].marker, Eigen::Vector3d::Zero());
+    if (weights.empty() || weights.back().first != rows_[r].marker) {
+      weights.emplace_back(rows_[r].marker, Eigen::Vector3d::Zero());
+      const std::vector<int>& c = point.model.markerCoordinates(rows_[r].marker);
+      used.insert(used.end(), c.begin(), c.end());
+    }
     weights.back().second[rows_[r].axis] += multipliers[static_cast<int>(r)];
   }
-  Eigen::VectorXd x(2 * n);  // (q, q')
-  x << point.q, point.qd;
-  Eigen::VectorXd q(n), qd(n);
-  auto L = [&](const Eigen::VectorXd& at) {
-    q = at.head(n);
-    qd = at.tail(n);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  const int nu = static_cast<int>(used.size());
+  // z = (q, q') restricted to `used`: entry i < nu is q[used[i]], else q'[used[i - nu]].
+  Eigen::VectorXd q = point.q, qd = point.qd;
+  auto entry = [&](int i) -> double& { return i < nu ? q[used[i]] : qd[used[i - nu]]; };
+  auto index = [&](int i) { return i < nu ? used[i] : n + used[i - nu]; };  // in (q, q', ...)
+  auto L = [&] {
     double sum = 0;
     for (const auto& [marker, w] : weights) sum += w.dot(point.model.markerAcceleration(point.data, q, qd, point.qdd, marker));
     return sum;
   };
-  Eigen::VectorXd step(2 * n);
-  for (int i = 0; i < 2 * n; ++i) step[i] = 1e-4 * std::max(1.0, std::abs(x[i]));
-  const double L0 = L(x);
-  Eigen::VectorXd y = x;
-  for (int i = 0; i < 2 * n; ++i) {
-    y[i] = x[i] + step[i];
-    const double plus = L(y);
-    y[i] = x[i] - step[i];
-    const double minus = L(y);
-    y[i] = x[i];
-    H(i, i) = (plus - 2 * L0 + minus) / (step[i] * step[i]);
+  std::vector<double> z(2 * nu), step(2 * nu);
+  for (int i = 0; i < 2 * nu; ++i) {
+    z[i] = entry(i);
+    step[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
+  }
+  const double L0 = L();
+  for (int i = 0; i < 2 * nu; ++i) {
+    entry(i) = z[i] + step[i];
+    const double plus = L();
+    entry(i) = z[i] - step[i];
+    const double minus = L();
+    entry(i) = z[i];
+    H(index(i), index(i)) = (plus - 2 * L0 + minus) / (step[i] * step[i]);
     for (int j = 0; j < i; ++j) {
       double corners[4];
       int c = 0;
       for (double si : {1.0, -1.0})
         for (double sj : {1.0, -1.0}) {
-          y[i] = x[i] + si * step[i];
-          y[j] = x[j] + sj * step[j];
-          corners[c++] = L(y);
+          entry(i) = z[i] + si * step[i];
+          entry(j) = z[j] + sj * step[j];
+          corners[c++] = L();
         }
-      y[i] = x[i];
-      y[j] = x[j];
-      H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * step[i] * step[j]);
+      entry(i) = z[i];
+      entry(j) = z[j];
+      H(index(i), index(j)) = H(index(j), index(i)) =
+          (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * step[i] * step[j]);
     }
   }
   // d(J^T w)/dq: the q-q'' block and its transpose.
   Eigen::MatrixXd Jp, Jm;
   q = point.q;
-  for (int i = 0; i < n; ++i) {
+  for (int i : used) {
     const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
     Eigen::VectorXd column = Eigen::VectorXd::Zero(n);
     for (const auto& [marker, w] : weights) {

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
 #include "Plugins/Contact/MarkerNames.h"
 
@@ -10,6 +11,10 @@ namespace spacetime {
 namespace {
 constexpr double kTimeTolerance = 1e-9;  // points on an interval's ends belong to it
 }  // namespace
+
+void NonPenetration::validate() const {
+  if (!(clearance >= 0)) throw clearance.error("expected a height of at least 0 m, got " + formatDouble(clearance));
+}
 
 void NonPenetration::initialize(const ProblemInfo& info) {
   markerIndices_ = resolveMarkers(info.model, markers);
@@ -26,7 +31,7 @@ bool NonPenetration::appliesAt(double time) const {
 }
 
 void NonPenetration::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  lower = Eigen::VectorXd::Zero(numRows());
+  lower = Eigen::VectorXd::Constant(numRows(), clearance);
   upper = Eigen::VectorXd::Constant(numRows(), std::numeric_limits<double>::infinity());
 }
 

@@ -5,12 +5,19 @@ namespace spacetime {
 
 /// Chosen markers stay on or above the ground plane (y >= 0) at every evaluation point outside
 /// the given contact phases (during them the phase itself holds the marker on the ground).
+/// The rows hold at the evaluation points only: a marker that skims the ground at two
+/// neighbouring points may dip below it between them (the physical soundness check of the
+/// solution samples that). `clearance` keeps such a marker that much above the ground at the
+/// points instead (y >= clearance), a margin for the motion between them.
 class NonPenetration : public Constraint {
  public:
   std::string typeName() const override { return "NonPenetration"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers kept above the ground.", Required::Yes};
   Property<std::vector<double>> except_intervals{
       this, "except_intervals", {}, "Start and end times (s) of intervals to leave out, 2 numbers each."};
+  Property<double> clearance{this, "clearance", 0.0,
+                             "Lowest allowed height (m) at the evaluation points, at least 0."};
+  void validate() const override;
 
   void initialize(const ProblemInfo& info) override;
   bool isPath() const override { return true; }

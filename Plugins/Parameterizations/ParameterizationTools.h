@@ -51,22 +51,24 @@ struct ScalarTerm {
   double p, v, a;
 };
 
-/// The maps of a scalar stencil applied to each of n coordinates.
+/// The maps of a scalar stencil applied to each of n coordinates. Built row by row: Eigen's
+/// setFromTriplets on a row-major matrix goes through a column-major copy with numVariables
+/// columns, which made every off-point query (the verifier's replay, the soundness grid) cost
+/// O(numVariables) instead of O(terms).
 inline KinematicMaps expandMaps(const std::vector<ScalarTerm>& terms, int n, int numVariables) {
-  std::vector<Eigen::Triplet<double>> p, v, a;
-  for (const ScalarTerm& t : terms)
-    for (int i = 0; i < n; ++i) {
-      if (t.p != 0) p.emplace_back(i, t.slot * n + i, t.p);
-      if (t.v != 0) v.emplace_back(i, t.slot * n + i, t.v);
-      if (t.a != 0) a.emplace_back(i, t.slot * n + i, t.a);
-    }
   KinematicMaps maps;
-  maps.position.resize(n, numVariables);
-  maps.velocity.resize(n, numVariables);
-  maps.acceleration.resize(n, numVariables);
-  maps.position.setFromTriplets(p.begin(), p.end());
-  maps.velocity.setFromTriplets(v.begin(), v.end());
-  maps.acceleration.setFromTriplets(a.begin(), a.end());
+  SparseRows* targets[3] = {&maps.position, &maps.velocity, &maps.acceleration};
+  for (int m = 0; m < 3; ++m) {
+    SparseRows& map = *targets[m];
+    map.resize(n, numVariables);
+    map.reserve(Eigen::VectorXi::Constant(n, static_cast<int>(terms.size())));
+    for (const ScalarTerm& t : terms) {
+      const double c = m == 0 ? t.p : m == 1 ? t.v : t.a;
+      if (c == 0) continue;
+      for (int i = 0; i < n; ++i) map.coeffRef(i, t.slot * n + i) += c;
+    }
+    map.makeCompressed();
+  }
   return maps;
 }
 

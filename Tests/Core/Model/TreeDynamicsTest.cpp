@@ -98,6 +98,14 @@ double relativeError(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& referen
   return (ours - reference).cwiseAbs().maxCoeff() / std::max(1.0, reference.cwiseAbs().maxCoeff());
 }
 
+/// A random force on every marker and a second one on marker 0 (forces at one marker add up).
+std::vector<MarkerForce> randomMarkerForces(std::mt19937& rng, int numMarkers) {
+  std::vector<MarkerForce> forces;
+  for (int k = 0; k < numMarkers; ++k) forces.push_back({k, randomVector(rng, 3, 20)});
+  if (numMarkers > 0) forces.push_back({0, randomVector(rng, 3, 5)});
+  return forces;
+}
+
 TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
   std::mt19937 rng(2024);
   for (const std::string& file : modelFiles()) {
@@ -111,10 +119,8 @@ TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
       const Eigen::VectorXd q = randomVector(rng, n, M_PI);
       const Eigen::VectorXd qd = randomVector(rng, n, 3);
       const Eigen::VectorXd qdd = randomVector(rng, n, 10);
-      std::vector<MarkerForce> forces;
-      for (int k = 0; k < numMarkers; ++k) forces.push_back({k, randomVector(rng, 3, 20)});
-      // Without and with marker forces (a second force on marker 0 too: forces add up).
-      if (numMarkers > 0) forces.push_back({0, randomVector(rng, 3, 5)});
+      // Without and with marker forces.
+      const std::vector<MarkerForce> forces = randomMarkerForces(rng, numMarkers);
       const std::vector<MarkerForce> none;
       for (const std::vector<MarkerForce>* applied : {&none, const_cast<const std::vector<MarkerForce>*>(&forces)}) {
         const auto& f = *applied;
@@ -136,6 +142,59 @@ TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
     }
     std::printf("  %-60s n = %d: worst relative difference tau %.1e, M %.1e\n",
                 std::filesystem::path(file).filename().c_str(), n, worstTau, worstM);
+  }
+}
+
+TEST(TreeDynamics, TheGradientOfMuTransposeTauEqualsCentralDifferencesForEveryModel) {
+  // d(mu^T tau)/d(q, qd, qdd, F) by the hand-written reverse pass against central differences
+  // of inverseDynamics, at random states with a random force on every marker (and a second one
+  // on marker 0) and random weights mu.
+  std::mt19937 rng(77);
+  for (const std::string& file : modelFiles()) {
+    SCOPED_TRACE(file);
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    const int numMarkers = static_cast<int>(model->markers().size());
+    double worst = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd q = randomVector(rng, n, M_PI), qd = randomVector(rng, n, 3), qdd = randomVector(rng, n, 10);
+      const Eigen::VectorXd mu = randomVector(rng, n, 2);
+      std::vector<MarkerForce> forces = randomMarkerForces(rng, numMarkers);
+      Eigen::VectorXd gq, gqd, gqdd;
+      std::vector<Eigen::Vector3d> gF;
+      model->inverseDynamicsGradient(*data, q, qd, qdd, forces, mu, gq, gqd, gqdd, gF);
+      ASSERT_EQ(gF.size(), forces.size());
+      Eigen::VectorXd tau;
+      auto phi = [&] {
+        model->inverseDynamics(*data, q, qd, qdd, forces, tau);
+        return mu.dot(tau);
+      };
+      auto difference = [&](double& x) {
+        const double h = 1e-6 * std::max(1.0, std::abs(x)), x0 = x;
+        x = x0 + h;
+        const double plus = phi();
+        x = x0 - h;
+        const double minus = phi();
+        x = x0;
+        return (plus - minus) / (2 * h);
+      };
+      Eigen::VectorXd expected(3 * n + 3 * static_cast<int>(forces.size())), ours(expected.size());
+      for (int i = 0; i < n; ++i) {
+        expected[i] = difference(q[i]);
+        expected[n + i] = difference(qd[i]);
+        expected[2 * n + i] = difference(qdd[i]);
+      }
+      for (size_t m = 0; m < forces.size(); ++m)
+        for (int axis = 0; axis < 3; ++axis) expected[3 * n + 3 * m + axis] = difference(forces[m].force[axis]);
+      ours << gq, gqd, gqdd, Eigen::VectorXd::Zero(3 * static_cast<int>(forces.size()));
+      for (size_t m = 0; m < forces.size(); ++m) ours.segment<3>(3 * n + 3 * m) = gF[m];
+      const double e = relativeError(ours, expected);
+      worst = std::max(worst, e);
+      ASSERT_LT(e, 1e-7) << "ours     " << ours.transpose() << "\nexpected " << expected.transpose();
+    }
+    std::printf("  %-60s n = %d: worst relative difference %.1e\n", std::filesystem::path(file).filename().c_str(),
+                n, worst);
   }
 }
 

@@ -12,6 +12,7 @@
 #include "Plugins/Constraints/PoseAtTime.h"
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
+#include "Tests/Support/HessianChecks.h"
 
 namespace spacetime {
 namespace {
@@ -126,29 +127,10 @@ TEST(SpacetimeProblem, HessianOfTheLagrangianIsExactForTheParticle) {
   Eigen::VectorXd x = randomPoint(p.numVariables(), 4);
   const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 5);
   const double sigma = 0.7;
-  std::vector<int> rows, cols;
-  p.hessianStructure(rows, cols);
-  Eigen::VectorXd values;
-  p.hessianValues(x, sigma, lambda, values);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
-  for (size_t k = 0; k < rows.size(); ++k) {
-    ASSERT_GE(rows[k], cols[k]);
-    H(rows[k], cols[k]) += values[k];
-    if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
-  }
-  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd g;
-    p.objectiveGradient(at, g);
-    return Eigen::VectorXd(sigma * g + denseJacobian(p, at).transpose() * lambda);
-  };
+  const Eigen::MatrixXd H = test::denseLagrangianHessian(p, x, sigma, lambda);
+  const Eigen::MatrixXd reference = test::lagrangianHessianByDifferences(p, x, sigma, lambda, 1e-6);
   for (int j = 0; j < x.size(); ++j) {
-    const double h = 1e-6, xj = x[j];
-    x[j] = xj + h;
-    const Eigen::VectorXd plus = lagrangianGradient(x);
-    x[j] = xj - h;
-    const Eigen::VectorXd minus = lagrangianGradient(x);
-    x[j] = xj;
-    const Eigen::VectorXd column = (plus - minus) / (2 * h);
+    const Eigen::VectorXd column = reference.col(j);
     EXPECT_LT((H.col(j) - column).cwiseAbs().maxCoeff(), 1e-3 * std::max(1.0, column.cwiseAbs().maxCoeff()))
         << "column " << j;
   }
@@ -252,36 +234,11 @@ TEST(SpacetimeProblem, ExactHessianIncludesTheCurvatureOfInverseDynamics) {
   Eigen::VectorXd x = randomPoint(p.numVariables(), 21);
   const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 22);
   const double sigma = 0.5;
-  auto dense = [&](NonlinearProgram::HessianKind kind) {
-    p.setHessianKind(kind);
-    std::vector<int> rows, cols;
-    p.hessianStructure(rows, cols);
-    Eigen::VectorXd values;
-    p.hessianValues(x, sigma, lambda, values);
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
-    for (size_t k = 0; k < rows.size(); ++k) {
-      H(rows[k], cols[k]) += values[k];
-      if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
-    }
-    return H;
-  };
-  const Eigen::MatrixXd exact = dense(NonlinearProgram::HessianKind::Exact);
-  const Eigen::MatrixXd gaussNewton = dense(NonlinearProgram::HessianKind::GaussNewton);
-  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd g;
-    p.objectiveGradient(at, g);
-    return Eigen::VectorXd(sigma * g + denseJacobian(p, at).transpose() * lambda);
-  };
-  Eigen::MatrixXd reference(p.numVariables(), p.numVariables());
-  for (int j = 0; j < x.size(); ++j) {
-    const double h = 1e-5, xj = x[j];
-    x[j] = xj + h;
-    const Eigen::VectorXd plus = lagrangianGradient(x);
-    x[j] = xj - h;
-    const Eigen::VectorXd minus = lagrangianGradient(x);
-    x[j] = xj;
-    reference.col(j) = (plus - minus) / (2 * h);
-  }
+  p.setHessianKind(NonlinearProgram::HessianKind::Exact);
+  const Eigen::MatrixXd exact = test::denseLagrangianHessian(p, x, sigma, lambda);
+  p.setHessianKind(NonlinearProgram::HessianKind::GaussNewton);
+  const Eigen::MatrixXd gaussNewton = test::denseLagrangianHessian(p, x, sigma, lambda);
+  const Eigen::MatrixXd reference = test::lagrangianHessianByDifferences(p, x, sigma, lambda, 1e-5);
   const double scale = reference.cwiseAbs().maxCoeff();
   EXPECT_LT((exact - reference).cwiseAbs().maxCoeff(), 1e-4 * scale);
   EXPECT_GT((gaussNewton - reference).cwiseAbs().maxCoeff(), 1e-2 * scale);  // the test can tell them apart
@@ -324,29 +281,10 @@ TEST(SpacetimeProblem, HessianIncludesTheFreeFinalTimeRowAndColumn) {
   NonlinearProgram& p = problem;
   Eigen::VectorXd x = p.initialGuess() + 0.1 * randomPoint(p.numVariables(), 31);
   const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 32);
-  std::vector<int> rows, cols;
-  p.hessianStructure(rows, cols);
-  Eigen::VectorXd values;
-  p.hessianValues(x, 0.8, lambda, values);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p.numVariables(), p.numVariables());
-  for (size_t k = 0; k < rows.size(); ++k) {
-    ASSERT_GE(rows[k], cols[k]);
-    H(rows[k], cols[k]) += values[k];
-    if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
-  }
-  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd g;
-    p.objectiveGradient(at, g);
-    return Eigen::VectorXd(0.8 * g + denseJacobian(p, at).transpose() * lambda);
-  };
+  const Eigen::MatrixXd H = test::denseLagrangianHessian(p, x, 0.8, lambda);
+  const Eigen::MatrixXd reference = test::lagrangianHessianByDifferences(p, x, 0.8, lambda, 1e-6);
   for (int j = 0; j < x.size(); ++j) {
-    const double h = 1e-6, xj = x[j];
-    x[j] = xj + h;
-    const Eigen::VectorXd plus = lagrangianGradient(x);
-    x[j] = xj - h;
-    const Eigen::VectorXd minus = lagrangianGradient(x);
-    x[j] = xj;
-    const Eigen::VectorXd column = (plus - minus) / (2 * h);
+    const Eigen::VectorXd column = reference.col(j);
     EXPECT_LT((H.col(j) - column).cwiseAbs().maxCoeff(), 1e-4 * std::max(1.0, column.cwiseAbs().maxCoeff()))
         << "column " << j << (j == p.numVariables() - 1 ? " (tf)" : "");
   }

@@ -1,5 +1,6 @@
 // ContactPhase: markers held on the ground with unknown unilateral forces inside the friction cone.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Tests/Support/HessianChecks.h"
 
 namespace spacetime {
 namespace {
@@ -194,6 +196,42 @@ TEST(ContactPhase, TheGuessPlacesTheFloatingBaseOnTheGroundPoints) {
   }
 }
 
+TEST(ContactPhase, TheExactHessianOfALampInContactIsTheDerivativeOfTheLagrangiansGradient) {
+  // The exact Hessian of a problem with contact forces: inverse dynamics' curvature in (q, q')
+  // and its cross terms with the forces (tau = ... - J(q)^T F), the contact rows' own curvature,
+  // all against central differences of the Lagrangian's gradient at a random point.
+  auto model = Model::load(modelPath("luxo.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 3;
+  Effort effort;
+  UnactuatedDynamics physics;
+  ContactPhase ground;
+  stance(ground, 0, 0.5, -0.1);
+  ground.num_force_intervals = 2;
+  SpacetimeProblem problem(*model, mesh, {&effort}, {&physics, &ground}, SpacetimeProblem::TimeSettings{});
+  NonlinearProgram& p = problem;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd x(p.numVariables()), lambda(p.numConstraints());
+  for (int i = 0; i < x.size(); ++i) x[i] = u(rng);
+  for (int i = 0; i < lambda.size(); ++i) lambda[i] = u(rng);
+  const double sigma = 0.7;
+  p.setHessianKind(NonlinearProgram::HessianKind::Exact);
+  const Eigen::MatrixXd exact = test::denseLagrangianHessian(p, x, sigma, lambda);
+  const Eigen::MatrixXd reference = test::lagrangianHessianByDifferences(p, x, sigma, lambda, 1e-5);
+  const int nv = p.numVariables();
+  const double scale = reference.cwiseAbs().maxCoeff();
+  Eigen::Index wr, wc;
+  const double worst = (exact - reference).cwiseAbs().maxCoeff(&wr, &wc);
+  // The reference differences a Jacobian that has central differences of its own (d tau / dq):
+  // its noise is about 1e-5 of the scale.
+  EXPECT_LT(worst, 1e-4 * scale) << "scale " << scale << " at " << wr << ", " << wc << " of " << nv << ": "
+                                 << exact(wr, wc) << " vs " << reference(wr, wc);
+  // Some curvature through the forces is there to be seen (a force column meets q columns).
+  const int firstForce = nv - ground.numOwnVariables();
+  EXPECT_GT(reference.bottomLeftCorner(nv - firstForce, firstForce).cwiseAbs().maxCoeff(), 1e-3 * scale);
+}
+
 TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
   // One stance over the whole time, the joints held in the crouch at every evaluation point: the
   // contact forces must carry the weight, with no tangential force.
@@ -297,6 +335,26 @@ TEST(NonPenetration, AppliesOutsideItsExceptedIntervalsOnly) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'heel'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NonPenetration, ItsClearanceIsTheLowerBoundOfEveryRowAndNeverNegative) {
+  NonPenetration above;
+  above.markers = std::vector<std::string>{"heel", "head"};
+  Eigen::VectorXd lower, upper;
+  above.bounds(lower, upper);
+  EXPECT_EQ(lower, Eigen::VectorXd::Zero(2));
+  above.clearance = 0.003;
+  above.validate();
+  above.bounds(lower, upper);
+  EXPECT_EQ(lower, Eigen::VectorXd::Constant(2, 0.003));
+  EXPECT_TRUE(std::isinf(upper[0]) && std::isinf(upper[1]));
+  above.clearance = -0.001;
+  try {
+    above.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clearance"), std::string::npos) << e.what();
   }
 }
 
