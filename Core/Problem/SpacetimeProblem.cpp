@@ -224,8 +224,6 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   }
   bindingsAtPoint_.assign(points_.size(), {});
   for (size_t bi = 0; bi < bindings_.size(); ++bi) bindingsAtPoint_[bindings_[bi].point].push_back(static_cast<int>(bi));
-  for (size_t pi = 0; pi < points_.size(); ++pi)
-    if (!bindingsAtPoint_[pi].empty()) pointsWithBindings_.push_back(static_cast<int>(pi));
   linearFirstRow_ = row;
   assembleLinearConstraints();
   numConstraints_ = row + static_cast<int>(linearA_.rows());
@@ -338,30 +336,33 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   // columns once, Hx = G^T Lin G with G = du / d x[cols], plus what depends on x[cols] otherwise
   // (the contact forces' cross term).
   std::vector<Eigen::MatrixXd> G(points_.size()), Lin(points_.size()), Hx(points_.size());
-  for (size_t pi = 0; pi < points_.size(); ++pi) {
-    G[pi] = inputsByColumns(points_[pi], values_[pi], D);
-    Lin[pi].setZero(G[pi].rows(), G[pi].rows());
-    Hx[pi].setZero(G[pi].cols(), G[pi].cols());
-  }
   // With the exact Hessian: per point, the weight mu of tau in the Lagrangian (d L / d tau).
   const bool exact = hessianKind_ == HessianKind::Exact;
   std::vector<Eigen::VectorXd> mu(exact ? points_.size() : 0, Eigen::VectorXd::Zero(n_));
-  Eigen::MatrixXd L;
-  PointJacobian g, ga, gb;
-  for (const Objective* o : objectives_) {
-    if (o->hasIntegral()) {
-      for (int k = 0; k < numEvaluationPoints_; ++k) {
-        const PointValues& v = values_[k];
-        const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
-        const double c = objectiveFactor * o->weight * D * points_[k].weight;
-        o->integrandHessian(state, L);
-        Lin[k] += c * L;
-        if (exact && points_[k].needsTau) {
-          o->integrandGradient(state, g);
-          mu[k] += c * g.tau.row(0).transpose();
-        }
+  // The objectives' integrands, per point in parallel (each point's sums in objective order).
+  forEachPoint(static_cast<int>(points_.size()), [&](int k, ModelData& data) {
+    G[k] = inputsByColumns(points_[k], values_[k], D);
+    Lin[k].setZero(G[k].rows(), G[k].rows());
+    Hx[k].setZero(G[k].cols(), G[k].cols());
+    if (k >= numEvaluationPoints_) return;
+    const PointValues& v = values_[k];
+    const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
+    Eigen::MatrixXd L;
+    PointJacobian g;
+    for (const Objective* o : objectives_) {
+      if (!o->hasIntegral()) continue;
+      const double c = objectiveFactor * o->weight * D * points_[k].weight;
+      o->integrandHessian(state, L);
+      Lin[k] += c * L;
+      if (exact && points_[k].needsTau) {
+        o->integrandGradient(state, g);
+        mu[k] += c * g.tau.row(0).transpose();
       }
     }
+  });
+  Eigen::MatrixXd L;
+  PointJacobian ga, gb;
+  for (const Objective* o : objectives_) {
     if (exact && o->hasPairs()) {
       double gdt;
       for (const AdjacentPair& pair : pairs_) {
@@ -375,12 +376,23 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       }
     }
   }
-  // Constraint rows, per point in parallel (each point's Hx and mu are its own; a constraint's
-  // hessian() and jacobian() see only the point and that thread's ModelData).
-  forEachPoint(static_cast<int>(pointsWithBindings_.size()), [&](int i, ModelData& data) {
-    const int pi = pointsWithBindings_[i];
+  // Joint constraints: their weight on tau (they add no curvature of their own: exact when linear).
+  std::vector<PointJacobian> jointJacobians;
+  for (const JointBinding& b : jointBindings_) {
+    if (!exact) break;
+    const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
+    if (lambda.isZero(0)) continue;
+    b.constraint->jacobianJoint(jointStates(b, D), jointJacobians);
+    for (size_t k = 0; k < b.points.size(); ++k)
+      if (points_[b.points[k]].needsTau) mu[b.points[k]] += jointJacobians[k].tau.transpose() * lambda;
+  }
+  // Per point in parallel (each point's Lin, mu and Hx are its own; a constraint's hessian() and
+  // jacobian() see only the point and that thread's ModelData): the constraint rows there, then
+  // with the exact Hessian the curvature of mu^T tau, then Hx += G^T Lin G.
+  forEachPoint(static_cast<int>(points_.size()), [&](int pi, ModelData& data) {
+    const Point& p = points_[pi];
     const PointValues& v = values_[pi];
-    const PointState state{pointTime(points_[pi].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
+    const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
     Eigen::MatrixXd Lc;
     PointJacobian J;
     for (int bi : bindingsAtPoint_[pi]) {
@@ -394,33 +406,16 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         mu[pi] += J.tau.transpose() * lambda;
       }
     }
-  });
-  std::vector<PointJacobian> jointJacobians;
-  for (const JointBinding& b : jointBindings_) {
-    if (!exact) break;
-    const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
-    if (lambda.isZero(0)) continue;
-    b.constraint->jacobianJoint(jointStates(b, D), jointJacobians);
-    for (size_t k = 0; k < b.points.size(); ++k)
-      if (points_[b.points[k]].needsTau) mu[b.points[k]] += jointJacobians[k].tau.transpose() * lambda;
-  }
-  if (exact) {
-    std::vector<int> curved;
-    for (size_t pi = 0; pi < points_.size(); ++pi)
-      if (points_[pi].needsTau && !mu[pi].isZero(0)) curved.push_back(static_cast<int>(pi));
-    forEachPoint(static_cast<int>(curved.size()), [&](int i, ModelData& data) {
+    if (exact && p.needsTau && !mu[pi].isZero(0)) {
       Eigen::MatrixXd curvature, cross;
-      dynamicsCurvature(curved[i], mu[curved[i]], data, curvature, cross);
-      const Point& p = points_[curved[i]];
-      Lin[curved[i]].topLeftCorner(3 * n_, 3 * n_) += curvature;  // G's first 3n rows: (P, V / D, A / D^2)
+      dynamicsCurvature(pi, mu[pi], data, curvature, cross);
+      Lin[pi].topLeftCorner(3 * n_, 3 * n_) += curvature;  // G's first 3n rows: (P, V / D, A / D^2)
       if (!p.forces.empty()) {
         // Contact forces: d^2(mu^T tau) / dq dy, tau = ... - J(q)^T F(y).
         const Eigen::MatrixXd half = p.P.transpose() * cross;
-        Hx[curved[i]] += half + half.transpose();
+        Hx[pi] += half + half.transpose();
       }
-    });
-  }
-  forEachPoint(static_cast<int>(points_.size()), [&](int pi, ModelData&) {
+    }
     if (!Lin[pi].isZero(0)) Hx[pi].noalias() += G[pi].transpose() * Lin[pi] * G[pi];
   });
   for (size_t pi = 0; pi < points_.size(); ++pi) {

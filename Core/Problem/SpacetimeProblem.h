@@ -172,7 +172,6 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<Point> points_;
   std::vector<Binding> bindings_;
   std::vector<std::vector<int>> bindingsAtPoint_;  // per point, its bindings_ (in order)
-  std::vector<int> pointsWithBindings_;            // the points that have any
   std::vector<JointBinding> jointBindings_;
   std::vector<AdjacentPair> pairs_;  // adjacent evaluation points, when an objective has pair terms
   SparseRows linearA_;
