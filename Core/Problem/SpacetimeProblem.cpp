@@ -36,7 +36,8 @@ struct SpacetimeProblem::PointValues {
   std::vector<MarkerForce> forces;     // the point's marker forces at x
   Eigen::MatrixXd dTauDx;              // tau's direct dependence on x[cols] (through the forces)
   // Scratch, kept per point so that evaluating it allocates nothing after the first time.
-  Eigen::VectorXd xs, perturbed, tauPlus, tauMinus;
+  Eigen::VectorXd xs, unit, gq, gqd, gqdd;
+  std::vector<Eigen::Vector3d> gF;
 };
 
 /// A constraint bound to one point: rows [firstRow, firstRow + rows) of g, and the structural
@@ -712,38 +713,24 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   const std::vector<MarkerForce>& forces = v.forces;
   model_.inverseDynamics(data, v.q, v.qd, v.qdd, forces, v.tau);
   if (!derivatives) return;
-  model_.massMatrix(data, v.q, v.M);
-  if (!p.forces.empty()) {
-    // tau is linear in each force (tau = ... - J^T F): one unit step per axis is exact.
-    v.dTauDx.setZero(n_, static_cast<Eigen::Index>(p.cols.size()));
-    for (size_t f = 0; f < p.forces.size(); ++f)
-      for (int axis = 0; axis < 3; ++axis) {
-        if (p.forces[f].map.row(axis).isZero(0)) continue;
-        v.forces[f].force[axis] += 1;
-        model_.inverseDynamics(data, v.q, v.qd, v.qdd, forces, v.tauPlus);
-        v.forces[f].force[axis] -= 1;
-        v.dTauDx += (v.tauPlus - v.tau) * p.forces[f].map.row(axis);
-      }
+  // d tau / d (q, q', q'', F) exactly: row i is the gradient of tau_i = e_i^T tau by reverse mode
+  // on the tree (inverseDynamicsGradient), n passes of about three inverse dynamics' cost each
+  // (central differences would cost 4n inverse dynamics and be accurate to about 1e-10 only).
+  // d tau / d q'' is the mass matrix M; the force columns go through each force's map.
+  v.dTauDq.resize(n_, n_);
+  v.dTauDqd.resize(n_, n_);
+  v.M.resize(n_, n_);
+  if (!p.forces.empty()) v.dTauDx.setZero(n_, static_cast<Eigen::Index>(p.cols.size()));
+  v.unit.setZero(n_);
+  for (int i = 0; i < n_; ++i) {
+    v.unit[i] = 1;
+    model_.inverseDynamicsGradient(data, v.q, v.qd, v.qdd, forces, v.unit, v.gq, v.gqd, v.gqdd, v.gF);
+    v.unit[i] = 0;
+    v.dTauDq.row(i) = v.gq.transpose();
+    v.dTauDqd.row(i) = v.gqd.transpose();
+    v.M.row(i) = v.gqdd.transpose();
+    for (size_t f = 0; f < p.forces.size(); ++f) v.dTauDx.row(i) += v.gF[f].transpose() * p.forces[f].map;
   }
-  // d tau / d q and d tau / d q' by central differences of this point's inverse dynamics only.
-  // `input` is v.q or v.qd; the perturbed copy stands in for it.
-  auto differentiate = [&](const Eigen::VectorXd& input, bool isPosition, Eigen::MatrixXd& out) {
-    out.resize(n_, n_);
-    v.perturbed = input;
-    const Eigen::VectorXd& q = isPosition ? v.perturbed : v.q;
-    const Eigen::VectorXd& qd = isPosition ? v.qd : v.perturbed;
-    for (int i = 0; i < n_; ++i) {
-      const double h = 6e-6 * std::max(1.0, std::abs(input[i]));
-      v.perturbed[i] = input[i] + h;
-      model_.inverseDynamics(data, q, qd, v.qdd, forces, v.tauPlus);
-      v.perturbed[i] = input[i] - h;
-      model_.inverseDynamics(data, q, qd, v.qdd, forces, v.tauMinus);
-      v.perturbed[i] = input[i];
-      out.col(i) = (v.tauPlus - v.tauMinus) / (2 * h);
-    }
-  };
-  differentiate(v.q, true, v.dTauDq);
-  differentiate(v.qd, false, v.dTauDqd);
 }
 
 void SpacetimeProblem::forEachPoint(int count, const std::function<void(int, ModelData&)>& work) {

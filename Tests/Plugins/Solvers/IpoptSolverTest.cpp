@@ -97,12 +97,13 @@ TEST(IpoptSolver, FilePrintLevelZeroWritesNothingAndOutOfRangeIsAnInputError) {
 }
 
 TEST(IpoptOptions, TheOptionsReachIpopt) {
-  // A CPU-time limit too small for any iteration: the status shows Ipopt applied it.
+  // A bound on the iterates that the first step (from x = 0) exceeds: the status shows Ipopt
+  // applied it. (Not max_cpu_time: with a coarse CPU clock a fast iteration can measure 0 s.)
   IpoptSolver limited;
   limited.hessian_approximation = std::string("limited-memory");
-  limited.options.set("max_cpu_time", "1e-12");
+  limited.options.set("diverging_iterates_tol", "1e-20");
   SmallProgram program;
-  EXPECT_EQ(limited.solve(program).status, "Maximum_CpuTime_Exceeded");
+  EXPECT_EQ(limited.solve(program).status, "Diverging_Iterates");
   // Set in code, checked the same way.
   IpoptSolver solver;
   solver.hessian_approximation = std::string("limited-memory");
