@@ -240,7 +240,7 @@ TEST(SpacetimeProblem, ExactHessianIncludesTheCurvatureOfInverseDynamics) {
   const Eigen::MatrixXd gaussNewton = test::denseLagrangianHessian(p, x, sigma, lambda);
   const Eigen::MatrixXd reference = test::lagrangianHessianByDifferences(p, x, sigma, lambda, 1e-5);
   const double scale = reference.cwiseAbs().maxCoeff();
-  EXPECT_LT((exact - reference).cwiseAbs().maxCoeff(), 1e-4 * scale);
+  EXPECT_LT((exact - reference).cwiseAbs().maxCoeff(), 1e-6 * scale);
   EXPECT_GT((gaussNewton - reference).cwiseAbs().maxCoeff(), 1e-2 * scale);  // the test can tell them apart
 }
 

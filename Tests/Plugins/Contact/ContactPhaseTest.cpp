@@ -223,9 +223,9 @@ TEST(ContactPhase, TheExactHessianOfALampInContactIsTheDerivativeOfTheLagrangian
   const double scale = reference.cwiseAbs().maxCoeff();
   Eigen::Index wr, wc;
   const double worst = (exact - reference).cwiseAbs().maxCoeff(&wr, &wc);
-  // The reference differences a Jacobian that has central differences of its own (d tau / dq):
-  // its noise is about 1e-5 of the scale.
-  EXPECT_LT(worst, 1e-4 * scale) << "scale " << scale << " at " << wr << ", " << wc << " of " << nv << ": "
+  // The reference differences the exact Jacobian; the contact rows' own Hessian is second
+  // differences of the marker accelerations: measured 3e-7 of the scale.
+  EXPECT_LT(worst, 1e-5 * scale) << "scale " << scale << " at " << wr << ", " << wc << " of " << nv << ": "
                                  << exact(wr, wc) << " vs " << reference(wr, wc);
   // Some curvature through the forces is there to be seen (a force column meets q columns).
   const int firstForce = nv - ground.numOwnVariables();
