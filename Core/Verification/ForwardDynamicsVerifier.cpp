@@ -219,6 +219,12 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   if (!cv.linearSolver) throw Error("ForwardDynamicsVerifier: CVODES's dense linear solver could not be created");
   check(CVodeSetLinearSolver(cv.memory, cv.linearSolver, cv.matrix), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(cv.memory, 20000), "CVodeSetMaxNumSteps");
+  // At most one output step per integrator step. The forcing (the solution's tau and contact
+  // forces) is only piecewise smooth, and an adaptive step that happens to sample it where it
+  // repeats itself sees nothing in between: the sliding mass's replay once stepped from a node
+  // to the next midpoint, where tau is 50 N at both ends but peaks at 56 N between them, and
+  // lost 0.02 m/s (4.5 mm at the end), or not, depending on rounding in the solution.
+  check(CVodeSetMaxStep(cv.memory, output_step), "CVodeSetMaxStep");
 
   auto addStatistics = [&] {
     long v = 0;

@@ -172,6 +172,44 @@ TEST(ForwardDynamicsVerifier, TheBlockMoveWithItsAnalyticForceReplaysToTheIntegr
   }
 }
 
+TEST(ForwardDynamicsVerifier, ABumpInTheForceBetweenTwoSampleTimesWhereItIsEqualIsNotSteppedOver) {
+  // The block (1 kg) pushed by 10 N, plus 50 sin^2(10 pi (t - 0.5)) N on [0.5, 0.6] only: the
+  // force is 10 N at both sample times 0.5 and 0.6 and up to 60 N between. After half a second
+  // of constant force an adaptive integrator's step is long; one step from 0.5 to 0.6 would see
+  // 10 N at both ends and miss the bump (2.5 N s: 1.1 m behind by t = 1, measured). (The sliding mass's
+  // replay once did that between a node and a midpoint, depending on rounding in the solution.)
+  const auto model = Model::load(kModels + "block.osim");
+  const double w = 20 * M_PI;
+  test::GivenMotion given{[w](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+    if (t <= 0.5) {
+      q = test::vec({5 * t * t});
+      qd = test::vec({10 * t});
+      qdd = test::vec({10});
+    } else if (t <= 0.6) {
+      const double u = t - 0.5;
+      q = test::vec({1.25 + 5 * u + 17.5 * u * u + 25 * (std::cos(w * u) - 1) / (w * w)});
+      qd = test::vec({5 + 35 * u - 25 * std::sin(w * u) / w});
+      qdd = test::vec({35 - 25 * std::cos(w * u)});
+    } else {
+      const double u = t - 0.6;
+      q = test::vec({1.925 + 8.5 * u + 5 * u * u});
+      qd = test::vec({8.5 + 10 * u});
+      qdd = test::vec({10});
+    }
+  }};
+  SolutionMotion motion = functionMotion(0, 1, given,
+                                         [](double, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                            const Eigen::VectorXd& qdd, MotionSample& out) { out.tau = qdd; });
+  motion.breakpoints = {0, 0.5, 0.6, 1};
+  for (const char* method : {"bdf", "adams"}) {
+    ForwardDynamicsVerifier v;
+    v.integrator = method;
+    const VerificationReport r = v.verify(*model, motion);
+    EXPECT_TRUE(r.passed) << method << ": " << verificationSummaryLine(r);
+    EXPECT_LT(r.maxError, 1e-6) << method;
+  }
+}
+
 TEST(ForwardDynamicsVerifier, AForceFivePercentTooLargeFailsNamingTheCoordinateAndTheFirstTime) {
   const auto model = Model::load(kModels + "block.osim");
   ForwardDynamicsVerifier v;
