@@ -91,9 +91,9 @@
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
                      2009), as in luxo_jump, but not its other two options: the double hop's
-                     optimum moves with small changes of the path (31.7 in 301 iterations here;
-                     without the option 143.6 in 334; with luxo_jump's three 32.7 in 344, the
-                     replay then 0.0485 rad against the tolerance 0.05). -->
+                     optimum moves with small changes of the path (31.8 in 315 iterations here;
+                     without the option 153.3 in 500, the replay failing; with luxo_jump's three
+                     32.7 in 361, the replay then 0.0485 rad against the tolerance 0.05). -->
                 <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>

@@ -78,7 +78,7 @@
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
                      smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once).
                      Unlike the other Luxo setups, no adaptive barrier update, MUMPS scaling off
-                     or max_soc 0: here 161 iterations with them against 136 without. -->
+                     or max_soc 0: here 181 iterations with them against 131 without. -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
             </options>
         </IpoptSolver>

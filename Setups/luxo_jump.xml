@@ -22,7 +22,7 @@
      within 0.05 rad (measured: 0.039 rad at most, in the window after touchdown; most windows
      below 0.01). The takeoff and touchdown forces are zero (zero_force_at_transitions), as the
      motion's continuous accelerations require.
-     Ipopt: 52 iterations to Solve_Succeeded (the options below). -->
+     Ipopt: 51 iterations to Solve_Succeeded (the options below). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -98,7 +98,7 @@
                      (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
                      probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
                      factorization of this KKT system against 7.3 ms with it), no second-order
-                     correction steps. Here 52 iterations against 60 without the three. -->
+                     correction steps. Here 51 iterations against 61 without the three. -->
                 <option name="mu_strategy" value="adaptive"/>
                 <option name="mumps_scaling" value="0"/>
                 <option name="max_soc" value="0"/>

@@ -84,7 +84,7 @@
                      (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
                      probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
                      factorization of this KKT system against 7.3 ms with it), no second-order
-                     correction steps. Here 51 iterations against 103 without the three. -->
+                     correction steps. Here 52 iterations against 92 without the three. -->
                 <option name="mu_strategy" value="adaptive"/>
                 <option name="mumps_scaling" value="0"/>
                 <option name="max_soc" value="0"/>
