@@ -4,7 +4,8 @@
 #
 #   verify_setup.sh TOOL SETUP
 #
-# Passes when both exit 0. Prints one line per setup:
+# Passes when both exit 0 and, with contact, the physics between the points is sound (below).
+# Prints one line per setup:
 #   verification: NAME: passed, max |q error| E UNIT (COORDINATE at t = T s), tolerance TOL; verify from solution.sto: ...
 set -u
 tool=$1
@@ -25,6 +26,30 @@ run_line=$(grep '^verification: ' <<<"$out" | head -n 1)
 [ -n "$run_line" ] || fail "no verification line in the tool's output:"$'\n'"$out"
 [ -f "$results/verification.sto" ] || fail "no verification.sto"
 grep -q '"verification"' "$results/summary.json" || fail "summary.json has no verification object"
+
+# With contact: the physics between the evaluation points (summary.json's physical_soundness, a
+# 1 ms grid) stays sound: no marker more than 1 mm into the ground, no pulling normal force, and
+# the friction ratio within the setup's largest friction_coefficient (plus 1e-3: where the normal
+# force nearly vanishes the ratio of two tiny forces carries the solver's tolerance).
+mu=$(grep -o '<friction_coefficient>[^<]*' "$setup" | sed 's/<friction_coefficient>//' | sort -g | tail -n 1)
+soundness=$(python3 - "$results/summary.json" "${mu:-0}" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])).get("physical_soundness", {})
+mu = float(sys.argv[2])
+if not s.get("has_contact"):
+    sys.exit(0)
+problems = []
+if s["max_penetration"] > 1e-3:
+    problems.append("%s %.3g m into the ground at t = %s s" % (s["penetrating_marker"], s["max_penetration"], s["time_of_max_penetration"]))
+if s["min_normal_force"] < -1e-6:
+    problems.append("normal force %.3g N at t = %s s" % (s["min_normal_force"], s["time_of_min_normal_force"]))
+if mu > 0 and s["max_friction_cone_ratio"] > mu + 1e-3:
+    problems.append("friction ratio %.4g > %g at t = %s s" % (s["max_friction_cone_ratio"], mu, s["time_of_max_friction_cone_ratio"]))
+print("; ".join(problems))
+PY
+)
+[ $? -eq 0 ] || fail "could not read physical_soundness from summary.json"
+[ -z "$soundness" ] || fail "physics between the points: $soundness"
 
 verify_out=$(timeout 300 "$tool" --log-level warn verify "$setup" --solution "$results/solution.sto" 2>"$results/verify_stderr")
 rc=$?
