@@ -417,6 +417,16 @@ void Model::inverseDynamicsGradient(ModelData& data, const Eigen::VectorXd& q, c
   spacetime::inverseDynamicsGradient(impl_->tree, ws.tree, q, qd, qdd, forces, mu, gq, gqd, gqdd, gF);
 }
 
+void Model::inverseDynamicsJacobian(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                    const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                                    Eigen::VectorXd& tau, Eigen::MatrixXd& dTauDq, Eigen::MatrixXd& dTauDqd,
+                                    Eigen::MatrixXd& M,
+                                    std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>>& dTauDF) const {
+  ModelData::Workspace& ws = workspace(data, "inverseDynamicsJacobian");
+  checkInverseDynamicsArguments(q, qd, qdd, forces, numCoordinates(), impl_->markers.size());
+  spacetime::inverseDynamicsJacobian(impl_->tree, ws.tree, q, qd, qdd, forces, tau, dTauDq, dTauDqd, M, dTauDF);
+}
+
 const std::vector<int>& Model::markerCoordinates(int marker) const {
   if (marker < 0 || marker >= static_cast<int>(impl_->markerCoordinates.size()))
     throw Error("Model::markerCoordinates: marker " + std::to_string(marker) + " does not exist");

@@ -151,6 +151,14 @@ class Model {
                                const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                                const Eigen::VectorXd& mu, Eigen::VectorXd& gq, Eigen::VectorXd& gqd,
                                Eigen::VectorXd& gqdd, std::vector<Eigen::Vector3d>& gF) const;
+  /// tau as inverseDynamics computes it, with its exact Jacobian: dTauDq, dTauDqd (n x n), the
+  /// mass matrix M = d tau / dqdd, and per entry of `forces` d tau / dF (n x 3, F in ground).
+  /// One inverse dynamics and n reverse sweeps (inverseDynamicsJacobian in TreeDynamics.h).
+  /// The outputs are resized.
+  void inverseDynamicsJacobian(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                               const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
+                               Eigen::VectorXd& tau, Eigen::MatrixXd& dTauDq, Eigen::MatrixXd& dTauDqd,
+                               Eigen::MatrixXd& M, std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>>& dTauDF) const;
   /// The joint-space mass matrix M(q) (n x n, coordinate order); `M` is resized. Computed by
   /// the composite rigid body algorithm on the model's RigidBodyTree (TreeDynamics.h).
   void massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const;

@@ -85,29 +85,11 @@ inline void inertiaTimes(const TreeInertia& Y, const Vector6d& m, Vector6d& out)
   out.tail<3>() = Y.m * v - Y.h.cross(w);
 }
 
-/// The spatial unit vector e_axis (see TreeNode::axis) times u, split into its angular and
-/// linear parts (one of them zero).
-inline void axisVector(int axis, double u, Vector3d& angular, Vector3d& linear) {
-  angular.setZero();
-  linear.setZero();
-  if (axis < 3) angular[axis] = u;
-  else linear[axis - 3] = u;
-}
-
-/// e_axis x m, the motion cross product of the node's unit motion (TreeNode::axis) with m.
-inline Vector6d axisCross(int axis, const Vector6d& m) {
-  Vector6d out = Vector6d::Zero();
-  if (axis < 3) {
-    Vector3d e = Vector3d::Zero();
-    e[axis] = 1;
-    out.head<3>() = e.cross(m.head<3>());
-    out.tail<3>() = e.cross(m.tail<3>());
-  } else {
-    Vector3d e = Vector3d::Zero();
-    e[axis - 3] = 1;
-    out.tail<3>() = e.cross(m.head<3>());
-  }
-  return out;
+/// The spatial unit vector e_axis (TreeNode::axis): a node's joint motion S.
+inline Vector6d axisUnit(int axis) {
+  Vector6d e = Vector6d::Zero();
+  e[axis] = 1;
+  return e;
 }
 
 /// m x n for motions: [w x nw; w x nv + v x nw].
@@ -317,19 +299,13 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
     motionToChild(X, root ? a0 : data.a[node.parent], a);
     v[node.axis] += qd[k];
     a[node.axis] += qdd[k];
-    // + v x (S qd), S the constant unit vector e_axis (so there is no S-dot term):
-    // [w; v] x [sw; sv] = [w x sw; w x sv + v x sw].
-    Vector3d sw, sv;
-    axisVector(node.axis, qd[k], sw, sv);
-    const Vector3d w = v.head<3>(), lin = v.tail<3>();
-    a.head<3>() += w.cross(sw);
-    a.tail<3>() += w.cross(sv) + lin.cross(sw);
-    // f = I a + v x* (I v), with [w; v] x* [n; f] = [w x n + v x f; w x f].
+    // + v x (S qd), S the constant unit vector e_axis (so there is no S-dot term).
+    a += motionCross(v, qd[k] * axisUnit(node.axis));
+    // f = I a + v x* (I v).
     Vector6d& f = data.f[i];
     inertiaTimes(node.inertia, a, f);
     inertiaTimes(node.inertia, v, Iv);
-    f.head<3>() += w.cross(Iv.head<3>()) + lin.cross(Iv.tail<3>());
-    f.tail<3>() += w.cross(Iv.tail<3>());
+    f += forceCross(v, Iv);
     if (withForces) data.R0[i].noalias() = root ? X.R : Matrix3d(data.R0[node.parent] * X.R);
   }
   // External forces: a ground-frame force F at a station s of a node acts as [s x F_i; F_i]
@@ -350,14 +326,15 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
   }
 }
 
-void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
-                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                             const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
-                             Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
-                             std::vector<Eigen::Vector3d>& gF) {
-  // Recursive Newton-Euler first: placements, v, a, R0 and, after its backward pass, data.f[i]
-  // is the total force node i transmits (its own plus its subtree's).
-  inverseDynamics(tree, data, q, qd, qdd, forces, data.tauScratch);
+namespace {
+
+/// The reverse sweeps of inverseDynamicsGradient, for `data` holding inverseDynamics at the
+/// same (q, qd, qdd, forces): they read its placements, v, a, f and R0 and change none of them,
+/// so several weights mu can follow one inverse dynamics (inverseDynamicsJacobian).
+void inverseDynamicsAdjoint(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& qd,
+                            const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
+                            Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
+                            std::vector<Eigen::Vector3d>& gF) {
   const int nn = static_cast<int>(tree.nodes.size());
   const int n = tree.numCoordinates;
   gq.setZero(n);
@@ -385,7 +362,7 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
       motionToChild(X, data.a[node.parent], data.parentA[i]);
     }
     w[node.axis] += mu[k];
-    gq[k] -= axisCross(node.axis, w).dot(data.f[i]);
+    gq[k] -= motionCross(axisUnit(node.axis), w).dot(data.f[i]);
     inertiaTimes(node.inertia, w, data.aBar[i]);
     inertiaTimes(node.inertia, data.v[i], Iv);
     inertiaTimes(node.inertia, motionCross(w, data.v[i]), Iw);
@@ -399,15 +376,13 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
     const TreePose& X = data.placement[i];
     const Vector6d& aBar = data.aBar[i];
     Vector6d& vBar = data.vBar[i];
+    const Vector6d S = axisUnit(node.axis);
     gqdd[k] += aBar[node.axis];
-    Vector6d s = Vector6d::Zero();
-    s[node.axis] = 1;
-    gqd[k] += motionCross(data.v[i], s).dot(aBar);
-    s[node.axis] = qd[k];
-    vBar += forceCross(s, aBar);
-    gq[k] -= aBar.dot(axisCross(node.axis, data.parentA[i]));
+    gqd[k] += motionCross(data.v[i], S).dot(aBar);
+    vBar += forceCross(qd[k] * S, aBar);
+    gq[k] -= aBar.dot(motionCross(S, data.parentA[i]));
     gqd[k] += vBar[node.axis];
-    gq[k] -= vBar.dot(axisCross(node.axis, data.parentV[i]));
+    gq[k] -= vBar.dot(motionCross(S, data.parentV[i]));
     if (node.parent >= 0) {
       addForceToParent(X, aBar, data.aBar[node.parent]);
       addForceToParent(X, vBar, data.vBar[node.parent]);
@@ -428,6 +403,44 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
       const TreeNode& node = tree.nodes[i];
       if (node.axis < 3) gq[node.coordinate] -= data.R0[i].col(node.axis).dot(Fxg);
     }
+  }
+}
+
+}  // namespace
+
+void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                             const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
+                             Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
+                             std::vector<Eigen::Vector3d>& gF) {
+  // Recursive Newton-Euler first: placements, v, a, R0 and, after its backward pass, data.f[i]
+  // is the total force node i transmits (its own plus its subtree's).
+  inverseDynamics(tree, data, q, qd, qdd, forces, data.tauScratch);
+  inverseDynamicsAdjoint(tree, data, qd, forces, mu, gq, gqd, gqdd, gF);
+}
+
+void inverseDynamicsJacobian(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                             const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau,
+                             Eigen::MatrixXd& dq, Eigen::MatrixXd& dqd, Eigen::MatrixXd& M,
+                             std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>>& dF) {
+  inverseDynamics(tree, data, q, qd, qdd, forces, tau);
+  const int n = tree.numCoordinates;
+  dq.resize(n, n);
+  dqd.resize(n, n);
+  M.resize(n, n);
+  dF.resize(forces.size());
+  for (auto& d : dF) d.resize(n, 3);
+  Eigen::VectorXd& unit = data.unitScratch;
+  unit.setZero(n);
+  for (int i = 0; i < n; ++i) {
+    unit[i] = 1;
+    inverseDynamicsAdjoint(tree, data, qd, forces, unit, data.gq, data.gqd, data.gqdd, data.gF);
+    unit[i] = 0;
+    dq.row(i) = data.gq.transpose();
+    dqd.row(i) = data.gqd.transpose();
+    M.row(i) = data.gqdd.transpose();
+    for (size_t f = 0; f < forces.size(); ++f) dF[f].row(i) = data.gF[f].transpose();
   }
 }
 

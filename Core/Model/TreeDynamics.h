@@ -104,7 +104,9 @@ struct RigidBodyTreeData {
   /// inverseDynamicsGradient only: the parent's velocity and acceleration in the node's frame,
   /// the virtual velocity omega, and the adjoints of v and a.
   std::vector<Vector6d> parentV, parentA, omega, vBar, aBar;
-  Eigen::VectorXd tauScratch;
+  /// inverseDynamicsGradient's tau, inverseDynamicsJacobian's unit weight and gradients.
+  Eigen::VectorXd tauScratch, unitScratch, gq, gqd, gqdd;
+  std::vector<Eigen::Vector3d> gF;
 };
 
 /// The node's placement in its parent at coordinate value `q`: placement * X_J(q), X_J the
@@ -143,6 +145,17 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
                              const std::vector<MarkerForce>& forces, const Eigen::VectorXd& mu,
                              Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
                              std::vector<Eigen::Vector3d>& gF);
+
+/// tau = inverseDynamics(q, qd, qdd, F) and its Jacobian: dq = d tau / dq, dqd = d tau / dqd,
+/// M = d tau / dqdd (the mass matrix) and dF[f] = d tau / dF_f (n x 3, F_f in ground). Row i is
+/// the gradient of tau_i: one inverse dynamics, then the reverse sweeps of
+/// inverseDynamicsGradient once per coordinate with mu = e_i (about twice an inverse dynamics
+/// each). Outputs are resized; no allocation once they have their sizes.
+void inverseDynamicsJacobian(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                             const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau,
+                             Eigen::MatrixXd& dq, Eigen::MatrixXd& dqd, Eigen::MatrixXd& M,
+                             std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>>& dF);
 
 /// Joint-space mass matrix by the composite rigid body algorithm (Featherstone 2008, table
 /// 6.2). `M` is resized to n x n and allocates nothing once it has that size.

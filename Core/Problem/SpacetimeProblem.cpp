@@ -36,8 +36,8 @@ struct SpacetimeProblem::PointValues {
   std::vector<MarkerForce> forces;     // the point's marker forces at x
   Eigen::MatrixXd dTauDx;              // tau's direct dependence on x[cols] (through the forces)
   // Scratch, kept per point so that evaluating it allocates nothing after the first time.
-  Eigen::VectorXd xs, unit, gq, gqd, gqdd;
-  std::vector<Eigen::Vector3d> gF;
+  Eigen::VectorXd xs;
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> dTauDF;  // per force, d tau / dF
 };
 
 /// A constraint bound to one point: rows [firstRow, firstRow + rows) of g, and the structural
@@ -710,26 +710,17 @@ void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool deri
   }
   v.forces.resize(p.forces.size());
   for (size_t f = 0; f < p.forces.size(); ++f) v.forces[f] = MarkerForce{p.forces[f].marker, p.forces[f].map * v.xs};
-  const std::vector<MarkerForce>& forces = v.forces;
-  model_.inverseDynamics(data, v.q, v.qd, v.qdd, forces, v.tau);
-  if (!derivatives) return;
-  // d tau / d (q, q', q'', F) exactly: row i is the gradient of tau_i = e_i^T tau by reverse mode
-  // on the tree (inverseDynamicsGradient), n passes of about three inverse dynamics' cost each
+  if (!derivatives) {
+    model_.inverseDynamics(data, v.q, v.qd, v.qdd, v.forces, v.tau);
+    return;
+  }
+  // tau with its exact Jacobian in (q, q', q'', F): one inverse dynamics and n reverse sweeps
   // (central differences would cost 4n inverse dynamics and be accurate to about 1e-10 only).
   // d tau / d q'' is the mass matrix M; the force columns go through each force's map.
-  v.dTauDq.resize(n_, n_);
-  v.dTauDqd.resize(n_, n_);
-  v.M.resize(n_, n_);
-  if (!p.forces.empty()) v.dTauDx.setZero(n_, static_cast<Eigen::Index>(p.cols.size()));
-  v.unit.setZero(n_);
-  for (int i = 0; i < n_; ++i) {
-    v.unit[i] = 1;
-    model_.inverseDynamicsGradient(data, v.q, v.qd, v.qdd, forces, v.unit, v.gq, v.gqd, v.gqdd, v.gF);
-    v.unit[i] = 0;
-    v.dTauDq.row(i) = v.gq.transpose();
-    v.dTauDqd.row(i) = v.gqd.transpose();
-    v.M.row(i) = v.gqdd.transpose();
-    for (size_t f = 0; f < p.forces.size(); ++f) v.dTauDx.row(i) += v.gF[f].transpose() * p.forces[f].map;
+  model_.inverseDynamicsJacobian(data, v.q, v.qd, v.qdd, v.forces, v.tau, v.dTauDq, v.dTauDqd, v.M, v.dTauDF);
+  if (!p.forces.empty()) {
+    v.dTauDx.setZero(n_, static_cast<Eigen::Index>(p.cols.size()));
+    for (size_t f = 0; f < p.forces.size(); ++f) v.dTauDx.noalias() += v.dTauDF[f] * p.forces[f].map;
   }
 }
 

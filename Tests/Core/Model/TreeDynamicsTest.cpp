@@ -198,6 +198,40 @@ TEST(TreeDynamics, TheGradientOfMuTransposeTauEqualsCentralDifferencesForEveryMo
   }
 }
 
+TEST(TreeDynamics, TheJacobianOfTauHasTheGradientsOfItsEntriesAsRows) {
+  // inverseDynamicsJacobian (one inverse dynamics, then a reverse sweep per coordinate) against
+  // inverseDynamics, massMatrix and inverseDynamicsGradient with mu = e_i, which repeats the
+  // inverse dynamics each time: the same numbers.
+  std::mt19937 rng(78);
+  for (const std::string& file : modelFiles()) {
+    SCOPED_TRACE(file);
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    const Eigen::VectorXd q = randomVector(rng, n, M_PI), qd = randomVector(rng, n, 3), qdd = randomVector(rng, n, 10);
+    const std::vector<MarkerForce> forces = randomMarkerForces(rng, static_cast<int>(model->markers().size()));
+    Eigen::VectorXd tau, reference;
+    Eigen::MatrixXd dq, dqd, M, referenceM;
+    std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> dF;
+    model->inverseDynamicsJacobian(*data, q, qd, qdd, forces, tau, dq, dqd, M, dF);
+    model->inverseDynamics(*data, q, qd, qdd, forces, reference);
+    EXPECT_LT(relativeError(tau, reference), 1e-14);
+    model->massMatrix(*data, q, referenceM);
+    EXPECT_LT(relativeError(M, referenceM), 1e-12);
+    ASSERT_EQ(dF.size(), forces.size());
+    for (int i = 0; i < n; ++i) {
+      Eigen::VectorXd gq, gqd, gqdd;
+      std::vector<Eigen::Vector3d> gF;
+      model->inverseDynamicsGradient(*data, q, qd, qdd, forces, Eigen::VectorXd::Unit(n, i), gq, gqd, gqdd, gF);
+      EXPECT_LT(relativeError(dq.row(i).transpose(), gq), 1e-14) << "row " << i;
+      EXPECT_LT(relativeError(dqd.row(i).transpose(), gqd), 1e-14) << "row " << i;
+      EXPECT_LT(relativeError(M.row(i).transpose(), gqdd), 1e-14) << "row " << i;
+      for (size_t f = 0; f < forces.size(); ++f)
+        EXPECT_LT(relativeError(dF[f].row(i).transpose(), gF[f]), 1e-14) << "row " << i << ", force " << f;
+    }
+  }
+}
+
 TEST(TreeDynamics, FreeFunctionsOnATreeBuiltFromTheDescriptionAgreeWithModel) {
   const std::string file = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim";
   const ModelDescription description = readOsim(file);

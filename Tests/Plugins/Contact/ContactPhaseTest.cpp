@@ -1,5 +1,6 @@
 // ContactPhase: markers held on the ground with unknown unilateral forces inside the friction cone.
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -29,6 +30,25 @@ void stance(ContactPhase& c, double start, double end, double heelX) {
   c.ground_points = std::vector<double>{heelX, 0, heelX + 0.2, 0};
   c.num_force_intervals = 4;
 }
+
+/// The lamp standing on [0, 0.5] s (heel at x = -0.1) on a Hermite-Simpson mesh, least effort,
+/// its base unactuated: the problem with the components it refers to.
+struct LampStance {
+  LampStance(int intervals, int forceIntervals) {
+    mesh.num_intervals = intervals;
+    stance(ground, 0, 0.5, -0.1);
+    ground.num_force_intervals = forceIntervals;
+    problem = std::make_unique<SpacetimeProblem>(*model, mesh, std::vector<Objective*>{&effort},
+                                                 std::vector<Constraint*>{&physics, &ground},
+                                                 SpacetimeProblem::TimeSettings{});
+  }
+  std::unique_ptr<Model> model = Model::load(modelPath("luxo.osim"));
+  HermiteSimpsonCollocation mesh;
+  Effort effort;
+  UnactuatedDynamics physics;
+  ContactPhase ground;
+  std::unique_ptr<SpacetimeProblem> problem;
+};
 
 TEST(ContactPhase, ForcesArePiecewiseLinearInTheIntervalAndAbsentOutside) {
   auto model = Model::load(modelPath("luxo.osim"));
@@ -200,16 +220,8 @@ TEST(ContactPhase, TheExactHessianOfALampInContactIsTheDerivativeOfTheLagrangian
   // The exact Hessian of a problem with contact forces: inverse dynamics' curvature in (q, q')
   // and its cross terms with the forces (tau = ... - J(q)^T F), the contact rows' own curvature,
   // all against central differences of the Lagrangian's gradient at a random point.
-  auto model = Model::load(modelPath("luxo.osim"));
-  HermiteSimpsonCollocation mesh;
-  mesh.num_intervals = 3;
-  Effort effort;
-  UnactuatedDynamics physics;
-  ContactPhase ground;
-  stance(ground, 0, 0.5, -0.1);
-  ground.num_force_intervals = 2;
-  SpacetimeProblem problem(*model, mesh, {&effort}, {&physics, &ground}, SpacetimeProblem::TimeSettings{});
-  NonlinearProgram& p = problem;
+  LampStance lamp(3, 2);
+  NonlinearProgram& p = *lamp.problem;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
   Eigen::VectorXd x(p.numVariables()), lambda(p.numConstraints());
@@ -228,7 +240,7 @@ TEST(ContactPhase, TheExactHessianOfALampInContactIsTheDerivativeOfTheLagrangian
   EXPECT_LT(worst, 1e-5 * scale) << "scale " << scale << " at " << wr << ", " << wc << " of " << nv << ": "
                                  << exact(wr, wc) << " vs " << reference(wr, wc);
   // Some curvature through the forces is there to be seen (a force column meets q columns).
-  const int firstForce = nv - ground.numOwnVariables();
+  const int firstForce = nv - lamp.ground.numOwnVariables();
   EXPECT_GT(reference.bottomLeftCorner(nv - firstForce, firstForce).cwiseAbs().maxCoeff(), 1e-3 * scale);
 }
 
@@ -282,15 +294,9 @@ TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
 TEST(ContactPhase, AGuessFromATrajectoryTakesItsContactForceColumns) {
   // Warm starts and mesh continuation: the forces of a previous solution become the new guess's
   // own variables (least squares at the evaluation points; exact for a linear force).
-  auto model = Model::load(modelPath("luxo.osim"));
-  HermiteSimpsonCollocation mesh;
-  mesh.num_intervals = 10;
-  Effort effort;
-  UnactuatedDynamics physics;
-  ContactPhase ground;
-  stance(ground, 0, 0.5, -0.1);
-  ground.num_force_intervals = 0;
-  SpacetimeProblem problem(*model, mesh, {&effort}, {&physics, &ground}, SpacetimeProblem::TimeSettings{});
+  LampStance lamp(10, 0);
+  const Model& model = *lamp.model;
+  SpacetimeProblem& problem = *lamp.problem;
   Trajectory previous({"/jointset/base_joint/base_ty/value", "/contactset/contactPhase/heel/force_x",
                        "/contactset/contactPhase/heel/force_y", "/contactset/contactPhase/heel/force_z"});
   for (int k = 0; k <= 20; ++k) {
@@ -303,8 +309,8 @@ TEST(ContactPhase, AGuessFromATrajectoryTakesItsContactForceColumns) {
   int checked = 0;
   for (double t : {0.0, 0.15, 0.3, 0.5}) {
     for (const auto& f : problem.contactForcesAt(x, t)) {
-      if (f.marker != model->markerIndex("heel")) {
-        EXPECT_NEAR(f.force.y(), model->totalMass() * 9.81 / 2, 1e-3) << "the toe keeps the generated guess";
+      if (f.marker != model.markerIndex("heel")) {
+        EXPECT_NEAR(f.force.y(), model.totalMass() * 9.81 / 2, 1e-3) << "the toe keeps the generated guess";
         continue;
       }
       EXPECT_NEAR(f.force.x(), 0.5 * t, 1e-5) << "t = " << t;
