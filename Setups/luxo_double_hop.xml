@@ -6,7 +6,8 @@
      jump (100 intervals over 2 s).
      Verification as in luxo_jump, with four more restarts (every 0.01 s) after each touchdown
      (0.8 and 1.6 s), where the replay otherwise reaches 0.2 rad (first) and 0.13 rad (second)
-     within 0.05 s. -->
+     within 0.05 s, and after each takeoff (0.4 and 1.2 s), where it reached 0.048 rad within
+     0.02 s (0.035 rad at most with them). -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -77,7 +78,7 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.61 1.62 1.63 1.64 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
+            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.41 0.42 0.43 0.44 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.21 1.22 1.23 1.24 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.61 1.62 1.63 1.64 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
@@ -91,9 +92,10 @@
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
                      2009), as in luxo_jump, but not its other two options: the double hop's
-                     optimum moves with small changes of the path (31.8 in 315 iterations here;
-                     without the option 153.3 in 500, the replay failing; with luxo_jump's three
-                     32.7 in 361, the replay then 0.0485 rad against the tolerance 0.05). -->
+                     optimum moves with small changes of the path (33.8 in 279 iterations here;
+                     31.8 in 315 before the closed-form marker second derivatives and the
+                     inertia correction from the last regularization; without the option 153.3
+                     in 500, the replay failing; with luxo_jump's three 32.7 in 361). -->
                 <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>

@@ -523,6 +523,14 @@ void Model::markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker
   spacetime::markerJacobian(impl_->tree, ws.kinematics, q, marker, J);
 }
 
+void Model::markerPositionHessian(ModelData& data, const Eigen::VectorXd& q, int marker, const Eigen::Vector3d& w,
+                                  Eigen::MatrixXd& H) const {
+  ModelData::Workspace& ws = workspace(data, "markerPositionHessian");
+  checkSize(q, numCoordinates(), "q", "markerPositionHessian");
+  checkMarker(marker, impl_->markers.size(), "markerPositionHessian");
+  spacetime::markerPositionHessian(impl_->tree, ws.kinematics, q, marker, w, H);
+}
+
 void Model::forwardDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& tau, const std::vector<MarkerForce>& forces,
                             Eigen::VectorXd& qdd) const {

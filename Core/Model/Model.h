@@ -178,6 +178,11 @@ class Model {
   /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
   void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                       Eigen::MatrixXd& J) const;
+  /// d^2(w . markerPosition)/dq^2 for a ground-frame weight w, n x n (coordinate order), in closed
+  /// form (TreeKinematics' markerPositionHessian); `H` is resized. Also the q-q'' block of the
+  /// second derivatives of w . markerAcceleration, and half their q'-q' block.
+  void markerPositionHessian(ModelData& data, const Eigen::VectorXd& q, int marker, const Eigen::Vector3d& w,
+                             Eigen::MatrixXd& H) const;
   /// Forward dynamics: the accelerations qdd solving M(q) qdd = tau - C(q, qd) + G(q) +
   /// sum_i J_i^T F_i (the inverse of inverseDynamics). `qdd` is resized. Throws Error if
   /// Simbody cannot solve (e.g. a massless body that ends a chain).

@@ -19,6 +19,7 @@ TreeKinematicsData::TreeKinematicsData(const RigidBodyTree& tree) {
   v.resize(n);
   alpha.resize(n);
   a.resize(n);
+  column.resize(n);
 }
 
 namespace {
@@ -103,21 +104,47 @@ void markerKinematics(const RigidBodyTree& tree, TreeKinematicsData& data, const
   out.acceleration = data.a[k] + data.alpha[k].cross(rm) + data.w[k].cross(data.w[k].cross(rm));
 }
 
-void markerJacobian(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q, int marker,
-                    Eigen::MatrixXd& J) {
-  J.setZero(3, tree.numCoordinates);
+namespace {
+
+/// Places the marker's chain at q and fills data.column[i], node i's Jacobian column (e x (p - o)
+/// for a rotation, e for a translation). False for a marker on ground (no chain).
+bool chainColumns(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q, int marker) {
   const RigidBodyTree::MarkerSite& site = tree.markers[marker];
-  if (site.node < 0) return;
+  if (site.node < 0) return false;
   collectChain(tree, data, site.node);
   placeChain(tree, data, q);
   const Vector3d pm = data.p[site.node] + data.R[site.node] * site.station;
-  for (int i : data.chain) {
-    const TreeNode& node = tree.nodes[i];
-    const Vector3d& e = data.axis[i];
-    if (node.axis < 3)
-      J.col(node.coordinate) += e.cross(pm - data.p[i]);
-    else
-      J.col(node.coordinate) += e;
+  for (int i : data.chain)
+    data.column[i] = tree.nodes[i].axis < 3 ? Vector3d(data.axis[i].cross(pm - data.p[i])) : data.axis[i];
+  return true;
+}
+
+}  // namespace
+
+void markerJacobian(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q, int marker,
+                    Eigen::MatrixXd& J) {
+  J.setZero(3, tree.numCoordinates);
+  if (!chainColumns(tree, data, q, marker)) return;
+  for (int i : data.chain) J.col(tree.nodes[i].coordinate) += data.column[i];
+}
+
+void markerPositionHessian(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q,
+                           int marker, const Vector3d& w, Eigen::MatrixXd& H) {
+  H.setZero(tree.numCoordinates, tree.numCoordinates);
+  if (!chainColumns(tree, data, q, marker)) return;
+  const int len = static_cast<int>(data.chain.size());
+  for (int ia = 0; ia < len; ++ia) {
+    const int a = data.chain[ia];
+    if (tree.nodes[a].axis >= 3) continue;  // a translation turns no column
+    const Vector3d& ea = data.axis[a];
+    const int ca = tree.nodes[a].coordinate;
+    for (int ib = ia; ib < len; ++ib) {
+      const int b = data.chain[ib];
+      const int cb = tree.nodes[b].coordinate;
+      const double h = w.dot(ea.cross(data.column[b]));
+      H(ca, cb) += h;
+      if (ib != ia) H(cb, ca) += h;
+    }
   }
 }
 

@@ -26,6 +26,7 @@ struct TreeKinematicsData {
   std::vector<Eigen::Vector3d> p, axis;   ///< node origin and its motion axis, in ground
   std::vector<Eigen::Vector3d> w, v;      ///< angular velocity, origin velocity
   std::vector<Eigen::Vector3d> alpha, a;  ///< angular acceleration, origin acceleration
+  std::vector<Eigen::Vector3d> column;    ///< the marker's Jacobian column per node
 };
 
 /// A marker's motion in ground.
@@ -50,4 +51,14 @@ Eigen::Vector3d markerPosition(const RigidBodyTree& tree, TreeKinematicsData& da
 void markerJacobian(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q, int marker,
                     Eigen::MatrixXd& J);
 
+/// The second derivative of w . position of marker `marker` with respect to q, n x n (coordinate
+/// order), for a fixed ground-frame weight w: H = sum_k w_k d^2 p_k / dq dq. `H` is resized.
+/// Closed form on the chain (each node a 1-dof rotation or translation): the Jacobian column of
+/// node b, c_b (e_b x (p - o_b) for a rotation, e_b for a translation), is a vector carried rigidly
+/// by every proximal rotation a and changed by no translation, so for a proximal to b (or a = b)
+/// d c_b / dq_a = d c_a / dq_b = e_a x c_b when a rotates, 0 when it translates. The acceleration
+/// of the marker is J q'' + q'^T (d^2 p / dq dq) q', which makes this also the Hessian of
+/// w . acceleration in q' (times 2) and its q-q'' block.
+void markerPositionHessian(const RigidBodyTree& tree, TreeKinematicsData& data, const Eigen::VectorXd& q,
+                           int marker, const Eigen::Vector3d& w, Eigen::MatrixXd& H);
 }  // namespace spacetime

@@ -428,13 +428,17 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       }
   }
   // Pair terms couple adjacent points: their Hessian runs over the union of both points' columns.
+  // Per pair in parallel (each its own product), then added in pair order.
+  std::vector<Eigen::MatrixXd> pairH(pairs_.size());
   for (const Objective* o : objectives_) {
     if (!o->hasPairs()) continue;
-    for (const AdjacentPair& pair : pairs_) {
+    forEachPoint(static_cast<int>(pairs_.size()), [&](int k, ModelData& data) {
+      const AdjacentPair& pair = pairs_[k];
       const PointValues& va = values_[pair.a];
       const PointValues& vb = values_[pair.b];
-      const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
-      const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
+      const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, data};
+      const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, data};
+      Eigen::MatrixXd L;
       o->pairHessian(a, b, pair.ds * D, L);
       // d(inputs of a, inputs of b) / d(union variables): blocks chain * Z per point.
       const int nu = static_cast<int>(pair.cols.size());
@@ -445,9 +449,13 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         for (size_t j = 0; j < points_[pi].cols.size(); ++j)
           if (where[j] >= 0) pairInputs.block(4 * n_ * side, where[j], 4 * n_, 1) += G[pi].col(j);
       }
-      const Eigen::MatrixXd H = (objectiveFactor * o->weight) * pairInputs.transpose() * L * pairInputs;
+      pairH[k].noalias() = (objectiveFactor * o->weight) * pairInputs.transpose() * L * pairInputs;
+    });
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      const AdjacentPair& pair = pairs_[k];
+      const int nu = static_cast<int>(pair.cols.size());
       for (int i = 0; i < nu; ++i)
-        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += H(i, j);
+        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += pairH[k](i, j);
     }
   }
   if (times_.freeFinalTime) {
@@ -581,38 +589,49 @@ Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointVal
 
 void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H,
                                          Eigen::MatrixXd& C) const {
-  // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree); one
-  // central difference of that gradient per entry of (q, q') gives every second derivative:
-  // phi is linear in q'' and in F, so their rows follow from symmetry (the (q'', q'') and
-  // (q'', q') blocks are zero; q' does not meet F in tau = ... - J(q)^T F).
+  // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree). One
+  // central difference of that gradient per entry of q gives the q rows: the q-q, q-q', q-q''
+  // blocks and the q-F cross terms. The rest follows from the structure of tau = M(q) q'' +
+  // c(q, q') + g(q) - J(q)^T F, with c homogeneous quadratic in q' (the velocity products of
+  // recursive Newton-Euler): phi = q'^T K(q) q' + (terms without q'), so d phi / d q' = 2 K q'
+  // at any q'', F, and the q'-q' block, 2 K, has the gradient's q' part at q' = e_i as its
+  // column i, exactly (n gradients, where differences would take 2n). phi is linear in q'' and
+  // in F: the (q'', q'') and (q'', q') blocks are zero, and q' does not meet F.
   const Point& p = points_[pi];
   const PointValues& v = values_[pi];
   const int nc = static_cast<int>(p.cols.size());
   H.setZero(3 * n_, 3 * n_);
   C.setZero(p.forces.empty() ? 0 : n_, p.forces.empty() ? 0 : nc);
-  Eigen::VectorXd wq = v.q, wqd = v.qd;
-  auto entry = [&](int i) -> double& { return i < n_ ? wq[i] : wqd[i - n_]; };
+  Eigen::VectorXd wq = v.q;
   Eigen::VectorXd gq[2], gqd[2], gqdd[2];
   std::vector<Eigen::Vector3d> gF[2];
-  for (int i = 0; i < 2 * n_; ++i) {
-    const double z = entry(i);
+  for (int i = 0; i < n_; ++i) {
+    const double z = wq[i];
     const double h = 1e-5 * std::max(1.0, std::abs(z));
     for (int side = 0; side < 2; ++side) {
-      entry(i) = side == 0 ? z + h : z - h;
-      model_.inverseDynamicsGradient(data, wq, wqd, v.qdd, v.forces, mu, gq[side], gqd[side], gqdd[side], gF[side]);
+      wq[i] = side == 0 ? z + h : z - h;
+      model_.inverseDynamicsGradient(data, wq, v.qd, v.qdd, v.forces, mu, gq[side], gqd[side], gqdd[side], gF[side]);
     }
-    entry(i) = z;
+    wq[i] = z;
     H.block(i, 0, 1, n_) = ((gq[0] - gq[1]) / (2 * h)).transpose();
     H.block(i, n_, 1, n_) = ((gqd[0] - gqd[1]) / (2 * h)).transpose();
-    if (i < n_) {
-      H.block(i, 2 * n_, 1, n_) = ((gqdd[0] - gqdd[1]) / (2 * h)).transpose();  // d(mu^T M)/dq_i
-      for (size_t f = 0; f < p.forces.size(); ++f)
-        C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
-    }
+    H.block(i, 2 * n_, 1, n_) = ((gqdd[0] - gqdd[1]) / (2 * h)).transpose();  // d(mu^T M)/dq_i
+    for (size_t f = 0; f < p.forces.size(); ++f)
+      C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
   }
-  // The differenced (q, q') block is symmetric up to the differences' error: average it.
-  const Eigen::MatrixXd W = H.topLeftCorner(2 * n_, 2 * n_);
-  H.topLeftCorner(2 * n_, 2 * n_) = (W + W.transpose()) / 2;
+  Eigen::VectorXd unitSpeed = Eigen::VectorXd::Zero(n_);
+  for (int i = 0; i < n_; ++i) {
+    unitSpeed[i] = 1;
+    model_.inverseDynamicsGradient(data, v.q, unitSpeed, v.qdd, v.forces, mu, gq[0], gqd[0], gqdd[0], gF[0]);
+    unitSpeed[i] = 0;
+    H.block(n_, n_ + i, n_, 1) = gqd[0];
+  }
+  // The differenced q-q block is symmetric up to the differences' error, the q'-q' block up to
+  // rounding: average them. The q'-q and q''-q blocks are the transposes of the q rows.
+  const Eigen::MatrixXd Hqq = H.topLeftCorner(n_, n_), Hvv = H.block(n_, n_, n_, n_);
+  H.topLeftCorner(n_, n_) = (Hqq + Hqq.transpose()) / 2;
+  H.block(n_, n_, n_, n_) = (Hvv + Hvv.transpose()) / 2;
+  H.block(n_, 0, n_, n_) = H.block(0, n_, n_, n_).transpose();
   H.block(2 * n_, 0, n_, n_) = H.block(0, 2 * n_, n_, n_).transpose();
 }
 
@@ -919,18 +938,24 @@ void SpacetimeProblem::jacobianStructure(std::vector<int>& rows, std::vector<int
 void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
   evaluate(x, true);
   values.resize(numJacobianEntries_);
-  int k = 0;
   const double D = duration(x);
-  PointJacobian J;
-  for (const Binding& b : bindings_) {
+  // Per binding in parallel, each into its own range of entries (in binding order).
+  std::vector<int> first(bindings_.size() + 1, 0);
+  for (size_t bi = 0; bi < bindings_.size(); ++bi)
+    first[bi + 1] = first[bi] + static_cast<int>(bindings_[bi].pattern.size());
+  forEachPoint(static_cast<int>(bindings_.size()), [&](int bi, ModelData& data) {
+    const Binding& b = bindings_[bi];
     const Point& p = points_[b.point];
     const PointValues& v = values_[b.point];
-    const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
+    const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
+    PointJacobian J;
     b.constraint->jacobian(state, J);
     const Chained chained = chainRule(p, v, J, D);
     const int nc = static_cast<int>(p.cols.size());
+    int k = first[bi];
     for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
-  }
+  });
+  int k = first.back();
   std::vector<PointJacobian> jacobians;
   for (const JointBinding& b : jointBindings_) {
     const std::vector<PointState> states = jointStates(b, D);

@@ -35,10 +35,13 @@ struct PhysicalSoundness {
 /// -gravity. `markers`: the markers whose height is checked (e.g. every marker a contact or
 /// non-penetration constraint names); markers that carry a contact force in some sample are
 /// added. Forces with a normal component below `minNormalForRatio` N count for the normal-force
-/// minimum but not for the cone ratio (whose quotient is meaningless there). Throws Error if
+/// minimum but not for the cone ratio, whose quotient is meaningless there: a solver meets the
+/// cone |F_t| <= mu F_n to its constraint tolerance (Ipopt's 1e-8 N), which near F_n = 0 is any
+/// ratio at all (at F_n = 1e-6 N up to mu + 0.01); from 1e-4 N on the ratio is within 1e-4 of
+/// what the solver holds. Throws Error if
 /// `step` is not positive or the motion throws.
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
-                                          double step = 1e-3, double minNormalForRatio = 1e-6);
+                                          double step = 1e-3, double minNormalForRatio = 1e-4);
 
 /// The report as a JSON object (text), for summary.json.
 std::string physicalSoundnessJson(const PhysicalSoundness& soundness);

@@ -34,6 +34,10 @@ void MarkerHeightBound::jacobian(const PointState& point, PointJacobian& J) cons
   markerHeightJacobian(point, markerIndices_, J);
 }
 
+void MarkerHeightBound::hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) const {
+  markerHeightHessian(point, markerIndices_, multipliers, H);
+}
+
 void MarkerHeightBound::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, false, false, false); }
 
 }  // namespace spacetime

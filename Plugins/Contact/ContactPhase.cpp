@@ -91,49 +91,47 @@ void ContactPhase::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd>
 }
 
 void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
-  // a = J(q) q'' + J'(q, q') q': d a / d q'' = J exactly; d a / d q and d a / d q' by central
-  // differences of a on the tree (a few dozen flops per evaluation), once per marker for all of
-  // its rows.
+  // a = J(q) q'' + q'^T P(q) q' (P = d^2 p / dq^2, TreeKinematics' markerPositionHessian):
+  // d a / d q'' = J and d a_k / d q' = 2 P_k q' exactly; d a / d q by central differences of a on
+  // the tree over the coordinates the marker hangs from (every other column is zero), once per
+  // marker for all of its rows.
   const int n = static_cast<int>(point.q.size());
   J.resize(numRows(), n);
-  Eigen::MatrixXd markerJ;
-  Eigen::VectorXd q = point.q, qd = point.qd;
+  Eigen::MatrixXd markerJ, P;
+  Eigen::VectorXd q = point.q;
   for (size_t first = 0; first < rows_.size();) {
     size_t last = first;  // rows [first, last) share a marker (initialize() keeps them together)
     while (last < rows_.size() && rows_[last].marker == rows_[first].marker) ++last;
     const int marker = rows_[first].marker;
     point.model.markerJacobian(point.data, point.q, marker, markerJ);
-    for (size_t r = first; r < last; ++r) J.qdd.row(static_cast<int>(r)) = markerJ.row(rows_[r].axis);
-    for (int i = 0; i < n; ++i) {
+    for (size_t r = first; r < last; ++r) {
+      const int row = static_cast<int>(r);
+      J.qdd.row(row) = markerJ.row(rows_[r].axis);
+      point.model.markerPositionHessian(point.data, point.q, marker, Eigen::Vector3d::Unit(rows_[r].axis), P);
+      J.qd.row(row) = 2 * (P * point.qd).transpose();
+    }
+    for (int i : point.model.markerCoordinates(marker)) {
       const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
       q[i] = point.q[i] + hq;
       const Eigen::Vector3d qPlus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
       q[i] = point.q[i] - hq;
       const Eigen::Vector3d qMinus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
       q[i] = point.q[i];
-      const double hv = 6e-6 * std::max(1.0, std::abs(qd[i]));
-      qd[i] = point.qd[i] + hv;
-      const Eigen::Vector3d vPlus = point.model.markerAcceleration(point.data, point.q, qd, point.qdd, marker);
-      qd[i] = point.qd[i] - hv;
-      const Eigen::Vector3d vMinus = point.model.markerAcceleration(point.data, point.q, qd, point.qdd, marker);
-      qd[i] = point.qd[i];
-      for (size_t r = first; r < last; ++r) {
-        const int axis = rows_[r].axis;
-        J.q(static_cast<int>(r), i) = (qPlus[axis] - qMinus[axis]) / (2 * hq);
-        J.qd(static_cast<int>(r), i) = (vPlus[axis] - vMinus[axis]) / (2 * hv);
-      }
+      for (size_t r = first; r < last; ++r)
+        J.q(static_cast<int>(r), i) = (qPlus[rows_[r].axis] - qMinus[rows_[r].axis]) / (2 * hq);
     }
     first = last;
   }
 }
 
 void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) const {
-  // L = sum_r multipliers_r a_r = sum over markers of w_m . a_m(q, q', q''), linear in q''
-  // (a = J(q) q'' + J'(q, q') q'): its q''-q'' block is zero, its q-q'' block d(J^T w)/dq by
-  // central differences of J, and its (q, q') block by second central differences of L alone
-  // (a few hundred marker evaluations, where differencing jacobian() would take thousands).
-  // Only the coordinates the markers hang from enter (for a lamp's feet: the base's three of
-  // six); every other row and column is exactly zero.
+  // L = sum_r multipliers_r a_r = sum over markers of w_m . a_m, and a marker's acceleration is
+  // a = J(q) q'' + q'^T P(q) q' with P = d^2 p / dq^2 (TreeKinematics' markerPositionHessian), so
+  // with Pw = sum_m w_m . P_m, in closed form: the q''-q'' and q'-q'' blocks are zero, the q-q''
+  // block is Pw and the q'-q' block 2 Pw; the q-q' block, d(2 Pw q')/dq, takes central
+  // differences of Pw, and the q-q block second central differences of L. Only the coordinates
+  // the markers hang from enter (for a lamp's feet: the base's three of six); every other row and
+  // column is exactly zero.
   const int n = static_cast<int>(point.q.size());
   H.setZero(4 * n, 4 * n);
   std::vector<std::pair<int, Eigen::Vector3d>> weights;  // (marker, weight per axis)
@@ -148,60 +146,63 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   }
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
-  const int nu = static_cast<int>(used.size());
-  // z = (q, q') restricted to `used`: entry i < nu is q[used[i]], else q'[used[i - nu]].
-  Eigen::VectorXd q = point.q, qd = point.qd;
-  auto entry = [&](int i) -> double& { return i < nu ? q[used[i]] : qd[used[i - nu]]; };
-  auto index = [&](int i) { return i < nu ? used[i] : n + used[i - nu]; };  // in (q, q', ...)
+  Eigen::VectorXd q = point.q;
+  Eigen::MatrixXd Pm;
+  auto weightedP = [&](Eigen::MatrixXd& P) {
+    P.setZero(n, n);
+    for (const auto& [marker, w] : weights) {
+      point.model.markerPositionHessian(point.data, q, marker, w, Pm);
+      P += Pm;
+    }
+  };
+  Eigen::MatrixXd P, Pplus, Pminus;
+  weightedP(P);
+  H.block(2 * n, 0, n, n) = P;
+  H.block(0, 2 * n, n, n) = P;
+  H.block(n, n, n, n) = 2 * P;
+  for (int i : used) {
+    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
+    q[i] = point.q[i] + h;
+    weightedP(Pplus);
+    q[i] = point.q[i] - h;
+    weightedP(Pminus);
+    q[i] = point.q[i];
+    const Eigen::VectorXd column = (Pplus - Pminus) * point.qd / h;  // d(2 Pw q')/dq_i
+    H.block(n, i, n, 1) = column;
+    H.block(i, n, 1, n) = column.transpose();
+  }
   auto L = [&] {
     double sum = 0;
-    for (const auto& [marker, w] : weights) sum += w.dot(point.model.markerAcceleration(point.data, q, qd, point.qdd, marker));
+    for (const auto& [marker, w] : weights)
+      sum += w.dot(point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker));
     return sum;
   };
-  std::vector<double> z(2 * nu), step(2 * nu);
-  for (int i = 0; i < 2 * nu; ++i) {
-    z[i] = entry(i);
-    step[i] = 1e-4 * std::max(1.0, std::abs(z[i]));
-  }
+  const int nu = static_cast<int>(used.size());
+  std::vector<double> step(nu);
+  for (int a = 0; a < nu; ++a) step[a] = 1e-4 * std::max(1.0, std::abs(point.q[used[a]]));
   const double L0 = L();
-  for (int i = 0; i < 2 * nu; ++i) {
-    entry(i) = z[i] + step[i];
+  for (int a = 0; a < nu; ++a) {
+    const int i = used[a];
+    q[i] = point.q[i] + step[a];
     const double plus = L();
-    entry(i) = z[i] - step[i];
+    q[i] = point.q[i] - step[a];
     const double minus = L();
-    entry(i) = z[i];
-    H(index(i), index(i)) = (plus - 2 * L0 + minus) / (step[i] * step[i]);
-    for (int j = 0; j < i; ++j) {
+    q[i] = point.q[i];
+    H(i, i) = (plus - 2 * L0 + minus) / (step[a] * step[a]);
+    for (int b = 0; b < a; ++b) {
+      const int j = used[b];
       double corners[4];
       int c = 0;
       for (double si : {1.0, -1.0})
         for (double sj : {1.0, -1.0}) {
-          entry(i) = z[i] + si * step[i];
-          entry(j) = z[j] + sj * step[j];
+          q[i] = point.q[i] + si * step[a];
+          q[j] = point.q[j] + sj * step[b];
           corners[c++] = L();
         }
-      entry(i) = z[i];
-      entry(j) = z[j];
-      H(index(i), index(j)) = H(index(j), index(i)) =
-          (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * step[i] * step[j]);
-    }
-  }
-  // d(J^T w)/dq: the q-q'' block and its transpose.
-  Eigen::MatrixXd Jp, Jm;
-  q = point.q;
-  for (int i : used) {
-    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
-    Eigen::VectorXd column = Eigen::VectorXd::Zero(n);
-    for (const auto& [marker, w] : weights) {
-      q[i] = point.q[i] + h;
-      point.model.markerJacobian(point.data, q, marker, Jp);
-      q[i] = point.q[i] - h;
-      point.model.markerJacobian(point.data, q, marker, Jm);
       q[i] = point.q[i];
-      column += (Jp - Jm).transpose() * w / (2 * h);
+      q[j] = point.q[j];
+      H(i, j) = H(j, i) = (corners[0] - corners[1] - corners[2] + corners[3]) / (4 * step[a] * step[b]);
     }
-    H.block(2 * n, i, n, 1) = column;
-    H.block(i, 2 * n, 1, n) = column.transpose();
   }
 }
 

@@ -41,4 +41,19 @@ inline void markerHeightJacobian(const PointState& point, const std::vector<int>
   }
 }
 
+/// Their Hessian weighted by the multipliers (one per marker), in the point's stacked inputs
+/// (q, q', q'', tau): only the q-q block, sum_m multipliers_m d^2 y_m / dq^2, in closed form.
+inline void markerHeightHessian(const PointState& point, const std::vector<int>& markers,
+                                const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) {
+  const int n = static_cast<int>(point.q.size());
+  H.setZero(4 * n, 4 * n);
+  Eigen::MatrixXd markerH;
+  for (size_t m = 0; m < markers.size(); ++m) {
+    const double lambda = multipliers[static_cast<int>(m)];
+    if (lambda == 0) continue;
+    point.model.markerPositionHessian(point.data, point.q, markers[m], Eigen::Vector3d(0, lambda, 0), markerH);
+    H.topLeftCorner(n, n) += markerH;
+  }
+}
+
 }  // namespace spacetime

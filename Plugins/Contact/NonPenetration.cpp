@@ -43,6 +43,10 @@ void NonPenetration::jacobian(const PointState& point, PointJacobian& J) const {
   markerHeightJacobian(point, markerIndices_, J);
 }
 
+void NonPenetration::hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) const {
+  markerHeightHessian(point, markerIndices_, multipliers, H);
+}
+
 void NonPenetration::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n, true, false, false, false); }
 
 }  // namespace spacetime

@@ -21,15 +21,17 @@ using Ipopt::Number;
 /// Adapts a NonlinearProgram to Ipopt's TNLP, and records the iteration history.
 class ProgramAdapter : public Ipopt::TNLP {
  public:
-  ProgramAdapter(NonlinearProgram& program, bool useHessian)
-      : program_(program), useHessian_(useHessian), start_(Clock::now()) {
+  /// `singularHessianVariable`: append one free variable that enters nothing (IpoptSolver's
+  /// inertia_correction from_last).
+  ProgramAdapter(NonlinearProgram& program, bool useHessian, bool singularHessianVariable)
+      : program_(program), useHessian_(useHessian), extra_(singularHessianVariable ? 1 : 0), start_(Clock::now()) {
     program_.jacobianStructure(jacRows_, jacCols_);
     if (useHessian_) program_.hessianStructure(hesRows_, hesCols_);
     x_.resize(program_.numVariables());
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
-    n = program_.numVariables();
+    n = program_.numVariables() + extra_;
     m = program_.numConstraints();
     nnz_jac_g = static_cast<Index>(jacRows_.size());
     nnz_h_lag = static_cast<Index>(hesRows_.size());
@@ -39,7 +41,11 @@ class ProgramAdapter : public Ipopt::TNLP {
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
     Eigen::VectorXd l, u;
     program_.variableBounds(l, u);
-    copyBounds(l, u, n, x_l, x_u);
+    copyBounds(l, u, n - extra_, x_l, x_u);
+    if (extra_) {
+      x_l[n - 1] = -1e20;
+      x_u[n - 1] = 1e20;
+    }
     program_.constraintBounds(l, u);
     copyBounds(l, u, m, g_l, g_u);
     return true;
@@ -49,7 +55,8 @@ class ProgramAdapter : public Ipopt::TNLP {
     if (init_z || init_lambda) return false;
     if (init_x) {
       const Eigen::VectorXd guess = program_.initialGuess();
-      std::memcpy(x, guess.data(), sizeof(Number) * n);
+      std::memcpy(x, guess.data(), sizeof(Number) * (n - extra_));
+      if (extra_) x[n - 1] = 0;
     }
     return true;
   }
@@ -60,7 +67,8 @@ class ProgramAdapter : public Ipopt::TNLP {
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
     Eigen::VectorXd g;
     program_.objectiveGradient(view(x, n), g);
-    std::memcpy(grad_f, g.data(), sizeof(Number) * n);
+    std::memcpy(grad_f, g.data(), sizeof(Number) * (n - extra_));
+    if (extra_) grad_f[n - 1] = 0;
     return g.allFinite();
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
@@ -115,7 +123,7 @@ class ProgramAdapter : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    x_ = view(x, n);
     objective = obj_value;
   }
 
@@ -125,7 +133,10 @@ class ProgramAdapter : public Ipopt::TNLP {
 
  private:
   using Clock = std::chrono::steady_clock;
-  static Eigen::VectorXd view(const Number* x, Index n) { return Eigen::Map<const Eigen::VectorXd>(x, n); }
+  /// The program's variables: x without the extra variable.
+  Eigen::Map<const Eigen::VectorXd> view(const Number* x, Index n) const {
+    return Eigen::Map<const Eigen::VectorXd>(x, n - extra_);
+  }
   static void copyBounds(const Eigen::VectorXd& l, const Eigen::VectorXd& u, Index count, Number* lo, Number* hi) {
     // Ipopt reads +-1e19 as "no bound"; infinity is not portable across versions.
     for (Index i = 0; i < count; ++i) {
@@ -135,6 +146,7 @@ class ProgramAdapter : public Ipopt::TNLP {
   }
   NonlinearProgram& program_;
   bool useHessian_;
+  int extra_;  // 1 with the singular-Hessian variable (always the last one), else 0
   std::vector<int> jacRows_, jacCols_, hesRows_, hesCols_;
   Eigen::VectorXd x_;
   Clock::time_point start_;
@@ -191,6 +203,9 @@ void IpoptSolver::validate() const {
   if (linear_solver.get() != "mumps")
     throw linear_solver.error("'" + linear_solver.get() +
                               "' is not available in this Ipopt build (Debian's has MUMPS only); expected mumps");
+  if (inertia_correction.get() != "from_last" && inertia_correction.get() != "unregularized")
+    throw inertia_correction.error("expected from_last or unregularized" +
+                                   didYouMean(inertia_correction.get(), {"from_last", "unregularized"}));
   if (print_level < 0 || print_level > 12) throw print_level.error("expected 0 to 12");
   if (derivative_test.get() != "none" && derivative_test.get() != "first-order")
     throw derivative_test.error("expected none or first-order" + didYouMean(derivative_test.get(), {"none", "first-order"}));
@@ -241,7 +256,12 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
     throw error("Ipopt failed to initialize");
   }
 
-  Ipopt::SmartPtr<ProgramAdapter> adapter = new ProgramAdapter(program, useHessian);
+  // The extra variable only where it does something: with a Hessian of the problem's (Ipopt's
+  // limited-memory one is never singular), and not under the derivative checker, which should see
+  // the program's variables only.
+  const bool singularHessianVariable =
+      inertia_correction.get() == "from_last" && useHessian && derivative_test.get() == "none";
+  Ipopt::SmartPtr<ProgramAdapter> adapter = new ProgramAdapter(program, useHessian, singularHessianVariable);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
   SolverResult result;

@@ -13,6 +13,22 @@ namespace spacetime {
 /// (stack.md), so that is an InputError here. Any other Ipopt option goes in `options`, checked
 /// against Ipopt's own registry (name, type, bounds, listed values).
 ///
+/// Inertia correction (Waechter and Biegler 2006, section 3.1, Algorithm IC): when the KKT
+/// matrix has the wrong inertia, Ipopt adds delta_w I to the Hessian and factorizes again. By
+/// default it starts every iteration with delta_w = 0, so each iteration that needs a
+/// regularization pays for at least two factorizations; on a spacetime problem that is most of
+/// the iterations before the end game (luxo_jump: 105 factorizations for 51 iterations). Only
+/// for a Hessian it has found structurally singular does Ipopt start from the last delta_w times
+/// perturb_dec_fact (1/3) instead. `inertia_correction` from_last (the default) asks for that
+/// mode the one way Ipopt 3.11 offers: the program Ipopt sees has one extra free variable that
+/// enters neither objective nor constraints, so its Hessian row is structurally zero; Ipopt finds
+/// the KKT matrix singular in its first three iterations (a few extra factorizations, once) and
+/// from then on regularizes from the start. The extra variable keeps the value 0, its step is
+/// always 0, and it is dropped from the solution. Not with the limited-memory Hessian (never
+/// singular) nor under Ipopt's derivative checker (which sees the program's variables). Measured (Tests/Benchmarks/RESULTS.md):
+/// luxo_jump 72 factorizations instead of 105 at the same 51 iterations and optimum; the other
+/// Luxo setups and the double pendulum reach the same optima in 0 to 8 more iterations.
+///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
 /// info, from Ipopt's intermediate callback; print_level > 0 brings Ipopt's own output back.
@@ -31,6 +47,12 @@ class IpoptSolver : public Solver {
       "exact (the problem's Hessian of the Lagrangian, with inverse dynamics' curvature), gauss-newton "
       "(without it) or limited-memory (Ipopt's L-BFGS)."};
   Property<std::string> linear_solver{this, "linear_solver", "mumps", "Ipopt's linear_solver: mumps."};
+  Property<std::string> inertia_correction{
+      this, "inertia_correction", "from_last",
+      "How each iteration's first factorization is regularized: from_last (the last iteration's Hessian "
+      "regularization times perturb_dec_fact, Ipopt's mode for a structurally degenerate Hessian) or "
+      "unregularized (Ipopt's default: first without, then again with regularization when the "
+      "inertia is wrong). See the class notes."};
   Property<int> print_level{this, "print_level", 0,
                             "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
   Property<std::string> derivative_test{this, "derivative_test", "none",

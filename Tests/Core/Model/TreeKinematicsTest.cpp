@@ -76,6 +76,52 @@ TEST(TreeKinematics, VelocityAccelerationAndJacobianAreDerivativesOfThePosition)
   std::cout << "[ TreeKinematics ] " << modelsChecked << " models, " << statesChecked << " states\n";
 }
 
+TEST(TreeKinematics, ThePositionHessianIsTheDerivativeOfTheJacobianAndGivesTheVelocityProductAcceleration) {
+  // For every shipped model and marker at random states and weights w: the closed-form
+  // d^2(w . p)/dq^2 equals central differences of w^T J, and w . a = w^T J q'' + q'^T H q'.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int markersChecked = 0;
+  for (const std::string& file : shippedModelsWithMarkers()) {
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q(n), qd(n), qdd(n);
+      for (int i = 0; i < n; ++i) {
+        q[i] = 2 * unit(rng);
+        qd[i] = 3 * unit(rng);
+        qdd[i] = 5 * unit(rng);
+      }
+      const Eigen::Vector3d w(unit(rng), unit(rng), unit(rng));
+      for (int m = 0; m < static_cast<int>(model->markers().size()); ++m) {
+        const std::string where = file + " marker " + model->markers()[m].name;
+        Eigen::MatrixXd H, J, Jp, Jm;
+        model->markerPositionHessian(*data, q, m, w, H);
+        ASSERT_EQ(H.rows(), n);
+        ASSERT_EQ(H.cols(), n);
+        EXPECT_LT((H - H.transpose()).norm(), 1e-12) << where;
+        const double h = 1e-6;
+        for (int k = 0; k < n; ++k) {
+          Eigen::VectorXd qp = q, qm = q;
+          qp[k] += h;
+          qm[k] -= h;
+          model->markerJacobian(*data, qp, m, Jp);
+          model->markerJacobian(*data, qm, m, Jm);
+          const Eigen::VectorXd column = (Jp - Jm).transpose() * w / (2 * h);
+          EXPECT_LT((H.col(k) - column).norm(), 1e-7 * (1 + column.norm())) << where << " coordinate " << k;
+        }
+        model->markerJacobian(*data, q, m, J);
+        const double wa = w.dot(model->markerAcceleration(*data, q, qd, qdd, m));
+        const double split = (w.transpose() * J * qdd)(0) + qd.dot(H * qd);
+        EXPECT_NEAR(wa, split, 1e-10 * (1 + std::abs(wa))) << where;
+        ++markersChecked;
+      }
+    }
+  }
+  EXPECT_GE(markersChecked, 50);
+}
+
 TEST(TreeKinematics, AccelerationOfAPointOnASpinningWheelIsCentripetal) {
   // The double pendulum's tip with the elbow locked straight (q2 = 0) at constant shoulder speed
   // w moves on a circle of radius L1 + L2: its acceleration is -w^2 (p - shoulder) exactly.

@@ -179,7 +179,7 @@ TEST(ContactPhase, JacobianAndHessianAreTheDerivativesOfItsRows) {
     };
     H18.col(i) = (gradientAt(xp) - gradientAt(xm)) / (2 * h);
   }
-  EXPECT_LT((H.topLeftCorner(18, 18) - H18).cwiseAbs().maxCoeff(), 1e-4 * (1 + H18.cwiseAbs().maxCoeff()));
+  EXPECT_LT((H.topLeftCorner(18, 18) - H18).cwiseAbs().maxCoeff(), 2e-5 * (1 + H18.cwiseAbs().maxCoeff()));
   EXPECT_LT(H.block(12, 12, 6, 6).cwiseAbs().maxCoeff(), 1e-12);  // linear in qdd
   EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -342,6 +342,33 @@ TEST(NonPenetration, AppliesOutsideItsExceptedIntervalsOnly) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'heel'"), std::string::npos) << e.what();
   }
+}
+
+TEST(NonPenetration, ItsHessianIsTheDerivativeOfItsJacobian) {
+  auto model = Model::load(modelPath("luxo.osim"));
+  NonPenetration above;
+  above.markers = std::vector<std::string>{"heel", "head"};
+  above.initialize(ProblemInfo{*model, 0, 1.2, false});
+  auto data = model->createData();
+  Eigen::VectorXd q(6), zero = Eigen::VectorXd::Zero(6);
+  q << 0.1, 0.2, 0.05, 1.0, 1.6, -2.6;
+  const Eigen::Vector2d w(0.7, -1.3);  // multipliers
+  Eigen::MatrixXd H;
+  above.hessian(PointState{0.5, q, zero, zero, zero, *model, *data}, w, H);
+  ASSERT_EQ(H.rows(), 24);
+  const double h = 1e-6;
+  for (int i = 0; i < 6; ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp[i] += h;
+    qm[i] -= h;
+    PointJacobian Jp, Jm;
+    above.jacobian(PointState{0.5, qp, zero, zero, zero, *model, *data}, Jp);
+    above.jacobian(PointState{0.5, qm, zero, zero, zero, *model, *data}, Jm);
+    const Eigen::VectorXd column = (Jp.q - Jm.q).transpose() * w / (2 * h);
+    EXPECT_LT((H.block(0, i, 6, 1) - column).norm(), 1e-8 * (1 + column.norm())) << "coordinate " << i;
+  }
+  EXPECT_EQ(H.bottomRows(18).cwiseAbs().maxCoeff(), 0);  // heights depend on q only
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(NonPenetration, ItsClearanceIsTheLowerBoundOfEveryRowAndNeverNegative) {

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,35 @@ class SmallProgram : public NonlinearProgram {
     cols = {0, 1};
   }
   void jacobianValues(const Eigen::VectorXd&, Eigen::VectorXd& v) override { v = Eigen::VectorXd::Ones(2); }
+};
+
+/// min (x0^2 - 1)^2 + x1^2 subject to x1 = x0 / 2, from x0 = 0.1, where the Hessian has negative
+/// curvature along the constraint: minimizers x0 = +-sqrt(7/8), x1 = x0 / 2.
+class DoubleWellProgram : public SmallProgram {
+ public:
+  void constraintBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override {
+    l = Eigen::VectorXd::Zero(1);
+    u = Eigen::VectorXd::Zero(1);
+  }
+  Eigen::VectorXd initialGuess() const override { return Eigen::Vector2d(0.1, 0.05); }
+  double objective(const Eigen::VectorXd& x) override { return std::pow(x[0] * x[0] - 1, 2) + x[1] * x[1]; }
+  void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+    g.resize(2);
+    g << 4 * x[0] * (x[0] * x[0] - 1), 2 * x[1];
+  }
+  void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& c) override {
+    c.resize(1);
+    c[0] = x[1] - x[0] / 2;
+  }
+  void jacobianValues(const Eigen::VectorXd&, Eigen::VectorXd& v) override { v = Eigen::Vector2d(-0.5, 1); }
+  bool hasHessian() const override { return true; }
+  void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override {
+    rows = {0, 1};
+    cols = {0, 1};
+  }
+  void hessianValues(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd&, Eigen::VectorXd& v) override {
+    v = Eigen::Vector2d(sigma * (12 * x[0] * x[0] - 4), 2 * sigma);
+  }
 };
 
 std::string readAll(const std::filesystem::path& file) {
@@ -93,6 +123,36 @@ TEST(IpoptSolver, FilePrintLevelZeroWritesNothingAndOutOfRangeIsAnInputError) {
   solver.file_print_level = 12;
   solver.output_file.set(folder.string());
   EXPECT_THROW(solver.validate(), InputError);  // a folder
+  std::filesystem::remove_all(folder);
+}
+
+TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimizer) {
+  // from_last shows Ipopt one more variable (its structurally zero Hessian row is what turns on
+  // Ipopt's start-from-the-last-regularization mode) and hands back the program's own; both
+  // modes regularize their way out of the negative curvature to the same minimizer.
+  const auto folder = freshFolder();
+  for (const std::string mode : {"unregularized", "from_last"}) {
+    SCOPED_TRACE(mode);
+    IpoptSolver solver;
+    solver.setName("ipopt");
+    solver.hessian_approximation = std::string("exact");
+    solver.inertia_correction = mode;
+    solver.output_file.set((folder / (mode + ".txt")).string());
+    DoubleWellProgram program;
+    const SolverResult r = solver.solve(program);
+    ASSERT_TRUE(r.success) << r.status;
+    ASSERT_EQ(r.x.size(), 2);
+    EXPECT_NEAR(r.x[0], std::sqrt(7.0 / 8), 1e-8);
+    EXPECT_NEAR(r.x[1], std::sqrt(7.0 / 8) / 2, 1e-8);
+    const std::string text = readAll(folder / (mode + ".txt"));
+    const std::string variables = mode == "from_last" ? "3" : "2";
+    EXPECT_NE(text.find("Total number of variables............................:        " + variables),
+              std::string::npos)
+        << text;
+  }
+  IpoptSolver solver;
+  solver.inertia_correction = std::string("from_first");
+  EXPECT_THROW(solver.validate(), InputError);
   std::filesystem::remove_all(folder);
 }
 
