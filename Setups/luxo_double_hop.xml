@@ -6,8 +6,8 @@
      jump (100 intervals over 2 s).
      Verification as in luxo_jump, with four more restarts (every 0.01 s) after each touchdown
      (0.8 and 1.6 s), where the replay otherwise reaches 0.2 rad (first) and 0.13 rad (second)
-     within 0.05 s, and after each takeoff (0.4 and 1.2 s), where it reached 0.048 rad within
-     0.02 s (0.035 rad at most with them). -->
+     within 0.05 s, and after each takeoff (0.4 and 1.2 s), where it once reached 0.048 rad
+     within 0.02 s (0.034 rad at most with them). -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -92,10 +92,10 @@
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
                      2009), as in luxo_jump, but not its other two options: the double hop's
-                     optimum moves with small changes of the path (33.8 in 279 iterations here;
-                     31.8 in 315 before the closed-form marker second derivatives and the
-                     inertia correction from the last regularization; without the option 153.3
-                     in 500, the replay failing; with luxo_jump's three 32.7 in 361). -->
+                     optimum moves with small changes of the path (31.8 in 336 iterations here,
+                     33.8 in 279 with a Hessian that differed from this one by rounding; without
+                     the option 153.3 in 500, the replay failing; with luxo_jump's three 32.7 in
+                     361). -->
                 <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>

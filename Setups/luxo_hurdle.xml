@@ -78,7 +78,8 @@
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
                      smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once).
                      Unlike the other Luxo setups, no adaptive barrier update, MUMPS scaling off
-                     or max_soc 0: here 181 iterations with them against 131 without. -->
+                     or max_soc 0: here 181 iterations with them against 131 without (measured
+                     2026-12-16; 140 without since the Hessian changed by rounding). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
             </options>
         </IpoptSolver>

@@ -60,6 +60,7 @@ struct Model::Impl {
   SimTK::State defaultState;  ///< realized to Model, coordinates at their default values
   RigidBodyTree tree;  ///< the same model for inverseDynamics and massMatrix (TreeDynamics.h)
   std::vector<std::vector<int>> markerCoordinates;  ///< per marker: its ancestors' coordinates
+  std::vector<bool> baseTranslation;                ///< per coordinate: see isBaseTranslation
 };
 
 namespace {
@@ -290,6 +291,13 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
     std::sort(coordinates.begin(), coordinates.end());
     m.markerCoordinates.push_back(std::move(coordinates));
   }
+  m.baseTranslation.assign(m.coordinates.size(), false);
+  for (size_t k = 0; k < m.tree.nodes.size(); ++k) {
+    bool translations = true;  // the node and every node between it and ground translate
+    for (int i = static_cast<int>(k); i >= 0; i = m.tree.nodes[i].parent)
+      translations = translations && m.tree.nodes[i].axis >= 3;
+    m.baseTranslation[m.tree.nodes[k].coordinate] = translations;
+  }
   return std::unique_ptr<Model>(new Model(std::move(impl)));
 }
 
@@ -431,6 +439,12 @@ const std::vector<int>& Model::markerCoordinates(int marker) const {
   if (marker < 0 || marker >= static_cast<int>(impl_->markerCoordinates.size()))
     throw Error("Model::markerCoordinates: marker " + std::to_string(marker) + " does not exist");
   return impl_->markerCoordinates[marker];
+}
+
+bool Model::isBaseTranslation(int coordinate) const {
+  if (coordinate < 0 || coordinate >= static_cast<int>(impl_->baseTranslation.size()))
+    throw Error("Model::isBaseTranslation: coordinate " + std::to_string(coordinate) + " does not exist");
+  return impl_->baseTranslation[coordinate];
 }
 
 void Model::massMatrix(ModelData& data, const Eigen::VectorXd& q, Eigen::MatrixXd& M) const {

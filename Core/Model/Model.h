@@ -175,6 +175,11 @@ class Model {
   /// ascending. Every derivative of its position, velocity or acceleration with respect to any
   /// other coordinate (or its speed or acceleration) is exactly zero.
   const std::vector<int>& markerCoordinates(int marker) const;
+  /// Whether a coordinate is a translation with only translations between it and ground (a
+  /// floating base's x and y): its value moves everything after it rigidly, turning nothing, in a
+  /// uniform gravity field, so inverse dynamics, marker velocities, accelerations and Jacobians
+  /// do not depend on it (marker positions do, linearly). Throws Error for a bad index.
+  bool isBaseTranslation(int coordinate) const;
   /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
   void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                       Eigen::MatrixXd& J) const;

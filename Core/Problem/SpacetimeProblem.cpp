@@ -591,7 +591,8 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
                                          Eigen::MatrixXd& C) const {
   // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree). One
   // central difference of that gradient per entry of q gives the q rows: the q-q, q-q', q-q''
-  // blocks and the q-F cross terms. The rest follows from the structure of tau = M(q) q'' +
+  // blocks and the q-F cross terms (none for a floating base's translations, on which tau does
+  // not depend: Model::isBaseTranslation). The rest follows from the structure of tau = M(q) q'' +
   // c(q, q') + g(q) - J(q)^T F, with c homogeneous quadratic in q' (the velocity products of
   // recursive Newton-Euler): phi = q'^T K(q) q' + (terms without q'), so d phi / d q' = 2 K q'
   // at any q'', F, and the q'-q' block, 2 K, has the gradient's q' part at q' = e_i as its
@@ -606,6 +607,7 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
   Eigen::VectorXd gq[2], gqd[2], gqdd[2];
   std::vector<Eigen::Vector3d> gF[2];
   for (int i = 0; i < n_; ++i) {
+    if (model_.isBaseTranslation(i)) continue;  // tau does not depend on it: its rows are zero
     const double z = wq[i];
     const double h = 1e-5 * std::max(1.0, std::abs(z));
     for (int side = 0; side < 2; ++side) {

@@ -111,6 +111,7 @@ void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
       J.qd.row(row) = 2 * (P * point.qd).transpose();
     }
     for (int i : point.model.markerCoordinates(marker)) {
+      if (point.model.isBaseTranslation(i)) continue;  // the acceleration does not depend on it
       const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
       q[i] = point.q[i] + hq;
       const Eigen::Vector3d qPlus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
@@ -131,7 +132,7 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   // block is Pw and the q'-q' block 2 Pw; the q-q' block, d(2 Pw q')/dq, takes central
   // differences of Pw, and the q-q block second central differences of L. Only the coordinates
   // the markers hang from enter (for a lamp's feet: the base's three of six); every other row and
-  // column is exactly zero.
+  // column is exactly zero, and so are a floating base's translations' (Model::isBaseTranslation).
   const int n = static_cast<int>(point.q.size());
   H.setZero(4 * n, 4 * n);
   std::vector<std::pair<int, Eigen::Vector3d>> weights;  // (marker, weight per axis)
@@ -146,6 +147,9 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   }
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
+  // A floating base's translations enter a position linearly and an acceleration not at all.
+  used.erase(std::remove_if(used.begin(), used.end(), [&](int i) { return point.model.isBaseTranslation(i); }),
+             used.end());
   Eigen::VectorXd q = point.q;
   Eigen::MatrixXd Pm;
   auto weightedP = [&](Eigen::MatrixXd& P) {

@@ -47,23 +47,64 @@ void ContactTouchdown::jacobian(const PointState& point, PointJacobian& J) const
     point.model.markerJacobian(point.data, point.q, row.marker, markerJ);
     J.q.row(r) = markerJ.row(row.axis);
   }
-  // Velocity v = J(q) q': d v / d q' = J; d v / d q by central differences of v (cheap on the tree).
-  Eigen::VectorXd q = point.q;
+  // Velocity v = J(q) q': d v / d q' = J and d v_k / d q = (P_k q')^T exactly (P_k = d^2 p_k / dq^2,
+  // Model::markerPositionHessian).
+  Eigen::MatrixXd P;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const ContactRow& row = rows_[r];
     const int out = np + static_cast<int>(r);
     point.model.markerJacobian(point.data, point.q, row.marker, markerJ);
     J.qd.row(out) = markerJ.row(row.axis);
-    for (int i = 0; i < n; ++i) {
-      const double h = 6e-6 * std::max(1.0, std::abs(q[i]));
-      q[i] = point.q[i] + h;
-      const double plus = point.model.markerVelocity(point.data, q, point.qd, row.marker)[row.axis];
-      q[i] = point.q[i] - h;
-      const double minus = point.model.markerVelocity(point.data, q, point.qd, row.marker)[row.axis];
-      q[i] = point.q[i];
-      J.q(out, i) = (plus - minus) / (2 * h);
-    }
+    point.model.markerPositionHessian(point.data, point.q, row.marker, Eigen::Vector3d::Unit(row.axis), P);
+    J.q.row(out) = (P * point.qd).transpose();
   }
+}
+
+void ContactTouchdown::hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) const {
+  // L = sum over markers of wp . p(q) + wv . J(q) q': with Pw = sum_m w_m . d^2 p_m / dq^2, the
+  // q-q block is Pwp + d(Pwv q')/dq (central differences of Pwv, in the coordinates that turn the
+  // markers), the q-q' block Pwv, the q'-q' block zero.
+  const int n = static_cast<int>(point.q.size());
+  const int np = static_cast<int>(positionRows_.size());
+  H.setZero(4 * n, 4 * n);
+  std::vector<std::pair<int, Eigen::Vector3d>> wp, wv;  // (marker, weight per axis)
+  auto add = [](std::vector<std::pair<int, Eigen::Vector3d>>& w, const ContactRow& row, double lambda) {
+    for (auto& [marker, weight] : w)
+      if (marker == row.marker) {
+        weight[row.axis] += lambda;
+        return;
+      }
+    w.emplace_back(row.marker, Eigen::Vector3d::Unit(row.axis) * lambda);
+  };
+  for (int r = 0; r < np; ++r) add(wp, rows_[positionRows_[r]], multipliers[r]);
+  for (size_t r = 0; r < rows_.size(); ++r) add(wv, rows_[r], multipliers[np + static_cast<int>(r)]);
+  Eigen::VectorXd q = point.q;
+  Eigen::MatrixXd Pm;
+  auto weighted = [&](const std::vector<std::pair<int, Eigen::Vector3d>>& w, Eigen::MatrixXd& P) {
+    P.setZero(n, n);
+    for (const auto& [marker, weight] : w) {
+      point.model.markerPositionHessian(point.data, q, marker, weight, Pm);
+      P += Pm;
+    }
+  };
+  Eigen::MatrixXd Pp, Pv, plus, minus;
+  weighted(wp, Pp);
+  weighted(wv, Pv);
+  H.topLeftCorner(n, n) = Pp;
+  H.block(0, n, n, n) = Pv;
+  H.block(n, 0, n, n) = Pv.transpose();
+  for (int i = 0; i < n; ++i) {
+    if (point.model.isBaseTranslation(i)) continue;  // turns nothing: Pv does not depend on it
+    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
+    q[i] = point.q[i] + h;
+    weighted(wv, plus);
+    q[i] = point.q[i] - h;
+    weighted(wv, minus);
+    q[i] = point.q[i];
+    H.block(0, i, n, 1) += (plus - minus) * point.qd / (2 * h);
+  }
+  const Eigen::MatrixXd Hqq = H.topLeftCorner(n, n);
+  H.topLeftCorner(n, n) = (Hqq + Hqq.transpose()) / 2;
 }
 
 void ContactTouchdown::sparsity(int n, PointSparsity& s) const {

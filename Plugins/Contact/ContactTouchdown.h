@@ -34,6 +34,8 @@ class ContactTouchdown : public Constraint {
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
   void jacobian(const PointState& point, PointJacobian& jacobian) const override;
+  /// In closed form (Model::markerPositionHessian), differences only of that in q.
+  void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const override;
   void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
   std::string rowName(int row) const override;
 

@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include "Core/Common/Error.h"
 #include "Core/Model/Model.h"
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
@@ -196,6 +197,49 @@ TEST(TreeDynamics, TheGradientOfMuTransposeTauEqualsCentralDifferencesForEveryMo
     std::printf("  %-60s n = %d: worst relative difference %.1e\n", std::filesystem::path(file).filename().c_str(),
                 n, worst);
   }
+}
+
+TEST(TreeDynamics, AFloatingBasesTranslationsMoveNothingButPositions) {
+  // isBaseTranslation marks exactly the translations with only translations below them (the
+  // lamp's base x and y, a free body's three); shifting one of them changes no inverse dynamics
+  // (with marker forces), no marker acceleration or Jacobian, and moves every marker rigidly.
+  std::mt19937 rng(5);
+  int flagged = 0;
+  for (const std::string& file : modelFiles()) {
+    SCOPED_TRACE(file);
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    const int numMarkers = static_cast<int>(model->markers().size());
+    const Eigen::VectorXd q = randomVector(rng, n, M_PI), qd = randomVector(rng, n, 3), qdd = randomVector(rng, n, 10);
+    const std::vector<MarkerForce> forces = randomMarkerForces(rng, numMarkers);
+    Eigen::VectorXd tau, shiftedTau;
+    model->inverseDynamics(*data, q, qd, qdd, forces, tau);
+    for (int i = 0; i < n; ++i) {
+      if (!model->isBaseTranslation(i)) continue;
+      ++flagged;
+      Eigen::VectorXd shifted = q;
+      shifted[i] += 0.7;
+      model->inverseDynamics(*data, shifted, qd, qdd, forces, shiftedTau);
+      EXPECT_LT((shiftedTau - tau).norm(), 1e-9 * (1 + tau.norm())) << "coordinate " << i;
+      for (int m = 0; m < numMarkers; ++m) {
+        Eigen::MatrixXd J, shiftedJ;
+        model->markerJacobian(*data, q, m, J);
+        model->markerJacobian(*data, shifted, m, shiftedJ);
+        EXPECT_LT((shiftedJ - J).norm(), 1e-12) << "coordinate " << i << " marker " << m;
+        const Eigen::Vector3d a = model->markerAcceleration(*data, q, qd, qdd, m);
+        EXPECT_LT((model->markerAcceleration(*data, shifted, qd, qdd, m) - a).norm(), 1e-9 * (1 + a.norm()));
+        const Eigen::Vector3d moved = model->markerPosition(*data, shifted, m) - model->markerPosition(*data, q, m);
+        EXPECT_LT((moved - 0.7 * J.col(i)).norm(), 1e-12) << "coordinate " << i << " marker " << m;
+      }
+    }
+  }
+  EXPECT_GE(flagged, 5);  // the lamp's 2, the free bodies' 3 each
+  const auto lamp = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/luxo.osim");
+  for (int i = 0; i < lamp->numCoordinates(); ++i)
+    EXPECT_EQ(lamp->isBaseTranslation(i), lamp->coordinates()[i].name == "base_tx" || lamp->coordinates()[i].name == "base_ty")
+        << lamp->coordinates()[i].name;
+  EXPECT_THROW(lamp->isBaseTranslation(6), Error);
 }
 
 TEST(TreeDynamics, TheJacobianOfTauHasTheGradientsOfItsEntriesAsRows) {

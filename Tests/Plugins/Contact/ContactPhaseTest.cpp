@@ -184,6 +184,58 @@ TEST(ContactPhase, JacobianAndHessianAreTheDerivativesOfItsRows) {
   EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(ContactPhase, TheTouchdownRowsJacobianAndHessianAreTheirDerivatives) {
+  // The touchdown rows (positions and velocities of heel and toe) at a generic state: the
+  // Jacobian against central differences of the rows, the Hessian of w . rows against central
+  // differences of the Jacobian's w^T J.
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stance(c, 0.2, 1, -0.1);
+  c.initialize(ProblemInfo{*model, 0, 1, false});
+  const Constraint& touchdown = *c.companions().at(0);
+  ASSERT_EQ(touchdown.numRows(), 6);
+  auto data = model->createData();
+  Eigen::VectorXd x(12), zero = Eigen::VectorXd::Zero(6);  // (q, qd)
+  x << 0.1, 0.2, 0.05, 1.0, 1.6, -2.6, 0.3, -0.2, 0.4, 1.0, -2.0, 0.5;
+  auto stateAt = [&](const Eigen::VectorXd& at, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+    q = at.head(6);
+    qd = at.tail(6);
+    return PointState{0.2, q, qd, zero, zero, *model, *data};
+  };
+  Eigen::VectorXd w(6);
+  w << 0.7, -1.3, 2.1, 0.4, -0.9, 1.6;  // multipliers
+  auto gradientAt = [&](const Eigen::VectorXd& at, Eigen::MatrixXd* jacobian) {
+    Eigen::VectorXd q, qd;
+    PointJacobian J;
+    touchdown.jacobian(stateAt(at, q, qd), J);
+    Eigen::MatrixXd all(6, 12);
+    all << J.q, J.qd;
+    if (jacobian) *jacobian = all;
+    return Eigen::VectorXd(all.transpose() * w);
+  };
+  Eigen::MatrixXd analytic;
+  gradientAt(x, &analytic);
+  Eigen::VectorXd q, qd;
+  Eigen::MatrixXd H;
+  touchdown.hessian(stateAt(x, q, qd), w, H);
+  ASSERT_EQ(H.rows(), 24);
+  const double h = 1e-6;
+  Eigen::MatrixXd H12(12, 12);
+  for (int i = 0; i < 12; ++i) {
+    Eigen::VectorXd xp = x, xm = x, vp(6), vm(6), qa, qda;
+    xp[i] += h;
+    xm[i] -= h;
+    touchdown.evaluate(stateAt(xp, qa, qda), vp);
+    touchdown.evaluate(stateAt(xm, qa, qda), vm);
+    const Eigen::VectorXd column = (vp - vm) / (2 * h);
+    EXPECT_LT((analytic.col(i) - column).norm(), 1e-7 * (1 + column.norm())) << "input " << i;
+    H12.col(i) = (gradientAt(xp, nullptr) - gradientAt(xm, nullptr)) / (2 * h);
+  }
+  EXPECT_LT((H.topLeftCorner(12, 12) - H12).cwiseAbs().maxCoeff(), 1e-6 * (1 + H12.cwiseAbs().maxCoeff()));
+  EXPECT_EQ(H.bottomRows(12).cwiseAbs().maxCoeff(), 0);  // no q'' or tau
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
