@@ -25,4 +25,11 @@ void Effort::integrandGradient(const PointState& point, PointJacobian& gradient)
   for (size_t j = 0; j < indices_.size(); ++j) gradient.tau(0, indices_[j]) = 2 * weights_[j] * point.tau[indices_[j]];
 }
 
+void Effort::integrandHessian(const PointState& point, Eigen::MatrixXd& hessian) const {
+  // Inputs stacked as (q, qd, qdd, tau): tau_i at 3n + i.
+  const int n = static_cast<int>(point.q.size());
+  hessian.setZero(4 * n, 4 * n);
+  for (size_t j = 0; j < indices_.size(); ++j) hessian(3 * n + indices_[j], 3 * n + indices_[j]) += 2 * weights_[j];
+}
+
 }  // namespace spacetime

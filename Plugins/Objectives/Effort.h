@@ -17,6 +17,8 @@ class Effort : public Objective {
   void initialize(const ProblemInfo& info) override;
   double integrand(const PointState& point) const override;
   void integrandGradient(const PointState& point, PointJacobian& gradient) const override;
+  /// Exact: 2 w_i on the tau_i diagonal, zero elsewhere.
+  void integrandHessian(const PointState& point, Eigen::MatrixXd& hessian) const override;
 
  private:
   std::vector<int> indices_;
