@@ -291,13 +291,11 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
     std::sort(coordinates.begin(), coordinates.end());
     m.markerCoordinates.push_back(std::move(coordinates));
   }
+  // A translation whose parent node is ground or itself such a translation (parents come first).
   m.baseTranslation.assign(m.coordinates.size(), false);
-  for (size_t k = 0; k < m.tree.nodes.size(); ++k) {
-    bool translations = true;  // the node and every node between it and ground translate
-    for (int i = static_cast<int>(k); i >= 0; i = m.tree.nodes[i].parent)
-      translations = translations && m.tree.nodes[i].axis >= 3;
-    m.baseTranslation[m.tree.nodes[k].coordinate] = translations;
-  }
+  for (const TreeNode& node : m.tree.nodes)
+    m.baseTranslation[node.coordinate] =
+        node.axis >= 3 && (node.parent < 0 || m.baseTranslation[m.tree.nodes[node.parent].coordinate]);
   return std::unique_ptr<Model>(new Model(std::move(impl)));
 }
 

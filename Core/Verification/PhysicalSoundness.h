@@ -38,8 +38,7 @@ struct PhysicalSoundness {
 /// minimum but not for the cone ratio, whose quotient is meaningless there: a solver meets the
 /// cone |F_t| <= mu F_n to its constraint tolerance (Ipopt's 1e-8 N), which near F_n = 0 is any
 /// ratio at all (at F_n = 1e-6 N up to mu + 0.01); from 1e-4 N on the ratio is within 1e-4 of
-/// what the solver holds. Throws Error if
-/// `step` is not positive or the motion throws.
+/// what the solver holds. Throws Error if `step` is not positive or the motion throws.
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
                                           double step = 1e-3, double minNormalForRatio = 1e-4);
 

@@ -135,46 +135,19 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   // column is exactly zero, and so are a floating base's translations' (Model::isBaseTranslation).
   const int n = static_cast<int>(point.q.size());
   H.setZero(4 * n, 4 * n);
-  std::vector<std::pair<int, Eigen::Vector3d>> weights;  // (marker, weight per axis)
-  std::vector<int> used;  // coordinates of the weighted markers' joints, ascending
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    if (weights.empty() || weights.back().first != rows_[r].marker) {
-      weights.emplace_back(rows_[r].marker, Eigen::Vector3d::Zero());
-      const std::vector<int>& c = point.model.markerCoordinates(rows_[r].marker);
-      used.insert(used.end(), c.begin(), c.end());
-    }
-    weights.back().second[rows_[r].axis] += multipliers[static_cast<int>(r)];
-  }
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  // A floating base's translations enter a position linearly and an acceleration not at all.
-  used.erase(std::remove_if(used.begin(), used.end(), [&](int i) { return point.model.isBaseTranslation(i); }),
-             used.end());
-  Eigen::VectorXd q = point.q;
-  Eigen::MatrixXd Pm;
-  auto weightedP = [&](Eigen::MatrixXd& P) {
-    P.setZero(n, n);
-    for (const auto& [marker, w] : weights) {
-      point.model.markerPositionHessian(point.data, q, marker, w, Pm);
-      P += Pm;
-    }
-  };
-  Eigen::MatrixXd P, Pplus, Pminus;
-  weightedP(P);
+  MarkerWeights weights;
+  for (size_t r = 0; r < rows_.size(); ++r)
+    addMarkerWeight(weights, rows_[r].marker, rows_[r].axis, multipliers[static_cast<int>(r)]);
+  const std::vector<int> used = turningCoordinates(point, weights);
+  Eigen::MatrixXd P;
+  weightedPositionHessian(point, point.q, weights, P);
   H.block(2 * n, 0, n, n) = P;
   H.block(0, 2 * n, n, n) = P;
   H.block(n, n, n, n) = 2 * P;
-  for (int i : used) {
-    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
-    q[i] = point.q[i] + h;
-    weightedP(Pplus);
-    q[i] = point.q[i] - h;
-    weightedP(Pminus);
-    q[i] = point.q[i];
-    const Eigen::VectorXd column = (Pplus - Pminus) * point.qd / h;  // d(2 Pw q')/dq_i
-    H.block(n, i, n, 1) = column;
-    H.block(i, n, 1, n) = column.transpose();
-  }
+  const Eigen::MatrixXd D = 2 * positionHessianSpeedDerivative(point, weights, used);  // d(2 P q')/dq
+  H.block(n, 0, n, n) = D;
+  H.block(0, n, n, n) = D.transpose();
+  Eigen::VectorXd q = point.q;
   auto L = [&] {
     double sum = 0;
     for (const auto& [marker, w] : weights)

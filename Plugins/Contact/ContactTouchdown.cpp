@@ -2,6 +2,7 @@
 
 #include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
+#include "Plugins/Contact/MarkerNames.h"
 
 namespace spacetime {
 
@@ -66,45 +67,19 @@ void ContactTouchdown::hessian(const PointState& point, const Eigen::VectorXd& m
   // markers), the q-q' block Pwv, the q'-q' block zero.
   const int n = static_cast<int>(point.q.size());
   const int np = static_cast<int>(positionRows_.size());
+  MarkerWeights wp, wv;
+  for (int r = 0; r < np; ++r)
+    addMarkerWeight(wp, rows_[positionRows_[r]].marker, rows_[positionRows_[r]].axis, multipliers[r]);
+  for (size_t r = 0; r < rows_.size(); ++r)
+    addMarkerWeight(wv, rows_[r].marker, rows_[r].axis, multipliers[np + static_cast<int>(r)]);
+  Eigen::MatrixXd Pp, Pv;
+  weightedPositionHessian(point, point.q, wp, Pp);
+  weightedPositionHessian(point, point.q, wv, Pv);
+  const Eigen::MatrixXd D = positionHessianSpeedDerivative(point, wv, turningCoordinates(point, wv));
   H.setZero(4 * n, 4 * n);
-  std::vector<std::pair<int, Eigen::Vector3d>> wp, wv;  // (marker, weight per axis)
-  auto add = [](std::vector<std::pair<int, Eigen::Vector3d>>& w, const ContactRow& row, double lambda) {
-    for (auto& [marker, weight] : w)
-      if (marker == row.marker) {
-        weight[row.axis] += lambda;
-        return;
-      }
-    w.emplace_back(row.marker, Eigen::Vector3d::Unit(row.axis) * lambda);
-  };
-  for (int r = 0; r < np; ++r) add(wp, rows_[positionRows_[r]], multipliers[r]);
-  for (size_t r = 0; r < rows_.size(); ++r) add(wv, rows_[r], multipliers[np + static_cast<int>(r)]);
-  Eigen::VectorXd q = point.q;
-  Eigen::MatrixXd Pm;
-  auto weighted = [&](const std::vector<std::pair<int, Eigen::Vector3d>>& w, Eigen::MatrixXd& P) {
-    P.setZero(n, n);
-    for (const auto& [marker, weight] : w) {
-      point.model.markerPositionHessian(point.data, q, marker, weight, Pm);
-      P += Pm;
-    }
-  };
-  Eigen::MatrixXd Pp, Pv, plus, minus;
-  weighted(wp, Pp);
-  weighted(wv, Pv);
-  H.topLeftCorner(n, n) = Pp;
+  H.topLeftCorner(n, n) = Pp + (D + D.transpose()) / 2;
   H.block(0, n, n, n) = Pv;
   H.block(n, 0, n, n) = Pv.transpose();
-  for (int i = 0; i < n; ++i) {
-    if (point.model.isBaseTranslation(i)) continue;  // turns nothing: Pv does not depend on it
-    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
-    q[i] = point.q[i] + h;
-    weighted(wv, plus);
-    q[i] = point.q[i] - h;
-    weighted(wv, minus);
-    q[i] = point.q[i];
-    H.block(0, i, n, 1) += (plus - minus) * point.qd / (2 * h);
-  }
-  const Eigen::MatrixXd Hqq = H.topLeftCorner(n, n);
-  H.topLeftCorner(n, n) = (Hqq + Hqq.transpose()) / 2;
 }
 
 void ContactTouchdown::sparsity(int n, PointSparsity& s) const {

@@ -1,7 +1,10 @@
 #pragma once
-/// @file Resolving marker names given in a setup against the model, and the marker-height rows
-/// that NonPenetration and MarkerHeightBound share.
+/// @file Resolving marker names given in a setup against the model, the marker-height rows that
+/// NonPenetration and MarkerHeightBound share, and the weighted second derivatives of marker
+/// positions that the contact rows (ContactPhase, ContactTouchdown) share.
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "Core/Component/Property.h"
@@ -41,19 +44,80 @@ inline void markerHeightJacobian(const PointState& point, const std::vector<int>
   }
 }
 
-/// Their Hessian weighted by the multipliers (one per marker), in the point's stacked inputs
-/// (q, q', q'', tau): only the q-q block, sum_m multipliers_m d^2 y_m / dq^2, in closed form.
+/// Per marker, a ground-frame weight: the multipliers of its rows summed per axis, markers in
+/// the order their first row came.
+using MarkerWeights = std::vector<std::pair<int, Eigen::Vector3d>>;
+
+/// Adds `value` to the weight of `marker` along `axis`.
+inline void addMarkerWeight(MarkerWeights& weights, int marker, int axis, double value) {
+  for (auto& [m, w] : weights)
+    if (m == marker) {
+      w[axis] += value;
+      return;
+    }
+  weights.emplace_back(marker, Eigen::Vector3d::Unit(axis) * value);
+}
+
+/// P = sum_m w_m . d^2 p_m / dq^2 at q, n x n, in closed form (Model::markerPositionHessian).
+inline void weightedPositionHessian(const PointState& point, const Eigen::VectorXd& q, const MarkerWeights& weights,
+                                    Eigen::MatrixXd& P) {
+  const int n = static_cast<int>(q.size());
+  P.setZero(n, n);
+  Eigen::MatrixXd markerP;
+  for (const auto& [marker, w] : weights) {
+    if (w.isZero(0)) continue;
+    point.model.markerPositionHessian(point.data, q, marker, w, markerP);
+    P += markerP;
+  }
+}
+
+/// The coordinates that turn the weighted markers, ascending: their joints' coordinates without a
+/// floating base's translations (Model::isBaseTranslation), which move a marker without turning
+/// anything. P (above) and the markers' velocities' and accelerations' derivatives depend on
+/// these alone.
+inline std::vector<int> turningCoordinates(const PointState& point, const MarkerWeights& weights) {
+  std::vector<int> used;
+  for (const auto& [marker, w] : weights) {
+    const std::vector<int>& c = point.model.markerCoordinates(marker);
+    used.insert(used.end(), c.begin(), c.end());
+  }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  used.erase(std::remove_if(used.begin(), used.end(), [&](int i) { return point.model.isBaseTranslation(i); }),
+             used.end());
+  return used;
+}
+
+/// d(P q')/dq, n x n (column i: d(P q')/dq_i), by central differences of P in the `turning`
+/// coordinates; the other columns are exactly zero.
+inline Eigen::MatrixXd positionHessianSpeedDerivative(const PointState& point, const MarkerWeights& weights,
+                                                      const std::vector<int>& turning) {
+  const int n = static_cast<int>(point.q.size());
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n), plus, minus;
+  Eigen::VectorXd q = point.q;
+  for (int i : turning) {
+    const double h = 6e-6 * std::max(1.0, std::abs(point.q[i]));
+    q[i] = point.q[i] + h;
+    weightedPositionHessian(point, q, weights, plus);
+    q[i] = point.q[i] - h;
+    weightedPositionHessian(point, q, weights, minus);
+    q[i] = point.q[i];
+    D.col(i) = (plus - minus) * point.qd / (2 * h);
+  }
+  return D;
+}
+
+/// The height rows' Hessian weighted by the multipliers (one per marker), in the point's stacked
+/// inputs (q, q', q'', tau): only the q-q block, sum_m multipliers_m d^2 y_m / dq^2.
 inline void markerHeightHessian(const PointState& point, const std::vector<int>& markers,
                                 const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) {
   const int n = static_cast<int>(point.q.size());
+  MarkerWeights weights;
+  for (size_t m = 0; m < markers.size(); ++m) addMarkerWeight(weights, markers[m], 1, multipliers[static_cast<int>(m)]);
+  Eigen::MatrixXd P;
+  weightedPositionHessian(point, point.q, weights, P);
   H.setZero(4 * n, 4 * n);
-  Eigen::MatrixXd markerH;
-  for (size_t m = 0; m < markers.size(); ++m) {
-    const double lambda = multipliers[static_cast<int>(m)];
-    if (lambda == 0) continue;
-    point.model.markerPositionHessian(point.data, point.q, markers[m], Eigen::Vector3d(0, lambda, 0), markerH);
-    H.topLeftCorner(n, n) += markerH;
-  }
+  H.topLeftCorner(n, n) = P;
 }
 
 }  // namespace spacetime

@@ -25,9 +25,10 @@ namespace spacetime {
 /// the KKT matrix singular in its first three iterations (a few extra factorizations, once) and
 /// from then on regularizes from the start. The extra variable keeps the value 0, its step is
 /// always 0, and it is dropped from the solution. Not with the limited-memory Hessian (never
-/// singular) nor under Ipopt's derivative checker (which sees the program's variables). Measured (Tests/Benchmarks/RESULTS.md):
-/// luxo_jump 72 factorizations instead of 105 at the same 51 iterations and optimum; the other
-/// Luxo setups and the double pendulum reach the same optima in 0 to 8 more iterations.
+/// singular) nor under Ipopt's derivative checker (which sees the program's variables).
+/// Measured (Tests/Benchmarks/RESULTS.md): luxo_jump 72 factorizations instead of 105 at the
+/// same 51 iterations and optimum; the other Luxo setups and the double pendulum reach the same
+/// optima in 0 to 8 more iterations.
 ///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level

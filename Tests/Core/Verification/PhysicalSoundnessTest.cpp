@@ -1,6 +1,8 @@
 // Specification: the physical soundness figures of summary.json, on motions made by hand where
 // the answer is known: the Luxo lamp standing still on heel and toe, then the same with a base
 // sunk into the ground, a sideways push and a missing force.
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "Core/Model/Model.h"
@@ -14,8 +16,7 @@ struct Standing {
   double sink = 0;       // base height below the ground (m)
   double push = 0;       // tangential force at the heel (N)
   bool dropToe = false;  // leave out the toe's force
-  double toeLoad = -1;   // the toe's normal force (N) and tangential force, when set (not in balance)
-  double toeSlide = 0;
+  std::optional<Eigen::Vector3d> toeForce;  // the toe's force when given (then not in balance)
   SolutionMotion motion() {
     SolutionMotion m;
     m.initialTime = 0;
@@ -31,7 +32,7 @@ struct Standing {
       const double xc = 0.0100;  // the whole mass centre's x over the base (luxo.osim)
       const double heel = weight * (0.1 - xc) / 0.2;
       out.markerForces = {{model->markerIndex("heel"), Eigen::Vector3d(push, heel, 0)}};
-      const Eigen::Vector3d toe = toeLoad >= 0 ? Eigen::Vector3d(toeSlide, toeLoad, 0) : Eigen::Vector3d(0, weight - heel, 0);
+      const Eigen::Vector3d toe = toeForce.value_or(Eigen::Vector3d(0, weight - heel, 0));
       if (!dropToe) out.markerForces.push_back({model->markerIndex("toe"), toe});
       model->inverseDynamics(*data, out.q, out.qd, out.qdd, out.markerForces, out.tau);
     };
@@ -75,14 +76,12 @@ TEST(PhysicalSoundness, TheConeRatioLeavesOutNormalForcesAtTheSolversTolerance) 
   // A toe lifting off: F_n = 1e-6 N with |F_t| = 1e-8 N more than mu F_n (the cone met to
   // Ipopt's tolerance) would read as a ratio of 0.81; from 1e-4 N on the ratio counts.
   Standing lifting;
-  lifting.toeLoad = 1e-6;
-  lifting.toeSlide = 0.8e-6 + 1e-8;
+  lifting.toeForce = Eigen::Vector3d(0.8e-6 + 1e-8, 1e-6, 0);
   PhysicalSoundness r = assessPhysicalSoundness(*lifting.model, lifting.motion(), {}, 0.1);
   EXPECT_EQ(r.maxFrictionConeRatio, 0);
   EXPECT_NEAR(r.minNormalForce, 1e-6, 1e-15);
   Standing sliding;
-  sliding.toeLoad = 1e-3;
-  sliding.toeSlide = 0.9e-3;
+  sliding.toeForce = Eigen::Vector3d(0.9e-3, 1e-3, 0);
   r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, 0.1);
   EXPECT_NEAR(r.maxFrictionConeRatio, 0.9, 1e-12);
 }
