@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "Core/Common/Error.h"
 #include "Core/Model/Model.h"
 #include "Tests/Core/Model/ModelTestSupport.h"
 
@@ -120,6 +121,11 @@ TEST(TreeKinematics, ThePositionHessianIsTheDerivativeOfTheJacobianAndGivesTheVe
     }
   }
   EXPECT_GE(markersChecked, 50);
+  const auto lamp = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/luxo.osim");
+  auto data = lamp->createData();
+  Eigen::MatrixXd H;
+  EXPECT_THROW(lamp->markerPositionHessian(*data, Eigen::VectorXd::Zero(6), 99, Eigen::Vector3d::UnitY(), H), Error);
+  EXPECT_THROW(lamp->markerPositionHessian(*data, Eigen::VectorXd::Zero(5), 0, Eigen::Vector3d::UnitY(), H), Error);
 }
 
 TEST(TreeKinematics, AccelerationOfAPointOnASpinningWheelIsCentripetal) {
