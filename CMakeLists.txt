@@ -29,6 +29,11 @@ find_package(spdlog CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# SuiteSparse's AMD and LDL (libsuitesparse-dev): SparseLdlt, Ipopt's linear solver ldlt. Debian
+# 12's SuiteSparse 5.12 installs no CMake package files, so by header and library names.
+find_path(SUITESPARSE_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
+find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
 
 option(SPACETIME_BUILD_TESTS "Build the test suite" ON)
 

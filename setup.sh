@@ -10,9 +10,10 @@ cd "$(dirname "$0")"
 # libopenblas0-serial: through Debian's BLAS alternatives, the BLAS that MUMPS (Ipopt's linear
 # solver) uses in place of the reference BLAS: about 15 % less time per factorization of the
 # Luxo setups' KKT systems (Tests/Benchmarks/RESULTS.md).
+# libsuitesparse-dev: AMD and LDL, under SparseLdlt (IpoptSolver's linear_solver ldlt).
 PACKAGES=(cmake ninja-build g++ pkg-config
   libsimbody-dev coinor-libipopt-dev libsundials-dev liburdfdom-dev libeigen3-dev libtinyxml2-dev
-  libopenblas0-serial
+  libopenblas0-serial libsuitesparse-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest
   chromium chromium-driver)

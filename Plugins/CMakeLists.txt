@@ -4,5 +4,7 @@
 file(GLOB_RECURSE SPACETIME_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SPACETIME_PLUGIN_SOURCES EXCLUDE REGEX ".*/ExamplePlugin/.*")
 add_library(spacetime_plugins SHARED ${SPACETIME_PLUGIN_SOURCES})
-target_link_libraries(spacetime_plugins PRIVATE spacetime PkgConfig::IPOPT)
+target_link_libraries(spacetime_plugins PRIVATE spacetime PkgConfig::IPOPT ${SUITESPARSE_AMD_LIBRARY}
+                                                ${SUITESPARSE_LDL_LIBRARY})
+target_include_directories(spacetime_plugins PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 install(TARGETS spacetime_plugins LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -30,6 +30,10 @@
         </PoseAtTime>
     </constraints>
     <solver>
-        <IpoptSolver name="ipopt"/>
+        <IpoptSolver name="ipopt">
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same iterations and
+                 optimum as MUMPS here at less time (Tests/Benchmarks/RESULTS.md). -->
+            <linear_solver>ldlt</linear_solver>
+        </IpoptSolver>
     </solver>
 </SpacetimeTool>

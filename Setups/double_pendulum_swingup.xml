@@ -40,6 +40,9 @@
     <solver>
         <IpoptSolver name="ipopt">
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same iterations and
+                 optimum as MUMPS here at less time (Tests/Benchmarks/RESULTS.md). -->
+            <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

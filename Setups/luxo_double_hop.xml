@@ -86,17 +86,21 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md)
+                 with the options below: 144 iterations, 3.6 s, where MUMPS took 336 iterations,
+                 22 s (to 31.8, with alpha_for_y min-dual-infeas and without max_soc 0). -->
+            <linear_solver>ldlt</linear_solver>
             <options>
-                <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
-                <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
-                     2009), as in luxo_jump, but not its other two options: the double hop's
-                     optimum moves with small changes of the path (31.8 in 336 iterations here,
-                     33.8 in 279 with a Hessian that differed from this one by rounding; without
-                     the option 153.3 in 500, the replay failing; with luxo_jump's three 32.7 in
-                     361). -->
+                     2009) and no second-order correction steps, as in luxo_jump, but Ipopt's own
+                     step for the multipliers. The double hop's optimum moves with small changes
+                     of the path (measured with ldlt: with luxo_jump's alpha_for_y as well, 31.67
+                     in 316 iterations, the replay failing by 0.0007 rad; with this setup's
+                     former options, alpha_for_y and the adaptive update, 109.6 at the limit of
+                     500; with MUMPS, 31.8 in 336, 33.8 in 279 with a Hessian that differed by
+                     rounding, 153.3 in 500 without the adaptive update). -->
                 <option name="mu_strategy" value="adaptive"/>
+                <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>
     </solver>

@@ -74,13 +74,19 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
+                 with the adaptive barrier update below, 63 iterations to the optimum MUMPS
+                 reached in 140 (without it), 1.3 s against 5.1 s. -->
+            <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once).
-                     Unlike the other Luxo setups, no adaptive barrier update, MUMPS scaling off
-                     or max_soc 0: here 181 iterations with them against 131 without (measured
-                     2026-12-16; 140 without since the Hessian changed by rounding). -->
+                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
+                <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
+                     2009). Not luxo_jump's max_soc 0: with it 50 iterations to a worse optimum
+                     (23.9). With MUMPS the update cost iterations here (181 against 131,
+                     2026-12-16); with ldlt it saves them (63 against 159). -->
+                <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>
     </solver>

@@ -90,17 +90,18 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
+                 51 iterations, the same optimum as with MUMPS, in about 0.9 s against 1.1 to 1.3 s. -->
+            <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
                      smallest (Ipopt's default, primal, needed 188 iterations here once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
                      (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
-                     probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
-                     factorization of this KKT system against 7.3 ms with it), no second-order
-                     correction steps. Here 51 iterations against 61 without the three. -->
+                     probing, Nocedal, Waechter and Waltz 2009) and no second-order correction
+                     steps (with MUMPS, also no MUMPS scaling: measured then). Here 51 iterations against 61 without the three. -->
                 <option name="mu_strategy" value="adaptive"/>
-                <option name="mumps_scaling" value="0"/>
                 <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>

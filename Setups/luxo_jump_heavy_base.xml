@@ -76,17 +76,18 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
+                 40 iterations against MUMPS's 54, the same optimum, 0.8 s against 1.4 s. -->
+            <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
                      smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
                      (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
-                     probing, Nocedal, Waechter and Waltz 2009), no MUMPS scaling (about 5.4 ms per
-                     factorization of this KKT system against 7.3 ms with it), no second-order
-                     correction steps. Here 52 iterations against 92 without the three. -->
+                     probing, Nocedal, Waechter and Waltz 2009) and no second-order correction
+                     steps (with MUMPS, also no MUMPS scaling: measured then). Here 52 iterations against 92 without the three. -->
                 <option name="mu_strategy" value="adaptive"/>
-                <option name="mumps_scaling" value="0"/>
                 <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>

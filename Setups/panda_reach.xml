@@ -61,6 +61,9 @@
     <solver>
         <IpoptSolver name="ipopt">
             <hessian_approximation>exact</hessian_approximation>
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same optimum as MUMPS,
+                 in 36 iterations against 29 but 0.50 s against 0.80 s (measured 2026-12-17). -->
+            <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>
     <verifier>

@@ -33,7 +33,11 @@
         </ForceMagnitudeLimit>
     </constraints>
     <solver>
-        <IpoptSolver name="ipopt"/>
+        <IpoptSolver name="ipopt">
+            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same iterations and
+                 optimum as MUMPS here at less time (Tests/Benchmarks/RESULTS.md). -->
+            <linear_solver>ldlt</linear_solver>
+        </IpoptSolver>
     </solver>
     <!-- The forward-dynamics check, with this setup's documented tolerance. PiecewiseLinear's
          "at rest at t = 0" (q_1 = q_0, the seed's) makes the velocity zero at t = h/2, not at

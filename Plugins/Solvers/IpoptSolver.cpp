@@ -8,8 +8,10 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "Core/Common/Text.h"
+#include "Plugins/Solvers/IpoptSparseLdlt.h"
 
 namespace spacetime {
 
@@ -200,9 +202,10 @@ void IpoptSolver::validate() const {
     throw hessian_approximation.error("'" + hessian_approximation.get() +
                                       "' is not available; expected exact, gauss-newton or limited-memory" +
                                       didYouMean(hessian_approximation.get(), hessians));
-  if (linear_solver.get() != "mumps")
+  if (linear_solver.get() != "mumps" && linear_solver.get() != "ldlt")
     throw linear_solver.error("'" + linear_solver.get() +
-                              "' is not available in this Ipopt build (Debian's has MUMPS only); expected mumps");
+                              "' is not available (Debian's Ipopt has MUMPS only); expected mumps or ldlt" +
+                              didYouMean(linear_solver.get(), {"mumps", "ldlt"}));
   if (inertia_correction.get() != "from_last" && inertia_correction.get() != "unregularized")
     throw inertia_correction.error("expected from_last or unregularized" +
                                    didYouMean(inertia_correction.get(), {"from_last", "unregularized"}));
@@ -220,12 +223,16 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   const bool useHessian = hessian_approximation.get() != "limited-memory" && program.hasHessian();
   program.setHessianKind(hessian_approximation.get() == "exact" ? NonlinearProgram::HessianKind::Exact
                                                                 : NonlinearProgram::HessianKind::GaussNewton);
+  // Before the application: Ipopt's linear solver objects may call it until they are destroyed.
+  std::optional<IpoptSparseLdltScope> ldlt;
+  if (linear_solver.get() == "ldlt") ldlt.emplace(program.numConstraints());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
   bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&
             o.SetNumericValue("constr_viol_tol", constraint_tolerance) &&
             o.SetStringValue("hessian_approximation", useHessian ? "exact" : "limited-memory") &&
-            o.SetStringValue("linear_solver", linear_solver.get()) && o.SetIntegerValue("print_level", print_level) &&
+            o.SetStringValue("linear_solver", ldlt ? "ma27" : linear_solver.get()) &&
+            (!ldlt || o.SetStringValue("linear_system_scaling", "none")) && o.SetIntegerValue("print_level", print_level) &&
             o.SetStringValue("derivative_test", derivative_test.get()) &&
             o.SetStringValue("sb", "yes");  // no banner
   if (derivative_test.get() != "none") {

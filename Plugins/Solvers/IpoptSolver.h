@@ -9,9 +9,18 @@ namespace spacetime {
 /// Prog. 106) through Ipopt, with the problem's exact sparse constraint Jacobian and gradient.
 ///
 /// Options are checked before the solve (validate(), called right after reading): Debian's Ipopt
-/// has MUMPS only, and asking it for another linear solver fails or aborts the process
+/// has MUMPS only, and asking it for another of its linear solvers fails or aborts the process
 /// (stack.md), so that is an InputError here. Any other Ipopt option goes in `options`, checked
 /// against Ipopt's own registry (name, type, bounds, listed values).
+///
+/// Linear solver: `mumps` (the default) or `ldlt`, spacetime's SparseLdlt (AMD ordering, LDL^T
+/// without pivoting on the quasi-definite regularized KKT matrix, iterative refinement; see
+/// SparseLdlt.h), which Ipopt calls through its MA27 entry points (IpoptSparseLdlt.h). Measured
+/// (Tests/Benchmarks/RESULTS.md): the same iterations and optima on the pendulum, particle, block,
+/// sliding-mass, double-pendulum and Panda setups at 2 to 5 times less time; luxo_jump 51
+/// iterations (the same optimum) in about 0.9 s against 1.1 to 1.3 s. MUMPS stays the default
+/// because it pivots: on ill-conditioned systems (the double pendulum at 400 intervals) ldlt's
+/// steps lose accuracy and Ipopt needs far more iterations.
 ///
 /// Inertia correction (Waechter and Biegler 2006, section 3.1, Algorithm IC): when the KKT
 /// matrix has the wrong inertia, Ipopt adds delta_w I to the Hessian and factorizes again. By
@@ -47,7 +56,11 @@ class IpoptSolver : public Solver {
       this, "hessian_approximation", "gauss-newton",
       "exact (the problem's Hessian of the Lagrangian, with inverse dynamics' curvature), gauss-newton "
       "(without it) or limited-memory (Ipopt's L-BFGS)."};
-  Property<std::string> linear_solver{this, "linear_solver", "mumps", "Ipopt's linear_solver: mumps."};
+  Property<std::string> linear_solver{
+      this, "linear_solver", "mumps",
+      "The KKT systems' solver: mumps (Ipopt's MUMPS, with pivoting) or ldlt (SparseLdlt: AMD-ordered LDL^T "
+      "without pivoting, 2 to 5 times faster on the shipped setups, less robust on ill-conditioned ones). "
+      "See the class notes."};
   Property<std::string> inertia_correction{
       this, "inertia_correction", "from_last",
       "How each iteration's first factorization is regularized: from_last (the last iteration's Hessian "

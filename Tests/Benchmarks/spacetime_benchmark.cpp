@@ -294,22 +294,30 @@ std::string elementXml(const Component& c) {
 // ---- Solvers ------------------------------------------------------------------------------------
 
 /// What --solvers names: "ipopt" (the setup's IpoptSolver as it is), "ipopt:HESSIAN" (with that
-/// hessian_approximation), "penalty" (LbfgsPenaltySolver at its defaults but max_iterations).
+/// hessian_approximation), either with "/LINEAR" (with that linear_solver: mumps or ldlt), and
+/// "penalty" (LbfgsPenaltySolver at its defaults but max_iterations).
 struct SolverChoice {
   std::string spec;
   int penaltyMaxIterations = 20000;
   bool penalty() const { return spec == "penalty"; }
+  std::string hessian() const {
+    const std::string ipopt = spec.substr(0, spec.find('/'));
+    return ipopt.size() > 6 ? ipopt.substr(6) : "";
+  }
+  std::string linearSolver() const { return spec.find('/') == std::string::npos ? "" : spec.substr(spec.find('/') + 1); }
+  /// "ipopt HESSIAN LINEAR", the setup's where the spec names none.
   std::string label(const Solver& setupSolver) const {
     if (penalty()) return "lbfgs-penalty";
     const auto* ipopt = dynamic_cast<const IpoptSolver*>(&setupSolver);
-    const std::string hessian = spec.size() > 6 ? spec.substr(6) : (ipopt ? ipopt->hessian_approximation.get() : "?");
-    return "ipopt " + hessian;
+    const std::string h = !hessian().empty() ? hessian() : (ipopt ? ipopt->hessian_approximation.get() : "?");
+    const std::string l = !linearSolver().empty() ? linearSolver() : (ipopt ? ipopt->linear_solver.get() : "?");
+    return "ipopt " + h + " " + l;
   }
 };
 
 /// The solver a row runs: a copy of the setup's (through its XML, so every property and option
 /// comes along) or a new penalty solver. Throws Error when the setup's solver is not an IpoptSolver
-/// and a Hessian is asked for.
+/// and a Hessian or linear solver is asked for.
 std::unique_ptr<Solver> makeSolver(const SolverChoice& choice, const Solver& setupSolver, Registry& registry) {
   if (choice.penalty()) {
     auto p = std::make_unique<LbfgsPenaltySolver>();
@@ -319,10 +327,11 @@ std::unique_ptr<Solver> makeSolver(const SolverChoice& choice, const Solver& set
   }
   auto copy = readComponentString(toXmlString(setupSolver), "(the setup's solver)", "Solver", registry);
   std::unique_ptr<Solver> solver(static_cast<Solver*>(copy.release()));
-  if (choice.spec.size() > 6) {
+  if (choice.spec != "ipopt") {
     auto* ipopt = dynamic_cast<IpoptSolver*>(solver.get());
     if (!ipopt) throw Error("--solvers " + choice.spec + " needs the setup's solver to be an IpoptSolver");
-    ipopt->hessian_approximation = choice.spec.substr(6);
+    if (!choice.hessian().empty()) ipopt->hessian_approximation = choice.hessian();
+    if (!choice.linearSolver().empty()) ipopt->linear_solver = choice.linearSolver();
     ipopt->validate();
   }
   return solver;
@@ -350,8 +359,8 @@ struct Row {
 };
 
 // Column layout, shared by the header and the rows.
-const char* const kHeaderFormat = "%-24s %-22s %5s %-14s %9s %11s %10s %-27s %14s %9s %9s %8s %6s\n";
-const char* const kRowFormat = "%-24s %-22s %5d %-14s %9d %11d %10d %-27s %14.8g %9.1e %9.3f %8.2f %6.1f\n";
+const char* const kHeaderFormat = "%-24s %-22s %5s %-24s %9s %11s %10s %-27s %14s %9s %9s %8s %6s\n";
+const char* const kRowFormat = "%-24s %-22s %5d %-24s %9d %11d %10d %-27s %14.8g %9.1e %9.3f %8.2f %6.1f\n";
 
 void printHeader() {
   std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "solver", "variables", "constraints", "iterations",
@@ -483,11 +492,15 @@ int run(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::Range(1, 100));
   app.add_option("--chain-mesh", chainMesh, "Intervals of the chains' mesh (default 50)")->check(CLI::Range(1, 100000));
+  std::vector<std::string> knownSolvers{"penalty"};
+  for (const std::string h : {"", ":exact", ":gauss-newton", ":limited-memory"})
+    for (const std::string l : {"", "/mumps", "/ldlt"}) knownSolvers.push_back("ipopt" + h + l);
   app.add_option("--solvers", solverSpecs,
-                 "Comma-separated: ipopt (the setup's), ipopt:exact, ipopt:gauss-newton, ipopt:limited-memory, "
-                 "penalty (LbfgsPenaltySolver); default ipopt,penalty")
+                 "Comma-separated: ipopt (the setup's), ipopt:exact, ipopt:gauss-newton, ipopt:limited-memory, each "
+                 "optionally with /mumps or /ldlt (that linear solver), and penalty (LbfgsPenaltySolver); default "
+                 "ipopt,penalty")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ipopt", "ipopt:exact", "ipopt:gauss-newton", "ipopt:limited-memory", "penalty"}));
+      ->check(CLI::IsMember(knownSolvers));
   app.add_option("--penalty-max-mesh", penaltyMaxMesh,
                  "The penalty solver runs only on meshes up to this many intervals (default 50)")
       ->check(CLI::Range(0, 1000000));

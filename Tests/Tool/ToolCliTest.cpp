@@ -230,12 +230,12 @@ TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
   const fs::path dir = freshFolder();
   std::string setup = readText(kSource + "/Setups/particle_B.xml");
   const std::string model = "<model_file>../Models/particle.osim</model_file>";
-  const std::string solver = "<IpoptSolver name=\"ipopt\"/>";
+  const std::string solver = "<IpoptSolver name=\"ipopt\">";
   ASSERT_NE(setup.find(model), std::string::npos);
   ASSERT_NE(setup.find(solver), std::string::npos);
   setup.replace(setup.find(model), model.size(), "<model_file>" + kSource + "/Models/particle.osim</model_file>");
   setup.replace(setup.find(solver), solver.size(),
-                "<IpoptSolver name=\"ipopt\"><max_iterations>1</max_iterations></IpoptSolver>");
+                "<IpoptSolver name=\"ipopt\"><max_iterations>1</max_iterations>");
   std::ofstream(dir / "particle_B_one_iteration.xml") << setup;
 
   // No --results-dir: the default, results/<name> next to the setup.

@@ -294,8 +294,8 @@ TEST(CorruptedSolution, ASolutionStoppedEarlyFails) {
   // the pendulum swing-up stopped after 3 iterations replays. It is only not optimal.
   const fs::path dir3 = freshFolder("pendulum3");
   const fs::path pendulum = copySetup("pendulum_swingup", dir3,
-                                      {{"<IpoptSolver name=\"ipopt\"/>",
-                                        "<IpoptSolver name=\"ipopt\"><max_iterations>3</max_iterations></IpoptSolver>"}});
+                                      {{"<IpoptSolver name=\"ipopt\">",
+                                        "<IpoptSolver name=\"ipopt\"><max_iterations>3</max_iterations>"}});
   const ToolRun three = runTool("--results-dir " + quoted((dir3 / "results").string()) + " " + quoted(pendulum.string()));
   EXPECT_EQ(three.exitCode, 1) << three.out << three.err;
   EXPECT_CONTAINS(three.out, "verification: passed");

@@ -156,6 +156,31 @@ TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimi
   std::filesystem::remove_all(folder);
 }
 
+TEST(IpoptSolver, TheLdltLinearSolverReachesTheMinimizersMumpsReaches) {
+  // SparseLdlt stands in for Ipopt's MA27 for the solve: with the limited-memory Hessian, and with
+  // the exact one through negative curvature under from_last (which needs the extra variable's
+  // zero row reported singular, as MUMPS does).
+  for (const std::string hessian : {"limited-memory", "exact"}) {
+    SCOPED_TRACE(hessian);
+    std::vector<Eigen::VectorXd> minimizers;
+    for (const std::string linear : {"mumps", "ldlt"}) {
+      IpoptSolver solver;
+      solver.setName("ipopt");
+      solver.hessian_approximation = hessian;
+      solver.linear_solver = linear;
+      DoubleWellProgram program;
+      const SolverResult r = solver.solve(program);
+      ASSERT_TRUE(r.success) << linear << ": " << r.status;
+      minimizers.push_back(r.x);
+    }
+    EXPECT_NEAR(minimizers[1][0], std::sqrt(7.0 / 8), 1e-8);
+    EXPECT_LT((minimizers[0] - minimizers[1]).lpNorm<Eigen::Infinity>(), 1e-8);
+  }
+  IpoptSolver solver;
+  solver.linear_solver = std::string("ma27");
+  EXPECT_THROW(solver.validate(), InputError);
+}
+
 TEST(IpoptOptions, TheOptionsReachIpopt) {
   // A bound on the iterates that the first step (from x = 0) exceeds: the status shows Ipopt
   // applied it. (Not max_cpu_time: with a coarse CPU clock a fast iteration can measure 0 s.)

@@ -1,0 +1,32 @@
+#pragma once
+
+namespace spacetime {
+
+/// SparseLdlt as Ipopt's linear solver, for the duration of one IpoptSolver::solve on this
+/// thread.
+///
+/// Debian's Ipopt 3.11 has MUMPS built in and an HSL loader: `LSL_setMA27` (HSLLoader.h, an
+/// installed header) sets the four MA27 entry points Ipopt's `linear_solver ma27` calls. The
+/// entry points installed here (once per process) keep no data of their own: MA27AD creates a
+/// SparseLdlt in the current scope and writes its index into Ipopt's IKEEP array, MA27BD reads
+/// it there and copies it into Ipopt's IW array, MA27CD reads it from IW. Ipopt keeps both
+/// arrays for the life of its solver object, so several Ipopt solver objects in one solve (the
+/// restoration phase has its own) each find their own factorization.
+///
+/// While a scope is alive, Ipopt's ma27 means SparseLdlt; with no scope, the entry points report
+/// an error to Ipopt (never a crash).
+class IpoptSparseLdltScope {
+ public:
+  /// `numConstraints`: the program's constraints, the last rows of every KKT system Ipopt builds
+  /// for it (its restoration phase keeps the same constraints).
+  explicit IpoptSparseLdltScope(int numConstraints);
+  ~IpoptSparseLdltScope();
+  IpoptSparseLdltScope(const IpoptSparseLdltScope&) = delete;
+  IpoptSparseLdltScope& operator=(const IpoptSparseLdltScope&) = delete;
+
+  /// Factorizations and solves done in this scope (for the benchmark's notes).
+  int factorizations() const;
+  int solves() const;
+};
+
+}  // namespace spacetime
