@@ -12,13 +12,16 @@ namespace spacetime {
 
 namespace {
 
-struct Scope {
+}  // namespace
+
+struct IpoptSparseLdltScope::Scope {
   int numConstraints = 0;
   std::vector<std::unique_ptr<SparseLdlt>> factorizations;
-  int factorizationCount = 0;
-  int solveCount = 0;
 };
 
+namespace {
+
+using Scope = IpoptSparseLdltScope::Scope;
 thread_local Scope* current = nullptr;
 
 /// MA27's INFO(1) values that Ipopt reads (HSL MA27 documentation): 0 success, -1 bad N, 3 rank
@@ -72,7 +75,6 @@ void ma27bd(ipfint* n, ipfint* /*nz*/, const ipfint* /*irn*/, const ipfint* /*ic
     return;
   }
   iw[0] = ikeep[0];
-  ++current->factorizationCount;
   if (!f->factorize(a)) {
     info[0] = kSingular;
     return;
@@ -86,25 +88,19 @@ void ma27cd(ipfint* n, double* /*a*/, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*
             double* /*cntl*/) {
   SparseLdlt* f = factorizationAt(iw[0]);
   if (!f || f->size() != *n) return;  // MA27CD has no status; Ipopt's residual check catches it
-  ++current->solveCount;
   f->solve(rhs);
 }
 
 }  // namespace
 
-IpoptSparseLdltScope::IpoptSparseLdltScope(int numConstraints) {
+IpoptSparseLdltScope::IpoptSparseLdltScope(int numConstraints)
+    : scope_(std::make_unique<Scope>()), previous_(current) {
   static std::once_flag installed;
   std::call_once(installed, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
-  current = new Scope;
-  current->numConstraints = numConstraints;
+  scope_->numConstraints = numConstraints;
+  current = scope_.get();
 }
 
-IpoptSparseLdltScope::~IpoptSparseLdltScope() {
-  delete current;
-  current = nullptr;
-}
-
-int IpoptSparseLdltScope::factorizations() const { return current ? current->factorizationCount : 0; }
-int IpoptSparseLdltScope::solves() const { return current ? current->solveCount : 0; }
+IpoptSparseLdltScope::~IpoptSparseLdltScope() { current = previous_; }
 
 }  // namespace spacetime

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 
 namespace spacetime {
 
@@ -10,8 +11,9 @@ namespace spacetime {
 /// entry points installed here (once per process) keep no data of their own: MA27AD creates a
 /// SparseLdlt in the current scope and writes its index into Ipopt's IKEEP array, MA27BD reads
 /// it there and copies it into Ipopt's IW array, MA27CD reads it from IW. Ipopt keeps both
-/// arrays for the life of its solver object, so several Ipopt solver objects in one solve (the
-/// restoration phase has its own) each find their own factorization.
+/// arrays for the life of its solver object, so several Ipopt solver objects in one solve (its
+/// restoration phase builds its own) each find their own factorization. The SparseLdlt objects
+/// live until the scope ends, after Ipopt's own objects are gone.
 ///
 /// While a scope is alive, Ipopt's ma27 means SparseLdlt; with no scope, the entry points report
 /// an error to Ipopt (never a crash).
@@ -24,9 +26,11 @@ class IpoptSparseLdltScope {
   IpoptSparseLdltScope(const IpoptSparseLdltScope&) = delete;
   IpoptSparseLdltScope& operator=(const IpoptSparseLdltScope&) = delete;
 
-  /// Factorizations and solves done in this scope (for the benchmark's notes).
-  int factorizations() const;
-  int solves() const;
+  struct Scope;  // the factorizations made in it
+
+ private:
+  std::unique_ptr<Scope> scope_;
+  Scope* previous_;  // a scope this one is nested in (a solve inside a solve's callback), restored after
 };
 
 }  // namespace spacetime
