@@ -231,8 +231,11 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&
             o.SetNumericValue("constr_viol_tol", constraint_tolerance) &&
             o.SetStringValue("hessian_approximation", useHessian ? "exact" : "limited-memory") &&
+            // ldlt: Ipopt's MA27 entry points, which the scope has pointed at SparseLdlt; no MC19
+            // scaling (HSL's, not installed; SparseLdlt needs none).
             o.SetStringValue("linear_solver", ldlt ? "ma27" : linear_solver.get()) &&
-            (!ldlt || o.SetStringValue("linear_system_scaling", "none")) && o.SetIntegerValue("print_level", print_level) &&
+            (!ldlt || o.SetStringValue("linear_system_scaling", "none")) &&
+            o.SetIntegerValue("print_level", print_level) &&
             o.SetStringValue("derivative_test", derivative_test.get()) &&
             o.SetStringValue("sb", "yes");  // no banner
   if (derivative_test.get() != "none") {

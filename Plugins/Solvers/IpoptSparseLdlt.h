@@ -20,7 +20,10 @@ namespace spacetime {
 class IpoptSparseLdltScope {
  public:
   /// `numConstraints`: the program's constraints, the last rows of every KKT system Ipopt builds
-  /// for it (its restoration phase keeps the same constraints).
+  /// for it (its restoration phase keeps the same constraints). Not so with Ipopt's
+  /// fixed_variable_treatment make_constraint, which adds rows: SparseLdlt then regularizes those
+  /// as primal rows, the matrix no longer quasi-definite by construction (luxo_jump still
+  /// converged so, on another path: 116 iterations).
   explicit IpoptSparseLdltScope(int numConstraints);
   ~IpoptSparseLdltScope();
   IpoptSparseLdltScope(const IpoptSparseLdltScope&) = delete;

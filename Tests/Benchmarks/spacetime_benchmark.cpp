@@ -304,7 +304,10 @@ struct SolverChoice {
     const std::string ipopt = spec.substr(0, spec.find('/'));
     return ipopt.size() > 6 ? ipopt.substr(6) : "";
   }
-  std::string linearSolver() const { return spec.find('/') == std::string::npos ? "" : spec.substr(spec.find('/') + 1); }
+  std::string linearSolver() const {
+    const size_t slash = spec.find('/');
+    return slash == std::string::npos ? "" : spec.substr(slash + 1);
+  }
   /// "ipopt HESSIAN LINEAR", the setup's where the spec names none.
   std::string label(const Solver& setupSolver) const {
     if (penalty()) return "lbfgs-penalty";
