@@ -325,21 +325,27 @@ TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
   crouch.upper = std::vector<double>{1.0, 1.6, -2.6};
   SpacetimeProblem problem(*model, mesh, {&effort}, {&physics, &ground, &crouch, &start, &end},
                            SpacetimeProblem::TimeSettings{});
-  IpoptSolver solver;
-  const SolverResult r = solver.solve(problem);
-  ASSERT_TRUE(r.success) << r.status;
-  const Trajectory s = problem.solution(r.x);
-  const double weight = model->totalMass() * 9.81;
-  // The physics holds at the evaluation points: PiecewiseLinear's interior nodes.
-  for (int row = 1; row + 1 < s.numRows(); ++row) {
-    const double fy = s.value(row, s.columnIndex("/contactset/contactPhase/heel/force_y")) +
-                      s.value(row, s.columnIndex("/contactset/contactPhase/toe/force_y"));
-    const double fx = s.value(row, s.columnIndex("/contactset/contactPhase/heel/force_x")) +
-                      s.value(row, s.columnIndex("/contactset/contactPhase/toe/force_x"));
-    EXPECT_NEAR(fy, weight, 1e-4 * weight) << "t = " << s.times()[row];
-    EXPECT_NEAR(fx, 0, 1e-4 * weight) << "t = " << s.times()[row];
-    EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/base_joint/base_ty/value")), 0, 1e-9);
-    EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/lower_joint/q_lower/value")), 1.0, 1e-6);
+  // With either linear solver: fixed variables (the crouch) and a contact's force rows are what
+  // a factorization without pivoting (ldlt) could stumble on.
+  for (const std::string linear : {"mumps", "ldlt"}) {
+    SCOPED_TRACE(linear);
+    IpoptSolver solver;
+    solver.linear_solver = linear;
+    const SolverResult r = solver.solve(problem);
+    ASSERT_TRUE(r.success) << r.status;
+    const Trajectory s = problem.solution(r.x);
+    const double weight = model->totalMass() * 9.81;
+    // The physics holds at the evaluation points: PiecewiseLinear's interior nodes.
+    for (int row = 1; row + 1 < s.numRows(); ++row) {
+      const double fy = s.value(row, s.columnIndex("/contactset/contactPhase/heel/force_y")) +
+                        s.value(row, s.columnIndex("/contactset/contactPhase/toe/force_y"));
+      const double fx = s.value(row, s.columnIndex("/contactset/contactPhase/heel/force_x")) +
+                        s.value(row, s.columnIndex("/contactset/contactPhase/toe/force_x"));
+      EXPECT_NEAR(fy, weight, 1e-4 * weight) << "t = " << s.times()[row];
+      EXPECT_NEAR(fx, 0, 1e-4 * weight) << "t = " << s.times()[row];
+      EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/base_joint/base_ty/value")), 0, 1e-9);
+      EXPECT_NEAR(s.value(row, s.columnIndex("/jointset/lower_joint/q_lower/value")), 1.0, 1e-6);
+    }
   }
 }
 
