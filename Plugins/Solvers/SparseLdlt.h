@@ -40,7 +40,8 @@ class SparseLdlt {
   /// Number of negative pivots of the last successful factorization.
   int negativePivots() const { return negative_; }
 
-  /// Solves K x = b in place (b in, x out), refining the regularized solve against K.
+  /// Solves K x = b in place (b in, x out), refining the regularized solve against K. Uses
+  /// scratch of the object's own: one solve at a time per object.
   void solve(double* rhs) const;
 
   int size() const { return n_; }
