@@ -61,6 +61,7 @@ struct Model::Impl {
   RigidBodyTree tree;  ///< the same model for inverseDynamics and massMatrix (TreeDynamics.h)
   std::vector<std::vector<int>> markerCoordinates;  ///< per marker: its ancestors' coordinates
   std::vector<bool> baseTranslation;                ///< per coordinate: see isBaseTranslation
+  std::vector<std::vector<int>> markerTurningCoordinates;  ///< per marker: see there
 };
 
 namespace {
@@ -296,6 +297,12 @@ std::unique_ptr<Model> Model::build(const ModelDescription& d) {
   for (const TreeNode& node : m.tree.nodes)
     m.baseTranslation[node.coordinate] =
         node.axis >= 3 && (node.parent < 0 || m.baseTranslation[m.tree.nodes[node.parent].coordinate]);
+  for (const std::vector<int>& coordinates : m.markerCoordinates) {
+    std::vector<int> turning;
+    for (int i : coordinates)
+      if (!m.baseTranslation[i]) turning.push_back(i);
+    m.markerTurningCoordinates.push_back(std::move(turning));
+  }
   return std::unique_ptr<Model>(new Model(std::move(impl)));
 }
 
@@ -437,6 +444,12 @@ const std::vector<int>& Model::markerCoordinates(int marker) const {
   if (marker < 0 || marker >= static_cast<int>(impl_->markerCoordinates.size()))
     throw Error("Model::markerCoordinates: marker " + std::to_string(marker) + " does not exist");
   return impl_->markerCoordinates[marker];
+}
+
+const std::vector<int>& Model::markerTurningCoordinates(int marker) const {
+  if (marker < 0 || marker >= static_cast<int>(impl_->markerTurningCoordinates.size()))
+    throw Error("Model::markerTurningCoordinates: marker " + std::to_string(marker) + " does not exist");
+  return impl_->markerTurningCoordinates[marker];
 }
 
 bool Model::isBaseTranslation(int coordinate) const {

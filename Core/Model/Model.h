@@ -180,6 +180,10 @@ class Model {
   /// uniform gravity field, so inverse dynamics, marker velocities, accelerations and Jacobians
   /// do not depend on it (marker positions do, linearly). Throws Error for a bad index.
   bool isBaseTranslation(int coordinate) const;
+  /// markerCoordinates without the base translations (isBaseTranslation), ascending: the
+  /// coordinates the marker's velocity, acceleration and Jacobian depend on. Throws Error for a
+  /// bad index.
+  const std::vector<int>& markerTurningCoordinates(int marker) const;
   /// d(markerPosition)/dq, 3 x n (coordinate order); `J` is resized.
   void markerJacobian(ModelData& data, const Eigen::VectorXd& q, int marker,
                       Eigen::MatrixXd& J) const;

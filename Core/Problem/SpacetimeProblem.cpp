@@ -49,6 +49,7 @@ struct SpacetimeProblem::Binding {
   int rows = 0;
   bool usesTau = false;  ///< some row depends on tau (its sparsity says so)
   std::vector<std::pair<int, int>> pattern;
+  int firstEntry = 0;  ///< where its pattern's values start among the Jacobian's entries
 };
 
 /// A joint constraint bound to several points at once: its Jacobian runs over the union of their
@@ -229,7 +230,13 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
   assembleLinearConstraints();
   numConstraints_ = row + static_cast<int>(linearA_.rows());
   numJacobianEntries_ = static_cast<int>(linearA_.nonZeros());
-  for (const Binding& b : bindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
+  // Entries in jacobianStructure's order: per binding, then joint bindings, then the linear rows.
+  numPointJacobianEntries_ = 0;
+  for (Binding& b : bindings_) {
+    b.firstEntry = numPointJacobianEntries_;
+    numPointJacobianEntries_ += static_cast<int>(b.pattern.size());
+  }
+  numJacobianEntries_ += numPointJacobianEntries_;
   for (const JointBinding& b : jointBindings_) numJacobianEntries_ += static_cast<int>(b.pattern.size());
   values_.resize(points_.size());
 
@@ -941,10 +948,7 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
   evaluate(x, true);
   values.resize(numJacobianEntries_);
   const double D = duration(x);
-  // Per binding in parallel, each into its own range of entries (in binding order).
-  std::vector<int> first(bindings_.size() + 1, 0);
-  for (size_t bi = 0; bi < bindings_.size(); ++bi)
-    first[bi + 1] = first[bi] + static_cast<int>(bindings_[bi].pattern.size());
+  // Per binding in parallel, each into its own range of entries.
   forEachPoint(static_cast<int>(bindings_.size()), [&](int bi, ModelData& data) {
     const Binding& b = bindings_[bi];
     const Point& p = points_[b.point];
@@ -954,10 +958,10 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     b.constraint->jacobian(state, J);
     const Chained chained = chainRule(p, v, J, D);
     const int nc = static_cast<int>(p.cols.size());
-    int k = first[bi];
+    int k = b.firstEntry;
     for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
   });
-  int k = first.back();
+  int k = numPointJacobianEntries_;
   std::vector<PointJacobian> jacobians;
   for (const JointBinding& b : jointBindings_) {
     const std::vector<PointState> states = jointStates(b, D);

@@ -168,6 +168,7 @@ class SpacetimeProblem : public NonlinearProgram {
   int numVariables_ = 0;
   int numConstraints_ = 0;
   int numJacobianEntries_ = 0;
+  int numPointJacobianEntries_ = 0;  // the bindings' entries, first in the Jacobian
   int numEvaluationPoints_ = 0;
   std::vector<Point> points_;
   std::vector<Binding> bindings_;

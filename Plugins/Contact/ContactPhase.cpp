@@ -110,8 +110,7 @@ void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
       point.model.markerPositionHessian(point.data, point.q, marker, Eigen::Vector3d::Unit(rows_[r].axis), P);
       J.qd.row(row) = 2 * (P * point.qd).transpose();
     }
-    for (int i : point.model.markerCoordinates(marker)) {
-      if (point.model.isBaseTranslation(i)) continue;  // the acceleration does not depend on it
+    for (int i : point.model.markerTurningCoordinates(marker)) {  // the acceleration's only q
       const double hq = 6e-6 * std::max(1.0, std::abs(q[i]));
       q[i] = point.q[i] + hq;
       const Eigen::Vector3d qPlus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);

@@ -71,20 +71,17 @@ inline void weightedPositionHessian(const PointState& point, const Eigen::Vector
   }
 }
 
-/// The coordinates that turn the weighted markers, ascending: their joints' coordinates without a
-/// floating base's translations (Model::isBaseTranslation), which move a marker without turning
-/// anything. P (above) and the markers' velocities' and accelerations' derivatives depend on
-/// these alone.
+/// The coordinates that turn the weighted markers, ascending: the union of their
+/// Model::markerTurningCoordinates. P (above) and the markers' velocities' and accelerations'
+/// derivatives depend on these alone.
 inline std::vector<int> turningCoordinates(const PointState& point, const MarkerWeights& weights) {
   std::vector<int> used;
   for (const auto& [marker, w] : weights) {
-    const std::vector<int>& c = point.model.markerCoordinates(marker);
+    const std::vector<int>& c = point.model.markerTurningCoordinates(marker);
     used.insert(used.end(), c.begin(), c.end());
   }
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
-  used.erase(std::remove_if(used.begin(), used.end(), [&](int i) { return point.model.isBaseTranslation(i); }),
-             used.end());
   return used;
 }
 

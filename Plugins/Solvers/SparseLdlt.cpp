@@ -5,6 +5,8 @@ extern "C" {  // SuiteSparse 5.12's ldl.h, unlike amd.h, declares no C linkage i
 #include <suitesparse/ldl.h>
 }
 
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -122,16 +124,11 @@ bool SparseLdlt::factorize(const double* values) {
 }
 
 void SparseLdlt::multiply(const std::vector<double>& x, std::vector<double>& y) const {
-  std::fill(y.begin(), y.end(), 0.0);
-  for (int j = 0; j < n_; ++j) {
-    double yj = 0;
-    for (int p = ap_[j]; p < ap_[j + 1] - 1; ++p) {
-      const int i = ai_[p];
-      y[i] += kx_[p] * x[j];
-      yj += kx_[p] * x[i];
-    }
-    y[j] += yj + kx_[ap_[j + 1] - 1] * x[j];
-  }
+  // K from its stored upper triangle, through Eigen's symmetric product.
+  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::ColMajor, int>> upper(
+      n_, n_, static_cast<int>(kx_.size()), ap_.data(), ai_.data(), kx_.data());
+  Eigen::Map<Eigen::VectorXd>(y.data(), n_).noalias() =
+      upper.selfadjointView<Eigen::Upper>() * Eigen::Map<const Eigen::VectorXd>(x.data(), n_);
 }
 
 void SparseLdlt::solveRegularized(std::vector<double>& x) const {

@@ -240,6 +240,13 @@ TEST(TreeDynamics, AFloatingBasesTranslationsMoveNothingButPositions) {
     EXPECT_EQ(lamp->isBaseTranslation(i), lamp->coordinates()[i].name == "base_tx" || lamp->coordinates()[i].name == "base_ty")
         << lamp->coordinates()[i].name;
   EXPECT_THROW(lamp->isBaseTranslation(6), Error);
+  // A marker's turning coordinates: its coordinates less those translations (the heel hangs from
+  // the base alone: its angle).
+  const int heel = lamp->markerIndex("heel");
+  ASSERT_EQ(lamp->markerCoordinates(heel).size(), 3u);
+  ASSERT_EQ(lamp->markerTurningCoordinates(heel).size(), 1u);
+  EXPECT_EQ(lamp->coordinates()[lamp->markerTurningCoordinates(heel)[0]].name, "base_rz");
+  EXPECT_THROW(lamp->markerTurningCoordinates(-1), Error);
 }
 
 TEST(TreeDynamics, TheJacobianOfTauHasTheGradientsOfItsEntriesAsRows) {

@@ -15,6 +15,17 @@
 namespace spacetime {
 namespace {
 
+/// A random state: q in [-2, 2], q' in [-3, 3], q'' in [-5, 5], drawn per coordinate in that order.
+void randomState(std::mt19937& rng, int n, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  q.resize(n), qd.resize(n), qdd.resize(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = 2 * unit(rng);
+    qd[i] = 3 * unit(rng);
+    qdd[i] = 5 * unit(rng);
+  }
+}
+
 std::vector<std::string> shippedModelsWithMarkers() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SPACETIME_SOURCE_DIR) + "/Models")) {
@@ -27,7 +38,6 @@ std::vector<std::string> shippedModelsWithMarkers() {
 
 TEST(TreeKinematics, VelocityAccelerationAndJacobianAreDerivativesOfThePosition) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(-1, 1);
   int modelsChecked = 0, statesChecked = 0;
   for (const std::string& file : shippedModelsWithMarkers()) {
     const auto model = Model::load(file);
@@ -36,12 +46,8 @@ TEST(TreeKinematics, VelocityAccelerationAndJacobianAreDerivativesOfThePosition)
     auto data = model->createData();
     const int n = model->numCoordinates();
     for (int trial = 0; trial < 20; ++trial) {
-      Eigen::VectorXd q(n), qd(n), qdd(n);
-      for (int i = 0; i < n; ++i) {
-        q[i] = 2 * unit(rng);
-        qd[i] = 3 * unit(rng);
-        qdd[i] = 5 * unit(rng);
-      }
+      Eigen::VectorXd q, qd, qdd;
+      randomState(rng, n, q, qd, qdd);
       ++statesChecked;
       const double h = 1e-5;
       auto along = [&](double t) -> Eigen::VectorXd { return q + t * qd + 0.5 * t * t * qdd; };
@@ -88,12 +94,8 @@ TEST(TreeKinematics, ThePositionHessianIsTheDerivativeOfTheJacobianAndGivesTheVe
     auto data = model->createData();
     const int n = model->numCoordinates();
     for (int trial = 0; trial < 10; ++trial) {
-      Eigen::VectorXd q(n), qd(n), qdd(n);
-      for (int i = 0; i < n; ++i) {
-        q[i] = 2 * unit(rng);
-        qd[i] = 3 * unit(rng);
-        qdd[i] = 5 * unit(rng);
-      }
+      Eigen::VectorXd q, qd, qdd;
+      randomState(rng, n, q, qd, qdd);
       const Eigen::Vector3d w(unit(rng), unit(rng), unit(rng));
       for (int m = 0; m < static_cast<int>(model->markers().size()); ++m) {
         const std::string where = file + " marker " + model->markers()[m].name;
