@@ -131,6 +131,9 @@ void IpoptOptionList::validateAgainstIpopt(const std::vector<std::pair<std::stri
     if (e.name == "linear_solver" && e.value != "mumps")
       throw errorAt(e, "Ipopt option linear_solver: '" + e.value +
                            "' is not available in this Ipopt build (Debian's has MUMPS only); expected mumps");
+    if (e.name == "linear_system_scaling" && e.value == "mc19")  // else Invalid_Option at the solve
+      throw errorAt(e, "Ipopt option linear_system_scaling: 'mc19' needs HSL's MC19, which this Ipopt build does "
+                       "not have; expected none or slack-based");
     for (const auto& [ipoptName, property] : reserved)
       if (e.name == ipoptName)
         throw errorAt(e, "Ipopt option '" + e.name + "' is set by IpoptSolver's <" + property +
