@@ -74,6 +74,28 @@ struct SpacetimeProblem::AdjacentPair {
   std::vector<int> hessianIndex;  // cols.size()^2
 };
 
+/// What hessianValues computes per point, kept between calls: its matrices are allocated once,
+/// not on every call (Eigen's temporaries inside expressions still are).
+struct SpacetimeProblem::PointHessian {
+  Eigen::MatrixXd G;    // d(q, q', q'', tau) / d x[cols]: 4n x cols
+  Eigen::MatrixXd Lin;  // the Lagrangian's Hessian over (q, q', q'', tau)
+  Eigen::MatrixXd Hx;   // the point's Hessian over x[cols]
+  Eigen::MatrixXd GtLin;
+  Eigen::VectorXd mu;   // the Lagrangian's weight on tau (exact Hessian)
+  // A term's own block and gradient, the dynamics' curvature and its force cross term.
+  Eigen::MatrixXd term, curvature, cross, crossHalf;
+  PointJacobian gradient;
+  // dynamicsCurvature's gradients (plus and minus sides) and the symmetrized blocks.
+  Eigen::VectorXd wq, unitSpeed, gq[2], gqd[2], gqdd[2];
+  std::vector<Eigen::Vector3d> gF[2];
+  Eigen::MatrixXd Hqq, Hvv;
+};
+
+/// Per pair of adjacent points, for pair terms' Hessians.
+struct SpacetimeProblem::PairHessian {
+  Eigen::MatrixXd L, inputs, H;
+};
+
 namespace {
 
 /// Dense blocks of the three maps over the union of their nonzero columns.
@@ -343,28 +365,27 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   // point's inputs u = (q, q', q'', tau), summed over its terms first, then carried to the
   // columns once, Hx = G^T Lin G with G = du / d x[cols], plus what depends on x[cols] otherwise
   // (the contact forces' cross term).
-  std::vector<Eigen::MatrixXd> G(points_.size()), Lin(points_.size()), Hx(points_.size());
   // With the exact Hessian: per point, the weight mu of tau in the Lagrangian (d L / d tau).
   const bool exact = hessianKind_ == HessianKind::Exact;
-  std::vector<Eigen::VectorXd> mu(exact ? points_.size() : 0, Eigen::VectorXd::Zero(n_));
+  pointHessians_.resize(points_.size());
   // The objectives' integrands, per point in parallel (each point's sums in objective order).
   forEachPoint(static_cast<int>(points_.size()), [&](int k, ModelData& data) {
-    G[k] = inputsByColumns(points_[k], values_[k], D);
-    Lin[k].setZero(G[k].rows(), G[k].rows());
-    Hx[k].setZero(G[k].cols(), G[k].cols());
+    PointHessian& w = pointHessians_[k];
+    inputsByColumns(points_[k], values_[k], D, w.G);
+    w.Lin.setZero(w.G.rows(), w.G.rows());
+    w.Hx.setZero(w.G.cols(), w.G.cols());
+    if (exact) w.mu.setZero(n_);
     if (k >= numEvaluationPoints_) return;
     const PointValues& v = values_[k];
     const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
-    Eigen::MatrixXd L;
-    PointJacobian g;
     for (const Objective* o : objectives_) {
       if (!o->hasIntegral()) continue;
       const double c = objectiveFactor * o->weight * D * points_[k].weight;
-      o->integrandHessian(state, L);
-      Lin[k] += c * L;
+      o->integrandHessian(state, w.term);
+      w.Lin += c * w.term;
       if (exact && points_[k].needsTau) {
-        o->integrandGradient(state, g);
-        mu[k] += c * g.tau.row(0).transpose();
+        o->integrandGradient(state, w.gradient);
+        w.mu += c * w.gradient.tau.row(0).transpose();
       }
     }
   });
@@ -379,8 +400,8 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, *data_};
         const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, *data_};
         o->pairGradient(a, b, pair.ds * D, ga, gb, gdt);
-        mu[pair.a] += objectiveFactor * o->weight * ga.tau.row(0).transpose();
-        mu[pair.b] += objectiveFactor * o->weight * gb.tau.row(0).transpose();
+        pointHessians_[pair.a].mu += objectiveFactor * o->weight * ga.tau.row(0).transpose();
+        pointHessians_[pair.b].mu += objectiveFactor * o->weight * gb.tau.row(0).transpose();
       }
     }
   }
@@ -392,77 +413,80 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
     if (lambda.isZero(0)) continue;
     b.constraint->jacobianJoint(jointStates(b, D), jointJacobians);
     for (size_t k = 0; k < b.points.size(); ++k)
-      if (points_[b.points[k]].needsTau) mu[b.points[k]] += jointJacobians[k].tau.transpose() * lambda;
+      if (points_[b.points[k]].needsTau) pointHessians_[b.points[k]].mu += jointJacobians[k].tau.transpose() * lambda;
   }
   // Per point in parallel (each point's Lin, mu and Hx are its own; a constraint's hessian() and
   // jacobian() see only the point and that thread's ModelData): the constraint rows there, then
   // with the exact Hessian the curvature of mu^T tau, then Hx += G^T Lin G.
+  bindingMultipliers_.resize(bindings_.size());
   forEachPoint(static_cast<int>(points_.size()), [&](int pi, ModelData& data) {
     const Point& p = points_[pi];
     const PointValues& v = values_[pi];
+    PointHessian& w = pointHessians_[pi];
     const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
-    Eigen::MatrixXd Lc;
-    PointJacobian J;
     for (int bi : bindingsAtPoint_[pi]) {
       const Binding* b = &bindings_[bi];
-      const Eigen::VectorXd lambda = multipliers.segment(b->firstRow, b->rows);
+      Eigen::VectorXd& lambda = bindingMultipliers_[bi];
+      lambda = multipliers.segment(b->firstRow, b->rows);
       if (lambda.isZero(0)) continue;
-      b->constraint->hessian(state, lambda, Lc);
-      Lin[pi] += Lc;
+      b->constraint->hessian(state, lambda, w.term);
+      w.Lin += w.term;
       if (exact && b->usesTau) {  // its weight on tau (a kinematic row has none)
-        b->constraint->jacobian(state, J);
-        mu[pi] += J.tau.transpose() * lambda;
+        b->constraint->jacobian(state, w.gradient);
+        w.mu += w.gradient.tau.transpose() * lambda;
       }
     }
-    if (exact && p.needsTau && !mu[pi].isZero(0)) {
-      Eigen::MatrixXd curvature, cross;
-      dynamicsCurvature(pi, mu[pi], data, curvature, cross);
-      Lin[pi].topLeftCorner(3 * n_, 3 * n_) += curvature;  // G's first 3n rows: (P, V / D, A / D^2)
+    if (exact && p.needsTau && !w.mu.isZero(0)) {
+      dynamicsCurvature(pi, w, data);
+      w.Lin.topLeftCorner(3 * n_, 3 * n_) += w.curvature;  // G's first 3n rows: (P, V / D, A / D^2)
       if (!p.forces.empty()) {
         // Contact forces: d^2(mu^T tau) / dq dy, tau = ... - J(q)^T F(y).
-        const Eigen::MatrixXd half = p.P.transpose() * cross;
-        Hx[pi] += half + half.transpose();
+        w.crossHalf.noalias() = p.P.transpose() * w.cross;
+        w.Hx += w.crossHalf + w.crossHalf.transpose();
       }
     }
-    if (!Lin[pi].isZero(0)) Hx[pi].noalias() += G[pi].transpose() * Lin[pi] * G[pi];
+    if (!w.Lin.isZero(0)) {
+      w.GtLin.noalias() = w.G.transpose() * w.Lin;
+      w.Hx.noalias() += w.GtLin * w.G;
+    }
   });
   for (size_t pi = 0; pi < points_.size(); ++pi) {
     const int nc = static_cast<int>(points_[pi].cols.size());
     for (int a = 0; a < nc; ++a)
       for (int c = 0; c <= a; ++c) {
         // cols are sorted and distinct: each unordered pair of variables once.
-        values[hessianIndex_[pi][a * nc + c]] += Hx[pi](a, c);
+        values[hessianIndex_[pi][a * nc + c]] += pointHessians_[pi].Hx(a, c);
       }
   }
   // Pair terms couple adjacent points: their Hessian runs over the union of both points' columns.
   // Per pair in parallel (each its own product), then added in pair order.
-  std::vector<Eigen::MatrixXd> pairH(pairs_.size());
+  pairHessians_.resize(pairs_.size());
   for (const Objective* o : objectives_) {
     if (!o->hasPairs()) continue;
     forEachPoint(static_cast<int>(pairs_.size()), [&](int k, ModelData& data) {
       const AdjacentPair& pair = pairs_[k];
+      PairHessian& w = pairHessians_[k];
       const PointValues& va = values_[pair.a];
       const PointValues& vb = values_[pair.b];
       const PointState a{pointTime(points_[pair.a].s, D), va.q, va.qd, va.qdd, va.tau, model_, data};
       const PointState b{pointTime(points_[pair.b].s, D), vb.q, vb.qd, vb.qdd, vb.tau, model_, data};
-      Eigen::MatrixXd L;
-      o->pairHessian(a, b, pair.ds * D, L);
+      o->pairHessian(a, b, pair.ds * D, w.L);
       // d(inputs of a, inputs of b) / d(union variables): blocks chain * Z per point.
       const int nu = static_cast<int>(pair.cols.size());
-      Eigen::MatrixXd pairInputs = Eigen::MatrixXd::Zero(8 * n_, nu);
+      w.inputs.setZero(8 * n_, nu);
       for (int side = 0; side < 2; ++side) {
         const int pi = side == 0 ? pair.a : pair.b;
         const std::vector<int>& where = side == 0 ? pair.localA : pair.localB;
         for (size_t j = 0; j < points_[pi].cols.size(); ++j)
-          if (where[j] >= 0) pairInputs.block(4 * n_ * side, where[j], 4 * n_, 1) += G[pi].col(j);
+          if (where[j] >= 0) w.inputs.block(4 * n_ * side, where[j], 4 * n_, 1) += pointHessians_[pi].G.col(j);
       }
-      pairH[k].noalias() = (objectiveFactor * o->weight) * pairInputs.transpose() * L * pairInputs;
+      w.H.noalias() = (objectiveFactor * o->weight) * w.inputs.transpose() * w.L * w.inputs;
     });
     for (size_t k = 0; k < pairs_.size(); ++k) {
       const AdjacentPair& pair = pairs_[k];
       const int nu = static_cast<int>(pair.cols.size());
       for (int i = 0; i < nu; ++i)
-        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += pairH[k](i, j);
+        for (int j = 0; j <= i; ++j) values[pair.hessianIndex[i * nu + j]] += pairHessians_[k].H(i, j);
     }
   }
   if (times_.freeFinalTime) {
@@ -565,25 +589,28 @@ void SpacetimeProblem::assembleLinearConstraints() {
   linearUpper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
 }
 
-SpacetimeProblem::Chained SpacetimeProblem::chainRule(const Point& p, const PointValues& v, const PointJacobian& J,
-                                                      double D) const {
-  Eigen::MatrixXd eq = J.q, eqd = J.qd, eqdd = J.qdd;
+void SpacetimeProblem::chainRule(const Point& p, const PointValues& v, const PointJacobian& J, double D,
+                                 Chained& out) const {
+  Eigen::MatrixXd& eq = out.eq;
+  Eigen::MatrixXd& eqd = out.eqd;
+  Eigen::MatrixXd& eqdd = out.eqdd;
+  eq = J.q;
+  eqd = J.qd;
+  eqdd = J.qdd;
   if (p.needsTau) {
     eq += J.tau * v.dTauDq;
     eqd += J.tau * v.dTauDqd;
     eqdd += J.tau * v.M;
   }
-  Chained out;
   out.columns = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
   if (p.needsTau && !p.forces.empty()) out.columns += J.tau * v.dTauDx;
   if (times_.freeFinalTime) out.finalTime = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
-  return out;
 }
 
-Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, double D) const {
+void SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, double D, Eigen::MatrixXd& G) const {
   // d(q, q', q'', tau) / d x[cols]: 4n x cols.
   const int nc = static_cast<int>(p.cols.size());
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(4 * n_, nc);
+  G.setZero(4 * n_, nc);
   G.topRows(n_) = p.P;
   G.middleRows(n_, n_) = p.V / D;
   G.middleRows(2 * n_, n_) = p.A / (D * D);
@@ -591,11 +618,9 @@ Eigen::MatrixXd SpacetimeProblem::inputsByColumns(const Point& p, const PointVal
     G.bottomRows(n_) = v.dTauDq * p.P + v.dTauDqd * p.V / D + v.M * p.A / (D * D);
     if (!p.forces.empty()) G.bottomRows(n_) += v.dTauDx;
   }
-  return G;
 }
 
-void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H,
-                                         Eigen::MatrixXd& C) const {
+void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& data) const {
   // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree). One
   // central difference of that gradient per entry of q gives the q rows: the q-q, q-q', q-q''
   // blocks and the q-F cross terms (none for a floating base's translations, on which tau does
@@ -608,11 +633,17 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
   const Point& p = points_[pi];
   const PointValues& v = values_[pi];
   const int nc = static_cast<int>(p.cols.size());
+  const Eigen::VectorXd& mu = w.mu;
+  Eigen::MatrixXd& H = w.curvature;
+  Eigen::MatrixXd& C = w.cross;
   H.setZero(3 * n_, 3 * n_);
   C.setZero(p.forces.empty() ? 0 : n_, p.forces.empty() ? 0 : nc);
-  Eigen::VectorXd wq = v.q;
-  Eigen::VectorXd gq[2], gqd[2], gqdd[2];
-  std::vector<Eigen::Vector3d> gF[2];
+  Eigen::VectorXd& wq = w.wq;
+  wq = v.q;
+  Eigen::VectorXd* gq = w.gq;
+  Eigen::VectorXd* gqd = w.gqd;
+  Eigen::VectorXd* gqdd = w.gqdd;
+  std::vector<Eigen::Vector3d>* gF = w.gF;
   for (int i = 0; i < n_; ++i) {
     if (model_.isBaseTranslation(i)) continue;  // tau does not depend on it: its rows are zero
     const double z = wq[i];
@@ -628,7 +659,8 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
     for (size_t f = 0; f < p.forces.size(); ++f)
       C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
   }
-  Eigen::VectorXd unitSpeed = Eigen::VectorXd::Zero(n_);
+  Eigen::VectorXd& unitSpeed = w.unitSpeed;
+  unitSpeed.setZero(n_);
   for (int i = 0; i < n_; ++i) {
     unitSpeed[i] = 1;
     model_.inverseDynamicsGradient(data, v.q, unitSpeed, v.qdd, v.forces, mu, gq[0], gqd[0], gqdd[0], gF[0]);
@@ -637,7 +669,10 @@ void SpacetimeProblem::dynamicsCurvature(int pi, const Eigen::VectorXd& mu, Mode
   }
   // The differenced q-q block is symmetric up to the differences' error, the q'-q' block up to
   // rounding: average them. The q'-q and q''-q blocks are the transposes of the q rows.
-  const Eigen::MatrixXd Hqq = H.topLeftCorner(n_, n_), Hvv = H.block(n_, n_, n_, n_);
+  Eigen::MatrixXd& Hqq = w.Hqq;
+  Eigen::MatrixXd& Hvv = w.Hvv;
+  Hqq = H.topLeftCorner(n_, n_);
+  Hvv = H.block(n_, n_, n_, n_);
   H.topLeftCorner(n_, n_) = (Hqq + Hqq.transpose()) / 2;
   H.block(n_, n_, n_, n_) = (Hvv + Hvv.transpose()) / 2;
   H.block(n_, 0, n_, n_) = H.block(0, n_, n_, n_).transpose();
@@ -721,6 +756,7 @@ void SpacetimeProblem::setNumThreads(int numThreads) {
   if (numThreads <= 0) numThreads = std::max(1u, std::thread::hardware_concurrency());
   threadData_.clear();
   for (int t = 0; t < numThreads; ++t) threadData_.push_back(model_.createData());
+  workers_ = numThreads > 1 ? std::make_unique<WorkerPool>(numThreads) : nullptr;
 }
 
 void SpacetimeProblem::evaluatePoint(int pi, const Eigen::VectorXd& x, bool derivatives, ModelData& data) {
@@ -759,20 +795,10 @@ void SpacetimeProblem::forEachPoint(int count, const std::function<void(int, Mod
     for (int i = 0; i < count; ++i) work(i, *threadData_.at(0));
     return;
   }
-  std::vector<std::thread> workers;
-  std::vector<std::exception_ptr> failures(numThreads);
-  for (int t = 0; t < numThreads; ++t) {
-    workers.emplace_back([&, t] {
-      try {
-        for (int i = t * count / numThreads; i < (t + 1) * count / numThreads; ++i) work(i, *threadData_[t]);
-      } catch (...) {
-        failures[t] = std::current_exception();
-      }
-    });
-  }
-  for (auto& w : workers) w.join();
-  for (auto& f : failures)
-    if (f) std::rethrow_exception(f);
+  workers_->run([&](int t) {
+    if (t >= numThreads) return;
+    for (int i = t * count / numThreads; i < (t + 1) * count / numThreads; ++i) work(i, *threadData_[t]);
+  });
 }
 
 void SpacetimeProblem::evaluate(const Eigen::VectorXd& x, bool derivatives) {
@@ -868,23 +894,31 @@ void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::Vector
   evaluate(x, true);
   gradient.setZero(numVariables_);
   const double D = duration(x), tf = finalTime(x);
-  PointJacobian g;
+  pointGradients_.resize(numEvaluationPoints_);
   for (const Objective* o : objectives_) {
     if (o->hasIntegral()) {
+      // Each point's chain rule in parallel, then the sums in point order (the same for any
+      // number of threads).
+      forEachPoint(numEvaluationPoints_, [&](int k, ModelData& data) {
+        const PointValues& v = values_[k];
+        PointGradient& w = pointGradients_[k];
+        const PointState state{pointTime(points_[k].s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
+        o->integrandGradient(state, w.gradient);
+        chainRule(points_[k], v, w.gradient, D, w.chained);
+        if (times_.freeFinalTime) w.integrand = o->integrand(state);
+      });
       for (int k = 0; k < numEvaluationPoints_; ++k) {
         const Point& p = points_[k];
-        const PointValues& v = values_[k];
-        const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, *data_};
-        o->integrandGradient(state, g);
-        const Chained chained = chainRule(p, v, g, D);
+        const Chained& chained = pointGradients_[k].chained;
         const double c = o->weight * D * p.weight;
         for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += c * chained.columns(0, j);
         if (times_.freeFinalTime)
-          gradient[numTrajectoryVariables_] += o->weight * p.weight * o->integrand(state) + c * chained.finalTime[0];
+          gradient[numTrajectoryVariables_] += o->weight * p.weight * pointGradients_[k].integrand + c * chained.finalTime[0];
       }
     }
     if (o->hasPairs()) {
       PointJacobian ga, gb;
+      Chained chained;
       double gdt = 0;
       for (const AdjacentPair& pair : pairs_) {
         const PointValues& va = values_[pair.a];
@@ -896,7 +930,7 @@ void SpacetimeProblem::objectiveGradient(const Eigen::VectorXd& x, Eigen::Vector
         for (int side = 0; side < 2; ++side) {
           const Point& p = points_[side == 0 ? pair.a : pair.b];
           const PointValues& v = side == 0 ? va : vb;
-          const Chained chained = chainRule(p, v, side == 0 ? ga : gb, D);
+          chainRule(p, v, side == 0 ? ga : gb, D, chained);
           for (size_t j = 0; j < p.cols.size(); ++j) gradient[p.cols[j]] += o->weight * chained.columns(0, j);
           if (times_.freeFinalTime) dT += o->weight * chained.finalTime[0];
         }
@@ -949,20 +983,23 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
   values.resize(numJacobianEntries_);
   const double D = duration(x);
   // Per binding in parallel, each into its own range of entries.
+  bindingJacobians_.resize(bindings_.size());
   forEachPoint(static_cast<int>(bindings_.size()), [&](int bi, ModelData& data) {
     const Binding& b = bindings_[bi];
     const Point& p = points_[b.point];
     const PointValues& v = values_[b.point];
     const PointState state{pointTime(p.s, D), v.q, v.qd, v.qdd, v.tau, model_, data};
-    PointJacobian J;
-    b.constraint->jacobian(state, J);
-    const Chained chained = chainRule(p, v, J, D);
+    PointGradient& w = bindingJacobians_[bi];
+    b.constraint->jacobian(state, w.gradient);
+    chainRule(p, v, w.gradient, D, w.chained);
+    const Chained& chained = w.chained;
     const int nc = static_cast<int>(p.cols.size());
     int k = b.firstEntry;
     for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
   });
   int k = numPointJacobianEntries_;
   std::vector<PointJacobian> jacobians;
+  Chained chained;
   for (const JointBinding& b : jointBindings_) {
     const std::vector<PointState> states = jointStates(b, D);
     b.constraint->jacobianJoint(states, jacobians);
@@ -971,7 +1008,7 @@ void SpacetimeProblem::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd&
     for (size_t kp = 0; kp < b.points.size(); ++kp) {
       const Point& p = points_[b.points[kp]];
       const PointValues& v = values_[b.points[kp]];
-      const Chained chained = chainRule(p, v, jacobians[kp], D);
+      chainRule(p, v, jacobians[kp], D, chained);
       for (size_t j = 0; j < p.cols.size(); ++j) local.col(b.local[kp][j]) += chained.columns.col(j);
       if (times_.freeFinalTime) local.col(nu) += chained.finalTime;
     }

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "Core/Common/WorkerPool.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/Constraint.h"
 #include "Core/Problem/NonlinearProgram.h"
@@ -126,6 +127,8 @@ class SpacetimeProblem : public NonlinearProgram {
   struct Binding;
   struct JointBinding;
   struct AdjacentPair;
+  struct PointHessian;
+  struct PairHessian;
 
   void evaluate(const Eigen::VectorXd& x, bool derivatives);
   void evaluatePoint(int p, const Eigen::VectorXd& x, bool derivatives, ModelData& data);
@@ -136,10 +139,18 @@ class SpacetimeProblem : public NonlinearProgram {
   struct Chained {
     Eigen::MatrixXd columns;
     Eigen::VectorXd finalTime;
+    Eigen::MatrixXd eq, eqd, eqdd;  // scratch: the rows' derivatives in (q, q', q'') through tau
   };
-  Chained chainRule(const Point& p, const PointValues& v, const PointJacobian& J, double duration) const;
-  /// d(q, q', q'', tau) / d x[cols] at a point: 4n x cols.
-  Eigen::MatrixXd inputsByColumns(const Point& p, const PointValues& v, double duration) const;
+  /// Into `out` (whose storage is reused: no allocation once the sizes are known).
+  void chainRule(const Point& p, const PointValues& v, const PointJacobian& J, double duration, Chained& out) const;
+  /// A term's local derivatives at a point and their chain to the columns, kept between calls.
+  struct PointGradient {
+    PointJacobian gradient;
+    Chained chained;
+    double integrand = 0;
+  };
+  /// d(q, q', q'', tau) / d x[cols] at a point: 4n x cols, into G.
+  void inputsByColumns(const Point& p, const PointValues& v, double duration, Eigen::MatrixXd& G) const;
   void attachMarkerForces();
   /// Flight intervals (between contact phases) and the vertical floating coordinate, for the guess.
   struct Flight {
@@ -184,12 +195,12 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::vector<int>> hessianIndex_;
   HessianKind hessianKind_ = HessianKind::GaussNewton;
   std::vector<int> finalTimeHessianIndex_;  // entry (tf, j) for j = 0..tf
-  /// The curvature of mu^T tau at point p: H = d^2 / dz^2 over z = (q, q', q'') (3n x 3n) and,
-  /// with contact forces, C = d^2 / dq d x[cols] through them (n x cols; empty without). Central
-  /// differences in (q, q') of Model::inverseDynamicsGradient (analytic, reverse mode): 4n
-  /// gradients, O(n^2) per point. Exact in q'' and F, where tau is linear.
-  void dynamicsCurvature(int p, const Eigen::VectorXd& mu, ModelData& data, Eigen::MatrixXd& H,
-                         Eigen::MatrixXd& C) const;
+  /// The curvature of mu^T tau at point p (mu = w.mu): w.curvature = d^2 / dz^2 over
+  /// z = (q, q', q'') (3n x 3n) and, with contact forces, w.cross = d^2 / dq d x[cols] through them
+  /// (n x cols; empty without). Central differences in q of Model::inverseDynamicsGradient
+  /// (analytic, reverse mode) and n gradients at unit speeds for the q'-q' block: O(n^2) per
+  /// point. Exact in q'' and F, where tau is linear.
+  void dynamicsCurvature(int p, PointHessian& w, ModelData& data) const;
   /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,
   /// each thread with its own ModelData. Rethrows the first failure.
   void forEachPoint(int count, const std::function<void(int, ModelData&)>& work);
@@ -201,6 +212,14 @@ class SpacetimeProblem : public NonlinearProgram {
   bool cacheHasDerivatives_ = false;
   std::unique_ptr<ModelData> data_;                       // for terms, on the calling thread
   std::vector<std::unique_ptr<ModelData>> threadData_;    // one per evaluation thread
+  std::unique_ptr<WorkerPool> workers_;
+  // hessianValues' workspaces, per point, per binding (its multipliers) and per adjacent pair.
+  std::vector<PointHessian> pointHessians_;
+  std::vector<Eigen::VectorXd> bindingMultipliers_;
+  std::vector<PairHessian> pairHessians_;
+  // objectiveGradient's and jacobianValues' workspaces, per evaluation point and per binding.
+  std::vector<PointGradient> pointGradients_;
+  std::vector<PointGradient> bindingJacobians_;                   // threadData_.size() threads, the caller's included
 };
 
 /// The solution column of a contact force component: `/contactset/<constraint>/<marker>/force_<axis>`
