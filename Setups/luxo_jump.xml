@@ -18,11 +18,16 @@
      Friction mu = 0.8. The initial guess is generated (the poses below interpolated in time).
      Verification: the open-loop replay of a stance on prescribed forces is unstable (a light base
      under a tall arm: deviations e-fold in a few hundredths of a second), so the verifier restarts
-     from the solution's state every 0.05 s and at the phase boundaries, and each window must stay
-     within 0.05 rad (measured: 0.039 rad at most, in the window after touchdown; most windows
-     below 0.01). The takeoff and touchdown forces are zero (zero_force_at_transitions), as the
-     motion's continuous accelerations require.
-     Ipopt: 51 iterations to Solve_Succeeded (the options below). -->
+     from the solution's state every 0.05 s, at the phase boundaries and every 0.01 s in the
+     window after touchdown, and each window must stay within 0.05 rad (measured: 0.0195 rad at
+     most; most windows below 0.01). Why the touchdown window is cut finer (as in the heavy base
+     and the double hop): the replay diverges fastest there. With one 0.05 s window it reached
+     0.038 rad on this optimum, and 0.055 rad on the nearby optimum (15.506) that about a third of
+     the solves reach when the initial guess is perturbed by 1e-9 (Tests/Benchmarks/RESULTS.md),
+     whose residual of the law between the points is the same (5.5 N); with the finer window both
+     stay near 0.02 rad. The takeoff and touchdown forces are zero (zero_force_at_transitions), as
+     the motion's continuous accelerations require.
+     Ipopt: 56 iterations to Solve_Succeeded (the options below). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -82,7 +87,7 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
+            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.81 0.82 0.83 0.84 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
@@ -91,18 +96,19 @@
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
             <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
-                 51 iterations, the same optimum as with MUMPS, in about 0.9 s against 1.1 to 1.3 s. -->
+                 the optimum MUMPS reaches, in half its time or less. -->
             <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility
                      smallest (Ipopt's default, primal, needed 188 iterations here once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
-                     (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
-                     probing, Nocedal, Waechter and Waltz 2009) and no second-order correction
-                     steps (with MUMPS, also no MUMPS scaling: measured then). Here 51 iterations against 61 without the three. -->
+                <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
+                     2009): fewer iterations on the Luxo setups (Tests/Benchmarks/RESULTS.md).
+                     Second-order corrections stay on: without them (max_soc 0) this guess took
+                     51 iterations, but 16 guesses moved by 1e-9 (the benchmark's perturb-guess
+                     option: what another CPU's rounding does to the path) took 52 to 167,
+                     median 59; with them 56 here, and 48 to 66, median 53. -->
                 <option name="mu_strategy" value="adaptive"/>
-                <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>
     </solver>

@@ -39,7 +39,16 @@
 /// for seconds to minutes, capped by --penalty-max-iterations) and the times are the median (of the solve time; the share is from
 /// the same solve); the other columns come from the first solve (a solve is deterministic).
 ///
-/// The forward-dynamics verification after each solve is switched off (it is not what is measured).
+/// The forward-dynamics verification after each solve is switched off (it is not what is measured),
+/// except with --perturb-guess.
+///
+/// --perturb-guess EPS measures robustness instead of one path: solve k (of --repeat) starts from
+/// the problem's initial guess with every entry x_i moved by EPS max(1, |x_i|) u, u uniform in
+/// [-1/2, 1/2] from a generator seeded with k + 1, and is replayed by the setup's own verifier.
+/// Under the row, one line per solve (status, iterations, objective, time, replay), then how many
+/// succeeded and replayed and the range of iterations. Why: a change in the last bits of any
+/// arithmetic (another CPU's libm, a reordered sum) moves Ipopt's path as much as such a
+/// perturbation does, and the Luxo setups' iterations and optima vary that much (RESULTS.md).
 /// Results go to a temporary folder, removed at the end; nothing is written into Setups/. Exit
 /// code: 0 when every solve succeeded, 1 otherwise (including rows with status "error", whose
 /// message goes to stderr), 2 for bad arguments.
@@ -57,6 +66,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -165,14 +175,24 @@ std::string today() {
 /// The program a solver sees, forwarding every call and adding up the time spent evaluating it.
 class TimedProgram : public NonlinearProgram {
  public:
-  explicit TimedProgram(NonlinearProgram& inner) : inner_(inner) {}
+  /// `perturbation` > 0: the initial guess moved as --perturb-guess says, with generator `seed`.
+  TimedProgram(NonlinearProgram& inner, double perturbation, unsigned seed)
+      : inner_(inner), perturbation_(perturbation), seed_(seed) {}
   double seconds = 0;
 
   int numVariables() const override { return inner_.numVariables(); }
   int numConstraints() const override { return inner_.numConstraints(); }
   void variableBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override { inner_.variableBounds(l, u); }
   void constraintBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override { inner_.constraintBounds(l, u); }
-  Eigen::VectorXd initialGuess() const override { return inner_.initialGuess(); }
+  Eigen::VectorXd initialGuess() const override {
+    Eigen::VectorXd x = inner_.initialGuess();
+    if (perturbation_ > 0) {
+      std::mt19937 generator(seed_);
+      std::uniform_real_distribution<double> u(-0.5, 0.5);
+      for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += perturbation_ * std::max(1.0, std::abs(x[i])) * u(generator);
+    }
+    return x;
+  }
   double objective(const Eigen::VectorXd& x) override {
     return timed([&] { return inner_.objective(x); });
   }
@@ -212,15 +232,20 @@ class TimedProgram : public NonlinearProgram {
     return f();
   }
   NonlinearProgram& inner_;
+  double perturbation_ = 0;
+  unsigned seed_ = 0;
 };
 
 /// A solver that hands its inner solver a TimedProgram, and keeps the evaluation time.
 class TimingSolver : public Solver {
  public:
-  explicit TimingSolver(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) { setName(inner_->name()); }
+  TimingSolver(std::unique_ptr<Solver> inner, double perturbation, unsigned seed)
+      : inner_(std::move(inner)), perturbation_(perturbation), seed_(seed) {
+    setName(inner_->name());
+  }
   std::string typeName() const override { return inner_->typeName(); }
   SolverResult solve(NonlinearProgram& program) override {
-    TimedProgram timed(program);
+    TimedProgram timed(program, perturbation_, seed_);
     SolverResult r = inner_->solve(timed);
     evaluationSeconds = timed.seconds;
     return r;
@@ -229,6 +254,8 @@ class TimingSolver : public Solver {
 
  private:
   std::unique_ptr<Solver> inner_;
+  double perturbation_ = 0;
+  unsigned seed_ = 0;
 };
 
 // ---- Problems -----------------------------------------------------------------------------------
@@ -359,6 +386,19 @@ struct Row {
   double infeasibility = 0;     ///< largest constraint violation at the end
   double seconds = 0;           ///< median solve time
   double evaluationShare = 0;   ///< of the median solve
+  /// With --perturb-guess: every solve, in seed order.
+  struct PerturbedSolve {
+    unsigned seed = 0;
+    std::string status;
+    bool success = false;
+    int iterations = 0;
+    double objective = 0, seconds = 0;
+    bool replayPassed = false;
+    double replayError = 0;
+    double firstExceedance = 0;  ///< when the replay left the tolerance (NaN: it did not)
+  };
+  double perturbation = 0;
+  std::vector<PerturbedSolve> perturbed;
 };
 
 // Column layout, shared by the header and the rows.
@@ -380,6 +420,22 @@ void printRow(const Row& r) {
                 r.constraints, r.iterations, r.status.c_str(), r.objective, r.infeasibility, r.seconds, msPerIteration,
                 100 * r.evaluationShare);
   }
+  if (!r.perturbed.empty()) {
+    int good = 0;
+    std::vector<double> iterations;
+    for (const Row::PerturbedSolve& p : r.perturbed) {
+      std::printf("#   guess perturbed by %.0e (seed %u): %s, %d iterations, objective %.8g, %.3f s, replay %s (%.3g",
+                  r.perturbation, p.seed, p.status.c_str(), p.iterations, p.objective, p.seconds,
+                  p.replayPassed ? "passed" : "failed", p.replayError);
+      if (std::isfinite(p.firstExceedance)) std::printf(", first above the tolerance at t = %.3f s", p.firstExceedance);
+      std::printf(")\n");
+      good += p.success && p.replayPassed;
+      iterations.push_back(p.iterations);
+    }
+    std::sort(iterations.begin(), iterations.end());
+    std::printf("#   %d of %zu succeeded and replayed; iterations %g to %g, median %g\n", good, r.perturbed.size(),
+                iterations.front(), iterations.back(), median(iterations));
+  }
   std::fflush(stdout);
 }
 
@@ -389,21 +445,30 @@ using Prepare = std::function<void(SpacetimeTool&)>;
 /// Solves `setupFile` `repeat` times with the chosen solver. A setup that cannot be read or
 /// solved (an InputError, say) is a row with status "error" and the message on stderr.
 Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& prepare, const SolverChoice& choice,
-              Row row, int repeat, const std::string& resultsDir) {
+              Row row, int repeat, const std::string& resultsDir, double perturbation) {
+  row.perturbation = perturbation;
   std::vector<std::pair<double, double>> times;  // (solve seconds, evaluation share)
   try {
     for (int k = 0; k < repeat; ++k) {
       auto tool = readSetup(setupFile, registry);
       prepare(*tool);
       row.solver = choice.label(tool->solver.get());
-      auto timing = std::make_unique<TimingSolver>(makeSolver(choice, tool->solver.get(), registry));
+      const unsigned seed = static_cast<unsigned>(k + 1);
+      auto timing = std::make_unique<TimingSolver>(makeSolver(choice, tool->solver.get(), registry), perturbation, seed);
       TimingSolver* timer = timing.get();
       tool->solver.set(std::move(timing));
-      auto verifier = std::make_unique<ForwardDynamicsVerifier>();
-      verifier->enabled = false;
-      tool->verifier.set(std::move(verifier));
+      if (perturbation == 0) {
+        auto verifier = std::make_unique<ForwardDynamicsVerifier>();
+        verifier->enabled = false;
+        tool->verifier.set(std::move(verifier));
+      }
       const SpacetimeTool::Result result = tool->run(resultsDir);
       times.emplace_back(result.solver.seconds, timer->evaluationSeconds / std::max(1e-12, result.solver.seconds));
+      if (perturbation > 0)
+        row.perturbed.push_back({seed, result.solver.status, result.solver.success, result.solver.iterations,
+                                 result.solver.objective, result.solver.seconds,
+                                 result.verified && result.verification.passed, result.verification.maxError,
+                                 result.verification.firstTime});
       if (k == 0) {
         row.problem = tool->name();
         row.variables = result.numVariables;
@@ -520,6 +585,11 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_option("--threads", threads, "num_threads for every setup (0: one per core; default: the setup's own)")
       ->check(CLI::Range(0, 1024));
+  double perturbGuess = 0;
+  app.add_option("--perturb-guess", perturbGuess,
+                 "Start solve k of each row from the initial guess moved by this relative amount (uniform, seed k + 1) "
+                 "and replay it; prints every solve under its row (default 0: the guess as it is, no replay)")
+      ->check(CLI::Range(0.0, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -570,7 +640,7 @@ int run(int argc, char** argv) {
               else tool.parameterization.set(makeParameterization(type, mesh));
               withThreads(tool);
             };
-            record(benchmark(registry, setupPath(setup), prepare, solver, row, repeatsOf(solver), resultsDir), rows);
+            record(benchmark(registry, setupPath(setup), prepare, solver, row, repeatsOf(solver), resultsDir, perturbGuess), rows);
           }
     std::filesystem::remove_all(scratch);
     return allSucceeded ? 0 : 1;
@@ -590,7 +660,7 @@ int run(int argc, char** argv) {
         withThreads(tool);
       };
       row.parameterization = readSetup(pendulum, registry)->parameterization->typeName() + " (setup's)";
-      record(benchmark(registry, pendulum, prepare, solver, row, repeatsOf(solver), resultsDir), pendulumRows);
+      record(benchmark(registry, pendulum, prepare, solver, row, repeatsOf(solver), resultsDir, perturbGuess), pendulumRows);
     }
 
   // Chains on the pendulum setup's parameterization at chainMesh intervals.
@@ -609,7 +679,7 @@ int run(int argc, char** argv) {
       row.parameterization = pendulumTool->parameterization->typeName() + " (pendulum's)";
       row.mesh = chainMesh;
       row.links = n;
-      record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir), chainRows);
+      record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir, perturbGuess), chainRows);
     }
   }
   printExponents(pendulumRows, "intervals", &Row::mesh);
