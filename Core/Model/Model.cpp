@@ -430,6 +430,14 @@ void Model::inverseDynamicsGradient(ModelData& data, const Eigen::VectorXd& q, c
   spacetime::inverseDynamicsGradient(impl_->tree, ws.tree, q, qd, qdd, forces, mu, gq, gqd, gqdd, gF);
 }
 
+void Model::inverseDynamicsVelocityCurvature(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& mu,
+                                             Eigen::MatrixXd& K2) const {
+  ModelData::Workspace& ws = workspace(data, "inverseDynamicsVelocityCurvature");
+  checkSize(q, numCoordinates(), "q", "inverseDynamicsVelocityCurvature");
+  checkSize(mu, numCoordinates(), "mu", "inverseDynamicsVelocityCurvature");
+  spacetime::inverseDynamicsVelocityCurvature(impl_->tree, ws.tree, q, mu, K2);
+}
+
 void Model::inverseDynamicsJacobian(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                     const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                                     Eigen::VectorXd& tau, Eigen::MatrixXd& dTauDq, Eigen::MatrixXd& dTauDqd,

@@ -151,6 +151,11 @@ class Model {
                                const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                                const Eigen::VectorXd& mu, Eigen::VectorXd& gq, Eigen::VectorXd& gqd,
                                Eigen::VectorXd& gqdd, std::vector<Eigen::Vector3d>& gF) const;
+  /// d^2(mu^T tau) / dq'^2 (n x n, resized): tau's velocity products are homogeneous quadratic in
+  /// q', so this depends on q and mu only; column i is the q' part of inverseDynamicsGradient at
+  /// q' = e_i (inverseDynamicsVelocityCurvature in TreeDynamics.h, about half its work).
+  void inverseDynamicsVelocityCurvature(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& mu,
+                                        Eigen::MatrixXd& K2) const;
   /// tau as inverseDynamics computes it, with its exact Jacobian: dTauDq, dTauDqd (n x n), the
   /// mass matrix M = d tau / dqdd, and per entry of `forces` d tau / dF (n x 3, F in ground).
   /// One inverse dynamics and n reverse sweeps (inverseDynamicsJacobian in TreeDynamics.h).

@@ -419,6 +419,60 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
   inverseDynamicsAdjoint(tree, data, qd, forces, mu, gq, gqd, gqdd, gF);
 }
 
+void inverseDynamicsVelocityCurvature(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& mu, Eigen::MatrixXd& K2) {
+  const int nn = static_cast<int>(tree.nodes.size());
+  const int n = tree.numCoordinates;
+  K2.resize(n, n);
+  for (int i = 0; i < nn; ++i) nodePlacement(tree.nodes[i], q[tree.nodes[i].coordinate], data.placement[i]);
+  const Vector6d v0 = Vector6d::Zero();
+  Vector6d Iv, Iw;
+  Eigen::VectorXd& unit = data.unitScratch;
+  Eigen::VectorXd& gqd = data.gqd;
+  unit.setZero(n);
+  for (int c = 0; c < n; ++c) {
+    unit[c] = 1;
+    gqd.setZero(n);
+    // Forward, as in inverseDynamics (v) and in inverseDynamicsAdjoint (omega, aBar, vBar).
+    for (int i = 0; i < nn; ++i) {
+      const TreeNode& node = tree.nodes[i];
+      const int k = node.coordinate;
+      const TreePose& X = data.placement[i];
+      const bool root = node.parent < 0;
+      Vector6d& v = data.v[i];
+      motionToChild(X, root ? v0 : data.v[node.parent], v);
+      v[node.axis] += unit[k];
+      Vector6d& w = data.omega[i];
+      if (root)
+        w.setZero();
+      else
+        motionToChild(X, data.omega[node.parent], w);
+      w[node.axis] += mu[k];
+      inertiaTimes(node.inertia, w, data.aBar[i]);
+      inertiaTimes(node.inertia, v, Iv);
+      inertiaTimes(node.inertia, motionCross(w, v), Iw);
+      data.vBar[i] = Iw - forceCross(w, Iv);
+    }
+    // Backward: inverseDynamicsAdjoint's gqd terms and the adjoints passed to the parents.
+    for (int i = nn - 1; i >= 0; --i) {
+      const TreeNode& node = tree.nodes[i];
+      const int k = node.coordinate;
+      const Vector6d& aBar = data.aBar[i];
+      Vector6d& vBar = data.vBar[i];
+      const Vector6d S = axisUnit(node.axis);
+      gqd[k] += motionCross(data.v[i], S).dot(aBar);
+      vBar += forceCross(unit[k] * S, aBar);
+      gqd[k] += vBar[node.axis];
+      if (node.parent >= 0) {
+        addForceToParent(data.placement[i], aBar, data.aBar[node.parent]);
+        addForceToParent(data.placement[i], vBar, data.vBar[node.parent]);
+      }
+    }
+    unit[c] = 0;
+    K2.col(c) = gqd;
+  }
+}
+
 void inverseDynamicsJacobian(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                              const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau,

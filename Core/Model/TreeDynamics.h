@@ -146,6 +146,17 @@ void inverseDynamicsGradient(const RigidBodyTree& tree, RigidBodyTreeData& data,
                              Eigen::VectorXd& gq, Eigen::VectorXd& gqd, Eigen::VectorXd& gqdd,
                              std::vector<Eigen::Vector3d>& gF);
 
+/// The q'-q' block of the Hessian of phi = mu^T tau: d^2 phi / dq'^2 = 2 K(q), where phi =
+/// q'^T K(q) q' + (terms without q'), since recursive Newton-Euler's velocity products are
+/// homogeneous quadratic in q'. Column i of `K2` (n x n, resized) is d phi / dq' at q' = e_i:
+/// the velocity part of inverseDynamicsGradient's sweeps alone (v, the virtual velocity omega
+/// and the adjoints of v and a), with the placements computed once for all columns. The same
+/// arithmetic as inverseDynamicsGradient's gqd at those speeds, at about half of its work per
+/// column: q'' and the marker forces do not enter d phi / dq'. Allocates nothing once `K2` and the
+/// workspace have their sizes.
+void inverseDynamicsVelocityCurvature(const RigidBodyTree& tree, RigidBodyTreeData& data, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& mu, Eigen::MatrixXd& K2);
+
 /// tau = inverseDynamics(q, qd, qdd, F) and its Jacobian: dq = d tau / dq, dqd = d tau / dqd,
 /// M = d tau / dqdd (the mass matrix) and dF[f] = d tau / dF_f (n x 3, F_f in ground). Row i is
 /// the gradient of tau_i: one inverse dynamics, then the reverse sweeps of

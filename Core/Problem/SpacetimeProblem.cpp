@@ -86,9 +86,9 @@ struct SpacetimeProblem::PointHessian {
   Eigen::MatrixXd term, curvature, cross, crossHalf;
   PointJacobian gradient;
   // dynamicsCurvature's gradients (plus and minus sides) and the symmetrized blocks.
-  Eigen::VectorXd wq, unitSpeed, gq[2], gqd[2], gqdd[2];
+  Eigen::VectorXd wq, gq[2], gqd[2], gqdd[2];
   std::vector<Eigen::Vector3d> gF[2];
-  Eigen::MatrixXd Hqq, Hvv;
+  Eigen::MatrixXd velocityCurvature, Hqq, Hvv;
 };
 
 /// Per pair of adjacent points, for pair terms' Hessians.
@@ -628,7 +628,8 @@ void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& dat
   // c(q, q') + g(q) - J(q)^T F, with c homogeneous quadratic in q' (the velocity products of
   // recursive Newton-Euler): phi = q'^T K(q) q' + (terms without q'), so d phi / d q' = 2 K q'
   // at any q'', F, and the q'-q' block, 2 K, has the gradient's q' part at q' = e_i as its
-  // column i, exactly (n gradients, where differences would take 2n). phi is linear in q'' and
+  // column i, exactly (Model::inverseDynamicsVelocityCurvature: the velocity part of n gradients,
+  // where differences would take 2n whole ones). phi is linear in q'' and
   // in F: the (q'', q'') and (q'', q') blocks are zero, and q' does not meet F.
   const Point& p = points_[pi];
   const PointValues& v = values_[pi];
@@ -659,14 +660,8 @@ void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& dat
     for (size_t f = 0; f < p.forces.size(); ++f)
       C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
   }
-  Eigen::VectorXd& unitSpeed = w.unitSpeed;
-  unitSpeed.setZero(n_);
-  for (int i = 0; i < n_; ++i) {
-    unitSpeed[i] = 1;
-    model_.inverseDynamicsGradient(data, v.q, unitSpeed, v.qdd, v.forces, mu, gq[0], gqd[0], gqdd[0], gF[0]);
-    unitSpeed[i] = 0;
-    H.block(n_, n_ + i, n_, 1) = gqd[0];
-  }
+  model_.inverseDynamicsVelocityCurvature(data, v.q, mu, w.velocityCurvature);
+  H.block(n_, n_, n_, n_) = w.velocityCurvature;
   // The differenced q-q block is symmetric up to the differences' error, the q'-q' block up to
   // rounding: average them. The q'-q and q''-q blocks are the transposes of the q rows.
   Eigen::MatrixXd& Hqq = w.Hqq;

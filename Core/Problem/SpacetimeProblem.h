@@ -198,7 +198,7 @@ class SpacetimeProblem : public NonlinearProgram {
   /// The curvature of mu^T tau at point p (mu = w.mu): w.curvature = d^2 / dz^2 over
   /// z = (q, q', q'') (3n x 3n) and, with contact forces, w.cross = d^2 / dq d x[cols] through them
   /// (n x cols; empty without). Central differences in q of Model::inverseDynamicsGradient
-  /// (analytic, reverse mode) and n gradients at unit speeds for the q'-q' block: O(n^2) per
+  /// (analytic, reverse mode) and Model::inverseDynamicsVelocityCurvature for the q'-q' block: O(n^2) per
   /// point. Exact in q'' and F, where tau is linear.
   void dynamicsCurvature(int p, PointHessian& w, ModelData& data) const;
   /// Runs work(i, data) for i in [0, count) on numThreads() threads, contiguous blocks each,

@@ -199,6 +199,51 @@ TEST(TreeDynamics, TheGradientOfMuTransposeTauEqualsCentralDifferencesForEveryMo
   }
 }
 
+TEST(TreeDynamics, TheVelocityCurvatureIsTheSpeedGradientAtUnitSpeedsAndSecondDifferences) {
+  // d^2(mu^T tau)/dq'^2 = 2 K(q): column i equals inverseDynamicsGradient's q' part at q' = e_i
+  // (any q'' and forces: they do not enter it), to the last bits since it is the same arithmetic,
+  // and matches second differences of mu^T tau in q' at a random state.
+  std::mt19937 rng(78);
+  for (const std::string& file : modelFiles()) {
+    SCOPED_TRACE(file);
+    const auto model = Model::load(file);
+    auto data = model->createData();
+    const int n = model->numCoordinates();
+    const int numMarkers = static_cast<int>(model->markers().size());
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, n, M_PI), qdd = randomVector(rng, n, 10);
+      const Eigen::VectorXd mu = randomVector(rng, n, 2);
+      const std::vector<MarkerForce> forces = randomMarkerForces(rng, numMarkers);
+      Eigen::MatrixXd K2;
+      model->inverseDynamicsVelocityCurvature(*data, q, mu, K2);
+      ASSERT_EQ(K2.rows(), n);
+      ASSERT_EQ(K2.cols(), n);
+      Eigen::VectorXd gq, gqd, gqdd;
+      std::vector<Eigen::Vector3d> gF;
+      for (int i = 0; i < n; ++i) {
+        model->inverseDynamicsGradient(*data, q, Eigen::VectorXd::Unit(n, i), qdd, forces, mu, gq, gqd, gqdd, gF);
+        EXPECT_LE((K2.col(i) - gqd).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, gqd.cwiseAbs().maxCoeff()))
+            << "column " << i;
+      }
+      // Second differences of phi(q') = mu^T tau(q, q', 0, no forces): exact for a quadratic.
+      const Eigen::VectorXd qd = randomVector(rng, n, 3), zero = Eigen::VectorXd::Zero(n);
+      Eigen::VectorXd tau;
+      auto phi = [&](const Eigen::VectorXd& speeds) {
+        model->inverseDynamics(*data, q, speeds, zero, {}, tau);
+        return mu.dot(tau);
+      };
+      const double h = 1e-3;
+      Eigen::MatrixXd expected(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const Eigen::VectorXd ei = h * Eigen::VectorXd::Unit(n, i), ej = h * Eigen::VectorXd::Unit(n, j);
+          expected(i, j) = (phi(qd + ei + ej) - phi(qd + ei - ej) - phi(qd - ei + ej) + phi(qd - ei - ej)) / (4 * h * h);
+        }
+      EXPECT_LT(relativeError(K2, expected), 1e-6) << "ours\n" << K2 << "\nexpected\n" << expected;
+    }
+  }
+}
+
 TEST(TreeDynamics, AFloatingBasesTranslationsMoveNothingButPositions) {
   // isBaseTranslation marks exactly the translations with only translations below them (the
   // lamp's base x and y, a free body's three); shifting one of them changes no inverse dynamics
