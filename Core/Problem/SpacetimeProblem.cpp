@@ -419,6 +419,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   // jacobian() see only the point and that thread's ModelData): the constraint rows there, then
   // with the exact Hessian the curvature of mu^T tau, then Hx += G^T Lin G.
   bindingMultipliers_.resize(bindings_.size());
+  bindingJacobians_.resize(bindings_.size());
   forEachPoint(static_cast<int>(points_.size()), [&](int pi, ModelData& data) {
     const Point& p = points_[pi];
     const PointValues& v = values_[pi];
@@ -432,8 +433,11 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       b->constraint->hessian(state, lambda, w.term);
       w.Lin += w.term;
       if (exact && b->usesTau) {  // its weight on tau (a kinematic row has none)
-        b->constraint->jacobian(state, w.gradient);
-        w.mu += w.gradient.tau.transpose() * lambda;
+        // Into the binding's own workspace (jacobianValues' too): its shape is the binding's, so
+        // it is not reallocated as the point's bindings of other row counts come and go.
+        PointJacobian& J = bindingJacobians_[bi].gradient;
+        b->constraint->jacobian(state, J);
+        w.mu += J.tau.transpose() * lambda;
       }
     }
     if (exact && p.needsTau && !w.mu.isZero(0)) {

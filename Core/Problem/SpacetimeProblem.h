@@ -212,14 +212,15 @@ class SpacetimeProblem : public NonlinearProgram {
   bool cacheHasDerivatives_ = false;
   std::unique_ptr<ModelData> data_;                       // for terms, on the calling thread
   std::vector<std::unique_ptr<ModelData>> threadData_;    // one per evaluation thread
-  std::unique_ptr<WorkerPool> workers_;
   // hessianValues' workspaces, per point, per binding (its multipliers) and per adjacent pair.
   std::vector<PointHessian> pointHessians_;
   std::vector<Eigen::VectorXd> bindingMultipliers_;
   std::vector<PairHessian> pairHessians_;
-  // objectiveGradient's and jacobianValues' workspaces, per evaluation point and per binding.
+  // objectiveGradient's workspaces per evaluation point; jacobianValues' (and hessianValues' for
+  // the constraints' weight on tau) per binding.
   std::vector<PointGradient> pointGradients_;
-  std::vector<PointGradient> bindingJacobians_;                   // threadData_.size() threads, the caller's included
+  std::vector<PointGradient> bindingJacobians_;
+  std::unique_ptr<WorkerPool> workers_;  // threadData_.size() threads, the caller's included (last: stopped first)
 };
 
 /// The solution column of a contact force component: `/contactset/<constraint>/<marker>/force_<axis>`
