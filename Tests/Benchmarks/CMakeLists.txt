@@ -7,3 +7,12 @@ add_executable(spacetime-benchmark spacetime_benchmark.cpp)
 target_link_libraries(spacetime-benchmark PRIVATE spacetime spacetime_plugins CLI11::CLI11 spdlog::spdlog)
 target_include_directories(spacetime-benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(spacetime-benchmark PRIVATE SPACETIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a timing: --perturb-guess solves each row from perturbed guesses (block_move's entries are
+# below 1, so each moves by up to 5e-7; the line of seed 3 must show it) and replays every solve;
+# the summary line says how many succeeded and replayed (block_move: milliseconds per solve).
+add_test(NAME benchmark_perturbed_guesses
+  COMMAND spacetime-benchmark --setup block_move --meshes 10 --solvers ipopt --repeat 3 --perturb-guess 1e-6)
+set_tests_properties(benchmark_perturbed_guesses PROPERTIES
+  PASS_REGULAR_EXPRESSION "seed 3, largest move [1-9][.0-9]*e-0[67]\\).*3 of 3 succeeded and replayed; iterations"
+  LABELS benchmark TIMEOUT 120)

@@ -45,10 +45,10 @@
 /// --perturb-guess EPS measures robustness instead of one path: solve k (of --repeat) starts from
 /// the problem's initial guess with every entry x_i moved by EPS max(1, |x_i|) u, u uniform in
 /// [-1/2, 1/2] from a generator seeded with k + 1, and is replayed by the setup's own verifier.
-/// Under the row, one line per solve (status, iterations, objective, time, replay), then how many
-/// succeeded and replayed and the range of iterations. Why: a change in the last bits of any
-/// arithmetic (another CPU's libm, a reordered sum) moves Ipopt's path as much as such a
-/// perturbation does, and the Luxo setups' iterations and optima vary that much (RESULTS.md).
+/// Under the row, one line per solve (the guess's largest move, status, iterations, objective, time,
+/// replay), then how many succeeded and replayed and the range of iterations. Why: a change in the
+/// last bits of any arithmetic (another CPU's libm, a reordered sum) moves Ipopt's path as much as
+/// such a perturbation does, and the Luxo setups' iterations and optima vary that much (RESULTS.md).
 /// Results go to a temporary folder, removed at the end; nothing is written into Setups/. Exit
 /// code: 0 when every solve succeeded, 1 otherwise (including rows with status "error", whose
 /// message goes to stderr), 2 for bad arguments.
@@ -179,6 +179,7 @@ class TimedProgram : public NonlinearProgram {
   TimedProgram(NonlinearProgram& inner, double perturbation, unsigned seed)
       : inner_(inner), perturbation_(perturbation), seed_(seed) {}
   double seconds = 0;
+  mutable double largestMove = 0;  ///< the largest |change| the perturbation made to the guess
 
   int numVariables() const override { return inner_.numVariables(); }
   int numConstraints() const override { return inner_.numConstraints(); }
@@ -189,7 +190,11 @@ class TimedProgram : public NonlinearProgram {
     if (perturbation_ > 0) {
       std::mt19937 generator(seed_);
       std::uniform_real_distribution<double> u(-0.5, 0.5);
-      for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += perturbation_ * std::max(1.0, std::abs(x[i])) * u(generator);
+      for (Eigen::Index i = 0; i < x.size(); ++i) {
+        const double move = perturbation_ * std::max(1.0, std::abs(x[i])) * u(generator);
+        x[i] += move;
+        largestMove = std::max(largestMove, std::abs(move));
+      }
     }
     return x;
   }
@@ -248,9 +253,11 @@ class TimingSolver : public Solver {
     TimedProgram timed(program, perturbation_, seed_);
     SolverResult r = inner_->solve(timed);
     evaluationSeconds = timed.seconds;
+    largestGuessMove = timed.largestMove;
     return r;
   }
   double evaluationSeconds = 0;
+  double largestGuessMove = 0;
 
  private:
   std::unique_ptr<Solver> inner_;
@@ -396,6 +403,7 @@ struct Row {
     bool replayPassed = false;
     double replayError = 0;
     double firstExceedance = 0;  ///< when the replay left the tolerance (NaN: it did not)
+    double largestMove = 0;      ///< of the guess's entries by the perturbation
   };
   double perturbation = 0;
   std::vector<PerturbedSolve> perturbed;
@@ -424,8 +432,9 @@ void printRow(const Row& r) {
     int good = 0;
     std::vector<double> iterations;
     for (const Row::PerturbedSolve& p : r.perturbed) {
-      std::printf("#   guess perturbed by %.0e (seed %u): %s, %d iterations, objective %.8g, %.3f s, replay %s (%.3g",
-                  r.perturbation, p.seed, p.status.c_str(), p.iterations, p.objective, p.seconds,
+      std::printf("#   guess perturbed by %.0e (seed %u, largest move %.2e): %s, %d iterations, objective %.8g, %.3f s, "
+                  "replay %s (%.3g",
+                  r.perturbation, p.seed, p.largestMove, p.status.c_str(), p.iterations, p.objective, p.seconds,
                   p.replayPassed ? "passed" : "failed", p.replayError);
       if (std::isfinite(p.firstExceedance)) std::printf(", first above the tolerance at t = %.3f s", p.firstExceedance);
       std::printf(")\n");
@@ -468,7 +477,7 @@ Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& p
         row.perturbed.push_back({seed, result.solver.status, result.solver.success, result.solver.iterations,
                                  result.solver.objective, result.solver.seconds,
                                  result.verified && result.verification.passed, result.verification.maxError,
-                                 result.verification.firstTime});
+                                 result.verification.firstTime, timer->largestGuessMove});
       if (k == 0) {
         row.problem = tool->name();
         row.variables = result.numVariables;
