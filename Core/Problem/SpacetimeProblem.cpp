@@ -85,10 +85,11 @@ struct SpacetimeProblem::PointHessian {
   // A term's own block and gradient, the dynamics' curvature and its force cross term.
   Eigen::MatrixXd term, curvature, cross, crossHalf;
   PointJacobian gradient;
-  // dynamicsCurvature's gradients (plus and minus sides) and the symmetrized blocks.
+  // dynamicsCurvature's gradients (plus and minus sides), its q'-q' block and the q-q block
+  // before symmetrizing.
   Eigen::VectorXd wq, gq[2], gqd[2], gqdd[2];
   std::vector<Eigen::Vector3d> gF[2];
-  Eigen::MatrixXd velocityCurvature, Hqq, Hvv;
+  Eigen::MatrixXd velocityCurvature, Hqq;
 };
 
 /// Per pair of adjacent points, for pair terms' Hessians.
@@ -664,16 +665,14 @@ void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& dat
     for (size_t f = 0; f < p.forces.size(); ++f)
       C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
   }
-  model_.inverseDynamicsVelocityCurvature(data, v.q, mu, w.velocityCurvature);
-  H.block(n_, n_, n_, n_) = w.velocityCurvature;
   // The differenced q-q block is symmetric up to the differences' error, the q'-q' block up to
   // rounding: average them. The q'-q and q''-q blocks are the transposes of the q rows.
+  model_.inverseDynamicsVelocityCurvature(data, v.q, mu, w.velocityCurvature);
+  const Eigen::MatrixXd& Kvv = w.velocityCurvature;
+  H.block(n_, n_, n_, n_) = (Kvv + Kvv.transpose()) / 2;
   Eigen::MatrixXd& Hqq = w.Hqq;
-  Eigen::MatrixXd& Hvv = w.Hvv;
   Hqq = H.topLeftCorner(n_, n_);
-  Hvv = H.block(n_, n_, n_, n_);
   H.topLeftCorner(n_, n_) = (Hqq + Hqq.transpose()) / 2;
-  H.block(n_, n_, n_, n_) = (Hvv + Hvv.transpose()) / 2;
   H.block(n_, 0, n_, n_) = H.block(0, n_, n_, n_).transpose();
   H.block(2 * n_, 0, n_, n_) = H.block(0, 2 * n_, n_, n_).transpose();
 }

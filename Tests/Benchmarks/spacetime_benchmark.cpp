@@ -179,7 +179,6 @@ class TimedProgram : public NonlinearProgram {
   TimedProgram(NonlinearProgram& inner, double perturbation, unsigned seed)
       : inner_(inner), perturbation_(perturbation), seed_(seed) {}
   double seconds = 0;
-  mutable double largestMove = 0;  ///< the largest |change| the perturbation made to the guess
 
   int numVariables() const override { return inner_.numVariables(); }
   int numConstraints() const override { return inner_.numConstraints(); }
@@ -190,11 +189,7 @@ class TimedProgram : public NonlinearProgram {
     if (perturbation_ > 0) {
       std::mt19937 generator(seed_);
       std::uniform_real_distribution<double> u(-0.5, 0.5);
-      for (Eigen::Index i = 0; i < x.size(); ++i) {
-        const double move = perturbation_ * std::max(1.0, std::abs(x[i])) * u(generator);
-        x[i] += move;
-        largestMove = std::max(largestMove, std::abs(move));
-      }
+      for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += perturbation_ * std::max(1.0, std::abs(x[i])) * u(generator);
     }
     return x;
   }
@@ -253,11 +248,11 @@ class TimingSolver : public Solver {
     TimedProgram timed(program, perturbation_, seed_);
     SolverResult r = inner_->solve(timed);
     evaluationSeconds = timed.seconds;
-    largestGuessMove = timed.largestMove;
+    largestGuessMove = (timed.initialGuess() - program.initialGuess()).cwiseAbs().maxCoeff();
     return r;
   }
   double evaluationSeconds = 0;
-  double largestGuessMove = 0;
+  double largestGuessMove = 0;  ///< the largest |change| the perturbation made to the guess
 
  private:
   std::unique_ptr<Solver> inner_;
@@ -466,7 +461,7 @@ Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& p
       auto timing = std::make_unique<TimingSolver>(makeSolver(choice, tool->solver.get(), registry), perturbation, seed);
       TimingSolver* timer = timing.get();
       tool->solver.set(std::move(timing));
-      if (perturbation == 0) {
+      if (perturbation == 0) {  // else the setup's own verifier replays each perturbed solve
         auto verifier = std::make_unique<ForwardDynamicsVerifier>();
         verifier->enabled = false;
         tool->verifier.set(std::move(verifier));
