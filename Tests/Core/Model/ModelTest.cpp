@@ -264,6 +264,19 @@ TEST_F(DoublePendulum, RejectsWrongSizesAndForeignData) {
   EXPECT_THROW(other->markerPosition(*data, Eigen::Vector2d::Zero(), 0), Error);
 }
 
+TEST_F(DoublePendulum, TheVelocityCurvatureRejectsWrongSizesAndForeignData) {
+  Eigen::MatrixXd K2;
+  EXPECT_THROW(model->inverseDynamicsVelocityCurvature(*data, Eigen::VectorXd::Zero(3), Eigen::Vector2d::Ones(), K2),
+               Error);
+  EXPECT_THROW(model->inverseDynamicsVelocityCurvature(*data, Eigen::Vector2d::Zero(), Eigen::VectorXd::Ones(1), K2),
+               Error);
+  const auto other = Model::load(shippedModel("double_pendulum.osim"));
+  EXPECT_THROW(other->inverseDynamicsVelocityCurvature(*data, Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), K2),
+               Error);
+  model->inverseDynamicsVelocityCurvature(*data, Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones(), K2);
+  EXPECT_EQ(K2.rows(), 2);
+}
+
 TEST_F(DoublePendulum, ConcurrentQueriesWithSeparateDataAgreeWithSerialOnes) {
   std::vector<Eigen::VectorXd> qs, qds, qdds;
   for (int i = 0; i < 200; ++i) {
