@@ -6,6 +6,8 @@
 
 namespace spacetime {
 
+class WorkerPool;
+
 /// min f(x) s.t. xl <= x <= xu, gl <= g(x) <= gu, with a sparse constraint Jacobian.
 class NonlinearProgram {
  public:
@@ -34,6 +36,10 @@ class NonlinearProgram {
   /// Values of objectiveFactor * Hess f + sum_i multipliers_i Hess g_i, in structure order.
   virtual void hessianValues(const Eigen::VectorXd& x, double objectiveFactor, const Eigen::VectorXd& multipliers,
                              Eigen::VectorXd& values) {}
+  /// Threads a solver may run its own work on (its linear algebra) between the program's calls:
+  /// the program's evaluation threads, or nullptr (one thread). The program never runs work on
+  /// them outside its own calls, and they live as long as the program.
+  virtual WorkerPool* threads() { return nullptr; }
   /// For diagnostics: which component, time and row a constraint index is.
   virtual std::string constraintName(int row) const { return "constraint " + std::to_string(row); }
   virtual std::string variableName(int i) const { return "variable " + std::to_string(i); }

@@ -118,6 +118,8 @@ class SpacetimeProblem : public NonlinearProgram {
   /// alone and every sum runs in point order on the calling thread.
   void setNumThreads(int numThreads);
   int numThreads() const { return static_cast<int>(threadData_.size()); }
+  /// The evaluation threads (nullptr with one thread), for the solver's linear algebra.
+  WorkerPool* threads() override { return workers_.get(); }
 
  private:
   /// Least squares of the constraints' own variables to a trajectory's contact force columns.

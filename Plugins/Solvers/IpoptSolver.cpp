@@ -225,7 +225,7 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
                                                                 : NonlinearProgram::HessianKind::GaussNewton);
   // Before the application: Ipopt's linear solver objects may call it until they are destroyed.
   std::optional<IpoptSparseLdltScope> ldlt;
-  if (linear_solver.get() == "ldlt") ldlt.emplace(program.numConstraints());
+  if (linear_solver.get() == "ldlt") ldlt.emplace(program.numConstraints(), program.threads());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
   bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&

@@ -10,12 +10,9 @@
 
 namespace spacetime {
 
-namespace {
-
-}  // namespace
-
 struct IpoptSparseLdltScope::Scope {
   int numConstraints = 0;
+  WorkerPool* workers = nullptr;
   std::vector<std::unique_ptr<SparseLdlt>> factorizations;
 };
 
@@ -50,7 +47,7 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
   }
   std::vector<int> rows(*nz), cols(*nz);
   for (int k = 0; k < *nz; ++k) rows[k] = irn[k] - 1, cols[k] = icn[k] - 1;  // Fortran's 1-based indices
-  auto f = std::make_unique<SparseLdlt>();
+  auto f = std::make_unique<SparseLdlt>(current->workers);
   try {
     f->analyze(*n, current->numConstraints, *nz, rows.data(), cols.data());
   } catch (const std::exception&) {
@@ -93,11 +90,12 @@ void ma27cd(ipfint* n, double* /*a*/, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*
 
 }  // namespace
 
-IpoptSparseLdltScope::IpoptSparseLdltScope(int numConstraints)
+IpoptSparseLdltScope::IpoptSparseLdltScope(int numConstraints, WorkerPool* workers)
     : scope_(std::make_unique<Scope>()), previous_(current) {
   static std::once_flag installed;
   std::call_once(installed, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
   scope_->numConstraints = numConstraints;
+  scope_->workers = workers;
   current = scope_.get();
 }
 

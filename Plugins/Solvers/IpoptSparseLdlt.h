@@ -3,6 +3,8 @@
 
 namespace spacetime {
 
+class WorkerPool;
+
 /// SparseLdlt as Ipopt's linear solver, for the duration of one IpoptSolver::solve on this
 /// thread.
 ///
@@ -24,7 +26,9 @@ class IpoptSparseLdltScope {
   /// fixed_variable_treatment make_constraint, which adds rows: SparseLdlt then regularizes those
   /// as primal rows, the matrix no longer quasi-definite by construction (luxo_jump still
   /// converged so, on another path: 116 iterations).
-  explicit IpoptSparseLdltScope(int numConstraints);
+  /// `workers`: the threads every SparseLdlt of the scope factorizes and solves on (nullptr: the
+  /// calling thread); they must outlive the scope.
+  explicit IpoptSparseLdltScope(int numConstraints, WorkerPool* workers = nullptr);
   ~IpoptSparseLdltScope();
   IpoptSparseLdltScope(const IpoptSparseLdltScope&) = delete;
   IpoptSparseLdltScope& operator=(const IpoptSparseLdltScope&) = delete;

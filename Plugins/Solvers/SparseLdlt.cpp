@@ -12,6 +12,7 @@ extern "C" {  // SuiteSparse 5.12's ldl.h, unlike amd.h, declares no C linkage i
 #include <string>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/WorkerPool.h"
 
 namespace spacetime {
 
@@ -28,6 +29,13 @@ constexpr int kMaxRefinements = 4;
 /// Refinement stops once |b - K x| is this small against |b| + |K| |x| (max norms; Ipopt's own
 /// check then asks 1e-10 of its whole system).
 constexpr double kRefinedResidual = 1e-14;
+/// Threads only for a factorization of at least this much work (inner-loop steps, about one
+/// multiply-add each: ~50 us), and only where the schedule's estimate is at most this share of
+/// one thread's: handing work to a thread and back costs a few microseconds per call.
+constexpr double kMinParallelWork = 5e4;
+constexpr double kMaxParallelShare = 0.8;
+/// The proportional mapping moves at most this many subtree roots into the top part.
+constexpr int kMaxMappingSteps = 256;
 
 }  // namespace
 
@@ -89,13 +97,26 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
   lp_.assign(n + 1, 0);
   parent_.assign(n, 0);
   lnz_.assign(n, 0);
-  flag_.assign(n, 0);
-  ldl_symbolic(n, ap_.data(), ai_.data(), lp_.data(), parent_.data(), lnz_.data(), flag_.data(), nullptr, nullptr);
+  std::vector<int> symbolicFlag(n, 0);
+  ldl_symbolic(n, ap_.data(), ai_.data(), lp_.data(), parent_.data(), lnz_.data(), symbolicFlag.data(), nullptr, nullptr);
   li_.assign(std::max(lp_[n], 1), 0);
   lx_.assign(std::max(lp_[n], 1), 0.0);
   d_.assign(n, 0.0);
-  y_.assign(n, 0.0);
-  pattern_.assign(n, 0);
+  // Row k's pattern as ldl_numeric finds it (the etree walks from column k's entries), for the
+  // rows of L's entries (ldl_numeric writes the same ones) and for each row's work: the inner
+  // loop over column i's entries so far, for every i in the pattern.
+  std::vector<int> filled(n, 0), mark(n, -1);
+  std::vector<double> rowWork(n, 1.0);
+  for (int k = 0; k < n; ++k) {
+    mark[k] = k;
+    for (int p = ap_[k]; p < ap_[k + 1]; ++p)
+      for (int i = ai_[p]; mark[i] != k; i = parent_[i]) {
+        mark[i] = k;
+        rowWork[k] += filled[i] + 1;
+        li_[lp_[i] + filled[i]++] = k;
+      }
+  }
+  schedule(rowWork);
   b_.assign(n, 0.0);
   x_.assign(n, 0.0);
   best_.assign(n, 0.0);
@@ -110,10 +131,14 @@ bool SparseLdlt::factorize(const double* values) {
   kNorm_ = 0;
   for (double v : kx_) kNorm_ = std::max(kNorm_, std::abs(v));
   for (int j = 0; j < n_; ++j) regularizedx_[diagonal_[j]] += sign_[j] * kDelta;
-  const int done = ldl_numeric(n_, ap_.data(), ai_.data(), regularizedx_.data(), lp_.data(), parent_.data(),
-                               lnz_.data(), li_.data(), lx_.data(), d_.data(), y_.data(), pattern_.data(),
-                               flag_.data(), nullptr, nullptr);
-  if (done != n_) return false;
+  for (Workspace& w : workspaces_) std::fill(w.flag.begin(), w.flag.end(), -1);
+  bool regular = true;
+  if (!blockRows_.empty()) {
+    std::vector<char> blockRegular(blockRows_.size(), 1);
+    workers_->run([&](int b) { blockRegular[b] = factorRows(blockRows_[b], workspaces_[b]); });
+    for (char r : blockRegular) regular = regular && r;
+  }
+  if (!regular || !factorRows(topRows_, workspaces_[0])) return false;
   // K itself is singular where a row holds only its diagonal and that is 0 (a variable that
   // enters nothing: IpoptSolver's inertia_correction from_last relies on Ipopt hearing so, as
   // MUMPS tells it). The regularization would hide that.
@@ -132,12 +157,144 @@ void SparseLdlt::multiply(const std::vector<double>& x, std::vector<double>& y) 
 }
 
 void SparseLdlt::solveRegularized(std::vector<double>& x) const {
-  auto* lp = const_cast<int*>(lp_.data());
-  auto* li = const_cast<int*>(li_.data());
-  auto* lx = const_cast<double*>(lx_.data());
-  ldl_lsolve(n_, x.data(), lp, li, lx);
-  ldl_dsolve(n_, x.data(), const_cast<double*>(d_.data()));
-  ldl_ltsolve(n_, x.data(), lp, li, lx);
+  // ldl_lsolve, ldl_dsolve and ldl_ltsolve, with each x[i] updated in the same order as there:
+  // L y = b column by column in increasing order, each column's update of a row in its own
+  // block first (the blocks at once), then those of the top rows, in increasing column order;
+  // L^T x = y row by row in decreasing order, the top rows first (they need only each other),
+  // then each block's.
+  const bool parallel = !blockRows_.empty();
+  if (parallel)
+    workers_->run([&](int b) {
+      for (int j : blockRows_[b]) {
+        const double xj = x[j];
+        for (int p = lp_[j]; p < groupEnd_[j]; ++p) x[li_[p]] -= lx_[p] * xj;
+      }
+    });
+  for (int j : topColumns_) {
+    const double xj = x[j];
+    for (int p = groupEnd_[j]; p < lp_[j + 1]; ++p) x[li_[p]] -= lx_[p] * xj;
+  }
+  for (int j = 0; j < n_; ++j) x[j] /= d_[j];
+  auto backward = [&](const std::vector<int>& rows) {
+    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+      const int j = *it;
+      double xj = x[j];
+      for (int p = lp_[j]; p < lp_[j + 1]; ++p) xj -= lx_[p] * x[li_[p]];
+      x[j] = xj;
+    }
+  };
+  backward(topRows_);
+  if (parallel) workers_->run([&](int b) { backward(blockRows_[b]); });
+}
+
+bool SparseLdlt::factorRows(const std::vector<int>& rows, Workspace& w) {
+  // ldl_numeric (Davis 2005), row k of L from the rows before it in its subtree: y = the upper
+  // part of K's column k, then the sparse triangular solve with the rows of L in k's pattern
+  // (found by walking the elimination tree up from each entry), in topological order.
+  double* y = w.y.data();
+  int* pattern = w.pattern.data();
+  int* flag = w.flag.data();
+  const double* kx = regularizedx_.data();
+  for (int k : rows) {
+    y[k] = 0.0;
+    int top = n_;
+    flag[k] = k;
+    lnz_[k] = 0;
+    for (int p = ap_[k]; p < ap_[k + 1]; ++p) {
+      int i = ai_[p];
+      y[i] += kx[p];
+      int len = 0;
+      for (; flag[i] != k; i = parent_[i]) {
+        pattern[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) pattern[--top] = pattern[--len];
+    }
+    d_[k] = y[k];
+    y[k] = 0.0;
+    for (; top < n_; ++top) {
+      const int i = pattern[top];
+      const double yi = y[i];
+      y[i] = 0.0;
+      const int end = lp_[i] + lnz_[i];
+      int p = lp_[i];
+      for (; p < end; ++p) y[li_[p]] -= lx_[p] * yi;
+      const double lki = yi / d_[i];
+      d_[k] -= lki * yi;
+      li_[p] = k;
+      lx_[p] = lki;
+      ++lnz_[i];
+    }
+    if (d_[k] == 0.0) return false;
+  }
+  return true;
+}
+
+void SparseLdlt::schedule(const std::vector<double>& rowWork) {
+  const int n = n_;
+  blockRows_.clear();
+  topRows_.clear();
+  const int blocks = workers_ ? workers_->size() : 1;
+  // Subtree work (children before parents: parent_[j] > j) and the children of each node.
+  std::vector<double> subtree(rowWork);
+  std::vector<std::vector<int>> children(n);
+  std::vector<int> candidates;  // roots of the subtrees below the top part
+  for (int j = 0; j < n; ++j) {
+    if (parent_[j] >= 0) {
+      subtree[parent_[j]] += subtree[j];
+      children[parent_[j]].push_back(j);
+    } else {
+      candidates.push_back(j);
+    }
+  }
+  double total = 0;
+  for (double w : rowWork) total += w;
+  // Longest-processing-time packing of the candidates into the blocks: their bins, its estimate.
+  std::vector<int> bin(n, -1);
+  auto pack = [&](std::vector<int>& c, bool assign) {
+    std::sort(c.begin(), c.end(), [&](int a, int b) { return subtree[a] > subtree[b] || (subtree[a] == subtree[b] && a < b); });
+    std::vector<double> load(blocks, 0.0);
+    for (int v : c) {
+      const int b = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
+      load[b] += subtree[v];
+      if (assign) bin[v] = b;
+    }
+    return *std::max_element(load.begin(), load.end());
+  };
+  double best = total, topWork = 0;
+  std::vector<int> bestCandidates;
+  if (blocks > 1 && total >= kMinParallelWork) {
+    for (int step = 0; step < kMaxMappingSteps && !candidates.empty(); ++step) {
+      const double estimate = topWork + pack(candidates, false);  // sorted: heaviest first
+      if (estimate < best) best = estimate, bestCandidates = candidates;
+      const int heaviest = candidates.front();
+      if (children[heaviest].empty()) break;
+      topWork += rowWork[heaviest];
+      if (topWork >= best) break;
+      candidates.erase(candidates.begin());
+      candidates.insert(candidates.end(), children[heaviest].begin(), children[heaviest].end());
+    }
+  }
+  // Each node's block: its subtree root's, -1 for the top part (parents first, so decreasing).
+  std::vector<int> owner(n, -1);
+  const bool parallel = !bestCandidates.empty() && best <= kMaxParallelShare * total;
+  if (parallel) {
+    pack(bestCandidates, true);
+    for (int j = n - 1; j >= 0; --j) owner[j] = bin[j] >= 0 ? bin[j] : (parent_[j] >= 0 ? owner[parent_[j]] : -1);
+    blockRows_.assign(blocks, {});
+  }
+  for (int j = 0; j < n; ++j) (owner[j] >= 0 ? blockRows_[owner[j]] : topRows_).push_back(j);
+  // A column's entries are in increasing row order: its own block's ancestors, then top rows.
+  groupEnd_.assign(n, 0);
+  topColumns_.clear();
+  for (int j = 0; j < n; ++j) {
+    int p = lp_[j];
+    if (owner[j] >= 0)
+      while (p < lp_[j + 1] && owner[li_[p]] >= 0) ++p;
+    groupEnd_[j] = p;
+    if (p < lp_[j + 1]) topColumns_.push_back(j);
+  }
+  workspaces_.assign(parallel ? blocks : 1, Workspace{std::vector<double>(n, 0.0), std::vector<int>(n, 0), std::vector<int>(n, -1)});
 }
 
 double SparseLdlt::residual(const std::vector<double>& x) const {

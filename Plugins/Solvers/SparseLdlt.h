@@ -3,6 +3,8 @@
 
 namespace spacetime {
 
+class WorkerPool;
+
 /// Sparse LDL^T factorization of an interior-point KKT matrix K = [H J^T; J -C] (symmetric
 /// indefinite), for Ipopt's Newton steps.
 ///
@@ -18,15 +20,33 @@ namespace spacetime {
 /// smallest eigenvalue magnitude. The one singularity reported is the one the regularization
 /// would hide for sure: a row that holds only its diagonal, and that diagonal 0.
 ///
+/// Threads (with a WorkerPool): rows of L in disjoint subtrees of the elimination tree do not
+/// depend on each other (row k of L needs only the rows of k's subtree). analyze() splits the
+/// tree by proportional mapping (Pothen and Sun 1993, "A mapping algorithm for parallel sparse
+/// Cholesky factorization", SIAM J. Sci. Comput. 14): it descends from the roots, moving the
+/// heaviest subtree's root into a serial top part, until the subtrees below pack into the pool's
+/// blocks with the least estimated time. Each block then computes its subtrees' rows in
+/// increasing order, and the caller the top rows after them. The triangular solves split the
+/// same way. Every row and every entry of the solution is computed by the same operations in the
+/// same order as with one thread, so the results are the same to the last bit, whatever the
+/// number of threads (tested). On luxo_jump's KKT system, two threads: 254 top rows, an estimate
+/// of 68 % of one thread's time; no schedule in this ordering does better than 66 %, the share of
+/// the tree's heaviest path from a leaf to the root.
+///
 /// Why, next to MUMPS: on spacetime problems' KKT systems (hundreds to ten thousand rows) MUMPS
 /// spends much of each call in its own bookkeeping (allocation, string compares, arrowhead
 /// distribution), and it pivots. Here a factorization of luxo_jump's KKT system takes about
-/// 1.8 ms against MUMPS's 5.6 ms (Tests/Benchmarks/RESULTS.md). Without pivoting, though, it is
-/// less robust: the price is paid on hard problems, where the path Ipopt takes differs.
-/// The factorization proper is SuiteSparse's; what is here is the mapping from Ipopt's triplets,
-/// the regularization and the refinement.
+/// 1.8 ms on one thread against MUMPS's 5.6 ms (Tests/Benchmarks/RESULTS.md). Without pivoting,
+/// though, it is less robust: the price is paid on hard problems, where the path Ipopt takes
+/// differs. The ordering and the symbolic analysis are SuiteSparse's; the numeric factorization
+/// and the solves are LDL's loops written out here (ldl_numeric, ldl_lsolve, ldl_ltsolve), so
+/// that they can run over a subset of the rows.
 class SparseLdlt {
  public:
+  /// `workers`: threads to factorize and solve on (nullptr: the calling thread alone). The pool
+  /// must outlive this object, and no one else may run work on it during its calls.
+  explicit SparseLdlt(WorkerPool* workers = nullptr) : workers_(workers) {}
+
   /// The pattern: `nnz` entries (rows[k], cols[k]), 0-based, in either triangle, duplicates
   /// allowed (they are summed). The last `numDual` of the n rows are dual rows.
   /// Throws Error for an index out of range or numDual outside [0, n].
@@ -47,11 +67,23 @@ class SparseLdlt {
   int size() const { return n_; }
   /// Entries of L below the diagonal (after analyze()).
   int factorEntries() const { return lp_.empty() ? 0 : lp_[n_]; }
+  /// How many threads the factorization and the solves use (after analyze()): 1 without a
+  /// pool, or when the elimination tree does not split usefully or the work is too small.
+  int threadsUsed() const { return static_cast<int>(blockRows_.size()) + (blockRows_.empty() ? 1 : 0); }
 
  private:
   /// y = K x in the permuted order, from the upper triangle.
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
   void solveRegularized(std::vector<double>& x) const;
+  /// The parallel schedule: blockRows_ and topRows_, groupEnd_, topColumns_.
+  void schedule(const std::vector<double>& rowWork);
+  /// ldl_numeric's loop for `rows` (increasing; their subtrees' other rows done already).
+  /// Returns false at a zero pivot.
+  struct Workspace {
+    std::vector<double> y;
+    std::vector<int> pattern, flag;
+  };
+  bool factorRows(const std::vector<int>& rows, Workspace& w);
   /// residual_ = b_ - K x; returns |residual_| / (|b_| + |K| |x|), max norms.
   double residual(const std::vector<double>& x) const;
 
@@ -67,8 +99,14 @@ class SparseLdlt {
   std::vector<double> kx_, regularizedx_;
   std::vector<int> lp_, parent_, lnz_, li_;
   std::vector<double> lx_, d_;
-  std::vector<double> y_;  // ldl_numeric's workspace, with pattern_ and flag_
-  std::vector<int> pattern_, flag_;
+  WorkerPool* workers_ = nullptr;
+  // The schedule: per pool block, the rows of its subtrees (empty: one thread does everything);
+  // the rows of the serial top part (every row with one thread), increasing. Per column of L,
+  // where its entries in top rows begin (they follow those in its own block's rows), and the
+  // columns with entries in top rows, increasing.
+  std::vector<std::vector<int>> blockRows_;
+  std::vector<int> topRows_, groupEnd_, topColumns_;
+  std::vector<Workspace> workspaces_;  // per block (the top rows use block 0's)
   mutable std::vector<double> b_, x_, best_, residual_, correction_;  // solve()'s, in the permuted order
   mutable double bNorm_ = 0;
 };

@@ -209,6 +209,7 @@ class TimedProgram : public NonlinearProgram {
     timed([&] { inner_.jacobianValues(x, v); });
   }
   void setHessianKind(HessianKind kind) override { inner_.setHessianKind(kind); }
+  WorkerPool* threads() override { return inner_.threads(); }
   bool hasHessian() const override { return inner_.hasHessian(); }
   void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override {
     inner_.hessianStructure(rows, cols);

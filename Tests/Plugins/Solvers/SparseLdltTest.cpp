@@ -1,5 +1,6 @@
 // SparseLdlt: solves KKT systems to rounding, reports their inertia, takes Ipopt's triplets as
-// they come (either triangle, duplicates), and says "singular" only for a row that is all zero.
+// they come (either triangle, duplicates), says "singular" only for a row that is all zero, and
+// gives the same bits on any number of threads.
 #include "Plugins/Solvers/SparseLdlt.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/WorkerPool.h"
 
 namespace spacetime {
 namespace {
@@ -113,6 +115,82 @@ TEST(SparseLdlt, ARightHandSideOfZerosGivesZero) {
   std::vector<double> x(k.n + k.m, 0.0);
   f.solve(x.data());
   for (double v : x) EXPECT_EQ(v, 0.0);
+}
+
+/// A KKT matrix shaped like a transcription's, three times over: each of `chains` chains has
+/// `points` blocks of `size` variables along time, each coupled to the next by `constraints` rows
+/// per block (what defects and path constraints look like); `ties` more rows tie the chains'
+/// last four blocks together (each on all their variables: so many that the ordering takes them
+/// last). As
+/// triplets of the lower triangle. Its elimination tree has one subtree per chain under the
+/// ties, which the threads can take apart.
+Kkt chainKkt(int chains, int points, int size, int constraints, int ties, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int blocks = chains * points;
+  Kkt k;
+  k.n = blocks * size, k.m = blocks * constraints + ties;
+  k.dense = Eigen::MatrixXd::Zero(k.n + k.m, k.n + k.m);
+  for (int t = 0; t < blocks; ++t)
+    for (int a = 0; a < size; ++a) {
+      const int i = t * size + a;
+      k.add(i, i, 2.0 + u(rng));
+      for (int b = 0; b < a; ++b) k.add(i, t * size + b, 0.2 * u(rng));
+    }
+  for (int t = 0; t < blocks; ++t) {
+    const int next = (t + 1) % points == 0 ? t : t + 1;  // the same chain's next block
+    for (int c = 0; c < constraints; ++c) {
+      const int row = k.n + t * constraints + c;
+      k.add(row, t * size + c % size, 1 + 0.5 * u(rng));
+      for (int a = 0; a < size; a += 2) k.add(row, next * size + a, u(rng));
+      k.add(row, row, 0.0);
+    }
+  }
+  for (int r = 0; r < ties; ++r) {
+    const int tie = k.n + blocks * constraints + r;
+    for (int chain = 0; chain < chains; ++chain)
+      for (int a = 0; a < 4 * size; ++a) k.add(tie, ((chain + 1) * points - 4) * size + a, u(rng));
+    k.add(tie, tie, 0.0);
+  }
+  return k;
+}
+
+TEST(SparseLdlt, OnThreadsGivesTheSameBitsAsOnOneThread) {
+  // Large enough for the elimination tree to be split (luxo_jump's KKT system has 5626 rows).
+  const Kkt k = chainKkt(3, 60, 12, 8, 3, 5);
+  const int size = k.n + k.m;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(size, -1, 2);
+  SparseLdlt serial;
+  serial.analyze(size, k.m, static_cast<int>(k.rows.size()), k.rows.data(), k.cols.data());
+  EXPECT_EQ(serial.threadsUsed(), 1);
+  ASSERT_TRUE(serial.factorize(k.values.data()));
+  Eigen::VectorXd expected = b;
+  serial.solve(expected.data());
+  EXPECT_LT((k.dense * expected - b).lpNorm<Eigen::Infinity>(), 1e-12 * (1 + expected.lpNorm<Eigen::Infinity>()));
+  for (const int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    WorkerPool pool(threads);
+    SparseLdlt parallel(&pool);
+    parallel.analyze(size, k.m, static_cast<int>(k.rows.size()), k.rows.data(), k.cols.data());
+    EXPECT_EQ(parallel.threadsUsed(), threads);  // the point of the test: the tree was split
+    // Twice: the second factorization must not see the first one's marks.
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      ASSERT_TRUE(parallel.factorize(k.values.data()));
+      EXPECT_EQ(parallel.negativePivots(), serial.negativePivots());
+      Eigen::VectorXd x = b;
+      parallel.solve(x.data());
+      for (int i = 0; i < size; ++i) ASSERT_EQ(x[i], expected[i]) << "entry " << i;
+    }
+  }
+}
+
+TEST(SparseLdlt, ASmallSystemStaysOnOneThread) {
+  // Handing rows to a thread costs more than a small factorization takes.
+  const Kkt k = randomKkt(40, 15, 3.0, 7);
+  WorkerPool pool(2);
+  SparseLdlt f(&pool);
+  f.analyze(k.n + k.m, k.m, static_cast<int>(k.rows.size()), k.rows.data(), k.cols.data());
+  EXPECT_EQ(f.threadsUsed(), 1);
 }
 
 TEST(SparseLdlt, AnEntryOutsideTheMatrixOrTooManyDualRowsThrow) {
