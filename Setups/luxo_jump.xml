@@ -27,7 +27,8 @@
      whose residual of the law between the points is the same (5.5 N); with the finer window both
      stay near 0.02 rad. The takeoff and touchdown forces are zero (zero_force_at_transitions), as
      the motion's continuous accelerations require.
-     Ipopt: 56 iterations to Solve_Succeeded (the options below). -->
+     Ipopt: 49 iterations to Solve_Succeeded (the options below; over 16 guesses moved by 1e-9, 48
+     to 64, median 51). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -107,7 +108,8 @@
                      Second-order corrections stay on: without them (max_soc 0) this guess took
                      51 iterations, but 16 guesses moved by 1e-9 (the benchmark's perturb-guess
                      option: what another CPU's rounding does to the path) took 52 to 167,
-                     median 59; with them 56 here, and 48 to 66, median 53. -->
+                     median 59; with them 56 here, and 48 to 66, median 53 (measured with the
+                     Hessian of then, before its forward differences). -->
                 <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>

@@ -7,7 +7,7 @@
 ///
 /// Why not Simbody (which Model still uses for everything else): Simbody's realize() machinery
 /// (state digests, stage bookkeeping, dynamic_casts) cost more than the arithmetic, ~5 us for
-/// a 2-link inverse dynamics, and the optimizer calls inverse dynamics 4n+1 times per point per
+/// a 2-link inverse dynamics, and the optimizer calls inverse dynamics several times per point per
 /// iteration. Pinocchio, which does exactly this fast, is not packaged in Debian, so the
 /// algorithms are written here. They compute what Simbody computes for the same description
 /// (tested against Simbody for every shipped model to 1e-10).
@@ -129,7 +129,7 @@ void inverseDynamics(const RigidBodyTree& tree, RigidBodyTreeData& data, const E
 ///
 /// Why by hand: no automatic differentiation library in Debian reaches native speed on code
 /// this small (CppAD and ADOL-C interpret a tape), and this gradient is what the exact Hessian
-/// of the Lagrangian differences: 4n gradients per point instead of ~(2n)^2 inverse dynamics,
+/// of the Lagrangian differences: n + 1 gradients per point instead of ~(2n)^2 inverse dynamics,
 /// which makes the Hessian O(n^2) per point instead of O(n^3).
 ///
 /// The derivation: with omega_i = X_i omega_parent + S_i mu_i (the velocity the tree would

@@ -627,9 +627,13 @@ void SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, dou
 
 void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& data) const {
   // phi(z) = mu^T tau(q, q', q'', F). Its gradient is analytic (reverse mode on the tree). One
-  // central difference of that gradient per entry of q gives the q rows: the q-q, q-q', q-q''
+  // forward difference of that gradient per entry of q gives the q rows: the q-q, q-q', q-q''
   // blocks and the q-F cross terms (none for a floating base's translations, on which tau does
-  // not depend: Model::isBaseTranslation). The rest follows from the structure of tau = M(q) q'' +
+  // not depend: Model::isBaseTranslation). Why forward, with a step of sqrt(eps) relative: it
+  // costs one gradient per entry instead of central differences' two, and its error (about
+  // 1e-8 relative, against 1e-10) is far below what Newton's steps notice. Measured
+  // (Tests/Benchmarks/RESULTS.md): the Hessian about a third cheaper, and over guesses moved by
+  // 1e-9 the same iteration counts, optima and replays as with central differences. The rest follows from the structure of tau = M(q) q'' +
   // c(q, q') + g(q) - J(q)^T F, with c homogeneous quadratic in q' (the velocity products of
   // recursive Newton-Euler): phi = q'^T K(q) q' + (terms without q'), so d phi / d q' = 2 K q'
   // at any q'', F, and the q'-q' block, 2 K, has the gradient's q' part at q' = e_i as its
@@ -650,20 +654,22 @@ void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& dat
   Eigen::VectorXd* gqd = w.gqd;
   Eigen::VectorXd* gqdd = w.gqdd;
   std::vector<Eigen::Vector3d>* gF = w.gF;
+  // The gradient at the point itself, then one forward difference per entry of q (divided by
+  // the step as represented in floating point).
+  model_.inverseDynamicsGradient(data, wq, v.qd, v.qdd, v.forces, mu, gq[1], gqd[1], gqdd[1], gF[1]);
   for (int i = 0; i < n_; ++i) {
     if (model_.isBaseTranslation(i)) continue;  // tau does not depend on it: its rows are zero
     const double z = wq[i];
-    const double h = 1e-5 * std::max(1.0, std::abs(z));
-    for (int side = 0; side < 2; ++side) {
-      wq[i] = side == 0 ? z + h : z - h;
-      model_.inverseDynamicsGradient(data, wq, v.qd, v.qdd, v.forces, mu, gq[side], gqd[side], gqdd[side], gF[side]);
-    }
+    const double h = 1.5e-8 * std::max(1.0, std::abs(z));
+    wq[i] = z + h;
+    const double step = wq[i] - z;  // the step as represented
+    model_.inverseDynamicsGradient(data, wq, v.qd, v.qdd, v.forces, mu, gq[0], gqd[0], gqdd[0], gF[0]);
     wq[i] = z;
-    H.block(i, 0, 1, n_) = ((gq[0] - gq[1]) / (2 * h)).transpose();
-    H.block(i, n_, 1, n_) = ((gqd[0] - gqd[1]) / (2 * h)).transpose();
-    H.block(i, 2 * n_, 1, n_) = ((gqdd[0] - gqdd[1]) / (2 * h)).transpose();  // d(mu^T M)/dq_i
+    H.block(i, 0, 1, n_) = ((gq[0] - gq[1]) / step).transpose();
+    H.block(i, n_, 1, n_) = ((gqd[0] - gqd[1]) / step).transpose();
+    H.block(i, 2 * n_, 1, n_) = ((gqdd[0] - gqdd[1]) / step).transpose();  // d(mu^T M)/dq_i
     for (size_t f = 0; f < p.forces.size(); ++f)
-      C.row(i) += ((gF[0][f] - gF[1][f]) / (2 * h)).transpose() * p.forces[f].map;
+      C.row(i) += ((gF[0][f] - gF[1][f]) / step).transpose() * p.forces[f].map;
   }
   // The differenced q-q block is symmetric up to the differences' error, the q'-q' block up to
   // rounding: average them. The q'-q and q''-q blocks are the transposes of the q rows.

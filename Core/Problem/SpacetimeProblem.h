@@ -63,7 +63,7 @@ class SpacetimeProblem : public NonlinearProgram {
   /// dynamics itself: exact when inverse dynamics is linear in the motion (particles, sliders).
   /// A free final time's row and column are central differences of the Lagrangian's gradient in
   /// tf alone (one variable, never the whole vector). With HessianKind::Exact it adds, per point, the curvature of inverse dynamics weighted by
-  /// the multipliers of everything that depends on tau there (central differences of the
+  /// the multipliers of everything that depends on tau there (forward differences in q of the
   /// analytic gradient of that one point's mu^T tau(q, q', q'', F): dynamicsCurvature).
   bool hasHessian() const override { return true; }
   void setHessianKind(HessianKind kind) override { hessianKind_ = kind; }
@@ -199,7 +199,7 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<int> finalTimeHessianIndex_;  // entry (tf, j) for j = 0..tf
   /// The curvature of mu^T tau at point p (mu = w.mu): w.curvature = d^2 / dz^2 over
   /// z = (q, q', q'') (3n x 3n) and, with contact forces, w.cross = d^2 / dq d x[cols] through them
-  /// (n x cols; empty without). Central differences in q of Model::inverseDynamicsGradient
+  /// (n x cols; empty without). Forward differences in q of Model::inverseDynamicsGradient
   /// (analytic, reverse mode) and Model::inverseDynamicsVelocityCurvature for the q'-q' block: O(n^2) per
   /// point. Exact in q'' and F, where tau is linear.
   void dynamicsCurvature(int p, PointHessian& w, ModelData& data) const;
