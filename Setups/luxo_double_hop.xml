@@ -88,8 +88,8 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md)
                  with the options below: 144 iterations, 3.6 s, where MUMPS took 336 iterations,
-                 22 s (to 31.8, with alpha_for_y min-dual-infeas and without max_soc 0). Since the
-                 Hessian's forward differences (2026-12-17): 156 iterations to 31.059. -->
+                 22 s (to 31.8, with alpha_for_y min-dual-infeas and without max_soc 0); the counts
+                 of now: Tests/Benchmarks/RESULTS.md. -->
             <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz

@@ -79,9 +79,8 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
                  with the adaptive barrier update below, 63 iterations to the optimum MUMPS
-                 reached in 140 (without it), 1.3 s against 5.1 s. Since the Hessian's forward
-                 differences (2026-12-17): 77 iterations to 18.557, another of the optima that
-                 guesses moved by 1e-9 reach (57 to 73 iterations over 8 of them). -->
+                 reached in 140 (without it), 1.3 s against 5.1 s (the counts of now, and the
+                 optima that guesses moved by 1e-9 reach: Tests/Benchmarks/RESULTS.md). -->
             <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The step for the constraint multipliers that keeps the dual infeasibility

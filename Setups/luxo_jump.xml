@@ -27,8 +27,9 @@
      whose residual of the law between the points is the same (5.5 N); with the finer window both
      stay near 0.02 rad. The takeoff and touchdown forces are zero (zero_force_at_transitions), as
      the motion's continuous accelerations require.
-     Ipopt: 49 iterations to Solve_Succeeded (the options below; over 16 guesses moved by 1e-9, 48
-     to 64, median 51). -->
+     Ipopt: Solve_Succeeded with the options below, in about 50 iterations; the count on this
+     machine's path and its spread over guesses moved by 1e-9 are in Tests/Benchmarks/RESULTS.md
+     (any change of rounding moves the path). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>

@@ -14,11 +14,31 @@ namespace spacetime {
 /// A time at which the motion is evaluated: an evaluation point of the parameterization, or a
 /// time a point constraint names. Its kinematics are dense blocks over the few variables it
 /// touches (`cols`): q = P x[cols], q' = V x[cols] / D, q'' = A x[cols] / D^2 (D = tf - t0).
+namespace {
+
+/// A nonzero of a point's kinematic maps P, V, A: `input` is the row of the stacked
+/// (q, q', q''), 0 .. 3n - 1.
+struct MapEntry {
+  int input, col;
+  double value;
+};
+
+/// The entry as it enters q, q' = V x / D or q'' = A x / D^2 (the variables are in normalized time).
+double scaledEntry(const MapEntry& e, double D, int n) {
+  const int block = e.input / n;
+  return block == 0 ? e.value : block == 1 ? e.value / D : e.value / (D * D);
+}
+
+}  // namespace
+
 struct SpacetimeProblem::Point {
   double s = 0;
   double weight = 0;  // quadrature weight (evaluation points only)
   std::vector<int> cols;
   Eigen::MatrixXd P, V, A;
+  /// P, V and A's nonzeros, which the chain rule runs over instead of multiplying the dense maps:
+  /// they are sparse (a selection for collocation, a few basis functions for a spline).
+  std::vector<MapEntry> mapEntries;
   bool needsTau = false;
   /// Forces constraints apply at markers here, linear in their own variables: F = map x[cols]
   /// (3 x cols). Their columns come after every trajectory column (zero in P, V, A).
@@ -80,7 +100,7 @@ struct SpacetimeProblem::PointHessian {
   Eigen::MatrixXd G;    // d(q, q', q'', tau) / d x[cols]: 4n x cols
   Eigen::MatrixXd Lin;  // the Lagrangian's Hessian over (q, q', q'', tau)
   Eigen::MatrixXd Hx;   // the point's Hessian over x[cols]
-  Eigen::MatrixXd GtLin;
+  Eigen::MatrixXd LinG;  // Lin G
   Eigen::VectorXd mu;   // the Lagrangian's weight on tau (exact Hessian)
   // A term's own block and gradient, the dynamics' curvature and its force cross term.
   Eigen::MatrixXd term, curvature, cross, crossHalf;
@@ -208,6 +228,13 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
     }
   }
   attachMarkerForces();
+  for (Point& p : points_) {
+    const Eigen::MatrixXd* maps[3] = {&p.P, &p.V, &p.A};
+    for (int block = 0; block < 3; ++block)
+      for (int j = 0; j < maps[block]->cols(); ++j)
+        for (int i = 0; i < n_; ++i)
+          if ((*maps[block])(i, j) != 0) p.mapEntries.push_back({block * n_ + i, j, (*maps[block])(i, j)});
+  }
 
   // Bind each constraint to its points and work out its structural nonzeros.
   int row = 0;
@@ -446,13 +473,21 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       w.Lin.topLeftCorner(3 * n_, 3 * n_) += w.curvature;  // G's first 3n rows: (P, V / D, A / D^2)
       if (!p.forces.empty()) {
         // Contact forces: d^2(mu^T tau) / dq dy, tau = ... - J(q)^T F(y).
-        w.crossHalf.noalias() = p.P.transpose() * w.cross;
+        w.crossHalf.setZero(w.Hx.rows(), w.Hx.cols());  // P^T cross, by P's entries
+        for (const MapEntry& e : p.mapEntries)
+          if (e.input < n_) w.crossHalf.row(e.col) += e.value * w.cross.row(e.input);
         w.Hx += w.crossHalf + w.crossHalf.transpose();
       }
     }
     if (!w.Lin.isZero(0)) {
-      w.GtLin.noalias() = w.G.transpose() * w.Lin;
-      w.Hx.noalias() += w.GtLin * w.G;
+      // Hx += G^T Lin G with G = [K; T]: K, the maps' rows, by its entries (sparse), T, tau's
+      // rows, by products (dense).
+      const auto T = w.G.bottomRows(n_);
+      w.LinG.setZero(w.G.rows(), w.G.cols());
+      for (const MapEntry& e : p.mapEntries) w.LinG.col(e.col) += w.G(e.input, e.col) * w.Lin.col(e.input);
+      if (p.needsTau) w.LinG.noalias() += w.Lin.rightCols(n_) * T;
+      for (const MapEntry& e : p.mapEntries) w.Hx.row(e.col) += w.G(e.input, e.col) * w.LinG.row(e.input);
+      if (p.needsTau) w.Hx.noalias() += T.transpose() * w.LinG.bottomRows(n_);
     }
   });
   for (size_t pi = 0; pi < points_.size(); ++pi) {
@@ -607,22 +642,27 @@ void SpacetimeProblem::chainRule(const Point& p, const PointValues& v, const Poi
     eqd += J.tau * v.dTauDqd;
     eqdd += J.tau * v.M;
   }
-  out.columns = eq * p.P + eqd * p.V / D + eqdd * p.A / (D * D);
+  // columns = eq P + eqd V / D + eqdd A / D^2, by the maps' entries.
+  out.columns.setZero(eq.rows(), static_cast<int>(p.cols.size()));
+  const Eigen::MatrixXd* blocks[3] = {&eq, &eqd, &eqdd};
+  for (const MapEntry& e : p.mapEntries)
+    out.columns.col(e.col) += scaledEntry(e, D, n_) * blocks[e.input / n_]->col(e.input % n_);
   if (p.needsTau && !p.forces.empty()) out.columns += J.tau * v.dTauDx;
   if (times_.freeFinalTime) out.finalTime = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
 }
 
 void SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, double D, Eigen::MatrixXd& G) const {
   // d(q, q', q'', tau) / d x[cols]: 4n x cols.
+  // (P, V / D, A / D^2) and tau's rows dTauDq P + dTauDqd V / D + M A / D^2, by the maps' entries.
   const int nc = static_cast<int>(p.cols.size());
   G.setZero(4 * n_, nc);
-  G.topRows(n_) = p.P;
-  G.middleRows(n_, n_) = p.V / D;
-  G.middleRows(2 * n_, n_) = p.A / (D * D);
-  if (p.needsTau) {
-    G.bottomRows(n_) = v.dTauDq * p.P + v.dTauDqd * p.V / D + v.M * p.A / (D * D);
-    if (!p.forces.empty()) G.bottomRows(n_) += v.dTauDx;
+  const Eigen::MatrixXd* tauBlocks[3] = {&v.dTauDq, &v.dTauDqd, &v.M};
+  for (const MapEntry& e : p.mapEntries) {
+    const double value = scaledEntry(e, D, n_);
+    G(e.input, e.col) = value;
+    if (p.needsTau) G.bottomRows(n_).col(e.col) += value * tauBlocks[e.input / n_]->col(e.input % n_);
   }
+  if (p.needsTau && !p.forces.empty()) G.bottomRows(n_) += v.dTauDx;
 }
 
 void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& data) const {
