@@ -92,7 +92,15 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
     entryOf_[k] = static_cast<int>(std::lower_bound(ai_.begin() + ap_[j], ai_.begin() + ap_[j + 1], i) - ai_.begin());
   }
   kx_.assign(ai_.size(), 0.0);
-  regularizedx_.assign(ai_.size(), 0.0);
+  // factorize() assigns each position's first entry and adds the others (no clearing pass), and
+  // zeroes the positions no entry reaches (diagonals Ipopt does not give).
+  firstAtPosition_.assign(nnz, 0);
+  std::vector<char> reached(ai_.size(), 0);
+  for (int k = 0; k < nnz; ++k)
+    if (!reached[entryOf_[k]]) reached[entryOf_[k]] = 1, firstAtPosition_[k] = 1;
+  unreached_.clear();
+  for (std::size_t q = 0; q < reached.size(); ++q)
+    if (!reached[q]) unreached_.push_back(static_cast<int>(q));
 
   lp_.assign(n + 1, 0);
   parent_.assign(n, 0);
@@ -125,12 +133,13 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
 }
 
 bool SparseLdlt::factorize(const double* values) {
-  std::fill(kx_.begin(), kx_.end(), 0.0);
-  for (std::size_t k = 0; k < entryOf_.size(); ++k) kx_[entryOf_[k]] += values[k];
-  regularizedx_ = kx_;
+  for (std::size_t k = 0; k < entryOf_.size(); ++k) {
+    double& position = kx_[entryOf_[k]];
+    position = firstAtPosition_[k] ? values[k] : position + values[k];
+  }
+  for (int q : unreached_) kx_[q] = 0.0;
   kNorm_ = 0;
   for (double v : kx_) kNorm_ = std::max(kNorm_, std::abs(v));
-  for (int j = 0; j < n_; ++j) regularizedx_[diagonal_[j]] += sign_[j] * kDelta;
   for (Workspace& w : workspaces_) std::fill(w.flag.begin(), w.flag.end(), -1);
   bool regular = true;
   if (!blockRows_.empty()) {
@@ -194,7 +203,7 @@ bool SparseLdlt::factorRows(const std::vector<int>& rows, Workspace& w) {
   double* y = w.y.data();
   int* pattern = w.pattern.data();
   int* flag = w.flag.data();
-  const double* kx = regularizedx_.data();
+  const double* kx = kx_.data();
   for (int k : rows) {
     y[k] = 0.0;
     int top = n_;
@@ -210,7 +219,7 @@ bool SparseLdlt::factorRows(const std::vector<int>& rows, Workspace& w) {
       }
       while (len > 0) pattern[--top] = pattern[--len];
     }
-    d_[k] = y[k];
+    d_[k] = y[k] + sign_[k] * kDelta;  // the regularization (K's diagonal is column k's only entry in row k)
     y[k] = 0.0;
     for (; top < n_; ++top) {
       const int i = pattern[top];

@@ -96,7 +96,9 @@ class SparseLdlt {
   std::vector<int> diagonal_;            // column -> position of its diagonal in ai_
   std::vector<bool> isolated_;           // a row with its diagonal only
   std::vector<double> sign_;             // +1 primal, -1 dual, in the permuted order
-  std::vector<double> kx_, regularizedx_;
+  std::vector<double> kx_;               // K's values in the permuted upper triangle
+  std::vector<char> firstAtPosition_;    // input entry: the first to reach its position in kx_
+  std::vector<int> unreached_;           // positions of kx_ no input entry reaches
   std::vector<int> lp_, parent_, lnz_, li_;
   std::vector<double> lx_, d_;
   WorkerPool* workers_ = nullptr;
