@@ -115,6 +115,8 @@ struct SpacetimeProblem::PointHessian {
 /// Per pair of adjacent points, for pair terms' Hessians.
 struct SpacetimeProblem::PairHessian {
   Eigen::MatrixXd L, inputs, H;
+  std::vector<int> used;  // the inputs L has entries in
+  Eigen::MatrixXd usedL, usedInputs;
 };
 
 namespace {
@@ -520,7 +522,15 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
         for (size_t j = 0; j < points_[pi].cols.size(); ++j)
           if (where[j] >= 0) w.inputs.block(4 * n_ * side, where[j], 4 * n_, 1) += pointHessians_[pi].G.col(j);
       }
-      w.H.noalias() = (objectiveFactor * o->weight) * w.inputs.transpose() * w.L * w.inputs;
+      // Over the inputs the term has curvature in only (a jerk term: the q'' of both points, 12
+      // of luxo_jump's 48): the rest of L is zero, and the product over all of them took most of
+      // the Hessian's time.
+      w.used.clear();
+      for (int r = 0; r < w.L.rows(); ++r)
+        if (!w.L.row(r).isZero(0)) w.used.push_back(r);
+      w.usedL = w.L(w.used, w.used);
+      w.usedInputs = w.inputs(w.used, Eigen::placeholders::all);
+      w.H.noalias() = (objectiveFactor * o->weight) * w.usedInputs.transpose() * w.usedL * w.usedInputs;
     });
     for (size_t k = 0; k < pairs_.size(); ++k) {
       const AdjacentPair& pair = pairs_[k];
