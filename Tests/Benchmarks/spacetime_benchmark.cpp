@@ -46,7 +46,8 @@
 /// the problem's initial guess with every entry x_i moved by EPS max(1, |x_i|) u, u uniform in
 /// [-1/2, 1/2] from a generator seeded with k + 1, and is replayed by the setup's own verifier.
 /// Under the row, one line per solve (the guess's largest move, status, iterations, objective, time,
-/// replay), then how many succeeded and replayed and the range of iterations. Why: a change in the
+/// replay), then how many succeeded and replayed and the range and median of iterations and of
+/// seconds (the spread's median is the fairer speed figure than one path's). Why: a change in the
 /// last bits of any arithmetic (another CPU's libm, a reordered sum) moves Ipopt's path as much as
 /// such a perturbation does, and the Luxo setups' iterations and optima vary that much (RESULTS.md).
 /// Results go to a temporary folder, removed at the end; nothing is written into Setups/. Exit
@@ -426,7 +427,7 @@ void printRow(const Row& r) {
   }
   if (!r.perturbed.empty()) {
     int good = 0;
-    std::vector<double> iterations;
+    std::vector<double> iterations, seconds;
     for (const Row::PerturbedSolve& p : r.perturbed) {
       std::printf("#   guess perturbed by %.0e (seed %u, largest move %.2e): %s, %d iterations, objective %.8g, %.3f s, "
                   "replay %s (%.3g",
@@ -436,10 +437,13 @@ void printRow(const Row& r) {
       std::printf(")\n");
       good += p.success && p.replayPassed;
       iterations.push_back(p.iterations);
+      seconds.push_back(p.seconds);
     }
     std::sort(iterations.begin(), iterations.end());
-    std::printf("#   %d of %zu succeeded and replayed; iterations %g to %g, median %g\n", good, r.perturbed.size(),
-                iterations.front(), iterations.back(), median(iterations));
+    std::sort(seconds.begin(), seconds.end());
+    std::printf("#   %d of %zu succeeded and replayed; iterations %g to %g, median %g; seconds %.3f to %.3f, median %.3f\n",
+                good, r.perturbed.size(), iterations.front(), iterations.back(), median(iterations), seconds.front(),
+                seconds.back(), median(seconds));
   }
   std::fflush(stdout);
 }
