@@ -11,9 +11,6 @@
 
 namespace spacetime {
 
-/// A time at which the motion is evaluated: an evaluation point of the parameterization, or a
-/// time a point constraint names. Its kinematics are dense blocks over the few variables it
-/// touches (`cols`): q = P x[cols], q' = V x[cols] / D, q'' = A x[cols] / D^2 (D = tf - t0).
 namespace {
 
 /// A nonzero of a point's kinematic maps P, V, A: `input` is the row of the stacked
@@ -31,6 +28,9 @@ double scaledEntry(const MapEntry& e, double D, int n) {
 
 }  // namespace
 
+/// A time at which the motion is evaluated: an evaluation point of the parameterization, or a
+/// time a point constraint names. Its kinematics are dense blocks over the few variables it
+/// touches (`cols`): q = P x[cols], q' = V x[cols] / D, q'' = A x[cols] / D^2 (D = tf - t0).
 struct SpacetimeProblem::Point {
   double s = 0;
   double weight = 0;  // quadrature weight (evaluation points only)
@@ -105,8 +105,8 @@ struct SpacetimeProblem::PointHessian {
   // A term's own block and gradient, the dynamics' curvature and its force cross term.
   Eigen::MatrixXd term, curvature, cross, crossHalf;
   PointJacobian gradient;
-  // dynamicsCurvature's gradients (plus and minus sides), its q'-q' block and the q-q block
-  // before symmetrizing.
+  // dynamicsCurvature's moved q, its gradients ([0] at the moved q, [1] at the point), its q'-q'
+  // block and the q-q block before symmetrizing.
   Eigen::VectorXd wq, gq[2], gqd[2], gqdd[2];
   std::vector<Eigen::Vector3d> gF[2];
   Eigen::MatrixXd velocityCurvature, Hqq;
@@ -529,7 +529,7 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       for (int r = 0; r < w.L.rows(); ++r)
         if (!w.L.row(r).isZero(0)) w.used.push_back(r);
       w.usedL = w.L(w.used, w.used);
-      w.usedInputs = w.inputs(w.used, Eigen::placeholders::all);
+      w.usedInputs = w.inputs(w.used, Eigen::all);
       w.H.noalias() = (objectiveFactor * o->weight) * w.usedInputs.transpose() * w.usedL * w.usedInputs;
     });
     for (size_t k = 0; k < pairs_.size(); ++k) {
@@ -662,8 +662,8 @@ void SpacetimeProblem::chainRule(const Point& p, const PointValues& v, const Poi
 }
 
 void SpacetimeProblem::inputsByColumns(const Point& p, const PointValues& v, double D, Eigen::MatrixXd& G) const {
-  // d(q, q', q'', tau) / d x[cols]: 4n x cols.
-  // (P, V / D, A / D^2) and tau's rows dTauDq P + dTauDqd V / D + M A / D^2, by the maps' entries.
+  // d(q, q', q'', tau) / d x[cols], 4n x cols: (P, V / D, A / D^2) and tau's rows
+  // dTauDq P + dTauDqd V / D + M A / D^2 (+ dTauDx), by the maps' entries.
   const int nc = static_cast<int>(p.cols.size());
   G.setZero(4 * n_, nc);
   const Eigen::MatrixXd* tauBlocks[3] = {&v.dTauDq, &v.dTauDqd, &v.M};
@@ -681,9 +681,9 @@ void SpacetimeProblem::dynamicsCurvature(int pi, PointHessian& w, ModelData& dat
   // blocks and the q-F cross terms (none for a floating base's translations, on which tau does
   // not depend: Model::isBaseTranslation). Why forward, with a step of sqrt(eps) relative: it
   // costs one gradient per entry instead of central differences' two, and its error (about
-  // 1e-8 relative, against 1e-10) is far below what Newton's steps notice. Measured
-  // (Tests/Benchmarks/RESULTS.md): the Hessian about a third cheaper, and over guesses moved by
-  // 1e-9 the same iteration counts, optima and replays as with central differences. The rest follows from the structure of tau = M(q) q'' +
+  // 1e-8 relative, against 1e-10) is far below what Newton's steps notice: over guesses moved
+  // by 1e-9 the same iteration counts, optima and replays as with central differences
+  // (Tests/Benchmarks/RESULTS.md). The rest follows from the structure of tau = M(q) q'' +
   // c(q, q') + g(q) - J(q)^T F, with c homogeneous quadratic in q' (the velocity products of
   // recursive Newton-Euler): phi = q'^T K(q) q' + (terms without q'), so d phi / d q' = 2 K q'
   // at any q'', F, and the q'-q' block, 2 K, has the gradient's q' part at q' = e_i as its

@@ -140,6 +140,8 @@ bool SparseLdlt::factorize(const double* values) {
   for (int q : unreached_) kx_[q] = 0.0;
   kNorm_ = 0;
   for (double v : kx_) kNorm_ = std::max(kNorm_, std::abs(v));
+  // Marks from the last factorization could equal a row's index where that row's walk reaches
+  // columns it did not mark itself (the top rows walk into every block's with block 0's marks).
   for (Workspace& w : workspaces_) std::fill(w.flag.begin(), w.flag.end(), -1);
   bool regular = true;
   if (!blockRows_.empty()) {

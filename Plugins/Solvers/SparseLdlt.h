@@ -69,7 +69,7 @@ class SparseLdlt {
   int factorEntries() const { return lp_.empty() ? 0 : lp_[n_]; }
   /// How many threads the factorization and the solves use (after analyze()): 1 without a
   /// pool, or when the elimination tree does not split usefully or the work is too small.
-  int threadsUsed() const { return static_cast<int>(blockRows_.size()) + (blockRows_.empty() ? 1 : 0); }
+  int threadsUsed() const { return blockRows_.empty() ? 1 : static_cast<int>(blockRows_.size()); }
 
  private:
   /// y = K x in the permuted order, from the upper triangle.

@@ -67,8 +67,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <random>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <type_traits>
