@@ -19,8 +19,12 @@ namespace spacetime {
 /// (Tests/Benchmarks/RESULTS.md): the same iterations and optima on the pendulum, particle, block,
 /// sliding-mass, double-pendulum and Panda setups at 2 to 5 times less time; luxo_jump 51
 /// iterations (the same optimum) in about 0.9 s against 1.1 to 1.3 s. MUMPS stays the default
-/// because it pivots: on ill-conditioned systems (the double pendulum at 400 intervals) ldlt's
-/// steps lose accuracy and Ipopt needs far more iterations.
+/// because it pivots: on ill-conditioned systems ldlt's steps can lose accuracy (the double
+/// pendulum at 400 intervals took 987 iterations with it against MUMPS's 203 on 2026-12-16; 62
+/// against 57 since the change below, 2026-12-18). With ldlt, Ipopt's
+/// fast_step_computation is on: SparseLdlt refines every solve against the matrix it was given
+/// (to 1e-14 relative), so Ipopt's own residual of each step and its forced refinement step
+/// repeated that work (a quarter of luxo_jump's time per iteration); `<options>` may turn it off.
 ///
 /// Inertia correction (Waechter and Biegler 2006, section 3.1, Algorithm IC): when the KKT
 /// matrix has the wrong inertia, Ipopt adds delta_w I to the Hessian and factorizes again. By

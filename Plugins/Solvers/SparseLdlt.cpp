@@ -26,8 +26,9 @@ namespace {
 constexpr double kDelta = 1e-10;
 /// Refinement: at most this many corrections, while each at least halves the residual.
 constexpr int kMaxRefinements = 4;
-/// Refinement stops once |b - K x| is this small against |b| + |K| |x| (max norms; Ipopt's own
-/// check then asks 1e-10 of its whole system).
+/// Refinement stops once |b - K x| is this small against |b| + |K| |x| (max norms). Ipopt takes
+/// the solution as it is (IpoptSolver turns on its fast_step_computation with ldlt); its own
+/// check, when on, asks 1e-10 of its whole system.
 constexpr double kRefinedResidual = 1e-14;
 /// Threads only for a factorization of at least this much work (inner-loop steps, about one
 /// multiply-add each: ~50 us), and only where the schedule's estimate is at most this share of

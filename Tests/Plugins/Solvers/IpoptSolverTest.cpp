@@ -181,6 +181,35 @@ TEST(IpoptSolver, TheLdltLinearSolverReachesTheMinimizersMumpsReaches) {
   EXPECT_THROW(solver.validate(), InputError);
 }
 
+TEST(IpoptSolver, WithLdltIpoptTakesTheStepsAsSolvedUnlessTheOptionsSayNo) {
+  // SparseLdlt refines its own solves, so Ipopt's fast_step_computation is on with ldlt (not with
+  // MUMPS); <options> may turn it off. Ipopt's report lists the options as they were set.
+  const auto folder = freshFolder();
+  auto report = [&](const std::string& linear, const std::string& fastStep) {
+    IpoptSolver solver;
+    solver.setName("ipopt");
+    solver.hessian_approximation = std::string("exact");
+    solver.linear_solver = linear;
+    solver.options.set("print_user_options", "yes");
+    if (!fastStep.empty()) solver.options.set("fast_step_computation", fastStep);
+    const auto file = folder / (linear + fastStep + ".txt");
+    solver.output_file.set(file.string());
+    DoubleWellProgram program;
+    const SolverResult r = solver.solve(program);
+    EXPECT_TRUE(r.success) << linear << ": " << r.status;
+    EXPECT_NEAR(std::abs(r.x[0]), std::sqrt(7.0 / 8), 1e-8) << linear;
+    return readAll(file);
+  };
+  auto fastStepLine = [](const std::string& text) {
+    const auto at = text.find("fast_step_computation");
+    return at == std::string::npos ? std::string("(not set)") : text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_NE(fastStepLine(report("ldlt", "")).find("= yes"), std::string::npos) << fastStepLine(report("ldlt", ""));
+  EXPECT_NE(fastStepLine(report("ldlt", "no")).find("= no"), std::string::npos);
+  EXPECT_EQ(fastStepLine(report("mumps", "")), "(not set)");
+  std::filesystem::remove_all(folder);
+}
+
 TEST(IpoptOptions, TheOptionsReachIpopt) {
   // A bound on the iterates that the first step (from x = 0) exceeds: the status shows Ipopt
   // applied it. (Not max_cpu_time: with a coarse CPU clock a fast iteration can measure 0 s.)
