@@ -105,13 +105,15 @@
                      smallest (Ipopt's default, primal, needed 188 iterations here once). -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
                 <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
-                     2009): fewer iterations on the Luxo setups (Tests/Benchmarks/RESULTS.md).
-                     Second-order corrections stay on: without them (max_soc 0) this guess took
-                     51 iterations, but 16 guesses moved by 1e-9 (the benchmark's perturb-guess
-                     option: what another CPU's rounding does to the path) took 52 to 167,
-                     median 59; with them 56 here, and 48 to 66, median 53 (measured with the
-                     Hessian of then, before its forward differences). -->
+                     2009): fewer iterations on the Luxo setups (Tests/Benchmarks/RESULTS.md). -->
                 <option name="mu_strategy" value="adaptive"/>
+                <!-- No second-order corrections. With ldlt, IpoptSolver takes each search
+                     direction as solved (fast_step_computation); then 16 guesses moved by 1e-9
+                     (the benchmark's perturb-guess option: what another CPU's rounding does to
+                     the path) took 44 to 68 iterations without corrections, median 49, against
+                     52 to 83, median 59, with them; each solve replayed, the same two optima
+                     (Tests/Benchmarks/RESULTS.md, 2026-12-18). -->
+                <option name="max_soc" value="0"/>
             </options>
         </IpoptSolver>
     </solver>
