@@ -9,6 +9,7 @@ extern "C" {  // SuiteSparse 5.12's ldl.h, unlike amd.h, declares no C linkage i
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "Core/Common/Error.h"
@@ -111,6 +112,7 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
   li_.assign(std::max(lp_[n], 1), 0);
   lx_.assign(std::max(lp_[n], 1), 0.0);
   d_.assign(n, 0.0);
+  undetermined_.assign(n, 0);
   // Row k's pattern as ldl_numeric finds it (the etree walks from column k's entries), for the
   // rows of L's entries (ldl_numeric writes the same ones) and for each row's work: the inner
   // loop over column i's entries so far, for every i in the pattern.
@@ -156,7 +158,11 @@ bool SparseLdlt::factorize(const double* values) {
   // MUMPS tells it). The regularization would hide that.
   for (int j = 0; j < n_; ++j)
     if (isolated_[j] && kx_[diagonal_[j]] == 0) return false;
-  negative_ = static_cast<int>(std::count_if(d_.begin(), d_.end(), [](double d) { return d < 0; }));
+  // The inertia: a pivot below the rounding of the terms summed into it has no sign this
+  // factorization can tell; it counts with its row's (primal +, dual -), the sign every pivot has
+  // in a KKT matrix of the inertia Ipopt asks for (see the class notes).
+  negative_ = 0;
+  for (int k = 0; k < n_; ++k) negative_ += undetermined_[k] ? sign_[k] < 0 : d_[k] < 0;
   return true;
 }
 
@@ -223,6 +229,7 @@ bool SparseLdlt::factorRows(const std::vector<int>& rows, Workspace& w) {
       while (len > 0) pattern[--top] = pattern[--len];
     }
     d_[k] = y[k] + sign_[k] * kDelta;  // the regularization (K's diagonal is column k's only entry in row k)
+    double magnitude = std::abs(d_[k]);  // of the terms summed into d_[k]
     y[k] = 0.0;
     for (; top < n_; ++top) {
       const int i = pattern[top];
@@ -233,11 +240,15 @@ bool SparseLdlt::factorRows(const std::vector<int>& rows, Workspace& w) {
       for (; p < end; ++p) y[li_[p]] -= lx_[p] * yi;
       const double lki = yi / d_[i];
       d_[k] -= lki * yi;
+      magnitude += std::abs(lki * yi);
       li_[p] = k;
       lx_[p] = lki;
       ++lnz_[i];
     }
     if (d_[k] == 0.0) return false;
+    // Below one rounding unit of the terms' magnitudes summed: after a dual row's pivot -delta
+    // the terms grow like 1 / delta, and the sign of what is left of them is noise.
+    undetermined_[k] = std::abs(d_[k]) <= std::numeric_limits<double>::epsilon() * magnitude;
   }
   return true;
 }

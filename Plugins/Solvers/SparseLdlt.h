@@ -17,8 +17,19 @@ class WorkerPool;
 /// constraints), as in OSQP's QDLDL and Clarabel. solve() takes the regularization out again by
 /// iterative refinement against K itself. The inertia (negative pivots, Sylvester's law of
 /// inertia) is that of the regularized matrix, which is K's while delta stays below K's
-/// smallest eigenvalue magnitude. The one singularity reported is the one the regularization
-/// would hide for sure: a row that holds only its diagonal, and that diagonal 0.
+/// smallest eigenvalue magnitude, with one exception: a pivot smaller than one rounding unit of
+/// the magnitudes of the terms summed into it has no sign this factorization can tell, and it
+/// counts with its row's sign (primal +, dual -: the sign of every pivot of a quasi-definite
+/// matrix, whose inertia is the one Ipopt asks for). Why: AMD eliminates most constraint rows
+/// before their variables, with the pivot -delta, so later pivots sum terms of size 1 / delta
+/// (2e10 on luxo_jump) and keep errors near 1e-6. In luxo_jump's last iterations one such pivot,
+/// of a contact force (no Hessian diagonal), came out near -1e-6 whatever Ipopt's
+/// regularization below 1e-7, where MUMPS (which pivots) found the inertia right down to 1e-13;
+/// Ipopt heard a wrong inertia and kept the regularization near 1e-7 to 1e-6, which slowed the
+/// end game to linear convergence (about 5 iterations more; Tests/Benchmarks/RESULTS.md). The
+/// price: a negative curvature that small (in pivot terms) is not seen either, and Ipopt's line
+/// search must cope with it. The one singularity reported is the one the regularization would
+/// hide for sure: a row that holds only its diagonal, and that diagonal 0.
 ///
 /// Threads (with a WorkerPool): rows of L in disjoint subtrees of the elimination tree do not
 /// depend on each other (row k of L needs only the rows of k's subtree). analyze() splits the
@@ -101,6 +112,7 @@ class SparseLdlt {
   std::vector<int> unreached_;           // positions of kx_ no input entry reaches
   std::vector<int> lp_, parent_, lnz_, li_;
   std::vector<double> lx_, d_;
+  std::vector<char> undetermined_;  // pivots smaller than the rounding error of their sums
   WorkerPool* workers_ = nullptr;
   // The schedule: per pool block, the rows of its subtrees (empty: one thread does everything);
   // the rows of the serial top part (every row with one thread), increasing. Per column of L,

@@ -1,6 +1,7 @@
 // SparseLdlt: solves KKT systems to rounding, reports their inertia, takes Ipopt's triplets as
 // they come (either triangle, duplicates), says "singular" only for a row that is all zero, and
-// gives the same bits on any number of threads.
+// gives the same bits on any number of threads; a pivot whose sign is rounding noise counts with
+// its row's sign.
 #include "Plugins/Solvers/SparseLdlt.h"
 
 #include <gtest/gtest.h>
@@ -68,6 +69,44 @@ TEST(SparseLdlt, SolvesAKktSystemToRoundingAndCountsItsNegativeEigenvalues) {
     EXPECT_LT((k.dense * x - b).lpNorm<Eigen::Infinity>(), 1e-12 * (1 + exact.lpNorm<Eigen::Infinity>()));
     EXPECT_LT((x - exact).lpNorm<Eigen::Infinity>(), 1e-9 * exact.lpNorm<Eigen::Infinity>());
   }
+}
+
+/// Variables v (Hessian diagonal h) and f (none: a contact force), three more w coupled to both
+/// (to f by 0.1 + s (i - 1)), and one constraint v + f: AMD takes the constraint row first (the
+/// least degree), with the pivot -delta, and f's pivot then sums terms of 1 / delta = 1e10.
+Kkt growthKkt(double h, double s) {
+  Kkt k;
+  k.n = 5, k.m = 1;
+  k.dense = Eigen::MatrixXd::Zero(6, 6);
+  k.add(0, 0, h);
+  k.add(1, 1, 0.0);
+  for (int i = 2; i < 5; ++i) {
+    k.add(i, i, 1.0);
+    for (int j = 2; j < i; ++j) k.add(i, j, 0.1);
+    k.add(i, 0, 0.1);
+    k.add(i, 1, 0.1 + s * (i - 1));
+  }
+  k.add(5, 0, 1.0);
+  k.add(5, 1, 1.0);
+  k.add(5, 5, 0.0);
+  return k;
+}
+
+TEST(SparseLdlt, APivotBelowItsTermsRoundingCountsWithItsRowsSign) {
+  // K's smallest eigenvalue is 5e-8 and positive: the inertia Ipopt wants (one negative, the
+  // constraint's). f's pivot comes out -1.2e-11, against terms of 2e10: by its own sign the
+  // inertia would be wrong (as it was here before the rule), by its row's it is K's.
+  const Kkt flat = growthKkt(1e-7, 1e-6);
+  ASSERT_EQ(negativeEigenvalues(flat.dense), 1);
+  SparseLdlt f;
+  f.analyze(6, 1, static_cast<int>(flat.rows.size()), flat.rows.data(), flat.cols.data());
+  ASSERT_TRUE(f.factorize(flat.values.data()));
+  EXPECT_EQ(f.negativePivots(), 1);
+  // A negative curvature above the rounding is still seen: K's eigenvalue -6e-6, f's pivot -1.2e-5.
+  const Kkt curved = growthKkt(1e-8, 1e-3);
+  ASSERT_EQ(negativeEigenvalues(curved.dense), 2);
+  ASSERT_TRUE(f.factorize(curved.values.data()));
+  EXPECT_EQ(f.negativePivots(), 2);
 }
 
 TEST(SparseLdlt, ConvexKktSystemsHaveOneNegativePivotPerConstraint) {
