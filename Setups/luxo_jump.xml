@@ -110,8 +110,8 @@
                 <!-- No second-order corrections. With ldlt, IpoptSolver takes each search
                      direction as solved (fast_step_computation); then 16 guesses moved by 1e-9
                      (the benchmark's perturb-guess option: what another CPU's rounding does to
-                     the path) took 44 to 68 iterations without corrections, median 49, against
-                     52 to 83, median 59, with them; each solve replayed, the same two optima
+                     the path) took 44 to 63 iterations without corrections, median 46.5, against
+                     47 to 75, median 55, with them; each solve replayed, the same two optima
                      (Tests/Benchmarks/RESULTS.md, 2026-12-18). -->
                 <option name="max_soc" value="0"/>
             </options>
