@@ -17,8 +17,9 @@ namespace spacetime {
 /// without pivoting on the quasi-definite regularized KKT matrix, iterative refinement; see
 /// SparseLdlt.h), which Ipopt calls through its MA27 entry points (IpoptSparseLdlt.h). Measured
 /// (Tests/Benchmarks/RESULTS.md): the same iterations and optima on the pendulum, particle, block,
-/// sliding-mass, double-pendulum and Panda setups at 2 to 5 times less time; luxo_jump 51
-/// iterations (the same optimum) in about 0.9 s against 1.1 to 1.3 s. MUMPS stays the default
+/// sliding-mass, double-pendulum and Panda setups at 2 to 5 times less time (when measured, on
+/// 2026-12-17); luxo_jump on 2026-12-18 44 iterations in 0.25 to 0.29 s against MUMPS's 48 in
+/// 0.94 s, the same optimum. MUMPS stays the default
 /// because it pivots: on ill-conditioned systems ldlt's steps can lose accuracy (the double
 /// pendulum at 400 intervals took 987 iterations with it against MUMPS's 203 on 2026-12-16; 62
 /// against 57 since the change below, 2026-12-18). With ldlt, Ipopt's
