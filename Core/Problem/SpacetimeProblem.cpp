@@ -419,10 +419,10 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
       }
     }
   });
-  Eigen::MatrixXd L;
+  // Pair terms' weight on tau (none for those whose pairInputs leave tau out: a jerk term).
   PointJacobian ga, gb;
   for (const Objective* o : objectives_) {
-    if (exact && o->hasPairs()) {
+    if (exact && o->hasPairs() && o->pairInputs().tau) {
       double gdt;
       for (const AdjacentPair& pair : pairs_) {
         const PointValues& va = values_[pair.a];
