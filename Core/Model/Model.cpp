@@ -312,6 +312,11 @@ int Model::numCoordinates() const { return static_cast<int>(impl_->coordinates.s
 const std::vector<CoordinateInfo>& Model::coordinates() const { return impl_->coordinates; }
 const std::vector<MarkerInfo>& Model::markers() const { return impl_->markers; }
 Eigen::Vector3d Model::gravity() const { return impl_->gravity; }
+
+Eigen::Vector3d Model::up() const {
+  const double g = impl_->gravity.norm();
+  return g > 0 ? Eigen::Vector3d(-impl_->gravity / g) : Eigen::Vector3d::UnitY();
+}
 double Model::totalMass() const { return impl_->matter.calcSystemMass(impl_->defaultState); }
 std::vector<std::string> Model::bodyNames() const { return impl_->bodyNames; }
 const SimTK::MultibodySystem& Model::system() const { return impl_->system; }

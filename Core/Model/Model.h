@@ -128,6 +128,10 @@ class Model {
   int markerIndex(const std::string& name) const;
   /// Gravity in ground (m/s^2).
   Eigen::Vector3d gravity() const;
+  /// The ground's up direction, a unit vector: minus gravity's direction, or +y (OpenSim's
+  /// convention) in a model without gravity. Every contact, height and soundness computation
+  /// measures heights along it, so a URDF model with gravity along -z stands on the x-y plane.
+  Eigen::Vector3d up() const;
   /// The sum of every body's mass (kg).
   double totalMass() const;
   /// Body names in the file's BodySet order (ground excluded); the index is bodyPose()'s `body`.

@@ -70,6 +70,15 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// (e.g. a contact only during its interval). Default: everywhere.
   virtual bool appliesAt(double time) const { return true; }
 
+  /// Times (s) at which the accelerations or forces this constraint brings may jump, such as a
+  /// contact phase's touchdown and takeoff: the replay never integrates across one, and may
+  /// restart there. Valid after initialize(); none by default.
+  virtual std::vector<double> discontinuityTimes() const { return {}; }
+  /// Markers whose height above the ground this constraint governs (contacts, non-penetration,
+  /// height bounds): the soundness check reports their penetration. Valid after initialize();
+  /// none by default.
+  virtual std::vector<int> groundMarkers() const { return {}; }
+
   /// Constraints that come with this one and that the problem binds like any other (e.g. a
   /// contact phase's position and speed rows at its first instant, next to its acceleration rows
   /// at every point). Valid after initialize(); owned by this constraint; none by default.

@@ -68,6 +68,9 @@ class ContactPhase : public Constraint {
   void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
   std::string rowName(int row) const override;
   std::vector<Constraint*> companions() const override;
+  /// Its start and end: the contact forces switch on and off there.
+  std::vector<double> discontinuityTimes() const override { return {startTime(), endTime()}; }
+  std::vector<int> groundMarkers() const override { return markerIndices_; }
   /// With ground points: the unactuated coordinates (a floating base) that put the markers there,
   /// at the phase's start and end.
   void guessHints(std::vector<GuessHint>& hints) const override;

@@ -22,6 +22,7 @@ class NonPenetration : public Constraint {
   void initialize(const ProblemInfo& info) override;
   bool isPath() const override { return true; }
   bool appliesAt(double time) const override;
+  std::vector<int> groundMarkers() const override { return markerIndices_; }
   int numRows() const override { return static_cast<int>(markers.get().size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
