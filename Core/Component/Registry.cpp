@@ -8,16 +8,11 @@
 
 #include "Core/Common/Text.h"
 #include "Core/Component/Plugin.h"
-#include "Core/Tool/SpacetimeTool.h"
 
 namespace spacetime {
 
 Registry& Registry::global() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    return r;
-  }();
+  static Registry registry;
   return registry;
 }
 

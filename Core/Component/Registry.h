@@ -27,7 +27,9 @@ class Registry {
     std::shared_ptr<const Component> prototype;  ///< a default instance, for docs and templates
   };
 
-  /// The registry the tool uses.
+  /// The process's registry, the one the tool and the Python module fill. It starts empty: each
+  /// entry point registers the core's components (registerCoreComponents, Core/Tool/CoreComponents.h)
+  /// and loads the built-ins, so that this layer knows nothing of the tool above it.
   static Registry& global();
 
   /// Registers T (default-constructible) under T's typeName(). Throws Error if the tag is taken.

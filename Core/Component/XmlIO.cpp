@@ -10,7 +10,7 @@
 #include "Core/Common/Text.h"
 #include "Core/Common/XmlError.h"
 #include "Core/Component/Registry.h"
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 
 namespace spacetime {
 

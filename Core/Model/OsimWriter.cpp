@@ -19,7 +19,7 @@
 #include "Core/Model/Model.h"
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 
 namespace spacetime {
 namespace {

@@ -19,7 +19,7 @@
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 #include "Core/Trajectory/StoFile.h"
 
 namespace spacetime {
@@ -356,12 +356,6 @@ std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& regi
   XmlContext context(path, registry);
   auto component = readComponent(*root, context, SpacetimeTool::kKind);
   return std::unique_ptr<SpacetimeTool>(static_cast<SpacetimeTool*>(component.release()));
-}
-
-void registerCoreComponents(Registry& registry) {
-  registry.add<SpacetimeTool>("A spacetime study: model, time range, parameterization, objectives, constraints, solver.");
-  registry.add<ForwardDynamicsVerifier>(
-      "Replays a solution's forces by forward dynamics (SUNDIALS CVODES) and compares the motion.");
 }
 
 }  // namespace spacetime

@@ -123,7 +123,4 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
 /// reads the whole file strictly. Throws Error/InputError.
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry);
 
-/// Registers the core's own component types (SpacetimeTool, ForwardDynamicsVerifier) in a registry.
-void registerCoreComponents(Registry& registry);
-
 }  // namespace spacetime

@@ -17,6 +17,7 @@
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/OsimWriter.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Core/Version.h"
 
@@ -122,6 +123,7 @@ int run(int argc, char** argv) {
 
   if (*reportCommand) return runReport(reportDir);
   spacetime::Registry& registry = spacetime::Registry::global();
+  spacetime::registerCoreComponents(registry);
   registry.loadBuiltins();
   for (const auto& library : libraries) registry.loadLibrary(library);
 

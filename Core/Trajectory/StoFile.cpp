@@ -14,7 +14,7 @@
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 
 namespace spacetime {
 namespace {

@@ -78,6 +78,7 @@
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Plugins/Parameterizations/BSpline.h"
 #include "Plugins/Parameterizations/CubicBezier.h"

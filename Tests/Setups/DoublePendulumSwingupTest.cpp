@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "Core/Component/Registry.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 
 namespace spacetime {

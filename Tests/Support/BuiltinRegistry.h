@@ -2,6 +2,7 @@
 /// @file The registry a test reads setups with: like the tool's, the core's components and the
 /// built-in plugin library.
 #include "Core/Component/Registry.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 
 namespace spacetime::test {

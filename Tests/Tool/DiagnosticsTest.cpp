@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "Core/Component/Registry.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/Diagnostics.h"
 #include "Core/Tool/SpacetimeTool.h"
 

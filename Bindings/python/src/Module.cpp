@@ -6,6 +6,7 @@
 
 #include "Bindings.h"
 #include "Core/Component/Registry.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Version.h"
 
 PYBIND11_MODULE(_spacetime, m) {
@@ -16,7 +17,9 @@ PYBIND11_MODULE(_spacetime, m) {
     spdlog::set_default_logger(spdlog::stderr_color_mt("spacetime"));
     spdlog::set_pattern("[%l] %v");
   }
-  // The built-in components, from libspacetime_plugins next to libspacetime (as the tool does).
+  // The core's components and the built-in ones, from libspacetime_plugins next to libspacetime
+  // (as the tool does).
+  spacetime::registerCoreComponents(spacetime::Registry::global());
   spacetime::Registry::global().loadBuiltins();
   spacetime::python::bindModel(m);
   spacetime::python::bindComponents(m);

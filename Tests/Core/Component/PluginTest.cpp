@@ -18,6 +18,7 @@
 #include "Core/Common/Error.h"
 #include "Core/Component/Registry.h"
 #include "Core/Problem/Objective.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 
 #ifndef SPACETIME_CORE_LIBRARY_PATH

@@ -11,6 +11,7 @@
 
 #include "Core/Common/Error.h"
 #include "Core/Problem/Objective.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 
 namespace spacetime {
@@ -109,8 +110,9 @@ TEST(Registry, CoreComponentsAreRegisteredSeparately) {
   EXPECT_EQ(registry.typeNames("Tool"), std::vector<std::string>{"SpacetimeTool"});
   EXPECT_EQ(registry.typeNames("Verifier"), std::vector<std::string>{"ForwardDynamicsVerifier"});
   EXPECT_EQ(registry.find("SpacetimeTool")->library, "(in code)");
-  // The global registry has them from the start.
-  EXPECT_NE(Registry::global().find("SpacetimeTool"), nullptr);
+  // The global registry starts empty: the entry points register the core's components, so that
+  // Core/Component does not depend on Core/Tool.
+  EXPECT_EQ(Registry::global().find("SpacetimeTool"), nullptr);
 }
 
 TEST(Registry, CreateMakesAFreshDefaultInstance) {

@@ -6,6 +6,7 @@
 
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 
 namespace spacetime {

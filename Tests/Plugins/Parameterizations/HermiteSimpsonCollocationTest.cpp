@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "Core/Component/Registry.h"
+#include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/MoveProblem.h"
 #include "Tests/Support/ParameterizationChecks.h"

@@ -1,5 +1,5 @@
 // Specification of writeFileAtomically: readers see the old file or the new one, never half.
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -1,4 +1,4 @@
-#include "Core/Trajectory/AtomicFile.h"
+#include "Core/Common/AtomicFile.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
