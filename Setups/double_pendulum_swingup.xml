@@ -40,8 +40,7 @@
     <solver>
         <IpoptSolver name="ipopt">
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same iterations and
-                 optimum as MUMPS here at less time (Tests/Benchmarks/RESULTS.md). -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>

@@ -1,13 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Two Luxo jumps in a row (Setups/luxo_jump.xml, whose comments explain every element): five
-     phases, stance [0, 0.4] s, flight [0.4, 0.8], stance [0.8, 1.2], flight [1.2, 1.6], stance
-     [1.6, 2.0], each jump 0.4 m forward (the base at x = 0, 0.4 and 0.8 m); in the middle stance
-     the lamp lands and takes off again without coming to rest. The same mesh spacing as the single
-     jump (100 intervals over 2 s).
-     Verification as in luxo_jump, with four more restarts (every 0.01 s) after each touchdown
-     (0.8 and 1.6 s), where the replay otherwise reaches 0.2 rad (first) and 0.13 rad (second)
-     within 0.05 s, and after each takeoff (0.4 and 1.2 s), where it once reached 0.048 rad
-     within 0.02 s (0.034 rad at most with them). -->
+<!-- Two Luxo jumps in a row (Setups/luxo_jump.xml explains every element): five phases, stance
+     [0, 0.4] s, flight [0.4, 0.8], stance [0.8, 1.2], flight [1.2, 1.6], stance [1.6, 2.0], each
+     jump 0.4 m forward (the base at x = 0, 0.4 and 0.8 m); in the middle stance the lamp lands and
+     takes off again without coming to rest. The mesh spacing is the single jump's.
+     Verification as in luxo_jump, restarting every 0.01 s after each takeoff and touchdown, where
+     the replay diverges fastest. -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -68,8 +65,7 @@
             <except_intervals>0 0.4 0.8 1.2 1.6 2.0</except_intervals>
         </NonPenetration>
         <!-- The head keeps 3 mm off the ground at the evaluation points: the optimum bends it
-             down to skim the floor, and the head dips 3.3 mm into the ground between points
-             without it (in the middle stance), 0.08 mm with it. -->
+             down to skim the floor, and without the margin it dips into the ground between them. -->
         <NonPenetration name="head_above_ground">
             <markers>head</markers>
             <clearance>0.003</clearance>
@@ -86,20 +82,12 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md)
-                 with the options below: 144 iterations, 3.6 s, where MUMPS took 336 iterations,
-                 22 s (to 31.8, with alpha_for_y min-dual-infeas and without max_soc 0); the counts
-                 of now: Tests/Benchmarks/RESULTS.md. -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
             <options>
-                <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
-                     2009) and no second-order correction steps, as in luxo_jump, but Ipopt's own
-                     step for the multipliers. The double hop's optimum moves with small changes
-                     of the path (measured with ldlt: with luxo_jump's alpha_for_y as well, 31.67
-                     in 316 iterations, the replay failing by 0.0007 rad; with this setup's
-                     former options, alpha_for_y and the adaptive update, 109.6 at the limit of
-                     500; with MUMPS, 31.8 in 336, 33.8 in 279 with a Hessian that differed by
-                     rounding, 153.3 in 500 without the adaptive update). -->
+                <!-- luxo_jump's adaptive barrier update and no second-order corrections, but
+                     Ipopt's default step for the multipliers, with which this longer motion
+                     reaches a better optimum. -->
                 <option name="mu_strategy" value="adaptive"/>
                 <option name="max_soc" value="0"/>
             </options>

@@ -1,10 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The Luxo jump (Setups/luxo_jump.xml, whose comments explain every element) over a hurdle:
-     in mid-flight, on [0.56, 0.64] s, the head must be at least 0.6 m above the ground (in the
-     plain jump it passes at about 0.32 m), a marker path constraint (MarkerHeightBound).
-     Verification as in luxo_jump, with its restarts every 0.01 s after touchdown: with one 0.05 s
-     window there, the optimum at 18.557 that three in eight solves from a guess perturbed by 1e-9
-     reach replayed to 0.065 rad (Tests/Benchmarks/RESULTS.md); with them every one passes. -->
+<!-- The Luxo jump (Setups/luxo_jump.xml explains every element) over a hurdle: in mid-flight,
+     on [0.56, 0.64] s, the head must be at least 0.6 m above the ground (in the plain jump it
+     passes lower), a marker path constraint (MarkerHeightBound).
+     Verification as in luxo_jump, with its restarts every 0.01 s after touchdown. -->
 <SpacetimeTool name="luxo_hurdle">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -77,19 +75,14 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
-                 with the adaptive barrier update below, 63 iterations to the optimum MUMPS
-                 reached in 140 (without it), 1.3 s against 5.1 s (the counts of now, and the
-                 optima that guesses moved by 1e-9 reach: Tests/Benchmarks/RESULTS.md). -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
             <options>
-                <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
+                <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
+                     luxo_jump. -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- The adaptive barrier update (Mehrotra's probing, Nocedal, Waechter and Waltz
-                     2009). Not luxo_jump's max_soc 0: with it 50 iterations to a worse optimum
-                     (23.9). With MUMPS the update cost iterations here (181 against 131,
-                     2026-12-16); with ldlt it saves them (63 against 159). -->
+                <!-- The adaptive barrier update, as in luxo_jump; not its max_soc 0, which leads
+                     here to a worse optimum. -->
                 <option name="mu_strategy" value="adaptive"/>
             </options>
         </IpoptSolver>

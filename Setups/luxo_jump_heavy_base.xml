@@ -1,10 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The Luxo jump (Setups/luxo_jump.xml, whose comments explain every element) with the base's
-     mass doubled (Models/luxo_heavy_base.osim: 2.0 kg): Witkin and Kass (1988) report that a
-     heavier base exaggerates the motion, the arm swinging harder to lift it. Same task, contact
-     schedule, objective, friction and verification.
-     Verification as in luxo_jump, with four more restarts (every 0.01 s) in the window after
-     touchdown, where the heavier base's replay otherwise reaches 0.25 rad within 0.05 s. -->
+<!-- The Luxo jump (Setups/luxo_jump.xml explains every element) with the base's mass doubled
+     (Models/luxo_heavy_base.osim: 2.0 kg): Witkin and Kass (1988) report that a heavier base
+     exaggerates the motion, the arm swinging harder to lift it. Same task, contact schedule,
+     objective, friction and verification, with restarts every 0.01 s after touchdown, where the
+     heavier base's replay diverges fastest. -->
 <SpacetimeTool name="luxo_jump_heavy_base">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo_heavy_base.osim</model_file>
@@ -58,8 +57,7 @@
             <except_intervals>0 0.4 0.8 1.2</except_intervals>
         </NonPenetration>
         <!-- The head keeps 3 mm off the ground at the evaluation points: the optimum bends it
-             down to skim the floor, and the head dips 1.1 mm into the ground between points
-             without it, 0.03 mm with it. -->
+             down to skim the floor, and without the margin it dips into the ground between them. -->
         <NonPenetration name="head_above_ground">
             <markers>head</markers>
             <clearance>0.003</clearance>
@@ -76,17 +74,14 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes, Tests/Benchmarks/RESULTS.md):
-                 40 iterations against MUMPS's 54, the same optimum, 0.8 s against 1.4 s. -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
             <options>
-                <!-- The step for the constraint multipliers that keeps the dual infeasibility
-                     smallest (Ipopt's default, primal, needed 188 iterations on luxo_jump once). -->
+                <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
+                     luxo_jump. -->
                 <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- Fewer iterations and cheaper ones, measured on the Luxo setups
-                     (Tests/Benchmarks/RESULTS.md): the adaptive barrier update (Mehrotra's
-                     probing, Nocedal, Waechter and Waltz 2009) and no second-order correction
-                     steps (with MUMPS, also no MUMPS scaling: measured then). Here 52 iterations against 92 without the three. -->
+                <!-- The adaptive barrier update and no second-order corrections, as in luxo_jump:
+                     fewer iterations. -->
                 <option name="mu_strategy" value="adaptive"/>
                 <option name="max_soc" value="0"/>
             </options>

@@ -1,21 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Reach with the 7-link Panda arm (Models/panda_arm.urdf: Franka Emika's kinematics and limits,
      the identified link inertias of Gaz et al. 2019), under gravity: from its "ready" pose at rest,
-     tool center point at (0.307, 0, 0.487) m, to a point 0.3 m to the left, 0.09 m further out and
-     0.19 m lower, (0.4, 0.3, 0.3) m, gripper pointing straight down (panda_link8 0.1034 m above
-     the tool center point), at rest, in 1 s.
+     tool center point at (0.307, 0, 0.487) m, to (0.4, 0.3, 0.3) m with the gripper pointing
+     straight down (panda_link8 0.1034 m above the tool center point), at rest, in 1 s.
      Objective: effort normalized by each joint's torque limit (weights (87 / limit)^2: 1 for
      joints 1-4, 52.5625 for the 12 N m wrist joints; without them the optimum swings the light
      wrist through its whole range) plus a small jerk term, which keeps the redundant arm from
      whipping between configurations that lower its gravity torques. (A torque-change term,
-     SmoothnessRegularizer force_rate, does the same but its gradient, through the differences of
-     finite-differenced forces of adjacent points, fails Ipopt's derivative checker here.) Joint
-     ranges (CoordinateBounds: the URDF's limits) and torque limits (GeneralizedForceBounds: the
-     URDF's effort limits) hold at every evaluation point. Hermite-Simpson collocation on 30
-     intervals, exact Hessian: 38 Ipopt iterations, about 2.5 s, objective 320.04.
+     SmoothnessRegularizer force_rate, would do the same, but its differenced gradient fails
+     Ipopt's derivative checker here.) Joint ranges (CoordinateBounds) and torque limits
+     (GeneralizedForceBounds), both the URDF's, hold at every evaluation point.
      The open-loop arm under gravity is unstable, so the forward-dynamics replay restarts from the
-     solution's state every 0.25 s; each stretch stays within 6e-5 rad of the solution (without
-     restarts the drift reaches 9e-3 rad by t = 1 s). -->
+     solution's state every 0.25 s. -->
 <SpacetimeTool name="panda_reach">
     <model_file>../Models/panda_arm.urdf</model_file>
     <time_range>0 1</time_range>
@@ -61,8 +57,7 @@
     <solver>
         <IpoptSolver name="ipopt">
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same optimum as MUMPS,
-                 in 36 iterations against 29 but 0.50 s against 0.80 s (measured 2026-12-17). -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>

@@ -34,8 +34,7 @@
     </constraints>
     <solver>
         <IpoptSolver name="ipopt">
-            <!-- spacetime's sparse LDL^T (IpoptSolver's class notes): the same iterations and
-                 optimum as MUMPS here at less time (Tests/Benchmarks/RESULTS.md). -->
+            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
             <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>

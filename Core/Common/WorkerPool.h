@@ -13,8 +13,8 @@ namespace spacetime {
 /// others on threads started once by the constructor and kept until destruction.
 ///
 /// Why not a thread per call (what the problem did before): an Ipopt iteration runs the per-point
-/// loops four to eight times, and starting and joining a thread costs tens of microseconds, which
-/// on the double pendulum (about 1.4 ms per iteration) made two threads slower than one.
+/// loops four to eight times, and starting and joining a thread each time made two threads
+/// slower than one on small problems (Tests/Benchmarks/RESULTS.md).
 /// Why not OpenMP: its runtime would be a dependency of every plugin that includes the core, and
 /// the problem needs only this one pattern (blocks fixed per thread, so that results do not depend
 /// on timing).

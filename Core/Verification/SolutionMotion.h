@@ -70,14 +70,14 @@ std::function<void(double t, std::vector<MarkerForce>& out)> interpolateContactF
 ///   interpolated (q, q', q'', contact forces) plus the file's own departure from it at the
 ///   samples, tau_k - ID(q_k, q'_k, q''_k, F_k), interpolated linearly: so tau(t_k) is the file's
 ///   tau_k exactly and between samples it follows the motion as the parameterization's does (a
-///   natural cubic spline of tau_k, which rings at the kinks tau has at mesh nodes, can be 100
-///   times less accurate). Otherwise natural cubic splines of `<path>/generalized_force`. Zero for
+///   natural cubic spline of tau_k rings at the kinks tau has at mesh nodes). Otherwise natural
+///   cubic splines of `<path>/generalized_force`. Zero for
 ///   an unactuated coordinate without the column;
 /// - contact forces as interpolateContactForces.
 /// The accelerations being made consistent with the speeds, a file whose accelerations disagree
 /// with its speeds passes on that count: PiecewiseLinear's one-sided speed at t = 0 (its first
-/// order "at rest") is absorbed in the first interval, and `verify` of particle_A's file reports
-/// 0.003 m where the exact replay after the solve reports 0.108 m. What it does check: the
+/// order "at rest") is absorbed in the first interval, so `verify` of particle_A's file reports
+/// less error than the exact replay after the solve. What it does check: the
 /// file's tau against its motion at every sample, and the motion's values against its speeds.
 /// Breakpoints: the sample times. `model` must outlive the result, whose evaluate() is not
 /// thread-safe. Throws Error naming the first missing column: `/value` of every coordinate,

@@ -16,9 +16,8 @@ namespace spacetime {
 /// Evaluation points: `points_per_span` Gauss-Legendre points per knot span with their weights
 /// (g points are exact for integrands of degree 2g - 1 per span). The default 4 integrates the
 /// square of q'' (degree 2p - 4) exactly for every p <= 5, with a quadrature error O(h^8), and
-/// keeps the convergence monotone. Fewer points cost less per iteration (the cubic double
-/// pendulum at 50 spans: 0.13 s with 4, 0.076 s with 2, whose error of opposite sign makes the
-/// objective's convergence non-monotone).
+/// keeps the convergence monotone. Fewer points cost less per iteration, but their error of
+/// opposite sign makes the objective's convergence non-monotone (Tests/Benchmarks/RESULTS.md).
 /// Limitation: the evaluation points serve both the quadrature and path constraints. A path
 /// constraint on a passive coordinate (UnactuatedDynamics) adds g rows per span while the spline
 /// has one new variable per span, so g >= 2 over-constrains that coordinate and g = 1 (one

@@ -237,8 +237,7 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
             (!ldlt || o.SetStringValue("linear_system_scaling", "none")) &&
             // ldlt: SparseLdlt refines every solve against the matrix Ipopt gave it (to 1e-14
             // relative), so Ipopt's own check of each step's residual and its forced refinement
-            // step would repeat that work: a quarter of luxo_jump's time per iteration
-            // (Tests/Benchmarks/RESULTS.md). `<options>` may set it back to no.
+            // step would repeat that work. `<options>` may set it back to no.
             (!ldlt || o.SetStringValue("fast_step_computation", "yes")) &&
             o.SetIntegerValue("print_level", print_level) &&
             o.SetStringValue("derivative_test", derivative_test.get()) &&

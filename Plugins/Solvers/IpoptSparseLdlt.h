@@ -24,8 +24,8 @@ class IpoptSparseLdltScope {
   /// `numConstraints`: the program's constraints, the last rows of every KKT system Ipopt builds
   /// for it (its restoration phase keeps the same constraints). Not so with Ipopt's
   /// fixed_variable_treatment make_constraint, which adds rows: SparseLdlt then regularizes those
-  /// as primal rows, the matrix no longer quasi-definite by construction (luxo_jump still
-  /// converged so, on another path: 116 iterations).
+  /// as primal rows, the matrix no longer quasi-definite by construction (it may still
+  /// converge, on another path).
   /// `workers`: the threads every SparseLdlt of the scope factorizes and solves on (nullptr: the
   /// calling thread); they must outlive the scope.
   explicit IpoptSparseLdltScope(int numConstraints, WorkerPool* workers = nullptr);

@@ -19,11 +19,9 @@ namespace spacetime {
 
 namespace {
 
-/// The static regularization. Measured on the Luxo setups (Tests/Benchmarks/RESULTS.md): with
-/// 1e-8 (Clarabel's default) the inertia Ipopt hears differs from K's often enough that luxo_jump
-/// took 141 iterations to another optimum; with 1e-10 it takes MUMPS's path (51 iterations, the
-/// same optimum); with 1e-12 the end game stalls at "acceptable": AMD eliminates most constraint
-/// rows before their variables, with the pivot -delta, so the factor grows like 1/delta.
+/// The static regularization: larger values change the inertia Ipopt hears too often, smaller
+/// ones make the factor grow like 1/delta (AMD eliminates most constraint rows first, with the
+/// pivot -delta) until the end game stalls; Tests/Benchmarks/RESULTS.md has the measurements.
 constexpr double kDelta = 1e-10;
 /// Refinement: at most this many corrections, while each at least halves the residual.
 constexpr int kMaxRefinements = 4;

@@ -15,21 +15,16 @@ class WorkerPool;
 /// "Symmetric quasidefinite matrices", SIAM J. Optim. 5): a static regularization +delta on the
 /// primal rows and -delta on the dual rows (the last `numDual` rows, where Ipopt puts the
 /// constraints), as in OSQP's QDLDL and Clarabel. solve() takes the regularization out again by
-/// iterative refinement against K itself. The inertia (negative pivots, Sylvester's law of
-/// inertia) is that of the regularized matrix, which is K's while delta stays below K's
-/// smallest eigenvalue magnitude, with one exception: a pivot smaller than one rounding unit of
-/// the magnitudes of the terms summed into it has no sign this factorization can tell, and it
-/// counts with its row's sign (primal +, dual -: the sign of every pivot of a quasi-definite
-/// matrix, whose inertia is the one Ipopt asks for). Why: AMD eliminates most constraint rows
-/// before their variables, with the pivot -delta, so later pivots sum terms of size 1 / delta
-/// (2e10 on luxo_jump) and keep errors near 1e-6. In luxo_jump's last iterations one such pivot,
-/// of a contact force (no Hessian diagonal), came out near -1e-6 whatever Ipopt's
-/// regularization below 1e-7, where MUMPS (which pivots) found the inertia right down to 1e-13;
-/// Ipopt heard a wrong inertia and kept the regularization near 1e-7 to 1e-6, which slowed the
-/// end game to linear convergence (about 5 iterations more; Tests/Benchmarks/RESULTS.md). The
-/// price: a negative curvature that small (in pivot terms) is not seen either, and Ipopt's line
-/// search must cope with it. The one singularity reported is the one the regularization would
-/// hide for sure: a row that holds only its diagonal, and that diagonal 0.
+/// iterative refinement against K itself.
+///
+/// Inertia: the count of negative pivots (Sylvester's law of inertia), which is K's while delta
+/// stays below K's smallest eigenvalue magnitude. A pivot smaller than one rounding unit of the
+/// terms summed into it has no sign this factorization can tell, so it counts with its row's sign
+/// (primal +, dual -, as in any quasi-definite matrix): AMD eliminates most constraint rows first,
+/// with the pivot -delta, so later pivots sum terms of size 1 / delta, and reading the sign of
+/// their rounding noise made Ipopt keep a needless regularization to the end. The price: a
+/// negative curvature that small is not seen either. The one singularity reported is a row that
+/// holds only its diagonal, and that diagonal 0.
 ///
 /// Threads (with a WorkerPool): rows of L in disjoint subtrees of the elimination tree do not
 /// depend on each other (row k of L needs only the rows of k's subtree). analyze() splits the
@@ -38,20 +33,15 @@ class WorkerPool;
 /// heaviest subtree's root into a serial top part, until the subtrees below pack into the pool's
 /// blocks with the least estimated time. Each block then computes its subtrees' rows in
 /// increasing order, and the caller the top rows after them. The triangular solves split the
-/// same way. Every row and every entry of the solution is computed by the same operations in the
-/// same order as with one thread, so the results are the same to the last bit, whatever the
-/// number of threads (tested). On luxo_jump's KKT system, two threads: 254 top rows, an estimate
-/// of 68 % of one thread's time; no schedule in this ordering does better than 66 %, the share of
-/// the tree's heaviest path from a leaf to the root.
+/// same way. Every entry is computed by the same operations in the same order as with one
+/// thread, so the results are the same to the last bit on any number of threads (tested).
 ///
 /// Why, next to MUMPS: on spacetime problems' KKT systems (hundreds to ten thousand rows) MUMPS
-/// spends much of each call in its own bookkeeping (allocation, string compares, arrowhead
-/// distribution), and it pivots. Here a factorization of luxo_jump's KKT system takes about
-/// 1.8 ms on one thread against MUMPS's 5.6 ms (Tests/Benchmarks/RESULTS.md). Without pivoting,
-/// though, it is less robust: the price is paid on hard problems, where the path Ipopt takes
-/// differs. The ordering and the symbolic analysis are SuiteSparse's; the numeric factorization
-/// and the solves are LDL's loops written out here (ldl_numeric, ldl_lsolve, ldl_ltsolve), so
-/// that they can run over a subset of the rows.
+/// spends much of each call in its own bookkeeping, so this is several times faster
+/// (Tests/Benchmarks/RESULTS.md); without pivoting it is less robust on ill-conditioned systems.
+/// The ordering and the symbolic analysis are SuiteSparse's; the numeric factorization and the
+/// solves are LDL's loops written out here (ldl_numeric, ldl_lsolve, ldl_ltsolve), so that they
+/// can run over a subset of the rows.
 class SparseLdlt {
  public:
   /// `workers`: threads to factorize and solve on (nullptr: the calling thread alone). The pool

@@ -1,4 +1,4 @@
-// Setups/luxo_jump.xml end to end, the flagship (issue 4's "must show"): it solves to Ipopt
+// Setups/luxo_jump.xml end to end, the flagship: it solves to Ipopt
 // success from the generated guess; the base ends at rest 0.4 m ahead (within 1 mm); at every
 // output sample the contact forces are unilateral and inside the friction cone (mu = 0.8); no
 // marker sinks more than 1 mm into the ground on the 1 ms grid of summary.json's soundness

@@ -1,7 +1,7 @@
-// Specification of Models/luxo.osim, the planar Luxo lamp of Witkin & Kass (1988) with the
-// proportions of issue 4: its coordinates and actuators, its mass, its marker geometry against the
-// hand-computed link chain, and its dynamics (static holds by hand, forward dynamics inverting
-// inverse dynamics). OpenSim's own values for it are in data/opensim_reference.txt
+// Specification of Models/luxo.osim, the planar Luxo lamp of Witkin & Kass (1988) in the
+// proportions the model file states: its coordinates and actuators, its mass, its marker
+// geometry against the hand-computed link chain, and its dynamics (static holds by hand, forward
+// dynamics inverting inverse dynamics). OpenSim's own values for it are in data/opensim_reference.txt
 // (OpenSimReferenceTest.cpp).
 #include <cmath>
 #include <random>

@@ -302,7 +302,7 @@ TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
   auto model = Model::load(modelPath("luxo.osim"));
   // PiecewiseLinear: its accelerations are second differences of the node values the contact
   // pins, so the base is exactly at rest at every evaluation point. (With Hermite-Simpson the
-  // position rows at its points leave the base's accelerations free to zigzag: see issue 4's note.)
+  // position rows at its points leave the base's accelerations free to zigzag.)
   PiecewiseLinear mesh;
   mesh.num_intervals = 20;
   Effort effort;
