@@ -31,8 +31,6 @@
     </constraints>
     <solver>
         <IpoptSolver name="ipopt">
-            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
-            <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

@@ -40,8 +40,6 @@
     <solver>
         <IpoptSolver name="ipopt">
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
-            <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

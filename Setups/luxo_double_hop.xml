@@ -82,8 +82,6 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
-            <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- luxo_jump's adaptive barrier update and no second-order corrections, but
                      Ipopt's default step for the multipliers, with which this longer motion

@@ -74,8 +74,6 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
-            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
-            <linear_solver>ldlt</linear_solver>
             <options>
                 <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
                      luxo_jump. -->

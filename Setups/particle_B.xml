@@ -34,8 +34,6 @@
     </constraints>
     <solver>
         <IpoptSolver name="ipopt">
-            <!-- spacetime's sparse LDL^T: faster than MUMPS (IpoptSolver's class notes). -->
-            <linear_solver>ldlt</linear_solver>
         </IpoptSolver>
     </solver>
     <!-- The forward-dynamics check, with this setup's documented tolerance. PiecewiseLinear's

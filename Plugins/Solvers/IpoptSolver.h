@@ -13,36 +13,29 @@ namespace spacetime {
 /// (stack.md), so that is an InputError here. Any other Ipopt option goes in `options`, checked
 /// against Ipopt's own registry (name, type, bounds, listed values).
 ///
-/// Linear solver: `mumps` (the default) or `ldlt`, spacetime's SparseLdlt (AMD ordering, LDL^T
-/// without pivoting on the quasi-definite regularized KKT matrix, iterative refinement; see
-/// SparseLdlt.h), which Ipopt calls through its MA27 entry points (IpoptSparseLdlt.h). Measured
-/// (Tests/Benchmarks/RESULTS.md): the same iterations and optima on the pendulum, particle, block,
-/// sliding-mass, double-pendulum and Panda setups at 2 to 5 times less time (when measured, on
-/// 2026-12-17); luxo_jump on 2026-12-18 44 iterations in 0.25 to 0.29 s against MUMPS's 48 in
-/// 0.94 s, the same optimum. MUMPS stays the default
-/// because it pivots: on ill-conditioned systems ldlt's steps can lose accuracy (the double
-/// pendulum at 400 intervals took 987 iterations with it against MUMPS's 203 on 2026-12-16; 62
-/// against 57 since the change below, 2026-12-18). With ldlt, Ipopt's
-/// fast_step_computation is on: SparseLdlt refines every solve against the matrix it was given
-/// (to 1e-14 relative), so Ipopt's own residual of each step and its forced refinement step
-/// repeated that work (a quarter of luxo_jump's time per iteration); `<options>` may turn it off.
+/// Linear solver: `ldlt` (the default), spacetime's SparseLdlt (AMD ordering, LDL^T without
+/// pivoting on the quasi-definite regularized KKT matrix, iterative refinement; see SparseLdlt.h),
+/// which Ipopt calls through its MA27 entry points (IpoptSparseLdlt.h), or `mumps`, Ipopt's MUMPS.
+/// ldlt is the default because on every shipped setup it reaches the optimum MUMPS reaches, in
+/// less time and mostly in fewer iterations (Tests/Benchmarks/RESULTS.md); MUMPS pivots, so it
+/// is the choice for an ill-conditioned problem on which ldlt's steps lose accuracy. With ldlt,
+/// Ipopt's fast_step_computation is on: SparseLdlt refines every solve against the matrix it was
+/// given (to 1e-14 relative), so Ipopt's own residual of each step and its forced refinement step
+/// would repeat that work; `<options>` may turn it off.
 ///
 /// Inertia correction (Waechter and Biegler 2006, section 3.1, Algorithm IC): when the KKT
 /// matrix has the wrong inertia, Ipopt adds delta_w I to the Hessian and factorizes again. By
 /// default it starts every iteration with delta_w = 0, so each iteration that needs a
 /// regularization pays for at least two factorizations; on a spacetime problem that is most of
-/// the iterations before the end game (luxo_jump: 105 factorizations for 51 iterations). Only
-/// for a Hessian it has found structurally singular does Ipopt start from the last delta_w times
-/// perturb_dec_fact (1/3) instead. `inertia_correction` from_last (the default) asks for that
-/// mode the one way Ipopt 3.11 offers: the program Ipopt sees has one extra free variable that
-/// enters neither objective nor constraints, so its Hessian row is structurally zero; Ipopt finds
-/// the KKT matrix singular in its first three iterations (a few extra factorizations, once) and
-/// from then on regularizes from the start. The extra variable keeps the value 0, its step is
-/// always 0, and it is dropped from the solution. Not with the limited-memory Hessian (never
-/// singular) nor under Ipopt's derivative checker (which sees the program's variables).
-/// Measured (Tests/Benchmarks/RESULTS.md): luxo_jump 72 factorizations instead of 105 at the
-/// same 51 iterations and optimum; the other Luxo setups and the double pendulum reach the same
-/// optima in 0 to 8 more iterations.
+/// the iterations before the end game. Only for a Hessian it has found structurally singular
+/// does Ipopt start from the last delta_w times perturb_dec_fact (1/3) instead.
+/// `inertia_correction` from_last (the default) asks for that mode the one way Ipopt 3.11
+/// offers: the program Ipopt sees has one extra free variable that enters neither objective nor
+/// constraints, so its Hessian row is structurally zero; Ipopt finds the KKT matrix singular in
+/// its first three iterations (a few extra factorizations, once) and from then on regularizes
+/// from the start, which saves factorizations at the same optima (Tests/Benchmarks/RESULTS.md). The extra variable keeps the value 0, its step is always 0, and
+/// it is dropped from the solution. Not with the limited-memory Hessian (never singular) nor
+/// under Ipopt's derivative checker (which sees the program's variables).
 ///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
@@ -62,10 +55,10 @@ class IpoptSolver : public Solver {
       "exact (the problem's Hessian of the Lagrangian, with inverse dynamics' curvature), gauss-newton "
       "(without it) or limited-memory (Ipopt's L-BFGS)."};
   Property<std::string> linear_solver{
-      this, "linear_solver", "mumps",
-      "The KKT systems' solver: mumps (Ipopt's MUMPS, with pivoting) or ldlt (SparseLdlt: AMD-ordered LDL^T "
-      "without pivoting, 2 to 5 times faster on the shipped setups, less robust on ill-conditioned ones). "
-      "See the class notes."};
+      this, "linear_solver", "ldlt",
+      "The KKT systems' solver: ldlt (SparseLdlt: AMD-ordered LDL^T without pivoting, faster on the shipped "
+      "setups) or mumps (Ipopt's MUMPS, with pivoting: more robust on ill-conditioned problems). See the "
+      "class notes."};
   Property<std::string> inertia_correction{
       this, "inertia_correction", "from_last",
       "How each iteration's first factorization is regularized: from_last (the last iteration's Hessian "

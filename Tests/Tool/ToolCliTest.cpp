@@ -165,7 +165,7 @@ TEST(ToolCli, PrintXmlOfIpoptSolverReadsBackToTheSameXml) {
   const ToolRun run = runTool("print-xml IpoptSolver");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_CONTAINS(run.out, "<IpoptSolver");
-  EXPECT_CONTAINS(run.out, "<linear_solver>mumps</linear_solver>");
+  EXPECT_CONTAINS(run.out, "<linear_solver>ldlt</linear_solver>");
   const fs::path file = freshFolder() / "ipopt.xml";
   std::ofstream(file) << run.out;
 

@@ -156,6 +156,11 @@ TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimi
   std::filesystem::remove_all(folder);
 }
 
+TEST(IpoptSolver, TheDefaultLinearSolverIsSparseLdlt) {
+  const IpoptSolver solver;
+  EXPECT_EQ(solver.linear_solver.get(), "ldlt");
+}
+
 TEST(IpoptSolver, TheLdltLinearSolverReachesTheMinimizersMumpsReaches) {
   // SparseLdlt stands in for Ipopt's MA27 for the solve: with the limited-memory Hessian, and with
   // the exact one through negative curvature under from_last (which needs the extra variable's
