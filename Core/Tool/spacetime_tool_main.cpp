@@ -57,150 +57,158 @@ int runReport(const std::string& resultsDir) {
   return 2;
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
-               "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv, verification.sto).\n"
-               "Exit code: 0 success, 1 the solver did not succeed, 2 bad input, 4 the forward-dynamics\n"
-               "verification failed, 5 check-derivatives found derivatives that disagree."};
-  app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
+/// What the command line asked for: the options of the main command and of each subcommand, and
+/// the subcommands themselves (each true once parsed).
+struct CommandLine {
   std::vector<std::string> libraries;
   std::string logLevel = "info";
   std::string resultsDir;
   std::string setup;
-  app.add_option("--library", libraries, "Plugin library to load (repeatable)");
-  app.add_option("--log-level", logLevel, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  app.add_option("--results-dir", resultsDir, "Write results here instead of the setup's results_directory");
-  app.add_option("setup", setup, "Setup file to run");
   bool diagnostics = false;
-  app.add_flag("--diagnostics", diagnostics,
-               "After the solve, print the 10 worst constraint violations even when the solver succeeded "
-               "(they are printed after every failed solve)");
-  auto* listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
+  CLI::App* listCommand = nullptr;
   std::string printType;
-  auto* printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
-  printCommand->add_option("type", printType, "Component type (XML tag)")->required();
+  CLI::App* printCommand = nullptr;
   std::string convertIn, convertOut;
-  auto* convertCommand = app.add_subcommand("convert", "Convert a model file (.urdf or .osim) to an OpenSim .osim file");
-  convertCommand->add_option("in", convertIn, "Model file to read (.urdf, .osim)")->required();
-  convertCommand->add_option("out", convertOut, "OpenSim model file to write (.osim; written atomically)")->required();
+  CLI::App* convertCommand = nullptr;
   std::string verifySetup, verifySolution;
-  auto* verifyCommand = app.add_subcommand(
-      "verify", "Check a solution already written by forward dynamics, without solving (exit 4 when it fails)");
-  verifyCommand->add_option("setup", verifySetup, "Setup file (its model, time range and verifier)")->required();
-  verifyCommand->add_option("--solution", verifySolution,
-                            "Solution .sto to check (default: the setup's results_directory/solution.sto); "
-                            "verification.sto and verification.json go next to it, or to --results-dir");
-  verifyCommand->fallthrough();  // --results-dir, --library after the subcommand too
+  CLI::App* verifyCommand = nullptr;
   std::string checkSetup, checkSolution;
   spacetime::DerivativeCheckOptions checkOptions;
-  auto* checkCommand = app.add_subcommand(
+  CLI::App* checkCommand = nullptr;
+  std::string reportDir;
+  CLI::App* reportCommand = nullptr;
+};
+
+/// The main command's options: the setup to run and what applies to every subcommand.
+void addMainOptions(CLI::App& app, CommandLine& cl) {
+  app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
+  app.add_option("--library", cl.libraries, "Plugin library to load (repeatable)");
+  app.add_option("--log-level", cl.logLevel, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--results-dir", cl.resultsDir, "Write results here instead of the setup's results_directory");
+  app.add_option("setup", cl.setup, "Setup file to run");
+  app.add_flag("--diagnostics", cl.diagnostics,
+               "After the solve, print the 10 worst constraint violations even when the solver succeeded "
+               "(they are printed after every failed solve)");
+}
+
+/// The subcommands list-types, print-xml, convert, verify, check-derivatives and report.
+void addSubcommands(CLI::App& app, CommandLine& cl) {
+  cl.listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
+  cl.printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
+  cl.printCommand->add_option("type", cl.printType, "Component type (XML tag)")->required();
+  cl.convertCommand = app.add_subcommand("convert", "Convert a model file (.urdf or .osim) to an OpenSim .osim file");
+  cl.convertCommand->add_option("in", cl.convertIn, "Model file to read (.urdf, .osim)")->required();
+  cl.convertCommand->add_option("out", cl.convertOut, "OpenSim model file to write (.osim; written atomically)")
+      ->required();
+  cl.verifyCommand = app.add_subcommand(
+      "verify", "Check a solution already written by forward dynamics, without solving (exit 4 when it fails)");
+  cl.verifyCommand->add_option("setup", cl.verifySetup, "Setup file (its model, time range and verifier)")->required();
+  cl.verifyCommand->add_option("--solution", cl.verifySolution,
+                               "Solution .sto to check (default: the setup's results_directory/solution.sto); "
+                               "verification.sto and verification.json go next to it, or to --results-dir");
+  cl.verifyCommand->fallthrough();  // --results-dir, --library after the subcommand too
+  auto* check = cl.checkCommand = app.add_subcommand(
       "check-derivatives",
       "Compare the problem's objective gradient and constraint Jacobian with central differences of the whole "
       "problem at the initial guess (or a solution) and name the worst entries (exit 5 above the tolerance)");
-  checkCommand->add_option("setup", checkSetup, "Setup file (its problem is built, not solved)")->required();
-  checkCommand->add_option("--solution", checkSolution, "Check at this solution .sto instead of the initial guess");
-  checkCommand->add_option("--tolerance", checkOptions.tolerance,
-                           "Largest relative error |analytic - differenced| / max(1, |differenced|) accepted "
-                           "(default 1e-5)")
+  check->add_option("setup", cl.checkSetup, "Setup file (its problem is built, not solved)")->required();
+  check->add_option("--solution", cl.checkSolution, "Check at this solution .sto instead of the initial guess");
+  check->add_option("--tolerance", cl.checkOptions.tolerance,
+                    "Largest relative error |analytic - differenced| / max(1, |differenced|) accepted "
+                    "(default 1e-5)")
       ->check(CLI::PositiveNumber);
-  checkCommand->add_option("--step", checkOptions.relativeStep,
-                           "Central-difference step relative to max(1, |x_j|) (default 1e-6)")
+  check->add_option("--step", cl.checkOptions.relativeStep,
+                    "Central-difference step relative to max(1, |x_j|) (default 1e-6)")
       ->check(CLI::PositiveNumber);
-  checkCommand->add_option("--worst", checkOptions.worstCount, "How many of the worst entries to list (default 10)")
+  check->add_option("--worst", cl.checkOptions.worstCount, "How many of the worst entries to list (default 10)")
       ->check(CLI::NonNegativeNumber);
-  checkCommand->fallthrough();
-  std::string reportDir;
-  auto* reportCommand = app.add_subcommand(
+  check->fallthrough();
+  cl.reportCommand = app.add_subcommand(
       "report", "Write RESULTS_DIR/report.html: plots and an animation of a results folder (python3 -m spacetime.report)");
-  reportCommand->add_option("results_dir", reportDir, "A results folder (solution.sto, summary.json, ...)")->required();
+  cl.reportCommand->add_option("results_dir", cl.reportDir, "A results folder (solution.sto, summary.json, ...)")
+      ->required();
   app.require_subcommand(0, 1);
-  CLI11_PARSE(app, argc, argv);
+}
 
-  spdlog::set_default_logger(spdlog::stderr_color_mt("spacetime"));
-  spdlog::set_pattern("[%l] %v");
-  spdlog::set_level(spdlog::level::from_str(logLevel));
+/// `spacetime-tool convert IN OUT`.
+int runConvert(const CommandLine& cl) {
+  const auto r = spacetime::convertToOsim(cl.convertIn, cl.convertOut);
+  std::cout << "wrote " << cl.convertOut << ": model '" << r.modelName << "', " << r.numBodies << " bodies, "
+            << r.numJoints << " joints, " << r.numCoordinates << " coordinates, " << r.numActuators << " actuators, "
+            << r.numMarkers << " markers; read back with the same dynamics at " << r.statesCompared
+            << " random states (worst relative difference " << r.worstRelativeDifference << ")\n";
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  return 0;
+}
 
-  if (*reportCommand) return runReport(reportDir);
-  spacetime::Registry& registry = spacetime::Registry::global();
-  spacetime::registerCoreComponents(registry);
-  registry.loadBuiltins();
-  for (const auto& library : libraries) registry.loadLibrary(library);
+/// `spacetime-tool verify SETUP [--solution F]`: exit 4 when the replay fails.
+int runVerify(const CommandLine& cl, spacetime::Registry& registry) {
+  auto tool = spacetime::readSetup(cl.verifySetup, registry);
+  const auto report = tool->verifySolution(cl.verifySolution, cl.resultsDir);
+  std::cout << tool->name() << ": verification " << spacetime::verificationSummaryLine(report) << "\n";
+  if (!report.passed) {
+    std::cerr << "error: verification failed: " << spacetime::verificationSummaryLine(report).substr(8) << "\n";
+    return 4;
+  }
+  return 0;
+}
 
-  if (*listCommand) {
-    listTypes(registry);
-    return 0;
+/// `spacetime-tool check-derivatives SETUP [--solution F]`: exit 5 above the tolerance.
+int runCheckDerivatives(const CommandLine& cl, spacetime::Registry& registry) {
+  const auto& options = cl.checkOptions;
+  auto tool = spacetime::readSetup(cl.checkSetup, registry);
+  const auto report = tool->checkDerivatives(cl.checkSolution, options);
+  std::cout << tool->name() << ": derivative check at the "
+            << (cl.checkSolution.empty() ? "initial guess" : "solution " + cl.checkSolution) << " "
+            << spacetime::formatDerivativeCheck(report, options.tolerance);
+  if (!report.passed) {
+    std::cerr << "error: the derivative check failed: " << report.entriesAboveTolerance
+              << " entries differ from central differences by more than " << options.tolerance
+              << (report.worst.empty() ? "" : " (worst: " + (report.worst.front().row < 0 ? std::string("objective gradient")
+                                                                                        : report.worst.front().rowName) +
+                                                  " / " + report.worst.front().variableName + ")")
+              << "\n";
+    return 5;
   }
-  if (*printCommand) {
-    const auto component = registry.create(printType);
-    std::cout << spacetime::toXmlString(*component, true);
-    return 0;
-  }
-  if (*convertCommand) {
-    const auto r = spacetime::convertToOsim(convertIn, convertOut);
-    std::cout << "wrote " << convertOut << ": model '" << r.modelName << "', " << r.numBodies << " bodies, " << r.numJoints
-              << " joints, " << r.numCoordinates << " coordinates, " << r.numActuators << " actuators, " << r.numMarkers
-              << " markers; read back with the same dynamics at " << r.statesCompared
-              << " random states (worst relative difference " << r.worstRelativeDifference << ")\n";
-    for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
-    return 0;
-  }
-  if (*verifyCommand) {
-    auto tool = spacetime::readSetup(verifySetup, registry);
-    const auto report = tool->verifySolution(verifySolution, resultsDir);
-    std::cout << tool->name() << ": verification " << spacetime::verificationSummaryLine(report) << "\n";
-    if (!report.passed) {
-      std::cerr << "error: verification failed: " << spacetime::verificationSummaryLine(report).substr(8) << "\n";
-      return 4;
-    }
-    return 0;
-  }
-  if (*checkCommand) {
-    auto tool = spacetime::readSetup(checkSetup, registry);
-    const auto report = tool->checkDerivatives(checkSolution, checkOptions);
-    std::cout << tool->name() << ": derivative check at the "
-              << (checkSolution.empty() ? "initial guess" : "solution " + checkSolution) << " "
-              << spacetime::formatDerivativeCheck(report, checkOptions.tolerance);
-    if (!report.passed) {
-      std::cerr << "error: the derivative check failed: " << report.entriesAboveTolerance
-                << " entries differ from central differences by more than " << checkOptions.tolerance
-                << (report.worst.empty() ? "" : " (worst: " + (report.worst.front().row < 0 ? std::string("objective gradient")
-                                                                                          : report.worst.front().rowName) +
-                                                    " / " + report.worst.front().variableName + ")")
-                << "\n";
-      return 5;
-    }
-    return 0;
-  }
-  if (setup.empty()) {
-    std::cerr << app.help();
-    std::cerr << "error: no setup file given\n";
-    return 2;
-  }
-  auto tool = spacetime::readSetup(setup, registry);
-  const auto result = tool->run(resultsDir);
-  std::cout << tool->name() << ": " << result.solver.status << ", objective " << spacetime::formatDouble(result.solver.objective)
+  return 0;
+}
+
+/// The run's summary on standard output: status, objective and its breakdown, the replay, the
+/// physics between the points, the worst violations when asked for or when the solve failed.
+void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::SpacetimeTool::Result& result, bool diagnostics) {
+  std::cout << tool.name() << ": " << result.solver.status << ", objective " << spacetime::formatDouble(result.solver.objective)
             << ", " << result.solver.iterations << " iterations, " << result.solver.seconds << " s\n";
   for (const auto& [component, value] : result.objectiveBreakdown)
     std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
   if (result.verified)
     std::cout << "verification: " << spacetime::verificationSummaryLine(result.verification) << "\n";
-  {
-    const auto& s = result.soundness;
-    std::cout << "physics between points (" << s.samples << " samples): max unactuated residual "
-              << spacetime::formatDouble(s.maxUnactuatedResidual);
-    if (s.hasContact)
-      std::cout << ", min normal force " << spacetime::formatDouble(s.minNormalForce) << " N, max friction cone ratio "
-                << spacetime::formatDouble(s.maxFrictionConeRatio) << ", max penetration "
-                << spacetime::formatDouble(s.maxPenetration) << " m";
-    std::cout << "\n";
-  }
+  const auto& s = result.soundness;
+  std::cout << "physics between points (" << s.samples << " samples): max unactuated residual "
+            << spacetime::formatDouble(s.maxUnactuatedResidual);
+  if (s.hasContact)
+    std::cout << ", min normal force " << spacetime::formatDouble(s.minNormalForce) << " N, max friction cone ratio "
+              << spacetime::formatDouble(s.maxFrictionConeRatio) << ", max penetration "
+              << spacetime::formatDouble(s.maxPenetration) << " m";
+  std::cout << "\n";
   if (diagnostics || !result.solver.success) {
     std::cout << "worst constraint violations (of " << result.numConstraints << " rows):\n";
     std::cout << (result.worstViolations.empty() ? std::string("  none: every row is within its bounds\n")
                                                  : spacetime::formatViolations(result.worstViolations));
   }
   std::cout << "results: " << result.resultsDirectory << "\n";
+}
+
+/// `spacetime-tool SETUP`: solve, verify, write; exit 1 when the solver failed, 4 when the replay did.
+int runSetup(const CLI::App& app, const CommandLine& cl, spacetime::Registry& registry) {
+  if (cl.setup.empty()) {
+    std::cerr << app.help();
+    std::cerr << "error: no setup file given\n";
+    return 2;
+  }
+  auto tool = spacetime::readSetup(cl.setup, registry);
+  const auto result = tool->run(cl.resultsDir);
+  printRunSummary(*tool, result, cl.diagnostics);
   if (!result.solver.success) {
     std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "
               << result.resultsDirectory << "\n";
@@ -213,6 +221,41 @@ int run(int argc, char** argv) {
     return 4;
   }
   return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
+               "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv, verification.sto).\n"
+               "Exit code: 0 success, 1 the solver did not succeed, 2 bad input, 4 the forward-dynamics\n"
+               "verification failed, 5 check-derivatives found derivatives that disagree."};
+  CommandLine cl;
+  addMainOptions(app, cl);
+  addSubcommands(app, cl);
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_default_logger(spdlog::stderr_color_mt("spacetime"));
+  spdlog::set_pattern("[%l] %v");
+  spdlog::set_level(spdlog::level::from_str(cl.logLevel));
+
+  if (*cl.reportCommand) return runReport(cl.reportDir);
+  spacetime::Registry& registry = spacetime::Registry::global();
+  spacetime::registerCoreComponents(registry);
+  registry.loadBuiltins();
+  for (const auto& library : cl.libraries) registry.loadLibrary(library);
+
+  if (*cl.listCommand) {
+    listTypes(registry);
+    return 0;
+  }
+  if (*cl.printCommand) {
+    const auto component = registry.create(cl.printType);
+    std::cout << spacetime::toXmlString(*component, true);
+    return 0;
+  }
+  if (*cl.convertCommand) return runConvert(cl);
+  if (*cl.verifyCommand) return runVerify(cl, registry);
+  if (*cl.checkCommand) return runCheckDerivatives(cl, registry);
+  return runSetup(app, cl, registry);
 }
 
 }  // namespace

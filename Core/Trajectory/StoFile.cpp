@@ -65,125 +65,158 @@ std::optional<double> parseNumber(const std::string& text) {
   return value;
 }
 
-}  // namespace
+/// An error at a line of the file being read.
+InputError fileError(const std::string& path, int line, const std::string& message) {
+  return InputError(path, line, "", message);
+}
 
-Trajectory readSto(const std::string& path, const std::function<bool(const std::string&)>& isRotational) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open trajectory file '" + path + "': " + std::strerror(errno));
-  LineReader reader(in);
-  auto error = [&](int line, const std::string& message) { return InputError(path, line, "", message); };
-
-  // --- Header, up to "endheader".
+/// What the header (up to "endheader") says.
+struct StoHeader {
   std::string name;
   std::map<std::string, std::string> metadata;
   bool inDegrees = false;
   std::optional<int> nRows, nColumns;
   int nRowsLine = 0;
-  bool sawEndheader = false;
+};
+
+/// Reads one "key=value" header line into `header`; throws InputError at `lineNumber` for a
+/// layout key with a bad value.
+void readHeaderEntry(const std::string& path, int lineNumber, const std::string& text, size_t equals,
+                     StoHeader& header) {
+  const std::string key = trim(text.substr(0, equals));
+  const std::string value = trim(text.substr(equals + 1));
+  const std::string lowerKey = lowercase(key);
+  if (lowerKey == "version" || lowerKey == "header") {
+    // Any version: both formats share the layout read here.
+  } else if (lowerKey == "nrows") {
+    header.nRows = parseInt(value);
+    if (!header.nRows || *header.nRows < 0) throw fileError(path, lineNumber, "nRows='" + value + "' is not a row count");
+    header.nRowsLine = lineNumber;
+  } else if (lowerKey == "ncolumns") {
+    header.nColumns = parseInt(value);
+    if (!header.nColumns || *header.nColumns < 1)
+      throw fileError(path, lineNumber, "nColumns='" + value + "' is not a column count");
+  } else if (lowerKey == "indegrees") {
+    const std::string v = lowercase(value);
+    if (v == "yes" || v == "true") header.inDegrees = true;
+    else if (v == "no" || v == "false") header.inDegrees = false;
+    else throw fileError(path, lineNumber, "inDegrees='" + value + "': expected 'yes' or 'no'");
+  } else if (lowerKey == "datatype") {
+    if (value != "double")
+      throw fileError(path, lineNumber, "DataType='" + value + "' is not supported: only columns of double are read");
+  } else if (!key.empty()) {
+    header.metadata[key] = value;
+  }
+}
+
+/// Reads the header up to and including its "endheader" line. Throws InputError.
+StoHeader readHeader(const std::string& path, LineReader& reader) {
+  StoHeader header;
   std::string line;
   while (reader.next(line)) {
     const std::string text = trim(line);
-    if (text == "endheader") {
-      sawEndheader = true;
-      break;
-    }
+    if (text == "endheader") return header;
     const auto equals = text.find('=');
     if (equals == std::string::npos) {
-      if (reader.number() == 1) name = text;  // other free text lines (descriptions) are ignored
+      if (reader.number() == 1) header.name = text;  // other free text lines (descriptions) are ignored
       continue;
     }
-    const std::string key = trim(text.substr(0, equals));
-    const std::string value = trim(text.substr(equals + 1));
-    const std::string lowerKey = lowercase(key);
-    if (lowerKey == "version" || lowerKey == "header") {
-      // Any version: both formats share the layout read here.
-    } else if (lowerKey == "nrows") {
-      nRows = parseInt(value);
-      if (!nRows || *nRows < 0) throw error(reader.number(), "nRows='" + value + "' is not a row count");
-      nRowsLine = reader.number();
-    } else if (lowerKey == "ncolumns") {
-      nColumns = parseInt(value);
-      if (!nColumns || *nColumns < 1)
-        throw error(reader.number(), "nColumns='" + value + "' is not a column count");
-    } else if (lowerKey == "indegrees") {
-      const std::string v = lowercase(value);
-      if (v == "yes" || v == "true") inDegrees = true;
-      else if (v == "no" || v == "false") inDegrees = false;
-      else throw error(reader.number(), "inDegrees='" + value + "': expected 'yes' or 'no'");
-    } else if (lowerKey == "datatype") {
-      if (value != "double")
-        throw error(reader.number(), "DataType='" + value + "' is not supported: only columns of double are read");
-    } else if (!key.empty()) {
-      metadata[key] = value;
-    }
+    readHeaderEntry(path, reader.number(), text, equals, header);
   }
-  if (!sawEndheader)
-    throw error(std::max(reader.number(), 1), "no 'endheader' line: the header must end with a line 'endheader'");
+  throw fileError(path, std::max(reader.number(), 1),
+                  "no 'endheader' line: the header must end with a line 'endheader'");
+}
 
-  // --- Column labels.
+/// Reads the column labels after the header (blank lines skipped) into an empty trajectory with
+/// the header's name and metadata; `labelLine` gets the labels' line. Throws InputError.
+Trajectory readColumnLabels(const std::string& path, LineReader& reader, const StoHeader& header, int& labelLine) {
   std::vector<std::string> fields;
+  std::string line;
   while (fields.empty()) {
-    if (!reader.next(line)) throw error(reader.number(), "no column labels after 'endheader'");
+    if (!reader.next(line)) throw fileError(path, reader.number(), "no column labels after 'endheader'");
     fields = splitWhitespace(line);
   }
-  const int labelLine = reader.number();
+  labelLine = reader.number();
   if (lowercase(fields.front()) != "time")
-    throw error(labelLine, "the first column must be 'time', found '" + fields.front() + "'");
+    throw fileError(path, labelLine, "the first column must be 'time', found '" + fields.front() + "'");
   std::vector<std::string> labels(fields.begin() + 1, fields.end());
-  {
-    std::set<std::string> seen;
-    for (const auto& label : labels)
-      if (!seen.insert(label).second) throw error(labelLine, "column label '" + label + "' appears twice");
-  }
-  if (nColumns && *nColumns != static_cast<int>(fields.size()))
-    throw error(labelLine, "the header says nColumns=" + std::to_string(*nColumns) + " but there are " +
-                               std::to_string(fields.size()) + " columns (with time)");
+  std::set<std::string> seen;
+  for (const auto& label : labels)
+    if (!seen.insert(label).second) throw fileError(path, labelLine, "column label '" + label + "' appears twice");
+  if (header.nColumns && *header.nColumns != static_cast<int>(fields.size()))
+    throw fileError(path, labelLine,
+                    "the header says nColumns=" + std::to_string(*header.nColumns) + " but there are " +
+                        std::to_string(fields.size()) + " columns (with time)");
   Trajectory trajectory;
   try {
     trajectory = Trajectory(labels);
   } catch (const Error& e) {
-    throw error(labelLine, e.what());
+    throw fileError(path, labelLine, e.what());
   }
-  trajectory.name = name;
-  trajectory.metadata = metadata;
+  trajectory.name = header.name;
+  trajectory.metadata = header.metadata;
+  return trajectory;
+}
 
-  // Which columns to convert from degrees.
-  std::vector<int> rotational;
-  if (inDegrees && isRotational)
-    for (int j = 0; j < static_cast<int>(labels.size()); ++j)
-      if (isRotational(labels[j])) rotational.push_back(j);
-  trajectory.inDegrees = inDegrees && !isRotational;
+/// Reads the data rows to the end of the file into `trajectory`, converting the columns
+/// `rotational` from degrees. Throws InputError for a row of the wrong width, a value that is not
+/// a number, or a time that is not finite or does not increase.
+void readRows(const std::string& path, LineReader& reader, const std::vector<int>& rotational, Trajectory& trajectory) {
+  const std::vector<std::string>& labels = trajectory.labels();
   const double degree = 3.14159265358979323846 / 180.0;
-
-  // --- Rows.
   Eigen::VectorXd values(static_cast<Eigen::Index>(labels.size()));
   double previousTime = 0;
+  std::string line;
   while (reader.next(line)) {
-    fields = splitWhitespace(line);
+    const std::vector<std::string> fields = splitWhitespace(line);
     if (fields.empty()) continue;
+    const int number = reader.number();
     if (fields.size() != labels.size() + 1)
-      throw error(reader.number(), "row has " + std::to_string(fields.size()) + " fields, expected " +
-                                       std::to_string(labels.size() + 1) + " (time and " +
-                                       std::to_string(labels.size()) + " columns)");
+      throw fileError(path, number, "row has " + std::to_string(fields.size()) + " fields, expected " +
+                                        std::to_string(labels.size() + 1) + " (time and " +
+                                        std::to_string(labels.size()) + " columns)");
     const auto time = parseNumber(fields[0]);
-    if (!time) throw error(reader.number(), "cannot read time '" + fields[0] + "' as a number");
-    if (!std::isfinite(*time)) throw error(reader.number(), "time '" + fields[0] + "' is not finite");
+    if (!time) throw fileError(path, number, "cannot read time '" + fields[0] + "' as a number");
+    if (!std::isfinite(*time)) throw fileError(path, number, "time '" + fields[0] + "' is not finite");
     if (trajectory.numRows() > 0 && !(*time > previousTime))
-      throw error(reader.number(), "time " + fields[0] + " does not increase (previous row's time is " +
-                                       formatDouble(previousTime) + ")");
+      throw fileError(path, number, "time " + fields[0] + " does not increase (previous row's time is " +
+                                        formatDouble(previousTime) + ")");
     for (size_t j = 0; j < labels.size(); ++j) {
       const auto v = parseNumber(fields[j + 1]);
-      if (!v) throw error(reader.number(), "cannot read '" + fields[j + 1] + "' (column '" + labels[j] + "') as a number");
+      if (!v)
+        throw fileError(path, number, "cannot read '" + fields[j + 1] + "' (column '" + labels[j] + "') as a number");
       values[static_cast<Eigen::Index>(j)] = *v;
     }
     for (int j : rotational) values[j] *= degree;
     trajectory.appendRow(*time, values);
     previousTime = *time;
   }
-  if (trajectory.numRows() == 0) throw error(labelLine, "no data rows after the column labels");
-  if (nRows && *nRows != trajectory.numRows())
-    throw error(nRowsLine, "the header says nRows=" + std::to_string(*nRows) + " but there are " +
-                               std::to_string(trajectory.numRows()) + " data rows (is the file cut short?)");
+}
+
+}  // namespace
+
+Trajectory readSto(const std::string& path, const std::function<bool(const std::string&)>& isRotational) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open trajectory file '" + path + "': " + std::strerror(errno));
+  LineReader reader(in);
+  const StoHeader header = readHeader(path, reader);
+  int labelLine = 0;
+  Trajectory trajectory = readColumnLabels(path, reader, header, labelLine);
+
+  // Which columns to convert from degrees.
+  std::vector<int> rotational;
+  const std::vector<std::string>& labels = trajectory.labels();
+  if (header.inDegrees && isRotational)
+    for (int j = 0; j < static_cast<int>(labels.size()); ++j)
+      if (isRotational(labels[j])) rotational.push_back(j);
+  trajectory.inDegrees = header.inDegrees && !isRotational;
+
+  readRows(path, reader, rotational, trajectory);
+  if (trajectory.numRows() == 0) throw fileError(path, labelLine, "no data rows after the column labels");
+  if (header.nRows && *header.nRows != trajectory.numRows())
+    throw fileError(path, header.nRowsLine,
+                    "the header says nRows=" + std::to_string(*header.nRows) + " but there are " +
+                        std::to_string(trajectory.numRows()) + " data rows (is the file cut short?)");
   return trajectory;
 }
 

@@ -95,6 +95,42 @@ double projectedGradientNorm(const Eigen::VectorXd& x, const Eigen::VectorXd& g,
   return ((x - g).cwiseMax(lb).cwiseMin(ub) - x).cwiseAbs().maxCoeff();
 }
 
+/// The L-BFGS-B solver the rounds share; it reads `param` (its max_iterations) by reference.
+using Lbfgsb = LBFGSpp::LBFGSBSolver<double, CountingLineSearch>;
+
+/// One penalty round: L-BFGS-B on P(x; penalty.rho) from x, within [lb, ub], restarted with fresh
+/// memory from the best point while a failed line search still lowered P. Adds the iterations
+/// to `total` (at most maxIterations in all); returns why the last attempt stopped (empty: it
+/// converged). Never throws for a failed line search.
+std::string minimizeRound(Lbfgsb& lbfgs, LBFGSpp::LBFGSBParam<double>& param, PenaltyFunction& penalty,
+                          const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, int maxIterations, Eigen::VectorXd& x,
+                          int& total) {
+  std::string stop;
+  for (;;) {
+    param.max_iterations = maxIterations - total;
+    tLineSearches = 0;
+    const double before = penalty.bestValue;
+    double value = 0;
+    try {
+      lbfgs.minimize(penalty, x, value, lb, ub);
+      stop.clear();
+    } catch (const std::exception& e) {
+      // A line search that cannot progress (LBFGSpp throws), typically when the quasi-Newton
+      // model is stale after rho grew. While that attempt still lowered P, restart L-BFGS
+      // (fresh memory) from the best point with the same rho; once it does not, the round is
+      // as converged as P's conditioning allows.
+      stop = e.what();
+    }
+    total += tLineSearches;
+    spdlog::debug("rho {:9.2e}: L-BFGS-B attempt ended after {} iterations at P = {:.10e}{}", penalty.rho,
+                  tLineSearches, penalty.bestValue, stop.empty() ? "" : " (" + stop + ")");
+    const bool progressed = std::isinf(before) ? std::isfinite(penalty.bestValue)
+                                               : penalty.bestValue < before - 1e-12 * std::abs(before);
+    if (stop.empty() || !progressed || total >= maxIterations || !std::isfinite(penalty.bestValue)) return stop;
+    x = penalty.best;
+  }
+}
+
 }  // namespace
 
 void LbfgsPenaltySolver::validate() const {
@@ -128,7 +164,7 @@ SolverResult LbfgsPenaltySolver::solve(NonlinearProgram& program) {
   param.epsilon_rel = tolerance;
   param.past = 10;
   param.delta = tolerance;
-  LBFGSpp::LBFGSBSolver<double, CountingLineSearch> lbfgs(param);
+  Lbfgsb lbfgs(param);
 
   PenaltyFunction penalty(program);
   SolverResult result;
@@ -138,30 +174,7 @@ SolverResult LbfgsPenaltySolver::solve(NonlinearProgram& program) {
   for (;;) {
     penalty.rho = rho;
     penalty.resetBest();
-    std::string stop;
-    for (;;) {
-      param.max_iterations = max_iterations - total;
-      tLineSearches = 0;
-      const double before = penalty.bestValue;
-      double value = 0;
-      try {
-        lbfgs.minimize(penalty, x, value, lb, ub);
-        stop.clear();
-      } catch (const std::exception& e) {
-        // A line search that cannot progress (LBFGSpp throws), typically when the quasi-Newton
-        // model is stale after rho grew. While that attempt still lowered P, restart L-BFGS
-        // (fresh memory) from the best point with the same rho; once it does not, the round is
-        // as converged as P's conditioning allows.
-        stop = e.what();
-      }
-      total += tLineSearches;
-      spdlog::debug("rho {:9.2e}: L-BFGS-B attempt ended after {} iterations at P = {:.10e}{}", rho, tLineSearches,
-                    penalty.bestValue, stop.empty() ? "" : " (" + stop + ")");
-      const bool progressed = std::isinf(before) ? std::isfinite(penalty.bestValue)
-                                                 : penalty.bestValue < before - 1e-12 * std::abs(before);
-      if (stop.empty() || !progressed || total >= max_iterations || !std::isfinite(penalty.bestValue)) break;
-      x = penalty.best;
-    }
+    const std::string stop = minimizeRound(lbfgs, param, penalty, lb, ub, max_iterations, x, total);
     if (!std::isfinite(penalty.bestValue)) {
       result.status = "Invalid_Number_Detected";
       break;

@@ -43,6 +43,13 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
   if (n < 0 || numDual < 0 || numDual > n)
     throw Error("SparseLdlt: " + std::to_string(numDual) + " dual rows of " + std::to_string(n));
   n_ = n;
+  const std::vector<int> columnStart = orderByAmd(numDual, nnz, rows, cols);
+  buildPermutedPattern(nnz, rows, cols, columnStart);
+  analyzeFactor();
+}
+
+std::vector<int> SparseLdlt::orderByAmd(int numDual, int nnz, const int* rows, const int* cols) {
+  const int n = n_;
   // The pattern of K + K^T without the diagonal, for AMD (compressed columns).
   std::vector<int> count(n + 1, 0);
   for (int k = 0; k < nnz; ++k) {
@@ -63,7 +70,11 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
   sign_.assign(n, 1.0);
   for (int i = 0; i < n; ++i)
     if (perm_[i] >= n - numDual) sign_[i] = -1.0;
+  return count;
+}
 
+void SparseLdlt::buildPermutedPattern(int nnz, const int* rows, const int* cols, const std::vector<int>& columnStart) {
+  const int n = n_;
   // The permuted upper triangle: entry (i, j) goes to column max(i', j'), row min(i', j'). Every
   // diagonal is present (the regularization goes there). Duplicates share one position.
   std::vector<std::vector<int>> columnRows(n);
@@ -82,7 +93,7 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
     ap_[j + 1] = static_cast<int>(ai_.size());
   }
   isolated_.assign(n, false);
-  for (int v = 0; v < n; ++v) isolated_[permInverse_[v]] = count[v] == count[v + 1];
+  for (int v = 0; v < n; ++v) isolated_[permInverse_[v]] = columnStart[v] == columnStart[v + 1];
   diagonal_.assign(n, 0);
   for (int j = 0; j < n; ++j) diagonal_[j] = ap_[j + 1] - 1;  // sorted: the diagonal is last
   entryOf_.assign(nnz, 0);
@@ -101,7 +112,10 @@ void SparseLdlt::analyze(int n, int numDual, int nnz, const int* rows, const int
   unreached_.clear();
   for (std::size_t q = 0; q < reached.size(); ++q)
     if (!reached[q]) unreached_.push_back(static_cast<int>(q));
+}
 
+void SparseLdlt::analyzeFactor() {
+  const int n = n_;
   lp_.assign(n + 1, 0);
   parent_.assign(n, 0);
   lnz_.assign(n, 0);

@@ -76,6 +76,15 @@ class SparseLdlt {
   /// y = K x in the permuted order, from the upper triangle.
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
   void solveRegularized(std::vector<double>& x) const;
+  /// analyze()'s first step: checks the entries, orders K + K^T by AMD (perm_, permInverse_,
+  /// sign_) and returns the off-diagonal pattern's column starts (column v has
+  /// start[v + 1] - start[v] entries). Throws Error as analyze() does.
+  std::vector<int> orderByAmd(int numDual, int nnz, const int* rows, const int* cols);
+  /// analyze()'s second step: the permuted upper triangle (ap_, ai_) and where each input entry
+  /// goes in it (entryOf_, diagonal_, isolated_, firstAtPosition_, unreached_, kx_).
+  void buildPermutedPattern(int nnz, const int* rows, const int* cols, const std::vector<int>& columnStart);
+  /// analyze()'s last step: L's pattern (ldl_symbolic, li_), the schedule, the solves' buffers.
+  void analyzeFactor();
   /// The parallel schedule: blockRows_ and topRows_, groupEnd_, topColumns_.
   void schedule(const std::vector<double>& rowWork);
   /// ldl_numeric's loop for `rows` (increasing; their subtrees' other rows done already).
