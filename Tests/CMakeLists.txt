@@ -5,9 +5,11 @@ include(GoogleTest)
 file(GLOB_RECURSE SPACETIME_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/Core/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Plugins/*Test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/Tool/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Setups/*Test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Support/*.cpp)
+# The corrupted-solution tests solve setups end to end: their own executable, labelled
+# verification (Core/Verification/CMakeLists.txt).
+list(FILTER SPACETIME_TEST_SOURCES EXCLUDE REGEX ".*/Core/Verification/CorruptedSolutionTest\\.cpp$")
 add_executable(spacetime_tests ${SPACETIME_TEST_SOURCES})
 # Tests use the built-in components directly too (the same library the tool dlopens).
 target_link_libraries(spacetime_tests PRIVATE spacetime spacetime_plugins nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -21,7 +23,7 @@ add_dependencies(spacetime_tests spacetime-tool spacetime_plugins spacetime_exam
 gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(Malformed)
-add_subdirectory(Verification)
+add_subdirectory(Core/Verification)
 add_subdirectory(Install)
 
 # Cross-checks against OpenSim and Pinocchio (ctests labelled crosscheck, registered only where

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Hand-made solutions carried by contact forces, for the forward-dynamics verifier's tests
-/// (Tests/Core/Verification, Tests/Verification): a model with its actuators removed, a given
-/// motion q(t), and the marker force that makes that motion physical, in the solution file's
+/// (Tests/Core/Verification): a model with its actuators removed, a given motion q(t), and the
+/// marker force that makes that motion physical, in the solution file's
 /// contact force columns `/contactset/<phase>/<marker>/force_{x,y,z}`.
 #include <Eigen/Dense>
 
