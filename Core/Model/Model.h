@@ -15,10 +15,6 @@
 
 #include <Eigen/Core>
 
-namespace SimTK {
-class MultibodySystem;
-}
-
 namespace spacetime {
 
 struct ModelDescription;
@@ -54,19 +50,7 @@ struct MarkerForce {
 
 class Model;
 class ModelData;
-
-namespace detail {
-/// The Simbody implementations Model::inverseDynamics and Model::massMatrix used before
-/// TreeDynamics (Simbody's calcResidualForceIgnoringConstraints with gravity and marker
-/// station forces as applied body forces; calcM), same arguments, checks and results. Kept
-/// only as the reference the tests compare TreeDynamics with; not for production use (15 to 30
-/// times slower).
-void simbodyInverseDynamics(const Model& model, ModelData& data, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                            const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau);
-void simbodyMassMatrix(const Model& model, ModelData& data, const Eigen::VectorXd& q,
-                       Eigen::MatrixXd& M);
-}  // namespace detail
+struct ModelTesting;
 
 /// Per-thread workspace of a Model: a SimTK::State and scratch vectors, so that queries allocate
 /// nothing. Create it with Model::createData(); use it only with the Model that created it, and
@@ -79,10 +63,6 @@ class ModelData {
 
  private:
   friend class Model;
-  friend void detail::simbodyInverseDynamics(const Model&, ModelData&, const Eigen::VectorXd&,
-                                             const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                             const std::vector<MarkerForce>&, Eigen::VectorXd&);
-  friend void detail::simbodyMassMatrix(const Model&, ModelData&, const Eigen::VectorXd&, Eigen::MatrixXd&);
   struct Workspace;
   ModelData(const Model* owner, std::unique_ptr<Workspace> workspace);
   const Model* owner_;
@@ -211,17 +191,9 @@ class Model {
   /// drawing. `body` indexes bodyNames().
   void bodyPose(ModelData& data, const Eigen::VectorXd& q, int body, Eigen::Vector3d& p,
                 Eigen::Matrix3d& R) const;
-  /// The Simbody system (realized to Topology; its default state holds the default values).
-  /// Its q and u are in Simbody's order, not coordinate order (see simbodyQIndex()).
-  const SimTK::MultibodySystem& system() const;
-  /// Index into the system's State::getQ() (and getU(), since q' = u) of coordinate `k`.
-  int simbodyQIndex(int k) const;
 
  private:
-  friend void detail::simbodyInverseDynamics(const Model&, ModelData&, const Eigen::VectorXd&,
-                                             const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                             const std::vector<MarkerForce>&, Eigen::VectorXd&);
-  friend void detail::simbodyMassMatrix(const Model&, ModelData&, const Eigen::VectorXd&, Eigen::MatrixXd&);
+  friend struct ModelTesting;  // the tests' cross-check against Simbody (ModelTesting.h)
   struct Impl;
   explicit Model(std::unique_ptr<Impl> impl);
   /// The workspace of `data`; throws Error if `data` was created by another Model.

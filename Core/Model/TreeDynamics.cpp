@@ -1,13 +1,11 @@
 #include "Core/Model/TreeDynamics.h"
 
 #include <cmath>
-#include <map>
-#include <string>
 
 #include <Eigen/Geometry>
 
-#include "Core/Common/Error.h"
 #include "Core/Model/ModelDescription.h"
+#include "Core/Model/ModelTopology.h"
 
 namespace spacetime {
 
@@ -128,132 +126,63 @@ void nodePlacement(const TreeNode& node, double q, TreePose& X) {
   }
 }
 
-RigidBodyTree RigidBodyTree::build(const ModelDescription& d) {
+namespace {
+
+/// Where each body sits while the tree is built: the node it moves with (-1 = ground) and its
+/// placement in that node's frame.
+struct BodyPlacement {
+  int node = -1;
+  TreePose inNode;
+};
+
+/// The placement of a frame owner (a body index, -1 for ground).
+BodyPlacement placementOf(const std::vector<BodyPlacement>& bodies, int body) {
+  return body < 0 ? BodyPlacement{} : bodies[body];
+}
+
+/// Adds a joint's chain of one-dof nodes (its axes, the first placed at the parent joint frame F,
+/// the rest at the previous node's origin) and places its child body; a weld adds none and
+/// merges the child into the node its parent moves with.
+void addJoint(const JointDescription& joint, const OrderedJoint& o, std::vector<BodyPlacement>& bodies,
+              RigidBodyTree& tree) {
+  const BodyPlacement parent = placementOf(bodies, o.parentBody);
+  const TreePose X_nodeF = compose(parent.inNode, poseOf(joint.parent));
+  const TreePose X_MB = inverse(poseOf(joint.child));
+  BodyPlacement& child = bodies[o.childBody];
+  if (o.axes.empty()) {
+    child.node = parent.node;
+    child.inNode = compose(X_nodeF, X_MB);
+    return;
+  }
+  int node = parent.node;
+  for (size_t i = 0; i < o.axes.size(); ++i) {
+    TreeNode n;
+    n.parent = node;
+    n.coordinate = o.axes[i].coordinate;
+    n.axis = o.axes[i].axis;
+    n.placement = i == 0 ? X_nodeF : TreePose{};
+    tree.nodes.push_back(n);
+    node = static_cast<int>(tree.nodes.size()) - 1;
+  }
+  child.node = node;
+  child.inNode = X_MB;
+}
+
+}  // namespace
+
+RigidBodyTree RigidBodyTree::build(const ModelDescription& d, const ModelTopology& topology) {
   RigidBodyTree tree;
   tree.gravity = d.gravity;
-  std::map<std::string, int> bodyIndex;
-  for (size_t i = 0; i < d.bodies.size(); ++i) bodyIndex.emplace(d.bodies[i].name, static_cast<int>(i));
-  auto indexOf = [&](const std::string& body) {
-    if (body == kGroundName) return -1;
-    const auto it = bodyIndex.find(body);
-    if (it == bodyIndex.end()) throw Error("RigidBodyTree: unknown body '" + body + "'");
-    return it->second;
-  };
-
-  // First coordinate of each joint: the file's joint order is the coordinate order.
-  std::vector<int> firstCoordinate(d.joints.size());
-  for (size_t j = 0; j < d.joints.size(); ++j) {
-    firstCoordinate[j] = tree.numCoordinates;
-    if (static_cast<int>(d.joints[j].coordinates.size()) != numCoordinatesOf(d.joints[j].type))
-      throw Error("RigidBodyTree: joint '" + d.joints[j].name + "' has the wrong number of coordinates");
-    tree.numCoordinates += numCoordinatesOf(d.joints[j].type);
-  }
-
-  // Per body: the node it moves with (-1 = ground) and its placement in that node's frame.
-  std::vector<int> nodeOf(d.bodies.size(), -1);
-  std::vector<TreePose> inNode(d.bodies.size());
-  std::vector<bool> placed(d.bodies.size(), false);
-  auto placeOfFrameOwner = [&](int body, int& node, TreePose& X) {
-    if (body < 0) {
-      node = -1;
-      X = TreePose{};
-    } else {
-      node = nodeOf[body];
-      X = inNode[body];
-    }
-  };
-  auto addNode = [&](int parent, int coordinate, int axis, const TreePose& placement) {
-    TreeNode n;
-    n.parent = parent;
-    n.coordinate = coordinate;
-    n.axis = axis;
-    n.placement = placement;
-    tree.nodes.push_back(n);
-    return static_cast<int>(tree.nodes.size()) - 1;
-  };
-
-  // Joints in topological order from ground (any file order), as Model::build does.
-  std::vector<bool> built(d.joints.size(), false);
-  size_t numBuilt = 0;
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (size_t j = 0; j < d.joints.size(); ++j) {
-      const JointDescription& joint = d.joints[j];
-      if (built[j]) continue;
-      const int parentBody = indexOf(joint.parent.body);
-      if (parentBody >= 0 && !placed[parentBody]) continue;
-      const int child = indexOf(joint.child.body);
-      if (child < 0) throw Error("RigidBodyTree: joint '" + joint.name + "' has ground as its child");
-      if (placed[child])
-        throw Error("RigidBodyTree: body '" + joint.child.body + "' is the child of two joints");
-      int parentNode;
-      TreePose X_nodeP;
-      placeOfFrameOwner(parentBody, parentNode, X_nodeP);
-      const TreePose X_nodeF = compose(X_nodeP, poseOf(joint.parent));  // parent joint frame F
-      const TreePose X_MB = inverse(poseOf(joint.child));
-      const int k = firstCoordinate[j];
-      switch (joint.type) {
-        case JointType::Pin:
-          nodeOf[child] = addNode(parentNode, k, 2, X_nodeF);
-          inNode[child] = X_MB;
-          break;
-        case JointType::Slider:
-          nodeOf[child] = addNode(parentNode, k, 3, X_nodeF);
-          inNode[child] = X_MB;
-          break;
-        case JointType::Planar: {
-          // Simbody's X_FM = (Rz(rz), (tx, ty, 0) in F) = translate along F's x, then F's y,
-          // then rotate about z.
-          const int tx = addNode(parentNode, k + 1, 3, X_nodeF);
-          const int ty = addNode(tx, k + 2, 4, TreePose{});
-          nodeOf[child] = addNode(ty, k, 2, TreePose{});
-          inNode[child] = X_MB;
-          break;
-        }
-        case JointType::Ball: {
-          // Simbody's Gimbal: R_FM = Rx(rx) Ry(ry) Rz(rz), each angle about the axis the
-          // previous rotations left.
-          const int rx = addNode(parentNode, k, 0, X_nodeF);
-          const int ry = addNode(rx, k + 1, 1, TreePose{});
-          nodeOf[child] = addNode(ry, k + 2, 2, TreePose{});
-          inNode[child] = X_MB;
-          break;
-        }
-        case JointType::Free: {
-          // Simbody's Bushing: translate M's origin along F's axes (the coordinates 3 to 5),
-          // then turn it as the Ball does (0 to 2).
-          const int tx = addNode(parentNode, k + 3, 3, X_nodeF);
-          const int ty = addNode(tx, k + 4, 4, TreePose{});
-          const int tz = addNode(ty, k + 5, 5, TreePose{});
-          const int rx = addNode(tz, k, 0, TreePose{});
-          const int ry = addNode(rx, k + 1, 1, TreePose{});
-          nodeOf[child] = addNode(ry, k + 2, 2, TreePose{});
-          inNode[child] = X_MB;
-          break;
-        }
-        case JointType::Weld:
-          nodeOf[child] = parentNode;
-          inNode[child] = compose(X_nodeF, X_MB);
-          break;
-      }
-      placed[child] = true;
-      built[j] = true;
-      ++numBuilt;
-      progress = true;
-    }
-  }
-  if (numBuilt != d.joints.size())
-    throw Error("RigidBodyTree: model '" + d.name + "' has joints not connected to ground");
-  for (size_t b = 0; b < d.bodies.size(); ++b) {
-    if (!placed[b]) throw Error("RigidBodyTree: body '" + d.bodies[b].name + "' is not the child of any joint");
-    if (nodeOf[b] >= 0) addInertia(inertiaIn(inNode[b], d.bodies[b]), tree.nodes[nodeOf[b]].inertia);
-  }
-  for (const auto& marker : d.markers) {
+  tree.numCoordinates = topology.numCoordinates();
+  std::vector<BodyPlacement> bodies(d.bodies.size());
+  for (const OrderedJoint& o : topology.joints) addJoint(d.joints[o.joint], o, bodies, tree);
+  for (size_t b = 0; b < d.bodies.size(); ++b)
+    if (bodies[b].node >= 0) addInertia(inertiaIn(bodies[b].inNode, d.bodies[b]), tree.nodes[bodies[b].node].inertia);
+  for (size_t k = 0; k < d.markers.size(); ++k) {
+    const BodyPlacement owner = placementOf(bodies, topology.markerBody[k]);
     MarkerSite site;
-    const int body = indexOf(marker.info.body);
-    TreePose X;
-    placeOfFrameOwner(body, site.node, X);
-    site.station = X.R * marker.info.location + X.p;
+    site.node = owner.node;
+    site.station = owner.inNode.R * d.markers[k].info.location + owner.inNode.p;
     tree.markers.push_back(site);
   }
   return tree;

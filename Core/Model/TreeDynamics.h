@@ -6,14 +6,14 @@
 /// algorithm writes lives in a RigidBodyTreeData (one per thread).
 ///
 /// Why not Simbody (which Model still uses for everything else): Simbody's realize() machinery
-/// (state digests, stage bookkeeping, dynamic_casts) cost more than the arithmetic, ~5 us for
-/// a 2-link inverse dynamics, and the optimizer calls inverse dynamics several times per point per
+/// (state digests, stage bookkeeping, dynamic_casts) costs more than the arithmetic of a small
+/// model's inverse dynamics, and the optimizer calls inverse dynamics several times per point per
 /// iteration. Pinocchio, which does exactly this fast, is not packaged in Debian, so the
 /// algorithms are written here. They compute what Simbody computes for the same description
 /// (tested against Simbody for every shipped model to 1e-10).
 ///
 /// The tree. Every joint is split into nodes of one degree of freedom whose motion subspace is
-/// a constant unit vector in the node's own frame:
+/// a constant unit vector in the node's own frame (the axes ModelTopology.h's jointAxes lists):
 /// - Pin: one node whose frame is the child joint frame M, rotating about its z axis;
 /// - Slider: one node (frame M) translating along its x axis;
 /// - Planar (rz, tx, ty; Simbody's X_FM = (Rz(rz), (tx, ty, 0) in F)): two massless nodes
@@ -46,6 +46,7 @@
 namespace spacetime {
 
 struct ModelDescription;
+struct ModelTopology;
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
@@ -77,10 +78,12 @@ struct TreeNode {
 
 /// A rigid-body tree built once from a model description (see the file comment).
 struct RigidBodyTree {
-  /// Builds the tree from a description Model::build accepts (same bodies, joints, frames,
-  /// markers and coordinate order). Throws Error on a structure Model::build rejects (unknown
-  /// body, loop, body not connected to ground, wrong number of coordinates).
-  static RigidBodyTree build(const ModelDescription& description);
+  /// Builds the tree from a description and its checked structure: one node per axis of each
+  /// joint (ModelTopology's jointAxes), the joints in the topology's order.
+  /// @param description the model's bodies, frames and markers.
+  /// @param topology modelTopology(description), which has done every structural check; the
+  ///   build itself throws nothing.
+  static RigidBodyTree build(const ModelDescription& description, const ModelTopology& topology);
 
   struct MarkerSite {
     int node = -1;  ///< -1: the marker is on ground (or a body welded to it)

@@ -115,6 +115,14 @@ class Reader {
   }
 
  private:
+  /// A <joint> as the scan saw it: its elements, type and link names.
+  struct ScannedJoint {
+    const XMLElement* element = nullptr;
+    std::string type, parent, child;
+    const XMLElement *parentElement = nullptr, *childElement = nullptr;
+    const XMLElement *axisElement = nullptr, *limitElement = nullptr;
+  };
+
   // ---------- errors and element paths ----------
   [[noreturn]] void fail(const XMLElement* e, const std::string& message) const {
     throw InputError(file_, e ? e->GetLineNum() : 0, e ? pathOf(e) : "", message);
@@ -400,6 +408,20 @@ class Reader {
   std::string bodyOf(const std::string& link) const { return link == root_ ? kGroundName : link; }
 
   void build() {
+    buildBodies();
+    std::vector<std::string> passive;
+    int velocityLimits = 0;
+    for (const auto& name : jointOrder_) d_.joints.push_back(buildJoint(name, passive, velocityLimits));
+    if (velocityLimits) noteSkipped("velocity limits (not enforced) of " + std::to_string(velocityLimits) + " joints");
+    if (!passive.empty()) noteSkipped("actuators of joints without an effort limit (they are passive): " + joinNames(passive));
+    for (const auto& what : skippedOrder_) {
+      const int n = skippedCounts_.at(what);
+      d_.skipped.push_back(n > 1 ? what + " (x" + std::to_string(n) + ")" : what);
+    }
+  }
+
+  /// One body per link but the root (which is ground), and a marker at every link's origin.
+  void buildBodies() {
     for (const auto& name : linkOrder_) {
       if (name == kGroundName && name != root_)
         fail(links_.at(name), "a link other than the root cannot be named 'ground' (spacetime's name for the fixed frame)");
@@ -429,104 +451,101 @@ class Reader {
       }
       d_.bodies.push_back(b);
     }
-
-    std::vector<std::string> passive;
-    int velocityLimits = 0;
-    for (const auto& name : jointOrder_) {
-      const ScannedJoint& s = joints_.at(name);
-      const urdf::JointConstSharedPtr joint = urdf_->getJoint(name);
-      if (!joint) fail(s.element, "internal error: urdfdom has no joint '" + name + "'");
-      JointDescription jd;
-      jd.name = name;
-      jd.where = locationOf(s.element);
-      const Eigen::Vector3d p = toEigen(joint->parent_to_joint_origin_transform.position);
-      const Eigen::Matrix3d R = toEigen(joint->parent_to_joint_origin_transform.rotation);
-      const Eigen::Vector3d axis = toEigen(joint->axis).normalized();
-      const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
-      Eigen::Matrix3d R_axis = Eigen::Matrix3d::Identity();
-      std::vector<std::string> coordinateNames = {name};
-      if (s.type == "revolute" || s.type == "continuous") {
-        jd.type = JointType::Pin;
-        R_axis = rotationTaking(z, axis, x);
-      } else if (s.type == "prismatic") {
-        jd.type = JointType::Slider;
-        R_axis = rotationTaking(x, axis, z);
-      } else if (s.type == "planar") {
-        jd.type = JointType::Planar;
-        R_axis = rotationTaking(z, axis, x);
-        coordinateNames = {name + "_rz", name + "_tx", name + "_ty"};
-      } else if (s.type == "floating") {
-        // URDF gives no convention (and ignores the axis); ours is OpenSim's FreeJoint's with
-        // q' = u (JointType::Free), in the joint frame J.
-        jd.type = JointType::Free;
-        coordinateNames = {name + "_rx", name + "_ry", name + "_rz", name + "_tx", name + "_ty", name + "_tz"};
-      } else {
-        jd.type = JointType::Weld;
-        coordinateNames.clear();
-      }
-      jd.parent = BodyFrame{bodyOf(s.parent), p, R * R_axis};
-      jd.child = BodyFrame{bodyOf(s.child), Eigen::Vector3d::Zero(), R_axis};
-
-      // Range, actuation.
-      double lower = -kInf, upper = kInf, effort = 0;
-      const XMLElement* limit = s.limitElement;
-      if (limit && joint->limits) {
-        effort = joint->limits->effort;
-        if (jd.type != JointType::Weld) ++velocityLimits;
-        const bool hasRange = limit->Attribute("lower") || limit->Attribute("upper");
-        if (s.type == "revolute" || s.type == "prismatic") {
-          if (limit->Attribute("lower")) lower = joint->limits->lower;
-          if (limit->Attribute("upper")) upper = joint->limits->upper;
-        } else if (hasRange && s.type == "continuous") {
-          noteSkipped("position limits of continuous joints (they have none)");
-        } else if (hasRange && (s.type == "planar" || s.type == "floating")) {
-          fail(limit, s.type + " joint '" + name + "': position limits are not defined for " + s.type + " joints");
-        }
-        if (jd.type == JointType::Weld && effort > 0) noteSkipped("effort limits of fixed joints");
-      }
-      if (lower > upper) fail(limit, "joint '" + name + "': lower limit is larger than upper limit");
-      const bool actuated = jd.type != JointType::Weld && effort > 0;
-      if (jd.type != JointType::Weld && !actuated) passive.push_back(name);
-      for (size_t i = 0; i < coordinateNames.size(); ++i) {
-        CoordinateInfo c;
-        c.name = coordinateNames[i];
-        c.joint = name;
-        c.path = "/jointset/" + name + "/" + c.name;
-        // Only revolute and prismatic joints have a range (the others are unbounded above).
-        if (jd.type == JointType::Pin || jd.type == JointType::Slider) {
-          c.rangeMin = lower;
-          c.rangeMax = upper;
-        }
-        c.defaultValue = std::min(std::max(0.0, c.rangeMin), c.rangeMax);
-        c.rotational = isRotationalCoordinate(jd.type, static_cast<int>(i));
-        if (actuated) {
-          c.actuated = true;
-          c.actuator = c.name + "_actuator";
-          c.optimalForce = 1;
-          c.minControl = -effort;
-          c.maxControl = effort;
-        }
-        for (const auto& j : d_.joints)
-          for (const auto& other : j.coordinates)
-            if (other.name == c.name) fail(s.element, "coordinate name '" + c.name + "' is used twice");
-        jd.coordinates.push_back(c);
-      }
-      d_.joints.push_back(std::move(jd));
-    }
-    if (velocityLimits) noteSkipped("velocity limits (not enforced) of " + std::to_string(velocityLimits) + " joints");
-    if (!passive.empty()) noteSkipped("actuators of joints without an effort limit (they are passive): " + joinNames(passive));
-    for (const auto& what : skippedOrder_) {
-      const int n = skippedCounts_.at(what);
-      d_.skipped.push_back(n > 1 ? what + " (x" + std::to_string(n) + ")" : what);
-    }
   }
 
-  struct ScannedJoint {
-    const XMLElement* element = nullptr;
-    std::string type, parent, child;
-    const XMLElement *parentElement = nullptr, *childElement = nullptr;
-    const XMLElement *axisElement = nullptr, *limitElement = nullptr;
-  };
+  /// A joint's type and frames (the joint's axis turned onto the type's own axis); returns its
+  /// coordinates' names.
+  std::vector<std::string> jointTypeAndFrames(const ScannedJoint& s, const urdf::Joint& joint,
+                                              const std::string& name, JointDescription& jd) const {
+    const Eigen::Vector3d p = toEigen(joint.parent_to_joint_origin_transform.position);
+    const Eigen::Matrix3d R = toEigen(joint.parent_to_joint_origin_transform.rotation);
+    const Eigen::Vector3d axis = toEigen(joint.axis).normalized();
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), z = Eigen::Vector3d::UnitZ();
+    Eigen::Matrix3d R_axis = Eigen::Matrix3d::Identity();
+    std::vector<std::string> coordinateNames = {name};
+    if (s.type == "revolute" || s.type == "continuous") {
+      jd.type = JointType::Pin;
+      R_axis = rotationTaking(z, axis, x);
+    } else if (s.type == "prismatic") {
+      jd.type = JointType::Slider;
+      R_axis = rotationTaking(x, axis, z);
+    } else if (s.type == "planar") {
+      jd.type = JointType::Planar;
+      R_axis = rotationTaking(z, axis, x);
+      coordinateNames = {name + "_rz", name + "_tx", name + "_ty"};
+    } else if (s.type == "floating") {
+      // URDF gives no convention (and ignores the axis); ours is OpenSim's FreeJoint's with
+      // q' = u (JointType::Free), in the joint frame J.
+      jd.type = JointType::Free;
+      coordinateNames = {name + "_rx", name + "_ry", name + "_rz", name + "_tx", name + "_ty", name + "_tz"};
+    } else {
+      jd.type = JointType::Weld;
+      coordinateNames.clear();
+    }
+    jd.parent = BodyFrame{bodyOf(s.parent), p, R * R_axis};
+    jd.child = BodyFrame{bodyOf(s.child), Eigen::Vector3d::Zero(), R_axis};
+    return coordinateNames;
+  }
+
+  /// A joint's position range and effort limit from its <limit>, counting velocity limits.
+  void readLimits(const ScannedJoint& s, const urdf::Joint& joint, const std::string& name, JointType type,
+                  double& lower, double& upper, double& effort, int& velocityLimits) {
+    const XMLElement* limit = s.limitElement;
+    if (limit && joint.limits) {
+      effort = joint.limits->effort;
+      if (type != JointType::Weld) ++velocityLimits;
+      const bool hasRange = limit->Attribute("lower") || limit->Attribute("upper");
+      if (s.type == "revolute" || s.type == "prismatic") {
+        if (limit->Attribute("lower")) lower = joint.limits->lower;
+        if (limit->Attribute("upper")) upper = joint.limits->upper;
+      } else if (hasRange && s.type == "continuous") {
+        noteSkipped("position limits of continuous joints (they have none)");
+      } else if (hasRange && (s.type == "planar" || s.type == "floating")) {
+        fail(limit, s.type + " joint '" + name + "': position limits are not defined for " + s.type + " joints");
+      }
+      if (type == JointType::Weld && effort > 0) noteSkipped("effort limits of fixed joints");
+    }
+    if (lower > upper) fail(limit, "joint '" + name + "': lower limit is larger than upper limit");
+  }
+
+  JointDescription buildJoint(const std::string& name, std::vector<std::string>& passive, int& velocityLimits) {
+    const ScannedJoint& s = joints_.at(name);
+    const urdf::JointConstSharedPtr joint = urdf_->getJoint(name);
+    if (!joint) fail(s.element, "internal error: urdfdom has no joint '" + name + "'");
+    JointDescription jd;
+    jd.name = name;
+    jd.where = locationOf(s.element);
+    const std::vector<std::string> coordinateNames = jointTypeAndFrames(s, *joint, name, jd);
+    double lower = -kInf, upper = kInf, effort = 0;
+    readLimits(s, *joint, name, jd.type, lower, upper, effort, velocityLimits);
+    const bool actuated = jd.type != JointType::Weld && effort > 0;
+    if (jd.type != JointType::Weld && !actuated) passive.push_back(name);
+    for (size_t i = 0; i < coordinateNames.size(); ++i) {
+      CoordinateInfo c;
+      c.name = coordinateNames[i];
+      c.joint = name;
+      c.path = "/jointset/" + name + "/" + c.name;
+      // Only revolute and prismatic joints have a range (the others are unbounded above).
+      if (jd.type == JointType::Pin || jd.type == JointType::Slider) {
+        c.rangeMin = lower;
+        c.rangeMax = upper;
+      }
+      c.defaultValue = std::min(std::max(0.0, c.rangeMin), c.rangeMax);
+      c.rotational = isRotationalCoordinate(jd.type, static_cast<int>(i));
+      if (actuated) {
+        c.actuated = true;
+        c.actuator = c.name + "_actuator";
+        c.optimalForce = 1;
+        c.minControl = -effort;
+        c.maxControl = effort;
+      }
+      for (const auto& j : d_.joints)
+        for (const auto& other : j.coordinates)
+          if (other.name == c.name) fail(s.element, "coordinate name '" + c.name + "' is used twice");
+      jd.coordinates.push_back(c);
+    }
+    return jd;
+  }
 
   std::string file_;
   ModelDescription d_;

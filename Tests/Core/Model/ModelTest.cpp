@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "Core/Common/Error.h"
+#include "Core/Model/ModelTesting.h"
 #include "Tests/Core/Model/ModelTestSupport.h"
 
 namespace spacetime {
@@ -246,9 +247,9 @@ TEST_F(DoublePendulum, LooksUpCoordinatesAndMarkersByNameOrPath) {
 }
 
 TEST_F(DoublePendulum, DefaultStateHoldsTheDefaultValues) {
-  const SimTK::State& s = model->system().getDefaultState();
-  EXPECT_DOUBLE_EQ(s.getQ()[model->simbodyQIndex(0)], -M_PI / 2);
-  EXPECT_DOUBLE_EQ(s.getQ()[model->simbodyQIndex(1)], 0);
+  const SimTK::State& s = ModelTesting::system(*model).getDefaultState();
+  EXPECT_DOUBLE_EQ(s.getQ()[ModelTesting::simbodyQIndex(*model, 0)], -M_PI / 2);
+  EXPECT_DOUBLE_EQ(s.getQ()[ModelTesting::simbodyQIndex(*model, 1)], 0);
 }
 
 TEST_F(DoublePendulum, RejectsWrongSizesAndForeignData) {

@@ -14,6 +14,8 @@
 #include "Core/Common/Error.h"
 #include "Core/Model/Model.h"
 #include "Core/Model/ModelDescription.h"
+#include "Core/Model/ModelTesting.h"
+#include "Core/Model/ModelTopology.h"
 #include "Core/Model/OsimReader.h"
 #include "Tests/Core/Model/ModelTestSupport.h"
 
@@ -127,7 +129,7 @@ TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
         const auto& f = *applied;
         Eigen::VectorXd tau, reference;
         model->inverseDynamics(*data, q, qd, qdd, f, tau);
-        detail::simbodyInverseDynamics(*model, *data, q, qd, qdd, f, reference);
+        ModelTesting::simbodyInverseDynamics(*model, *data, q, qd, qdd, f, reference);
         const double e = relativeError(tau, reference);
         worstTau = std::max(worstTau, e);
         ASSERT_LT(e, kRelTol) << "q = " << q.transpose() << "\nqd = " << qd.transpose()
@@ -136,7 +138,7 @@ TEST(TreeDynamics, InverseDynamicsAndMassMatrixEqualSimbodysForEveryModel) {
       }
       Eigen::MatrixXd M, reference;
       model->massMatrix(*data, q, M);
-      detail::simbodyMassMatrix(*model, *data, q, reference);
+      ModelTesting::simbodyMassMatrix(*model, *data, q, reference);
       const double e = relativeError(M, reference);
       worstM = std::max(worstM, e);
       ASSERT_LT(e, kRelTol) << "q = " << q.transpose() << "\nours\n" << M << "\nSimbody\n" << reference;
@@ -331,7 +333,7 @@ TEST(TreeDynamics, TheJacobianOfTauHasTheGradientsOfItsEntriesAsRows) {
 TEST(TreeDynamics, FreeFunctionsOnATreeBuiltFromTheDescriptionAgreeWithModel) {
   const std::string file = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/conventions.osim";
   const ModelDescription description = readOsim(file);
-  const RigidBodyTree tree = RigidBodyTree::build(description);
+  const RigidBodyTree tree = RigidBodyTree::build(description, modelTopology(description));
   // Planar = 3 nodes, pin and slider 1 each, the weld none (merged into the slider's node).
   EXPECT_EQ(tree.numCoordinates, 5);
   EXPECT_EQ(tree.nodes.size(), 5u);
@@ -356,7 +358,8 @@ TEST(TreeDynamics, FreeFunctionsOnATreeBuiltFromTheDescriptionAgreeWithModel) {
 }
 
 TEST(TreeDynamics, FreeAndBallJointsAreChainsOfOneDofNodesInCoordinateOrder) {
-  const RigidBodyTree tree = RigidBodyTree::build(readOsim(kFreeAndBall));
+  const ModelDescription description = readOsim(kFreeAndBall);
+  const RigidBodyTree tree = RigidBodyTree::build(description, modelTopology(description));
   // 6 + 3 + 3 + 1 + 6 + 3 nodes, one per coordinate.
   EXPECT_EQ(tree.numCoordinates, 22);
   ASSERT_EQ(tree.nodes.size(), 22u);
