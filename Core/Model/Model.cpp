@@ -9,49 +9,16 @@
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
 #include "Core/Model/ModelDescription.h"
-#include "Core/Model/ModelTesting.h"
+#include "Core/Model/ModelInternals.h"
 #include "Core/Model/ModelTopology.h"
 #include "Core/Model/OsimReader.h"
-#include "Core/Model/SimbodySystem.h"
-#include "Core/Model/TreeDynamics.h"
-#include "Core/Model/TreeKinematics.h"
 #include "Core/Model/UrdfReader.h"
 
 namespace spacetime {
 
-/// Everything a query writes: one Simbody state, Simbody-side scratch and the tree's scratch,
-/// sized once.
-struct ModelData::Workspace {
-  RigidBodyTreeData tree;  ///< inverseDynamics and massMatrix
-  TreeKinematicsData kinematics;  ///< marker queries
-  SimTK::State state;
-  SimTK::Vector zeroMobilityForces;  ///< nu zeros (inverse dynamics applies no mobility forces)
-  SimTK::Vector mobilityForces;      ///< nu, forward dynamics' tau in Simbody order
-  SimTK::Vector udot;                ///< nu
-  SimTK::Vector residual;            ///< nu
-  SimTK::Vector_<SimTK::SpatialVec> bodyForces;  ///< one per mobilized body (incl. ground)
-  SimTK::Vector_<SimTK::SpatialVec> A_GB;        ///< body accelerations (forward dynamics)
-  SimTK::Matrix M;                   ///< nu x nu
-};
-
 ModelData::ModelData(const Model* owner, std::unique_ptr<Workspace> workspace)
     : owner_(owner), ws_(std::move(workspace)) {}
 ModelData::~ModelData() = default;
-
-/// The Simbody system, the rigid-body tree, and what the queries need of the description.
-struct Model::Impl {
-  std::string name, file;
-  std::vector<CoordinateInfo> coordinates;
-  std::vector<MarkerInfo> markers;
-  std::vector<std::string> bodyNames;
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
-
-  SimbodySystem simbody;  ///< forward dynamics, body poses, total mass
-  RigidBodyTree tree;  ///< the same model for inverse dynamics, mass matrix and markers (TreeDynamics.h)
-  std::vector<std::vector<int>> markerCoordinates;  ///< per marker: its ancestors' coordinates
-  std::vector<bool> baseTranslation;                ///< per coordinate: see isBaseTranslation
-  std::vector<std::vector<int>> markerTurningCoordinates;  ///< per marker: see there
-};
 
 namespace {
 
@@ -178,38 +145,17 @@ std::unique_ptr<ModelData> Model::createData() const {
 
 // ---------- queries ----------
 
-namespace {
-
 void checkSize(const Eigen::VectorXd& v, int n, const char* what, const char* query) {
   if (v.size() != n)
     throw Error(std::string("Model::") + query + ": " + what + " has " + std::to_string(v.size()) +
                 " entries, the model has " + std::to_string(n) + " coordinates");
 }
 
-}  // namespace
-
 ModelData::Workspace& Model::workspace(ModelData& data, const char* query) const {
   if (data.owner_ != this)
     throw Error(std::string("Model::") + query + ": the ModelData was created by another Model");
   return *data.ws_;
 }
-
-namespace {
-
-/// Writes q (coordinate order) into the state (Simbody order).
-void setQ(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& q) {
-  SimTK::Vector& Q = s.updQ();
-  for (size_t k = 0; k < qIndex.size(); ++k) Q[qIndex[k]] = q[k];
-}
-/// Writes qd = u (coordinate order) into the state.
-void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& qd) {
-  SimTK::Vector& U = s.updU();
-  for (size_t k = 0; k < qIndex.size(); ++k) U[qIndex[k]] = qd[k];
-}
-
-}  // namespace
-
-namespace {
 
 void checkInverseDynamicsArguments(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                    const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
@@ -222,8 +168,6 @@ void checkInverseDynamicsArguments(const Eigen::VectorXd& q, const Eigen::Vector
       throw Error("Model::inverseDynamics: marker force on marker " + std::to_string(f.marker) +
                   ", which does not exist");
 }
-
-}  // namespace
 
 void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
@@ -391,52 +335,6 @@ void Model::bodyPose(ModelData& data, const Eigen::VectorXd& q, int body, Eigen:
     p[i] = X_GB.p()[i];
     for (int j = 0; j < 3; ++j) R(i, j) = X_GB.R().asMat33()(i, j);
   }
-}
-
-// ---------- test access (ModelTesting.h) ----------
-
-const SimTK::MultibodySystem& ModelTesting::system(const Model& model) { return model.impl_->simbody.system; }
-
-int ModelTesting::simbodyQIndex(const Model& model, int k) {
-  if (k < 0 || k >= model.numCoordinates())
-    throw Error("ModelTesting::simbodyQIndex: coordinate index " + std::to_string(k) + " out of range");
-  return model.impl_->simbody.qIndex[k];
-}
-
-void ModelTesting::simbodyInverseDynamics(const Model& model, ModelData& data, const Eigen::VectorXd& q,
-                                          const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                          const std::vector<MarkerForce>& forces, Eigen::VectorXd& tau) {
-  const SimbodySystem& m = model.impl_->simbody;
-  auto& ws = model.workspace(data, "inverseDynamics");
-  const int n = model.numCoordinates();
-  checkInverseDynamicsArguments(q, qd, qdd, forces, n, model.impl_->markers.size());
-  setQ(ws.state, m.qIndex, q);
-  setU(ws.state, m.qIndex, qd);
-  m.system.realize(ws.state, SimTK::Stage::Velocity);
-  // Gravity is not part of Simbody's residual: it enters as applied body forces.
-  ws.bodyForces = m.gravityForce.getBodyForces(ws.state);
-  for (const auto& f : forces)
-    m.matter.addInStationForce(ws.state, m.markerMobod[f.marker], m.markerStation[f.marker],
-                               toSimTK(f.force), ws.bodyForces);
-  for (int k = 0; k < n; ++k) ws.udot[m.uIndex[k]] = qdd[k];
-  m.matter.calcResidualForceIgnoringConstraints(ws.state, ws.zeroMobilityForces, ws.bodyForces,
-                                                ws.udot, ws.residual);
-  tau.resize(n);
-  for (int k = 0; k < n; ++k) tau[k] = ws.residual[m.uIndex[k]];
-}
-
-void ModelTesting::simbodyMassMatrix(const Model& model, ModelData& data, const Eigen::VectorXd& q,
-                                     Eigen::MatrixXd& M) {
-  const SimbodySystem& m = model.impl_->simbody;
-  auto& ws = model.workspace(data, "massMatrix");
-  const int n = model.numCoordinates();
-  checkSize(q, n, "q", "massMatrix");
-  setQ(ws.state, m.qIndex, q);
-  m.system.realize(ws.state, SimTK::Stage::Position);
-  m.matter.calcM(ws.state, ws.M);
-  M.resize(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) M(i, j) = ws.M(m.uIndex[i], m.uIndex[j]);
 }
 
 }  // namespace spacetime

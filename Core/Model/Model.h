@@ -6,8 +6,8 @@
 /// ModelData (one SimTK::State, the RigidBodyTree's scratch and scratch vectors). One Model can
 /// serve many threads at once, each with its own ModelData.
 ///
-/// Inverse dynamics and the mass matrix, the optimizer's hot path, run on a RigidBodyTree built
-/// from the same description (TreeDynamics.h); everything else goes through Simbody.
+/// Inverse dynamics, the mass matrix and the marker queries run on a RigidBodyTree (TreeDynamics.h),
+/// the rest on Simbody; both are built from one checked structure and joint order (ModelTopology.h).
 #include <limits>
 #include <memory>
 #include <string>
@@ -84,8 +84,8 @@ class Model {
   /// Logs one spdlog info line listing the visual-only elements it skipped.
   static std::unique_ptr<Model> load(const std::string& path);
   /// Builds a model from a description (what load() does after reading the file). Throws
-  /// InputError at the description's file and lines for structural errors (a joint whose child
-  /// is ground, a body reached by two joints, a body not connected to ground, bad inertia, ...).
+  /// InputError at the description's file and lines for structural errors (modelTopology's: a
+  /// joint whose child is ground, a loop, a body not connected to ground, bad inertia, ...).
   static std::unique_ptr<Model> build(const ModelDescription& description);
   ~Model();
   Model(const Model&) = delete;

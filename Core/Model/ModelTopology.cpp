@@ -142,15 +142,17 @@ std::vector<int> checkMarkers(const Checker& c) {
   return markerBody;
 }
 
-/// The coordinates in coordinate order, with distinct names.
-std::vector<CoordinateInfo> collectCoordinates(const ModelDescription& d) {
+/// The coordinates in coordinate order, with distinct names (a repeated name is reported at
+/// the joint that repeats it).
+std::vector<CoordinateInfo> collectCoordinates(const Checker& c) {
   std::vector<CoordinateInfo> coordinates;
-  for (const JointDescription& joint : d.joints)
-    coordinates.insert(coordinates.end(), joint.coordinates.begin(), joint.coordinates.end());
-  for (size_t i = 0; i < coordinates.size(); ++i)
-    for (size_t k = 0; k < i; ++k)
-      if (coordinates[k].name == coordinates[i].name)
-        throw InputError(d.file, 0, "", "duplicate coordinate name '" + coordinates[i].name + "'");
+  for (const JointDescription& joint : c.d.joints)
+    for (const CoordinateInfo& coordinate : joint.coordinates) {
+      for (const CoordinateInfo& earlier : coordinates)
+        if (earlier.name == coordinate.name)
+          c.fail(joint.where, "duplicate coordinate name '" + coordinate.name + "' (joint '" + joint.name + "')");
+      coordinates.push_back(coordinate);
+    }
   return coordinates;
 }
 
@@ -181,7 +183,7 @@ ModelTopology modelTopology(const ModelDescription& description) {
   for (size_t i = 0; i < topology.joints.size(); ++i)
     topology.jointOfBody[topology.joints[i].childBody] = static_cast<int>(i);
   topology.markerBody = checkMarkers(checker);
-  topology.coordinates = collectCoordinates(description);
+  topology.coordinates = collectCoordinates(checker);
   return topology;
 }
 

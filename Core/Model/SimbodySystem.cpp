@@ -120,4 +120,14 @@ void buildSimbodySystem(const ModelDescription& d, const ModelTopology& topology
   }
 }
 
+void setQ(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& q) {
+  SimTK::Vector& Q = s.updQ();
+  for (size_t k = 0; k < qIndex.size(); ++k) Q[qIndex[k]] = q[k];
+}
+
+void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& qd) {
+  SimTK::Vector& U = s.updU();
+  for (size_t k = 0; k < qIndex.size(); ++k) U[qIndex[k]] = qd[k];
+}
+
 }  // namespace spacetime

@@ -40,4 +40,10 @@ struct SimbodySystem {
 ///   mobilities than its coordinates.
 void buildSimbodySystem(const ModelDescription& description, const ModelTopology& topology, SimbodySystem& out);
 
+/// Writes q (coordinate order) into a state of the system (Simbody order); `qIndex` is
+/// SimbodySystem::qIndex.
+void setQ(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& q);
+/// Writes qd = u (coordinate order) into a state of the system, as setQ does q.
+void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& qd);
+
 }  // namespace spacetime

@@ -407,6 +407,8 @@ class Reader {
   // ---------- the description ----------
   std::string bodyOf(const std::string& link) const { return link == root_ ? kGroundName : link; }
 
+  /// The description: bodies and markers from the links, joints in file order, then the
+  /// summary of what was skipped.
   void build() {
     buildBodies();
     std::vector<std::string> passive;
@@ -508,6 +510,8 @@ class Reader {
     if (lower > upper) fail(limit, "joint '" + name + "': lower limit is larger than upper limit");
   }
 
+  /// One joint's description: type, frames, and its coordinates with their range and actuator
+  /// (effort limit); joints without an effort limit are added to `passive`.
   JointDescription buildJoint(const std::string& name, std::vector<std::string>& passive, int& velocityLimits) {
     const ScannedJoint& s = joints_.at(name);
     const urdf::JointConstSharedPtr joint = urdf_->getJoint(name);

@@ -152,5 +152,11 @@ TEST(ModelTopology, ReportsAJointWithTheWrongNumberOfCoordinates) {
   EXPECT_NE(structuralError(d, 30).find("joint 'b_joint' has the wrong number of coordinates"), std::string::npos);
 }
 
+TEST(ModelTopology, ReportsADuplicateCoordinateNameAtTheJointThatRepeatsIt) {
+  ModelDescription d = chainListedBackwards();
+  d.joints[2].coordinates[1].name = "a_joint_3";
+  EXPECT_NE(structuralError(d, 30).find("duplicate coordinate name 'a_joint_3' (joint 'b_joint')"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace spacetime
