@@ -179,9 +179,6 @@ ModelTopology modelTopology(const ModelDescription& description) {
   ModelTopology topology;
   checkJoints(checker);
   topology.joints = orderJoints(checker);
-  topology.jointOfBody.assign(description.bodies.size(), -1);
-  for (size_t i = 0; i < topology.joints.size(); ++i)
-    topology.jointOfBody[topology.joints[i].childBody] = static_cast<int>(i);
   topology.markerBody = checkMarkers(checker);
   topology.coordinates = collectCoordinates(checker);
   return topology;

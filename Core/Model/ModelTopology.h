@@ -36,7 +36,6 @@ struct ModelTopology {
   /// Every joint once, parents before children: repeated passes over the file's joint order,
   /// each taking every joint whose parent body is ground or already taken.
   std::vector<OrderedJoint> joints;
-  std::vector<int> jointOfBody;             ///< per body: index into `joints` of its joint
   std::vector<int> markerBody;              ///< per marker: its body's index; -1 for ground
   std::vector<CoordinateInfo> coordinates;  ///< coordinate order
 

@@ -87,7 +87,6 @@ TEST(ModelTopology, OrdersJointsParentsFirstAndKeepsTheFileOrderForCoordinates) 
   EXPECT_EQ(t.coordinates[0].name, "c_joint_0");
   EXPECT_EQ(t.coordinates[1].name, "a_joint_0");
   EXPECT_EQ(t.coordinates[9].name, "b_joint_2");
-  EXPECT_EQ(t.jointOfBody, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(t.markerBody, (std::vector<int>{-1, 2}));
 }
 
