@@ -1,6 +1,8 @@
 #pragma once
 /// @file The kind that says what a motion must satisfy.
 #include <Eigen/Dense>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "Core/Component/Component.h"
@@ -23,6 +25,23 @@ struct GuessHint {
   TimePoint time;
   double value;
 };
+
+class Constraint;
+class Trajectory;
+
+/// What a constraint's guess hooks see of the problem (Constraint::shapeGuess, fitOwnVariables).
+struct GuessContext {
+  const Model& model;
+  double initialTime;  ///< seconds
+  double finalTime;    ///< seconds: the fixed one, or the guess when it is free
+  /// The parameterization's evaluation times in seconds, in its point order (at finalTime).
+  std::vector<double> evaluationTimes;
+  /// Every constraint of the problem (companions included), in binding order.
+  const std::vector<Constraint*>& constraints;
+};
+
+/// The coordinates q(s) the generated guess fits, over normalized time s in [0, 1].
+using GuessMotion = std::function<Eigen::VectorXd(double s)>;
 
 /// Rows lower <= c(point) <= upper, applied either at every evaluation point (a path constraint,
 /// e.g. the physical law) or at given times (e.g. a pose at t = 0).
@@ -98,6 +117,19 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// Forces it applies at markers at `time` seconds, linear in its own variables; they enter
   /// inverse dynamics at every point at that time (tau = ... - sum J^T F). Default: none.
   virtual void markerForces(double time, std::vector<MarkerForceMap>& forces) const {}
+  /// The group of the solution's columns of those forces, `<group>/<marker>/force_<x|y|z>`
+  /// (SolutionColumns.h), written by the solution and read back by warm starts and the verifier.
+  /// Default: "/" followed by its name.
+  virtual std::string forceColumnGroup() const { return "/" + name(); }
+
+  // Guess hooks: how the generated guess and a guess from a trajectory treat this constraint.
+  /// Reshapes the motion the generated guess fits, after the guess hints placed it (e.g. a
+  /// contact schedule's flight arcs); called on every constraint in order. Default: unchanged.
+  virtual void shapeGuess(const GuessContext& context, GuessMotion& motion) const {}
+  /// Fits its own variables, `ownVariables` (the generated guess on entry), to a trajectory's
+  /// columns, e.g. a previous solution's force columns. Default: unchanged.
+  virtual void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
+                               Eigen::VectorXd& ownVariables) const {}
 };
 
 }  // namespace spacetime

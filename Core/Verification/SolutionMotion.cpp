@@ -7,6 +7,7 @@
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
+#include "Core/Trajectory/SolutionColumns.h"
 
 namespace spacetime {
 
@@ -166,42 +167,32 @@ CubicHermite monotoneCubic(const std::vector<double>& x, const std::vector<doubl
 }  // namespace interpolation
 
 std::vector<ContactForceColumns> findContactForceColumns(const Trajectory& trajectory, const Model& model) {
-  static const std::string prefix = "/contactset/";
-  static const std::vector<std::string> components{"force_x", "force_y", "force_z"};
   std::vector<ContactForceColumns> out;
-  std::map<std::pair<std::string, std::string>, int> index;  // (phase, marker) -> entry
+  std::map<std::pair<std::string, std::string>, int> index;  // (group, marker) -> entry
   const auto& labels = trajectory.labels();
   for (int j = 0; j < static_cast<int>(labels.size()); ++j) {
-    const std::string& label = labels[j];
-    if (label.rfind(prefix, 0) != 0) continue;
-    const std::string rest = label.substr(prefix.size());
-    const auto a = rest.find('/');
-    const auto b = a == std::string::npos ? std::string::npos : rest.find('/', a + 1);
-    const std::string component = b == std::string::npos ? "" : rest.substr(b + 1);
-    const auto which = std::find(components.begin(), components.end(), component);
-    if (a == 0 || b == std::string::npos || b == a + 1 || which == components.end())
-      throw Error("column '" + label + "': expected /contactset/<phase>/<marker>/force_x, force_y or force_z");
-    const std::string phase = rest.substr(0, a), marker = rest.substr(a + 1, b - a - 1);
-    auto found = index.find({phase, marker});
+    MarkerForceColumn column;
+    if (!parseMarkerForceColumn(labels[j], column)) continue;
+    auto found = index.find({column.group, column.marker});
     if (found == index.end()) {
       ContactForceColumns c;
-      c.phase = phase;
-      c.marker = marker;
+      c.group = column.group;
+      c.marker = column.marker;
       try {
-        c.markerIndex = model.markerIndex(marker);
+        c.markerIndex = model.markerIndex(column.marker);
       } catch (const Error& e) {
-        throw Error("column '" + label + "': " + e.what());
+        throw Error("column '" + labels[j] + "': " + e.what());
       }
-      found = index.emplace(std::make_pair(phase, marker), static_cast<int>(out.size())).first;
+      found = index.emplace(std::make_pair(column.group, column.marker), static_cast<int>(out.size())).first;
       out.push_back(c);
     }
-    out[found->second].columns[which - components.begin()] = j;
+    out[found->second].columns[column.axis] = j;
   }
   for (const auto& c : out)
     for (int k = 0; k < 3; ++k)
       if (c.columns[k] < 0)
-        throw Error("contact force /contactset/" + c.phase + "/" + c.marker + " has no column '/contactset/" + c.phase +
-                    "/" + c.marker + "/" + components[k] + "'");
+        throw Error("the force at marker '" + c.marker + "' of " + c.group + " has no column '" +
+                    markerForceColumn(c.group, c.marker, k) + "'");
   return out;
 }
 

@@ -37,18 +37,19 @@ struct SolutionMotion {
   std::string source;
 };
 
-/// One contact force in a solution file: the columns `/contactset/<phase>/<marker>/force_x`,
-/// `force_y`, `force_z` (ground frame, N, zero outside the phase's interval).
+/// One marker force in a solution file: the columns `<group>/<marker>/force_x`, `force_y`,
+/// `force_z` (SolutionColumns.h; ground frame, N, zero where the constraint applies none).
 struct ContactForceColumns {
-  std::string phase;
+  std::string group;
   std::string marker;
   int markerIndex = 0;                ///< Model::markerIndex(marker)
   int columns[3] = {-1, -1, -1};      ///< column indices of force_x, force_y, force_z
 };
 
-/// The contact force columns of a trajectory, in column order of their force_x. Throws Error for
-/// a `/contactset/` column that is not `/contactset/<phase>/<marker>/force_{x,y,z}`, a triple
-/// missing a component, or a marker the model does not have.
+/// The marker force columns of a trajectory (those whose last segment starts with "force_"), in
+/// column order of their first component. Throws Error for such a column that is not
+/// `<group>/<marker>/force_{x,y,z}`, a triple missing a component, or a marker the model does
+/// not have.
 std::vector<ContactForceColumns> findContactForceColumns(const Trajectory& trajectory, const Model& model);
 
 /// The contact forces of a trajectory at any time, by monotone cubic (Fritsch-Carlson, PCHIP)

@@ -6,6 +6,7 @@
 
 #include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
+#include "Plugins/Contact/ContactGuess.h"
 #include "Plugins/Contact/MarkerNames.h"
 
 namespace spacetime {
@@ -299,6 +300,17 @@ void ContactPhase::markerForces(double time, std::vector<MarkerForceMap>& forces
     }
     forces.push_back(std::move(f));
   }
+}
+
+void ContactPhase::shapeGuess(const GuessContext& context, GuessMotion& motion) const {
+  const auto first = std::find_if(context.constraints.begin(), context.constraints.end(),
+                                  [](const Constraint* c) { return dynamic_cast<const ContactPhase*>(c) != nullptr; });
+  if (first != context.constraints.end() && *first == this) shapeGuessForFlight(context, motion);
+}
+
+void ContactPhase::fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
+                                   Eigen::VectorXd& ownVariables) const {
+  fitMarkerForcesToTrajectory(*this, context, trajectory, ownVariables);
 }
 
 }  // namespace spacetime

@@ -81,6 +81,14 @@ class ContactPhase : public Constraint {
   std::string ownVariableName(int i) const override;
   void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void markerForces(double time, std::vector<MarkerForceMap>& forces) const override;
+  /// "/contactset/<its name>": its force columns are `/contactset/<name>/<marker>/force_<axis>`.
+  std::string forceColumnGroup() const override { return "/contactset/" + name(); }
+  /// The schedule's flight arcs (ContactGuess.h), by the problem's first contact phase only: the
+  /// flight lies between phases, not in one.
+  void shapeGuess(const GuessContext& context, GuessMotion& motion) const override;
+  /// Its forces fitted to the trajectory's force columns (ContactGuess.h).
+  void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
+                       Eigen::VectorXd& ownVariables) const override;
 
   double startTime() const { return time_interval.get()[0]; }
   double endTime() const { return time_interval.get()[1]; }

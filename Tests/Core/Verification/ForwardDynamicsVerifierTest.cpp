@@ -295,7 +295,7 @@ TEST(ForwardDynamicsVerifier, ContactForceColumnsOfASolutionFileAreAppliedAtThei
     const Trajectory file = test::heldSolution(*model, c.motion, "hold", c.marker);
     const auto contacts = findContactForceColumns(file, *model);
     ASSERT_EQ(contacts.size(), 1u);
-    EXPECT_EQ(contacts[0].phase, "hold");
+    EXPECT_EQ(contacts[0].group, "/contactset/hold");
     EXPECT_EQ(contacts[0].markerIndex, model->markerIndex(c.marker));
 
     const VerificationReport r = ForwardDynamicsVerifier().verify(*model, interpolateSolution(file, *model));

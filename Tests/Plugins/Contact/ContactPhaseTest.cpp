@@ -366,7 +366,7 @@ TEST(ContactPhase, AGuessFromATrajectoryTakesItsContactForceColumns) {
   const Eigen::VectorXd x = problem.guessFromTrajectory(previous);
   int checked = 0;
   for (double t : {0.0, 0.15, 0.3, 0.5}) {
-    for (const auto& f : problem.contactForcesAt(x, t)) {
+    for (const auto& f : problem.markerForcesAt(x, t)) {
       if (f.marker != model.markerIndex("heel")) {
         EXPECT_NEAR(f.force.y(), model.totalMass() * 9.81 / 2, 1e-3) << "the toe keeps the generated guess";
         continue;

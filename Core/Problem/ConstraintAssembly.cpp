@@ -1,0 +1,88 @@
+#include "Core/Problem/ConstraintAssembly.h"
+
+namespace spacetime {
+
+std::vector<PointState> jointStates(const JointBinding& b, const PointEvaluator& evaluator, double duration) {
+  std::vector<PointState> states;
+  for (int pi : b.points) states.push_back(evaluator.state(pi, duration));
+  return states;
+}
+
+void ConstraintAssembly::values(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
+  evaluator_.evaluate(x, false);
+  values.resize(t_.numConstraints());
+  const double D = t_.duration(x);
+  for (const Binding& b : t_.bindings.bindings())
+    b.constraint->evaluate(evaluator_.state(b.point, D), values.segment(b.firstRow, b.rows));
+  for (const JointBinding& b : t_.bindings.jointBindings())
+    b.constraint->evaluateJoint(jointStates(b, evaluator_, D), values.segment(b.firstRow, b.rows));
+  values.segment(t_.linear.firstRow(), t_.linear.numRows()) = t_.linear.matrix() * x;
+}
+
+void ConstraintAssembly::jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+  rows.clear();
+  cols.clear();
+  const int tf = t_.layout.finalTimeIndex();
+  for (const Binding& b : t_.bindings.bindings()) {
+    const EvaluationPoint& p = t_.points.all[b.point];
+    for (const auto& [r, j] : b.pattern) {
+      rows.push_back(b.firstRow + r);
+      cols.push_back(j == static_cast<int>(p.cols.size()) ? tf : p.cols[j]);
+    }
+  }
+  for (const JointBinding& b : t_.bindings.jointBindings())
+    for (const auto& [r, j] : b.pattern) {
+      rows.push_back(b.firstRow + r);
+      cols.push_back(j == static_cast<int>(b.cols.size()) ? tf : b.cols[j]);
+    }
+  const SparseRows& A = t_.linear.matrix();
+  for (int r = 0; r < A.outerSize(); ++r)
+    for (SparseRows::InnerIterator it(A, r); it; ++it) {
+      rows.push_back(t_.linear.firstRow() + r);
+      cols.push_back(static_cast<int>(it.col()));
+    }
+}
+
+void ConstraintAssembly::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
+  evaluator_.evaluate(x, true);
+  values.resize(t_.bindings.numEntries() + static_cast<int>(t_.linear.matrix().nonZeros()));
+  const double D = t_.duration(x);
+  const std::vector<Binding>& bindings = t_.bindings.bindings();
+  bindingJacobians_.resize(bindings.size());
+  evaluator_.forEach(static_cast<int>(bindings.size()), [&](int bi, ModelData& data) {
+    const Binding& b = bindings[bi];
+    const EvaluationPoint& p = t_.points.all[b.point];
+    PointGradient& w = bindingJacobians_[bi];
+    b.constraint->jacobian(evaluator_.state(b.point, D, data), w.gradient);
+    chainRule(p, evaluator_.values(b.point), w.gradient, D, t_.n, t_.times.freeFinalTime(), w.chained);
+    const Chained& chained = w.chained;
+    const int nc = static_cast<int>(p.cols.size());
+    int k = b.firstEntry;
+    for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
+  });
+  jointJacobianValues(D, values);
+  int k = t_.bindings.numEntries();
+  const SparseRows& A = t_.linear.matrix();
+  for (int r = 0; r < A.outerSize(); ++r)
+    for (SparseRows::InnerIterator it(A, r); it; ++it) values[k++] = it.value();
+}
+
+void ConstraintAssembly::jointJacobianValues(double D, Eigen::VectorXd& values) const {
+  std::vector<PointJacobian> jacobians;
+  Chained chained;
+  for (const JointBinding& b : t_.bindings.jointBindings()) {
+    b.constraint->jacobianJoint(jointStates(b, evaluator_, D), jacobians);
+    const int nu = static_cast<int>(b.cols.size());
+    Eigen::MatrixXd local = Eigen::MatrixXd::Zero(b.rows, nu + 1);  // last column: tf
+    for (size_t kp = 0; kp < b.points.size(); ++kp) {
+      const EvaluationPoint& p = t_.points.all[b.points[kp]];
+      chainRule(p, evaluator_.values(b.points[kp]), jacobians[kp], D, t_.n, t_.times.freeFinalTime(), chained);
+      for (size_t j = 0; j < p.cols.size(); ++j) local.col(b.local[kp][j]) += chained.columns.col(j);
+      if (t_.times.freeFinalTime()) local.col(nu) += chained.finalTime;
+    }
+    int k = b.firstEntry;
+    for (const auto& [r, j] : b.pattern) values[k++] = local(r, j);
+  }
+}
+
+}  // namespace spacetime

@@ -1,0 +1,37 @@
+#pragma once
+/// @file The constraint values and their sparse Jacobian: the bindings' rows, the joint
+/// bindings' rows, the linear rows.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Core/Problem/ChainRule.h"
+#include "Core/Problem/PointEvaluation.h"
+#include "Core/Problem/Transcription.h"
+
+namespace spacetime {
+
+/// The states a joint binding sees, one per point in times() order (on the calling thread).
+std::vector<PointState> jointStates(const JointBinding& binding, const PointEvaluator& evaluator, double duration);
+
+class ConstraintAssembly {
+ public:
+  ConstraintAssembly(const Transcription& transcription, PointEvaluator& evaluator)
+      : t_(transcription), evaluator_(evaluator) {}
+  void values(const Eigen::VectorXd& x, Eigen::VectorXd& values);
+  /// Entries in order: per binding its pattern, then the joint bindings', then the linear rows'.
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const;
+  /// Per binding in parallel, each into its own range of entries.
+  void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values);
+  /// Per binding, its Jacobian's workspace (the Hessian's weight on tau uses it too: its shape is
+  /// the binding's, so it is not reallocated as bindings of other row counts come and go).
+  std::vector<PointGradient>& bindingWorkspaces() { return bindingJacobians_; }
+
+ private:
+  void jointJacobianValues(double D, Eigen::VectorXd& values) const;
+  const Transcription& t_;
+  PointEvaluator& evaluator_;
+  std::vector<PointGradient> bindingJacobians_;
+};
+
+}  // namespace spacetime

@@ -1,0 +1,27 @@
+#pragma once
+/// @file The guess the transcription starts from: made from the constraints' hints and hooks, or
+/// fitted to a trajectory.
+#include <Eigen/Dense>
+
+#include "Core/Problem/Transcription.h"
+#include "Core/Trajectory/Trajectory.h"
+
+namespace spacetime {
+
+/// What the constraints' guess hooks see of the transcription.
+GuessContext guessContext(const Transcription& transcription);
+
+/// Each coordinate interpolated linearly in normalized time between the values the constraints'
+/// guess hints give it (its default value where none do), reshaped by each constraint's
+/// shapeGuess(), then fitted by the parameterization; the constraints' own variables at their
+/// ownInitialGuess(), a free final time at its guess within its bounds. Throws the hinting
+/// constraint's InputError for a hint time the problem's interval does not hold.
+Eigen::VectorXd generateInitialGuess(const Transcription& transcription);
+
+/// The parameterization fitted to a trajectory's `<coordinate path>/value` columns (coordinates
+/// without one at zero), and each constraint's own variables by its fitOwnVariables() (the
+/// generated guess otherwise). Throws Error when no coordinate column matches or the trajectory
+/// has no rows.
+Eigen::VectorXd guessFromTrajectory(const Transcription& transcription, const Trajectory& trajectory);
+
+}  // namespace spacetime

@@ -1,0 +1,38 @@
+#pragma once
+/// @file The program's linear rows: the parameterization's (collocation defects) and the
+/// constraints' rows on their own variables (friction cones).
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Core/Problem/Constraint.h"
+#include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Problem/VariableLayout.h"
+
+namespace spacetime {
+
+/// lower <= A x <= upper, rows [firstRow, firstRow + numRows()) of the program's constraints.
+class LinearRows {
+ public:
+  LinearRows() = default;
+  LinearRows(const TrajectoryParameterization& parameterization, const std::vector<Constraint*>& constraints,
+             const VariableLayout& layout, int firstRow);
+
+  const SparseRows& matrix() const { return A_; }
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+  int firstRow() const { return firstRow_; }
+  int numRows() const { return static_cast<int>(A_.rows()); }
+  /// The constraint's or the parameterization's name of linear row `row` (0-based among them).
+  std::string rowName(int row, const TrajectoryParameterization& parameterization) const;
+
+ private:
+  SparseRows A_;
+  Eigen::VectorXd lower_, upper_;
+  int firstRow_ = 0;
+  std::vector<Constraint*> constraints_;
+  std::vector<int> ownFirst_;  // per constraint: its first row among the linear rows
+};
+
+}  // namespace spacetime

@@ -1,0 +1,98 @@
+#include "Core/Problem/SolutionOutput.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "Core/Trajectory/SolutionColumns.h"
+
+namespace spacetime {
+
+std::vector<AppliedMarkerForce> markerForcesAt(const Transcription& t, const Eigen::VectorXd& x, double time) {
+  std::vector<AppliedMarkerForce> out;
+  std::vector<MarkerForceMap> maps;
+  for (size_t ci = 0; ci < t.constraints.size(); ++ci) {
+    const int m = t.constraints[ci]->numOwnVariables();
+    if (m == 0) continue;
+    maps.clear();
+    t.constraints[ci]->markerForces(time, maps);
+    for (const MarkerForceMap& f : maps)
+      out.push_back({static_cast<int>(ci), f.marker, f.map * x.segment(t.layout.ownFirst(ci), m)});
+  }
+  return out;
+}
+
+void motionAtNormalized(const Transcription& t, const Eigen::VectorXd& x, double s, ModelData& data,
+                        MotionInstant& out) {
+  const double D = t.duration(x);
+  out.time = t.times.pointTime(s, D);
+  const Eigen::VectorXd xt = x.head(t.layout.numTrajectoryVariables());
+  const KinematicMaps maps = t.parameterization.mapsAt(s);
+  out.q = maps.position * xt;
+  out.qd = maps.velocity * xt / D;
+  out.qdd = maps.acceleration * xt / (D * D);
+  out.forces = markerForcesAt(t, x, out.time);
+  std::vector<MarkerForce> forces;
+  for (const AppliedMarkerForce& f : out.forces) forces.push_back(MarkerForce{f.marker, f.force});
+  t.model.inverseDynamics(data, out.q, out.qd, out.qdd, forces, out.tau);
+}
+
+namespace {
+
+/// Every (constraint, marker) that applies a force at some output time, in the order first met.
+std::vector<std::pair<int, int>> forcedMarkers(const Transcription& t, const Eigen::VectorXd& x,
+                                               const std::vector<double>& times) {
+  std::vector<std::pair<int, int>> out;
+  const double D = t.duration(x);
+  for (double s : times)
+    for (const AppliedMarkerForce& f : markerForcesAt(t, x, t.times.pointTime(s, D)))
+      if (std::find(out.begin(), out.end(), std::make_pair(f.constraint, f.marker)) == out.end())
+        out.emplace_back(f.constraint, f.marker);
+  return out;
+}
+
+std::vector<std::string> solutionLabels(const Transcription& t, const std::vector<std::pair<int, int>>& forced) {
+  const auto& coordinates = t.model.coordinates();
+  std::vector<std::string> labels;
+  for (const auto& c : coordinates) labels.push_back(c.path + "/value");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/speed");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/accel");
+  for (const auto& c : coordinates) labels.push_back(c.path + "/generalized_force");
+  for (const auto& c : coordinates)
+    if (c.actuated) labels.push_back("/forceset/" + c.actuator);
+  for (const auto& [ci, marker] : forced)
+    for (int axis = 0; axis < 3; ++axis)
+      labels.push_back(markerForceColumn(t.constraints[ci]->forceColumnGroup(), t.model.markers()[marker].name, axis));
+  return labels;
+}
+
+}  // namespace
+
+Trajectory solutionTrajectory(const Transcription& t, const Eigen::VectorXd& x, ModelData& data) {
+  const auto& coordinates = t.model.coordinates();
+  const int n = t.n;
+  const std::vector<double> times = t.parameterization.outputTimes();
+  const std::vector<std::pair<int, int>> forced = forcedMarkers(t, x, times);
+  const std::vector<std::string> labels = solutionLabels(t, forced);
+  Trajectory out(labels);
+  out.name = "solution";
+  MotionInstant m;
+  for (double s : times) {
+    motionAtNormalized(t, x, s, data, m);
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(labels.size()));
+    int j = 0;
+    for (int i = 0; i < n; ++i) row[j++] = m.q[i];
+    for (int i = 0; i < n; ++i) row[j++] = m.qd[i];
+    for (int i = 0; i < n; ++i) row[j++] = m.qdd[i];
+    for (int i = 0; i < n; ++i) row[j++] = m.tau[i];
+    for (int i = 0; i < n; ++i)
+      if (coordinates[i].actuated) row[j++] = m.tau[i] / coordinates[i].optimalForce;
+    for (const AppliedMarkerForce& f : m.forces) {
+      const auto at = std::find(forced.begin(), forced.end(), std::make_pair(f.constraint, f.marker));
+      row.segment(j + 3 * static_cast<int>(at - forced.begin()), 3) += f.force;
+    }
+    out.appendRow(m.time, row);
+  }
+  return out;
+}
+
+}  // namespace spacetime

@@ -1,0 +1,44 @@
+#pragma once
+/// @file The motion the transcription represents at x: at any time, and as the solution table.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Core/Model/Model.h"
+#include "Core/Problem/Transcription.h"
+#include "Core/Trajectory/Trajectory.h"
+
+namespace spacetime {
+
+/// A force a constraint applies at a marker (ground frame, N).
+struct AppliedMarkerForce {
+  int constraint;  ///< index into the transcription's constraints
+  int marker;
+  Eigen::Vector3d force;
+};
+
+/// The forces every constraint applies at markers at `time` seconds, at x (their markerForces()
+/// maps times their own variables).
+std::vector<AppliedMarkerForce> markerForcesAt(const Transcription& transcription, const Eigen::VectorXd& x,
+                                               double time);
+
+/// The motion at one instant.
+struct MotionInstant {
+  double time = 0;
+  Eigen::VectorXd q, qd, qdd, tau;
+  std::vector<AppliedMarkerForce> forces;
+};
+
+/// The motion at normalized time s at x: q, q', q'' from the parameterization's maps at s, the
+/// constraints' marker forces, tau by inverse dynamics with them (on `data`). The one kinematics
+/// both the solution table and the replay read.
+void motionAtNormalized(const Transcription& transcription, const Eigen::VectorXd& x, double s, ModelData& data,
+                        MotionInstant& out);
+
+/// The motion at the parameterization's output times: per coordinate `<path>/value`, `/speed`,
+/// `/accel`, `/generalized_force`, `/forceset/<actuator>` (the actuator's control, tau /
+/// optimal_force), then every marker force some constraint applies at some output time
+/// (markerForceColumn() of its forceColumnGroup(); zero where it applies none).
+Trajectory solutionTrajectory(const Transcription& transcription, const Eigen::VectorXd& x, ModelData& data);
+
+}  // namespace spacetime

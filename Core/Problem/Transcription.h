@@ -1,0 +1,47 @@
+#pragma once
+/// @file The transcription's shape, built once per problem: times -> variable layout -> points ->
+/// constraint bindings and linear rows. What every evaluation and assembly reads.
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Core/Model/Model.h"
+#include "Core/Problem/Constraint.h"
+#include "Core/Problem/ConstraintBindings.h"
+#include "Core/Problem/EvaluationPoints.h"
+#include "Core/Problem/LinearRows.h"
+#include "Core/Problem/Objective.h"
+#include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Problem/TranscriptionTimes.h"
+#include "Core/Problem/VariableLayout.h"
+
+namespace spacetime {
+
+/// The parts of the program that do not change with x. Building it initializes the
+/// parameterization and every term, and appends the constraints' companions.
+struct Transcription {
+  /// Throws Error or InputError for inconsistent input (see SpacetimeProblem's constructor).
+  Transcription(const Model& model, TrajectoryParameterization& parameterization, std::vector<Objective*> objectives,
+                std::vector<Constraint*> constraints, const ProblemTimeSettings& settings);
+
+  const Model& model;
+  TrajectoryParameterization& parameterization;
+  std::vector<Objective*> objectives;
+  std::vector<Constraint*> constraints;  ///< the given ones, then their companions
+  TranscriptionTimes times;
+  int n = 0;  ///< coordinates
+  VariableLayout layout;
+  TranscriptionPoints points;
+  ConstraintBindings bindings;
+  LinearRows linear;
+
+  int numConstraints() const { return bindings.numRows() + linear.numRows(); }
+  double finalTime(const Eigen::VectorXd& x) const {
+    return times.freeFinalTime() ? x[layout.finalTimeIndex()] : times.settings().finalTime;
+  }
+  double duration(const Eigen::VectorXd& x) const { return finalTime(x) - times.initialTime(); }
+  /// The time of point p at duration D.
+  double pointTime(int p, double duration) const { return times.pointTime(points.all[p].s, duration); }
+};
+
+}  // namespace spacetime

@@ -1,0 +1,51 @@
+#include "Core/Problem/VariableLayout.h"
+
+#include <limits>
+
+namespace spacetime {
+
+VariableLayout::VariableLayout(int numTrajectoryVariables, bool freeFinalTime,
+                               const std::vector<Constraint*>& constraints)
+    : numTrajectoryVariables_(numTrajectoryVariables),
+      freeFinalTime_(freeFinalTime),
+      numVariables_(numTrajectoryVariables + (freeFinalTime ? 1 : 0)),
+      constraints_(constraints) {
+  for (Constraint* c : constraints_) {
+    ownFirst_.push_back(numVariables_);
+    numVariables_ += c->numOwnVariables();
+    if (c->numOwnVariables() > 0 && freeFinalTime_)
+      throw c->error("a constraint with variables of its own needs a fixed final time (its variables are laid out "
+                     "over times in seconds)");
+  }
+}
+
+void VariableLayout::bounds(const ProblemTimeSettings& times, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  lower = Eigen::VectorXd::Constant(numVariables_, -inf);
+  upper = Eigen::VectorXd::Constant(numVariables_, inf);
+  if (freeFinalTime_) {
+    lower[finalTimeIndex()] = times.finalTimeLower;
+    upper[finalTimeIndex()] = times.finalTimeUpper;
+  }
+  Eigen::VectorXd l, u;
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m == 0) continue;
+    constraints_[ci]->ownVariableBounds(l, u);
+    lower.segment(ownFirst_[ci], m) = l;
+    upper.segment(ownFirst_[ci], m) = u;
+  }
+}
+
+std::string VariableLayout::name(int i, const TrajectoryParameterization& parameterization) const {
+  if (i == finalTimeIndex() && freeFinalTime_) return "final time";
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const int m = constraints_[ci]->numOwnVariables();
+    if (m > 0 && i >= ownFirst_[ci] && i < ownFirst_[ci] + m)
+      return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "': " +
+             constraints_[ci]->ownVariableName(i - ownFirst_[ci]);
+  }
+  return parameterization.variableName(i);
+}
+
+}  // namespace spacetime
