@@ -290,5 +290,26 @@ TEST(SpacetimeProblem, HessianIncludesTheFreeFinalTimeRowAndColumn) {
   }
 }
 
+/// A pose whose guess hook lifts every coordinate by 0.5 after the hints placed it.
+class LiftingPose : public PoseAtTime {
+ public:
+  void shapeGuess(const GuessContext& context, GuessMotion& motion) const override {
+    motion = [placed = std::move(motion)](double s) { return Eigen::VectorXd(placed(s).array() + 0.5); };
+  }
+};
+
+TEST(SpacetimeProblem, TheGeneratedGuessIsReshapedByTheConstraintsGuessHooks) {
+  auto model = Model::load(modelPath("particle.osim"));
+  PiecewiseLinear mesh;
+  Effort fuel;
+  LiftingPose pose;
+  pose.coordinates = std::vector<std::string>{"tx"};
+  pose.values = std::vector<double>{0};
+  SpacetimeProblem problem(*model, mesh, {&fuel}, {&pose}, SpacetimeProblem::TimeSettings{});
+  const Trajectory guess = problem.solution(problem.initialGuess());
+  const int tx = guess.columnIndex(model->coordinates()[model->coordinateIndex("tx")].path + "/value");
+  for (int k = 0; k < guess.numRows(); ++k) EXPECT_NEAR(guess.value(k, tx), 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace spacetime
