@@ -56,12 +56,12 @@ void Constraint::hessian(const PointState& point, const Eigen::VectorXd& multipl
       hessian, &mask);
 }
 
-void Constraint::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+void ForceVariables::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower = Eigen::VectorXd::Constant(numOwnVariables(), -std::numeric_limits<double>::infinity());
   upper = Eigen::VectorXd::Constant(numOwnVariables(), std::numeric_limits<double>::infinity());
 }
 
-void Constraint::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+void ForceVariables::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   A.resize(0, numOwnVariables());
   lower.resize(0);
   upper.resize(0);

@@ -43,6 +43,34 @@ struct GuessContext {
 /// The coordinates q(s) the generated guess fits, over normalized time s in [0, 1].
 using GuessMotion = std::function<Eigen::VectorXd(double s)>;
 
+/// Variables a constraint adds to the decision vector (after the trajectory's and tf), with their
+/// bounds, linear rows and guess, and the forces they apply at markers, linear in them (e.g.
+/// contact forces). A constraint has them when its forceVariables() returns them.
+class ForceVariables {
+ public:
+  virtual ~ForceVariables() = default;
+  /// How many.
+  virtual int numOwnVariables() const = 0;
+  /// Their bounds (default: none).
+  virtual void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Their values in the generated initial guess (default: zeros).
+  virtual Eigen::VectorXd ownInitialGuess() const { return Eigen::VectorXd::Zero(numOwnVariables()); }
+  /// Name of own variable i, for diagnostics (the problem puts the constraint's name before it).
+  virtual std::string ownVariableName(int i) const { return "variable " + std::to_string(i); }
+  /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
+  virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Forces applied at markers at `time` seconds, linear in the own variables; they enter
+  /// inverse dynamics at every point at that time (tau = ... - sum J^T F).
+  virtual void markerForces(double time, std::vector<MarkerForceMap>& forces) const = 0;
+  /// The group of the solution's columns of those forces, `<group>/<marker>/force_<x|y|z>`
+  /// (SolutionColumns.h), written by the solution and read back by warm starts and the verifier.
+  virtual std::string forceColumnGroup() const = 0;
+  /// Fits the own variables, `ownVariables` (the generated guess on entry), to a trajectory's
+  /// columns, e.g. a previous solution's force columns. Default: unchanged.
+  virtual void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
+                               Eigen::VectorXd& ownVariables) const {}
+};
+
 /// Rows lower <= c(point) <= upper, applied either at every evaluation point (a path constraint,
 /// e.g. the physical law) or at given times (e.g. a pose at t = 0).
 ///
@@ -103,33 +131,14 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// at every point). Valid after initialize(); owned by this constraint; none by default.
   virtual std::vector<Constraint*> companions() const { return {}; }
 
-  // Variables of its own (e.g. contact forces): the problem appends them to the decision vector.
-  /// How many.
-  virtual int numOwnVariables() const { return 0; }
-  /// Their bounds (default: none).
-  virtual void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// Their values in the generated initial guess (default: zeros).
-  virtual Eigen::VectorXd ownInitialGuess() const { return Eigen::VectorXd::Zero(numOwnVariables()); }
-  /// Name of own variable i, for diagnostics.
-  virtual std::string ownVariableName(int i) const { return name() + " variable " + std::to_string(i); }
-  /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
-  virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// Forces it applies at markers at `time` seconds, linear in its own variables; they enter
-  /// inverse dynamics at every point at that time (tau = ... - sum J^T F). Default: none.
-  virtual void markerForces(double time, std::vector<MarkerForceMap>& forces) const {}
-  /// The group of the solution's columns of those forces, `<group>/<marker>/force_<x|y|z>`
-  /// (SolutionColumns.h), written by the solution and read back by warm starts and the verifier.
-  /// Default: "/" followed by its name.
-  virtual std::string forceColumnGroup() const { return "/" + name(); }
+  /// Its variables of its own and the forces they apply at markers (e.g. a contact phase's
+  /// forces), or nullptr: none (the default). Valid after initialize(); owned by this constraint
+  /// (usually the constraint itself, deriving from ForceVariables too).
+  virtual const ForceVariables* forceVariables() const { return nullptr; }
 
-  // Guess hooks: how the generated guess and a guess from a trajectory treat this constraint.
-  /// Reshapes the motion the generated guess fits, after the guess hints placed it (e.g. a
+  /// The guess hook: reshapes the motion the generated guess fits, after the guess hints placed it (e.g. a
   /// contact schedule's flight arcs); called on every constraint in order. Default: unchanged.
   virtual void shapeGuess(const GuessContext& context, GuessMotion& motion) const {}
-  /// Fits its own variables, `ownVariables` (the generated guess on entry), to a trajectory's
-  /// columns, e.g. a previous solution's force columns. Default: unchanged.
-  virtual void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
-                               Eigen::VectorXd& ownVariables) const {}
 };
 
 }  // namespace spacetime

@@ -92,9 +92,10 @@ void attachMarkerForces(const TranscriptionTimes& times, const std::vector<Const
   std::set<int> extra;
   std::vector<MarkerForceMap> maps;
   for (size_t ci = 0; ci < constraints.size(); ++ci) {
-    if (constraints[ci]->numOwnVariables() == 0) continue;
+    const ForceVariables* own = layout.ownVariables(ci);
+    if (!own) continue;
     maps.clear();
-    constraints[ci]->markerForces(times.pointTime(p.s, times.fixedDuration()), maps);
+    own->markerForces(times.pointTime(p.s, times.fixedDuration()), maps);
     for (const MarkerForceMap& m : maps) {
       Entry e{m.marker, {}};
       for (int j = 0; j < m.map.cols(); ++j)

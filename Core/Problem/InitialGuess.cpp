@@ -59,8 +59,8 @@ Eigen::VectorXd generateInitialGuess(const Transcription& t) {
   Eigen::VectorXd x(t.layout.numVariables());
   x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fit(motion);
   for (size_t ci = 0; ci < t.constraints.size(); ++ci)
-    if (t.constraints[ci]->numOwnVariables() > 0)
-      x.segment(t.layout.ownFirst(ci), t.constraints[ci]->numOwnVariables()) = t.constraints[ci]->ownInitialGuess();
+    if (const ForceVariables* own = t.layout.ownVariables(ci))
+      x.segment(t.layout.ownFirst(ci), own->numOwnVariables()) = own->ownInitialGuess();
   if (t.times.freeFinalTime()) x[t.layout.finalTimeIndex()] = t.times.finalTimeGuess();
   return x;
 }
@@ -90,10 +90,11 @@ Eigen::VectorXd guessFromTrajectory(const Transcription& t, const Trajectory& tr
   x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fit(q);
   const GuessContext context = guessContext(t);
   for (size_t ci = 0; ci < t.constraints.size(); ++ci) {
-    const int m = t.constraints[ci]->numOwnVariables();
-    if (m == 0) continue;
+    const ForceVariables* own = t.layout.ownVariables(ci);
+    if (!own) continue;
+    const int m = own->numOwnVariables();
     Eigen::VectorXd y = x.segment(t.layout.ownFirst(ci), m);
-    t.constraints[ci]->fitOwnVariables(context, trajectory, y);
+    own->fitOwnVariables(context, trajectory, y);
     x.segment(t.layout.ownFirst(ci), m) = y;
   }
   return x;

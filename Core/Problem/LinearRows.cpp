@@ -5,6 +5,7 @@ namespace spacetime {
 LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const std::vector<Constraint*>& constraints,
                        const VariableLayout& layout, int firstRow)
     : firstRow_(firstRow), constraints_(constraints) {
+  for (size_t ci = 0; ci < constraints_.size(); ++ci) owned_.push_back(layout.ownVariables(ci));
   // The parameterization's rows, then each constraint's rows on its own variables.
   SparseRows A;
   Eigen::VectorXd lower, upper;
@@ -23,8 +24,8 @@ LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const
   append(A, lower, upper, 0);
   for (size_t ci = 0; ci < constraints_.size(); ++ci) {
     ownFirst_.push_back(row);
-    if (constraints_[ci]->numOwnVariables() == 0) continue;
-    constraints_[ci]->ownLinearConstraints(A, lower, upper);
+    if (!owned_[ci]) continue;
+    owned_[ci]->ownLinearConstraints(A, lower, upper);
     append(A, lower, upper, layout.ownFirst(ci));
   }
   A_.resize(row, layout.numVariables());
@@ -35,7 +36,7 @@ LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const
 
 std::string LinearRows::rowName(int row, const TrajectoryParameterization& parameterization) const {
   for (size_t ci = constraints_.size(); ci-- > 0;)
-    if (constraints_[ci]->numOwnVariables() > 0 && row >= ownFirst_[ci])
+    if (owned_[ci] && row >= ownFirst_[ci])
       return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "' linear row " +
              std::to_string(row - ownFirst_[ci]);
   return parameterization.linearConstraintName(row);

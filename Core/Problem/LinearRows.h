@@ -32,6 +32,7 @@ class LinearRows {
   Eigen::VectorXd lower_, upper_;
   int firstRow_ = 0;
   std::vector<Constraint*> constraints_;
+  std::vector<const ForceVariables*> owned_;  // per constraint, as the layout has them
   std::vector<int> ownFirst_;  // per constraint: its first row among the linear rows
 };
 

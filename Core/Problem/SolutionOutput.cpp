@@ -11,10 +11,11 @@ std::vector<AppliedMarkerForce> markerForcesAt(const Transcription& t, const Eig
   std::vector<AppliedMarkerForce> out;
   std::vector<MarkerForceMap> maps;
   for (size_t ci = 0; ci < t.constraints.size(); ++ci) {
-    const int m = t.constraints[ci]->numOwnVariables();
-    if (m == 0) continue;
+    const ForceVariables* own = t.layout.ownVariables(ci);
+    if (!own) continue;
+    const int m = own->numOwnVariables();
     maps.clear();
-    t.constraints[ci]->markerForces(time, maps);
+    own->markerForces(time, maps);
     for (const MarkerForceMap& f : maps)
       out.push_back({static_cast<int>(ci), f.marker, f.map * x.segment(t.layout.ownFirst(ci), m)});
   }
@@ -61,7 +62,7 @@ std::vector<std::string> solutionLabels(const Transcription& t, const std::vecto
     if (c.actuated) labels.push_back("/forceset/" + c.actuator);
   for (const auto& [ci, marker] : forced)
     for (int axis = 0; axis < 3; ++axis)
-      labels.push_back(markerForceColumn(t.constraints[ci]->forceColumnGroup(), t.model.markers()[marker].name, axis));
+      labels.push_back(markerForceColumn(t.layout.ownVariables(ci)->forceColumnGroup(), t.model.markers()[marker].name, axis));
   return labels;
 }
 

@@ -12,8 +12,11 @@ VariableLayout::VariableLayout(int numTrajectoryVariables, bool freeFinalTime,
       constraints_(constraints) {
   for (Constraint* c : constraints_) {
     ownFirst_.push_back(numVariables_);
-    numVariables_ += c->numOwnVariables();
-    if (c->numOwnVariables() > 0 && freeFinalTime_)
+    const ForceVariables* own = c->forceVariables();
+    owned_.push_back(own && own->numOwnVariables() > 0 ? own : nullptr);
+    if (!owned_.back()) continue;
+    numVariables_ += own->numOwnVariables();
+    if (freeFinalTime_)
       throw c->error("a constraint with variables of its own needs a fixed final time (its variables are laid out "
                      "over times in seconds)");
   }
@@ -29,9 +32,9 @@ void VariableLayout::bounds(const ProblemTimeSettings& times, Eigen::VectorXd& l
   }
   Eigen::VectorXd l, u;
   for (size_t ci = 0; ci < constraints_.size(); ++ci) {
-    const int m = constraints_[ci]->numOwnVariables();
-    if (m == 0) continue;
-    constraints_[ci]->ownVariableBounds(l, u);
+    if (!owned_[ci]) continue;
+    const int m = owned_[ci]->numOwnVariables();
+    owned_[ci]->ownVariableBounds(l, u);
     lower.segment(ownFirst_[ci], m) = l;
     upper.segment(ownFirst_[ci], m) = u;
   }
@@ -40,10 +43,10 @@ void VariableLayout::bounds(const ProblemTimeSettings& times, Eigen::VectorXd& l
 std::string VariableLayout::name(int i, const TrajectoryParameterization& parameterization) const {
   if (i == finalTimeIndex() && freeFinalTime_) return "final time";
   for (size_t ci = 0; ci < constraints_.size(); ++ci) {
-    const int m = constraints_[ci]->numOwnVariables();
+    const int m = owned_[ci] ? owned_[ci]->numOwnVariables() : 0;
     if (m > 0 && i >= ownFirst_[ci] && i < ownFirst_[ci] + m)
       return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "': " +
-             constraints_[ci]->ownVariableName(i - ownFirst_[ci]);
+             owned_[ci]->ownVariableName(i - ownFirst_[ci]);
   }
   return parameterization.variableName(i);
 }

@@ -27,10 +27,8 @@ class VariableLayout {
   int finalTimeIndex() const { return numTrajectoryVariables_; }
   /// Constraint ci's first own variable.
   int ownFirst(size_t ci) const { return ownFirst_[ci]; }
-  /// Constraint ci's own variables at x.
-  Eigen::VectorXd ownVariables(const Eigen::VectorXd& x, size_t ci) const {
-    return x.segment(ownFirst_[ci], constraints_[ci]->numOwnVariables());
-  }
+  /// Constraint ci's variables of its own, or nullptr when it has none (or zero of them).
+  const ForceVariables* ownVariables(size_t ci) const { return owned_[ci]; }
 
   /// No bounds on the trajectory's variables, tf's bounds, the constraints' own bounds.
   void bounds(const ProblemTimeSettings& times, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
@@ -43,6 +41,7 @@ class VariableLayout {
   int numVariables_ = 0;
   std::vector<Constraint*> constraints_;
   std::vector<int> ownFirst_;  // per constraint
+  std::vector<const ForceVariables*> owned_;  // per constraint
 };
 
 }  // namespace spacetime

@@ -55,9 +55,10 @@ Flight findFlight(const GuessContext& context) {
   for (double t : context.evaluationTimes) {
     bool any = false;
     for (const Constraint* c : context.constraints) {
-      if (c->numOwnVariables() == 0) continue;
+      const ForceVariables* own = c->forceVariables();
+      if (!own || own->numOwnVariables() == 0) continue;
       maps.clear();
-      c->markerForces(t, maps);
+      own->markerForces(t, maps);
       if (!maps.empty()) {
         any = true;
         marker = maps.front().marker;
@@ -102,7 +103,7 @@ void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion) {
   };
 }
 
-void fitMarkerForcesToTrajectory(const Constraint& constraint, const GuessContext& context,
+void fitMarkerForcesToTrajectory(const ForceVariables& forces, const GuessContext& context,
                                  const Trajectory& trajectory, Eigen::VectorXd& y) {
   const int m = static_cast<int>(y.size());
   Eigen::MatrixXd normal = 1e-6 * Eigen::MatrixXd::Identity(m, m);
@@ -111,13 +112,13 @@ void fitMarkerForcesToTrajectory(const Constraint& constraint, const GuessContex
   std::vector<MarkerForceMap> maps;
   for (double t : context.evaluationTimes) {
     maps.clear();
-    constraint.markerForces(t, maps);
+    forces.markerForces(t, maps);
     for (const MarkerForceMap& f : maps) {
       Eigen::Vector3d F;
       bool found = true;
       for (int axis = 0; axis < 3 && found; ++axis) {
         const std::string label =
-            markerForceColumn(constraint.forceColumnGroup(), context.model.markers()[f.marker].name, axis);
+            markerForceColumn(forces.forceColumnGroup(), context.model.markers()[f.marker].name, axis);
         found = trajectory.hasColumn(label);
         if (found) F[axis] = trajectory.interpolate(trajectory.columnIndex(label), t);
       }

@@ -17,7 +17,7 @@ void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion);
 /// (markerForceColumn() of its forceColumnGroup()) at the evaluation times, through its
 /// markerForces() maps (F(t) = map(t) y), drawn weakly toward y's value on entry so that
 /// variables no column determines keep it. Unchanged when the trajectory has none of them.
-void fitMarkerForcesToTrajectory(const Constraint& constraint, const GuessContext& context,
+void fitMarkerForcesToTrajectory(const ForceVariables& forces, const GuessContext& context,
                                  const Trajectory& trajectory, Eigen::VectorXd& y);
 
 }  // namespace spacetime

@@ -38,7 +38,7 @@ namespace spacetime {
 /// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
 /// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
 /// the motion (and with a soft, impact-free landing: the markers touch down at rest).
-class ContactPhase : public Constraint {
+class ContactPhase : public Constraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers in contact.", Required::Yes};
@@ -75,6 +75,8 @@ class ContactPhase : public Constraint {
   /// at the phase's start and end.
   void guessHints(std::vector<GuessHint>& hints) const override;
 
+  /// Its contact forces: itself.
+  const ForceVariables* forceVariables() const override { return this; }
   int numOwnVariables() const override;
   void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   Eigen::VectorXd ownInitialGuess() const override;

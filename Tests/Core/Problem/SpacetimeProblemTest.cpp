@@ -311,5 +311,43 @@ TEST(SpacetimeProblem, TheGeneratedGuessIsReshapedByTheConstraintsGuessHooks) {
   for (int k = 0; k < guess.numRows(); ++k) EXPECT_NEAR(guess.value(k, tx), 0.5, 1e-12);
 }
 
+/// A pose that also pushes on the particle with a constant force of its own: three variables.
+class PushingPose : public PoseAtTime, public ForceVariables {
+ public:
+  void initialize(const ProblemInfo& info) override {
+    PoseAtTime::initialize(info);
+    marker_ = info.model.markerIndex("particle_point");
+  }
+  const ForceVariables* forceVariables() const override { return this; }
+  int numOwnVariables() const override { return 3; }
+  Eigen::VectorXd ownInitialGuess() const override { return Eigen::Vector3d(1, 2, 3); }
+  void markerForces(double time, std::vector<MarkerForceMap>& forces) const override {
+    forces.push_back({marker_, Eigen::Matrix3d::Identity()});
+  }
+  std::string forceColumnGroup() const override { return "/pushers/" + name(); }
+
+ private:
+  int marker_ = 0;
+};
+
+TEST(SpacetimeProblem, AConstraintsForceVariablesJoinTheVariablesAndItsForcesTheSolutionUnderItsGroup) {
+  auto model = Model::load(modelPath("particle.osim"));
+  PiecewiseLinear mesh;
+  Effort fuel;
+  PushingPose pose;
+  pose.setName("push");
+  pose.coordinates = std::vector<std::string>{"tx"};
+  pose.values = std::vector<double>{0};
+  SpacetimeProblem problem(*model, mesh, {&fuel}, {&pose}, SpacetimeProblem::TimeSettings{});
+  const int first = problem.numVariables() - 3;
+  EXPECT_EQ(problem.variableName(first), "PoseAtTime 'push': variable 0");
+  const Trajectory guess = problem.solution(problem.initialGuess());
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string label = std::string("/pushers/push/particle_point/force_") + "xyz"[axis];
+    ASSERT_TRUE(guess.hasColumn(label)) << label;
+    EXPECT_EQ(guess.value(0, guess.columnIndex(label)), axis + 1.0) << label;
+  }
+}
+
 }  // namespace
 }  // namespace spacetime
