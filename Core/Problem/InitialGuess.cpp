@@ -80,10 +80,10 @@ Eigen::VectorXd guessFromTrajectory(const Transcription& t, const Trajectory& tr
     throw Error("the initial guess trajectory has no column '<coordinate path>/value' of this model, e.g. '" +
                 coordinates.at(0).path + "/value'");
   Eigen::VectorXd x = generateInitialGuess(t);
-  const double t0 = t.times.initialTime(), tf = t.finalTime(x);
+  const double D = t.duration(x);
   auto q = [&](double s) {
     Eigen::VectorXd out(t.n);
-    const double time = t0 + s * (tf - t0);
+    const double time = t.times.pointTime(s, D);
     for (int i = 0; i < t.n; ++i) out[i] = columns[i] >= 0 ? trajectory.interpolate(columns[i], time) : 0;
     return out;
   };
