@@ -38,7 +38,7 @@ namespace spacetime {
 /// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
 /// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
 /// the motion (and with a soft, impact-free landing: the markers touch down at rest).
-class ContactPhase : public Constraint {
+class ContactPhase : public Constraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers in contact.", Required::Yes};
@@ -75,12 +75,22 @@ class ContactPhase : public Constraint {
   /// at the phase's start and end.
   void guessHints(std::vector<GuessHint>& hints) const override;
 
+  /// Its contact forces: itself.
+  const ForceVariables* forceVariables() const override { return this; }
   int numOwnVariables() const override;
   void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   Eigen::VectorXd ownInitialGuess() const override;
   std::string ownVariableName(int i) const override;
   void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void markerForces(double time, std::vector<MarkerForceMap>& forces) const override;
+  /// "/contactset/<its name>": its force columns are `/contactset/<name>/<marker>/force_<axis>`.
+  std::string forceColumnGroup() const override { return "/contactset/" + name(); }
+  /// The schedule's flight arcs (ContactGuess.h), by the problem's first contact phase only: the
+  /// flight lies between phases, not in one.
+  void shapeGuess(const GuessContext& context, GuessMotion& motion) const override;
+  /// Its forces fitted to the trajectory's force columns (ContactGuess.h).
+  void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
+                       Eigen::VectorXd& ownVariables) const override;
 
   double startTime() const { return time_interval.get()[0]; }
   double endTime() const { return time_interval.get()[1]; }
