@@ -24,7 +24,7 @@ PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMoti
 
   PhysicalSoundness out;
   out.minNormalForce = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d up = -model.gravity().normalized();
+  const Eigen::Vector3d up = model.up();
   auto data = model.createData();
   MotionSample sample;
   std::vector<std::pair<double, MotionSample>> kept;  // to check heights once the markers are known

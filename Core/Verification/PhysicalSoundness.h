@@ -32,8 +32,9 @@ struct PhysicalSoundness {
 };
 
 /// Samples `motion` on [initialTime, finalTime] every `step` s and at its breakpoints. "Up" is
-/// -gravity. `markers`: the markers whose height is checked (e.g. every marker a contact or
-/// non-penetration constraint names); markers that carry a contact force in some sample are
+/// Model::up() (minus gravity; +y without gravity), as for the contact rows. `markers`: the
+/// markers whose height is checked (e.g. every marker a contact or non-penetration constraint
+/// names); markers that carry a contact force in some sample are
 /// added. Forces with a normal component below `minNormalForRatio` N count for the normal-force
 /// minimum but not for the cone ratio, whose quotient is meaningless there: a solver meets the
 /// cone |F_t| <= mu F_n to its constraint tolerance (Ipopt's 1e-8 N), which near F_n = 0 is any

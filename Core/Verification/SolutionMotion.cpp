@@ -231,115 +231,147 @@ std::function<void(double, std::vector<MarkerForce>&)> interpolateContactForces(
   };
 }
 
-SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& model) {
-  if (trajectory.inDegrees)
-    throw Error("the solution is in degrees (inDegrees=yes) and its rotational columns were not converted");
-  if (trajectory.numRows() < 2)
-    throw Error("the solution has " + std::to_string(trajectory.numRows()) + " row(s); the verifier needs at least 2");
+namespace {
+
+using ContactForcesOfTime = std::function<void(double, std::vector<MarkerForce>&)>;
+
+/// One coordinate's interpolants, as far as the file's columns allow them.
+struct InterpolatedCoordinate {
+  interpolation::CubicHermite hermite;       // q, q' from value and speed
+  interpolation::NaturalCubicSpline spline;  // q, q' from the values alone
+  bool hasSpeed = false;
+  interpolation::AccelerationInterpolant accel;   // from accel and speed
+  interpolation::NaturalCubicSpline accelSpline;  // from accel alone
+  bool hasAccel = false;
+  interpolation::NaturalCubicSpline tau;    // the samples' generalized forces (without accel/speed)
+  interpolation::PiecewiseLinear residual;  // tau_k - inverse dynamics at sample k
+  bool hasTau = false;
+};
+
+/// The interpolants of coordinate `info` from its columns. Throws Error if its `/value` column is
+/// missing, or the `/generalized_force` column of an actuated coordinate.
+InterpolatedCoordinate interpolateCoordinate(const Trajectory& trajectory, const CoordinateInfo& info) {
   const auto& times = trajectory.times();
   auto columnOf = [&](const std::string& label) {
     const Eigen::VectorXd c = trajectory.column(label);
     return std::vector<double>(c.data(), c.data() + c.size());
   };
-  struct Coordinate {
-    interpolation::CubicHermite hermite;       // q, q' from value and speed
-    interpolation::NaturalCubicSpline spline;  // q, q' from the values alone
-    bool hasSpeed = false;
-    interpolation::AccelerationInterpolant accel;        // from accel and speed
-    interpolation::NaturalCubicSpline accelSpline;       // from accel alone
-    bool hasAccel = false;
-    interpolation::NaturalCubicSpline tau;  // the samples' generalized forces (without accel/speed)
-    interpolation::PiecewiseLinear residual;  // tau_k - inverse dynamics at sample k
-    bool hasTau = false;
-  };
-  auto coordinates = std::make_shared<std::vector<Coordinate>>();
+  InterpolatedCoordinate c;
+  const std::string value = info.path + "/value", speed = info.path + "/speed", accel = info.path + "/accel",
+                    force = info.path + "/generalized_force";
+  if (!trajectory.hasColumn(value)) throw Error("the solution has no column '" + value + "'");
+  c.hasSpeed = trajectory.hasColumn(speed);
+  c.hasAccel = trajectory.hasColumn(accel);
+  if (c.hasSpeed)
+    c.hermite = interpolation::CubicHermite(times, columnOf(value), columnOf(speed));
+  else
+    c.spline = interpolation::NaturalCubicSpline(times, columnOf(value));
+  if (c.hasAccel && c.hasSpeed)
+    c.accel = interpolation::AccelerationInterpolant(times, columnOf(accel), columnOf(speed));
+  else if (c.hasAccel)
+    c.accelSpline = interpolation::NaturalCubicSpline(times, columnOf(accel));
+  c.hasTau = trajectory.hasColumn(force);
+  if (!c.hasTau && info.actuated)
+    throw Error("the solution has no column '" + force + "' (coordinate " + info.name +
+                " is actuated; the verifier applies its generalized force)");
+  if (c.hasTau) c.tau = interpolation::NaturalCubicSpline(times, columnOf(force));
+  return c;
+}
+
+/// Sets each coordinate's residual: the file's generalized force (0 without the column) minus
+/// inverse dynamics of the file's q, q', q'' and contact forces at each sample, so that the
+/// interpolated motion's inverse dynamics plus it meets the file's tau at the samples. Needs
+/// value, speed and accel of every coordinate.
+void fitGeneralizedForceResiduals(const Trajectory& trajectory, const Model& model, ModelData& data,
+                                  const ContactForcesOfTime& contact, std::vector<InterpolatedCoordinate>& coordinates) {
+  const int n = model.numCoordinates();
+  const auto& times = trajectory.times();
+  std::vector<std::vector<double>> residual(n);
+  std::vector<MarkerForce> forces;
+  Eigen::VectorXd q(n), qd(n), qdd(n), id;
+  std::vector<int> value(n), speed(n), accel(n), force(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const std::string& path = model.coordinates()[i].path;
+    value[i] = trajectory.columnIndex(path + "/value");
+    speed[i] = trajectory.columnIndex(path + "/speed");
+    accel[i] = trajectory.columnIndex(path + "/accel");
+    if (coordinates[i].hasTau) force[i] = trajectory.columnIndex(path + "/generalized_force");
+  }
+  for (int k = 0; k < trajectory.numRows(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      q[i] = trajectory.value(k, value[i]);
+      qd[i] = trajectory.value(k, speed[i]);
+      qdd[i] = trajectory.value(k, accel[i]);
+    }
+    contact(times[k], forces);
+    model.inverseDynamics(data, q, qd, qdd, forces, id);
+    for (int i = 0; i < n; ++i) residual[i].push_back((force[i] >= 0 ? trajectory.value(k, force[i]) : 0.0) - id[i]);
+  }
+  for (int i = 0; i < n; ++i) coordinates[i].residual = interpolation::PiecewiseLinear(times, residual[i]);
+}
+
+/// The interpolated motion at t (inside the samples' range): q, q', q'' of each coordinate, the
+/// contact forces, and tau (inverse dynamics plus the residuals when `data`, else the splines of
+/// the file's generalized forces).
+void evaluateInterpolated(const std::vector<InterpolatedCoordinate>& coordinates, const ContactForcesOfTime& contact,
+                          const Model& model, ModelData* data, double t, MotionSample& out) {
+  const int n = static_cast<int>(coordinates.size());
+  out.q.resize(n);
+  out.qd.resize(n);
+  out.qdd.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const InterpolatedCoordinate& c = coordinates[i];
+    out.q[i] = c.hasSpeed ? c.hermite.value(t) : c.spline.value(t);
+    out.qd[i] = c.hasSpeed ? c.hermite.derivative(t) : c.spline.derivative(t);
+    if (c.hasAccel)
+      out.qdd[i] = c.hasSpeed ? c.accel.value(t) : c.accelSpline.value(t);
+    else
+      out.qdd[i] = c.hasSpeed ? c.hermite.secondDerivative(t) : c.spline.secondDerivative(t);
+  }
+  contact(t, out.markerForces);
+  if (data) {
+    model.inverseDynamics(*data, out.q, out.qd, out.qdd, out.markerForces, out.tau);
+    for (int i = 0; i < n; ++i) out.tau[i] += coordinates[i].residual.value(t);
+  } else {
+    out.tau.resize(n);
+    for (int i = 0; i < n; ++i) out.tau[i] = coordinates[i].hasTau ? coordinates[i].tau.value(t) : 0.0;
+  }
+}
+
+}  // namespace
+
+SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& model) {
+  if (trajectory.inDegrees)
+    throw Error("the solution is in degrees (inDegrees=yes) and its rotational columns were not converted");
+  if (trajectory.numRows() < 2)
+    throw Error("the solution has " + std::to_string(trajectory.numRows()) + " row(s); the verifier needs at least 2");
+  auto coordinates = std::make_shared<std::vector<InterpolatedCoordinate>>();
   bool complete = true;  // value, speed and accel of every coordinate
   for (const auto& info : model.coordinates()) {
-    Coordinate c;
-    const std::string value = info.path + "/value", speed = info.path + "/speed", accel = info.path + "/accel",
-                      force = info.path + "/generalized_force";
-    if (!trajectory.hasColumn(value)) throw Error("the solution has no column '" + value + "'");
-    c.hasSpeed = trajectory.hasColumn(speed);
-    c.hasAccel = trajectory.hasColumn(accel);
-    if (c.hasSpeed)
-      c.hermite = interpolation::CubicHermite(times, columnOf(value), columnOf(speed));
-    else
-      c.spline = interpolation::NaturalCubicSpline(times, columnOf(value));
-    if (c.hasAccel && c.hasSpeed)
-      c.accel = interpolation::AccelerationInterpolant(times, columnOf(accel), columnOf(speed));
-    else if (c.hasAccel)
-      c.accelSpline = interpolation::NaturalCubicSpline(times, columnOf(accel));
-    complete = complete && c.hasSpeed && c.hasAccel;
-    c.hasTau = trajectory.hasColumn(force);
-    if (!c.hasTau && info.actuated)
-      throw Error("the solution has no column '" + force + "' (coordinate " + info.name +
-                  " is actuated; the verifier applies its generalized force)");
-    if (c.hasTau) c.tau = interpolation::NaturalCubicSpline(times, columnOf(force));
-    coordinates->push_back(std::move(c));
+    coordinates->push_back(interpolateCoordinate(trajectory, info));
+    complete = complete && coordinates->back().hasSpeed && coordinates->back().hasAccel;
   }
-  auto contact = interpolateContactForces(trajectory, model);
-  const int n = model.numCoordinates();
+  const ContactForcesOfTime contact = interpolateContactForces(trajectory, model);
 
   // With q, q', q'' of every coordinate: tau(t) is inverse dynamics of the interpolated motion
   // plus the file's own departure from it at the samples, interpolated linearly.
   std::shared_ptr<ModelData> data;
   if (complete) {
     data = model.createData();
-    std::vector<std::vector<double>> residual(n);
-    std::vector<MarkerForce> forces;
-    Eigen::VectorXd q(n), qd(n), qdd(n), id;
-    std::vector<int> value(n), speed(n), accel(n), force(n, -1);
-    for (int i = 0; i < n; ++i) {
-      const std::string& path = model.coordinates()[i].path;
-      value[i] = trajectory.columnIndex(path + "/value");
-      speed[i] = trajectory.columnIndex(path + "/speed");
-      accel[i] = trajectory.columnIndex(path + "/accel");
-      if ((*coordinates)[i].hasTau) force[i] = trajectory.columnIndex(path + "/generalized_force");
-    }
-    for (int k = 0; k < trajectory.numRows(); ++k) {
-      for (int i = 0; i < n; ++i) {
-        q[i] = trajectory.value(k, value[i]);
-        qd[i] = trajectory.value(k, speed[i]);
-        qdd[i] = trajectory.value(k, accel[i]);
-      }
-      contact(times[k], forces);
-      model.inverseDynamics(*data, q, qd, qdd, forces, id);
-      for (int i = 0; i < n; ++i) residual[i].push_back((force[i] >= 0 ? trajectory.value(k, force[i]) : 0.0) - id[i]);
-    }
-    for (int i = 0; i < n; ++i) (*coordinates)[i].residual = interpolation::PiecewiseLinear(times, residual[i]);
+    fitGeneralizedForceResiduals(trajectory, model, *data, contact, *coordinates);
   }
 
   SolutionMotion motion;
-  motion.initialTime = times.front();
-  motion.finalTime = times.back();
-  motion.breakpoints = times;
+  motion.initialTime = trajectory.times().front();
+  motion.finalTime = trajectory.times().back();
+  motion.breakpoints = trajectory.times();
   motion.source = complete ? "interpolated samples (inverse dynamics of the interpolated motion, corrected to the "
                              "file's generalized forces at the samples)"
                            : "interpolated samples (cubic splines of the generalized forces)";
   const double t0 = motion.initialTime, tf = motion.finalTime;
   const Model* modelPointer = &model;
-  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer, n](double t, MotionSample& out) {
-    t = std::clamp(t, t0, tf);
-    out.q.resize(n);
-    out.qd.resize(n);
-    out.qdd.resize(n);
-    for (int i = 0; i < n; ++i) {
-      const Coordinate& c = (*coordinates)[i];
-      out.q[i] = c.hasSpeed ? c.hermite.value(t) : c.spline.value(t);
-      out.qd[i] = c.hasSpeed ? c.hermite.derivative(t) : c.spline.derivative(t);
-      if (c.hasAccel)
-        out.qdd[i] = c.hasSpeed ? c.accel.value(t) : c.accelSpline.value(t);
-      else
-        out.qdd[i] = c.hasSpeed ? c.hermite.secondDerivative(t) : c.spline.secondDerivative(t);
-    }
-    contact(t, out.markerForces);
-    if (data) {
-      modelPointer->inverseDynamics(*data, out.q, out.qd, out.qdd, out.markerForces, out.tau);
-      for (int i = 0; i < n; ++i) out.tau[i] += (*coordinates)[i].residual.value(t);
-    } else {
-      out.tau.resize(n);
-      for (int i = 0; i < n; ++i) out.tau[i] = (*coordinates)[i].hasTau ? (*coordinates)[i].tau.value(t) : 0.0;
-    }
+  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer](double t, MotionSample& out) {
+    evaluateInterpolated(*coordinates, contact, *modelPointer, data.get(), std::clamp(t, t0, tf), out);
   };
   return motion;
 }

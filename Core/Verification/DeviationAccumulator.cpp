@@ -1,0 +1,98 @@
+#include "Core/Verification/DeviationAccumulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace spacetime {
+
+DeviationAccumulator::DeviationAccumulator(const Model& model, double maxCoordinateError,
+                                           const std::vector<double>& outputTimes, VerificationReport& report)
+    : model_(model), tolerance_(maxCoordinateError), outputTimes_(outputTimes), report_(report) {
+  const int n = model.numCoordinates();
+  for (const auto& info : model.coordinates()) {
+    CoordinateDeviation d;
+    d.name = info.name;
+    d.path = info.path;
+    d.rotational = info.rotational;
+    d.actuated = info.actuated;
+    if (!info.actuated) {
+      d.maxResidual = 0;
+      d.rmsResidual = 0;
+      anyUnactuated_ = true;
+    }
+    report.coordinates.push_back(d);
+  }
+  const int K = static_cast<int>(outputTimes.size());
+  report.solutionQ.setZero(K, n);
+  report.replayedQ.setZero(K, n);
+  sumSquares_.assign(n, 0.0);
+  residualSquares_.assign(n, 0.0);
+  data_ = model.createData();
+  segment_.start = outputTimes.front();
+}
+
+void DeviationAccumulator::record(int k, const double* y, const MotionSample& solution) {
+  const double t = outputTimes_[k];
+  const int n = model_.numCoordinates();
+  for (int i = 0; i < n; ++i) {
+    report_.solutionQ(k, i) = solution.q[i];
+    report_.replayedQ(k, i) = y[i];
+    const double e = std::abs(y[i] - solution.q[i]);
+    CoordinateDeviation& d = report_.coordinates[i];
+    sumSquares_[i] += e * e;
+    if (e > d.maxError || std::isnan(e)) {
+      d.maxError = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+      d.timeOfMax = t;
+    }
+    segment_.maxError = std::max(segment_.maxError, std::isnan(e) ? std::numeric_limits<double>::infinity() : e);
+    if (!(e <= tolerance_)) {
+      segment_.passed = false;
+      if (std::isnan(d.firstExceedance)) d.firstExceedance = t;
+      if (report_.firstCoordinate < 0) {
+        report_.firstCoordinate = i;
+        report_.firstTime = t;
+        report_.firstError = e;
+      }
+    }
+  }
+  if (anyUnactuated_) {
+    model_.inverseDynamics(*data_, solution.q, solution.qd, solution.qdd, solution.markerForces, needed_);
+    for (int i = 0; i < n; ++i) {
+      CoordinateDeviation& d = report_.coordinates[i];
+      if (d.actuated) continue;
+      const double r = std::abs(needed_[i]);
+      if (r > d.maxResidual || std::isnan(d.timeOfMaxResidual)) {
+        d.maxResidual = r;
+        d.timeOfMaxResidual = t;
+      }
+      residualSquares_[i] += r * r;
+    }
+  }
+  rows_ = k + 1;
+}
+
+void DeviationAccumulator::restartAt(int k) {
+  segment_.end = outputTimes_[k];
+  report_.segments.push_back(segment_);
+  segment_ = VerificationSegment();
+  segment_.start = outputTimes_[k];
+}
+
+void DeviationAccumulator::finish(bool integratorFailed) {
+  const int n = model_.numCoordinates();
+  segment_.end = outputTimes_[rows_ - 1];
+  if (integratorFailed) segment_.passed = false;
+  report_.segments.push_back(segment_);
+  report_.times.assign(outputTimes_.begin(), outputTimes_.begin() + rows_);
+  report_.solutionQ.conservativeResize(rows_, n);
+  report_.replayedQ.conservativeResize(rows_, n);
+  for (int i = 0; i < n; ++i) {
+    CoordinateDeviation& d = report_.coordinates[i];
+    d.rmsError = std::sqrt(sumSquares_[i] / rows_);
+    if (!d.actuated) d.rmsResidual = std::sqrt(residualSquares_[i] / rows_);
+    report_.maxError = std::max(report_.maxError, d.maxError);
+  }
+}
+
+}  // namespace spacetime

@@ -1,0 +1,48 @@
+#pragma once
+/// @file How far a replay strays from the solution it replays, gathered time by time.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Core/Model/Model.h"
+#include "Core/Verification/SolutionMotion.h"
+#include "Core/Verification/VerificationReport.h"
+
+namespace spacetime {
+
+/// Gathers, over a replay's output times in order, per coordinate the maximum and RMS of
+/// |replayed q - solution q|, the first time it exceeds the tolerance, and (unactuated
+/// coordinates) the residual of the physical law: the generalized force that the solution's
+/// motion needs there by inverse dynamics (with its contact forces) and that nothing supplies.
+/// It also splits the replay into segments at its restarts. Writes into the report it is given:
+/// coordinates, first exceedance, segments, times, solutionQ and replayedQ.
+class DeviationAccumulator {
+ public:
+  /// `report` must outlive this; `outputTimes` are the replay's (the first is its start).
+  /// `maxCoordinateError` is the tolerance (rad or m).
+  DeviationAccumulator(const Model& model, double maxCoordinateError, const std::vector<double>& outputTimes,
+                       VerificationReport& report);
+  /// Records output time k (in order, from 0): the replay's q (the first numCoordinates values of
+  /// `replayed`) against `solution`, the solution's sample at that time.
+  void record(int k, const double* replayed, const MotionSample& solution);
+  /// Ends the current segment at output time k (a restart) and begins the next there.
+  void restartAt(int k);
+  /// Ends the last segment at the last output time recorded (failed if `integratorFailed`) and
+  /// completes the report: the times reached, the RMS values, the overall maximum.
+  void finish(bool integratorFailed);
+
+ private:
+  const Model& model_;
+  double tolerance_;
+  const std::vector<double>& outputTimes_;
+  VerificationReport& report_;
+  bool anyUnactuated_ = false;
+  std::vector<double> sumSquares_, residualSquares_;
+  std::unique_ptr<ModelData> data_;  // for the residual's inverse dynamics
+  Eigen::VectorXd needed_;
+  VerificationSegment segment_;
+  int rows_ = 0;  // output times recorded
+};
+
+}  // namespace spacetime
