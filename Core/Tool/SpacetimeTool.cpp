@@ -90,26 +90,35 @@ std::unique_ptr<Model> loadModelOf(const PathProperty& model_file) {
   }
 }
 
-/// The contact phases' start and end times: the 2-number `time_interval` of the constraints that
-/// have one (ContactPhase's), found by property so that Core names no plugin. The replay never
-/// steps across one (the contact forces jump there) and restarts there when asked to.
-std::vector<double> contactPhaseBoundaries(const ComponentListProperty<Constraint>& constraints) {
+/// The setup's constraints and their companions (a contact phase's touchdown rows), as the
+/// problem binds them; a constraint not yet initialized may have none.
+std::vector<const Constraint*> constraintsAndCompanions(const ComponentListProperty<Constraint>& constraints) {
+  std::vector<const Constraint*> out;
+  for (const auto& c : constraints.items()) out.push_back(c.get());
+  for (const auto& c : constraints.items())
+    for (const Constraint* companion : c->companions())
+      if (companion) out.push_back(companion);
+  return out;
+}
+
+/// The times at which the constraints' accelerations or forces may jump (a contact phase's
+/// start and end): the replay never steps across one, and restarts there when asked to.
+std::vector<double> discontinuityTimes(const ComponentListProperty<Constraint>& constraints) {
   std::vector<double> out;
-  for (const auto& c : constraints.items()) {
-    const auto* p = dynamic_cast<const Property<std::vector<double>>*>(c->findProperty("time_interval"));
-    if (p && p->get().size() == 2) out.insert(out.end(), p->get().begin(), p->get().end());
+  for (const Constraint* c : constraintsAndCompanions(constraints)) {
+    const std::vector<double> times = c->discontinuityTimes();
+    out.insert(out.end(), times.begin(), times.end());
   }
   return out;
 }
 
-/// Every marker a constraint names in a `markers` property (contacts, non-penetration): the
-/// markers whose height the soundness check watches.
-std::vector<int> namedMarkers(const ComponentListProperty<Constraint>& constraints, const Model& model) {
+/// The markers whose height the constraints govern (contacts, non-penetration, height bounds):
+/// the markers whose penetration the soundness check watches.
+std::vector<int> groundMarkers(const ComponentListProperty<Constraint>& constraints) {
   std::vector<int> out;
-  for (const auto& c : constraints.items()) {
-    const auto* p = dynamic_cast<const Property<std::vector<std::string>>*>(c->findProperty("markers"));
-    if (!p) continue;
-    for (const std::string& name : p->get()) out.push_back(model.markerIndex(name));
+  for (const Constraint* c : constraintsAndCompanions(constraints)) {
+    const std::vector<int> markers = c->groundMarkers();
+    out.insert(out.end(), markers.begin(), markers.end());
   }
   return out;
 }
@@ -181,16 +190,14 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
   return problem;
 }
 
-SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
-  const std::string modelPath = model_file.resolved();
-  std::unique_ptr<Model> model = loadModelOf(model_file);
-  Result result;
-  // Mesh continuation: the coarse solves, each starting from the previous one's motion and forces.
+std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Model& model, Result& result) {
+  // Each coarse solve starts from the previous one's motion and forces, the final problem from
+  // the last of them.
   Trajectory previous;
   const int ownMesh = parameterization->meshSize();
   for (int mesh : mesh_continuation.get()) {
     parameterization->setMeshSize(mesh);
-    const std::unique_ptr<SpacetimeProblem> coarse = buildProblem(*model);
+    const std::unique_ptr<SpacetimeProblem> coarse = buildProblem(model);
     if (previous.numRows() > 0) coarse->setInitialGuess(coarse->guessFromTrajectory(previous));
     spdlog::info("{}: mesh continuation, {} intervals: {} variables, {} constraints", name(), mesh,
                  coarse->numVariables(), coarse->numConstraints());
@@ -198,38 +205,12 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
     previous = coarse->solution(result.continuation.back().solver.x);
   }
   parameterization->setMeshSize(ownMesh);
-  const std::unique_ptr<SpacetimeProblem> built = buildProblem(*model);
-  SpacetimeProblem& problem = *built;
-  if (previous.numRows() > 0) problem.setInitialGuess(problem.guessFromTrajectory(previous));
-  spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
-               problem.numConstraints(), problem.numEvaluationPoints());
+  std::unique_ptr<SpacetimeProblem> problem = buildProblem(model);
+  if (previous.numRows() > 0) problem->setInitialGuess(problem->guessFromTrajectory(previous));
+  return problem;
+}
 
-  result.solver = solver->solve(problem);
-  result.numVariables = problem.numVariables();
-  result.numConstraints = problem.numConstraints();
-  result.finalTime = problem.finalTime(result.solver.x);
-  result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
-  result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
-  result.solution = problem.solution(result.solver.x);
-  result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
-
-  std::filesystem::create_directories(result.resultsDirectory);
-  const auto dir = std::filesystem::path(result.resultsDirectory);
-  writeSto(result.solution, (dir / "solution.sto").string());
-  writeFileAtomically((dir / "history.csv").string(), historyCsv(result.solver.history));
-  // The forward-dynamics replay of the solution, with the parameterization's exact forces.
-  const ForwardDynamicsVerifier& check = activeVerifier();
-  if (check.enabled) {
-    result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
-                                       contactPhaseBoundaries(constraints));
-    result.verified = true;
-    writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
-  }
-
-  // The law and the contact conditions between the evaluation points (issue 4's soundness figures).
-  result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
-                                             namedMarkers(constraints, *model));
-
+std::string SpacetimeTool::summaryJson(const Result& result, const std::string& modelPath) const {
   nlohmann::ordered_json summary;
   summary["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
   summary["name"] = name();
@@ -265,7 +246,45 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   summary["physical_soundness"] = nlohmann::ordered_json::parse(physicalSoundnessJson(result.soundness));
   summary["verification"] = result.verified ? nlohmann::ordered_json::parse(verificationJson(result.verification))
                                             : nlohmann::ordered_json{{"enabled", false}};
-  writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  return summary.dump(2) + "\n";
+}
+
+SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
+  const std::string modelPath = model_file.resolved();
+  std::unique_ptr<Model> model = loadModelOf(model_file);
+  Result result;
+  const std::unique_ptr<SpacetimeProblem> built = solveMeshContinuation(*model, result);
+  SpacetimeProblem& problem = *built;
+  spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
+               problem.numConstraints(), problem.numEvaluationPoints());
+
+  result.solver = solver->solve(problem);
+  result.numVariables = problem.numVariables();
+  result.numConstraints = problem.numConstraints();
+  result.finalTime = problem.finalTime(result.solver.x);
+  result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
+  result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
+  result.solution = problem.solution(result.solver.x);
+  result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
+
+  std::filesystem::create_directories(result.resultsDirectory);
+  const auto dir = std::filesystem::path(result.resultsDirectory);
+  writeSto(result.solution, (dir / "solution.sto").string());
+  writeFileAtomically((dir / "history.csv").string(), historyCsv(result.solver.history));
+  // The forward-dynamics replay of the solution, with the parameterization's exact forces.
+  const ForwardDynamicsVerifier& check = activeVerifier();
+  if (check.enabled) {
+    result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
+                                       discontinuityTimes(constraints));
+    result.verified = true;
+    writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
+  }
+
+  // The law and the contact conditions between the evaluation points, where the transcription
+  // does not hold them.
+  result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
+                                             groundMarkers(constraints));
+  writeFileAtomically((dir / "summary.json").string(), summaryJson(result, modelPath));
   return result;
 }
 
@@ -286,7 +305,7 @@ VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile
   } catch (const Error& e) {
     throw Error(path + ": error: " + e.what());
   }
-  VerificationReport report = activeVerifier().verify(*model, motion, contactPhaseBoundaries(constraints));
+  VerificationReport report = activeVerifier().verify(*model, motion, discontinuityTimes(constraints));
 
   // The file's time range must be the setup's (a shifted time column fails here even when the
   // shift is a pure translation, which the time-invariant physics cannot see).

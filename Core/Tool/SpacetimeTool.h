@@ -114,6 +114,12 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
  private:
   /// The problem this setup transcribes, over `model`, with its initial guess.
   std::unique_ptr<SpacetimeProblem> buildProblem(const Model& model);
+  /// Solves the coarse meshes of mesh_continuation in order (into result.continuation) and
+  /// returns the problem of the parameterization's own mesh, its guess the last coarse solution
+  /// (or its own guess without continuation), not yet solved.
+  std::unique_ptr<SpacetimeProblem> solveMeshContinuation(const Model& model, Result& result);
+  /// summary.json's text: the solve, its objective's terms, violations, soundness and verification.
+  std::string summaryJson(const Result& result, const std::string& modelPath) const;
   /// A guess fitted to a .sto file's coordinate columns; errors located in `owner` (a property) or the file.
   Eigen::VectorXd guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
                                 const PropertyBase* owner) const;
