@@ -3,15 +3,17 @@
 
 namespace spacetime {
 
-/// Chosen markers at or above a height (ground y) at every evaluation point in a time interval:
-/// a path constraint such as a hurdle the head must clear in mid-flight (y >= min_height while the
-/// lamp passes over it).
+/// Chosen markers at or above a height at every evaluation point in a time interval: a path
+/// constraint such as a hurdle the head must clear in mid-flight (height >= min_height while the
+/// lamp passes over it). A height is a marker's position along the model's up (Model::up(): minus
+/// gravity). Its time interval is where the bound holds, not where forces may jump: it declares
+/// no discontinuity times.
 class MarkerHeightBound : public Constraint {
  public:
   std::string typeName() const override { return "MarkerHeightBound"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers kept high.", Required::Yes};
   Property<std::vector<double>> time_interval{this, "time_interval", {0, 1}, "Start and end (s).", Required::Yes, 2};
-  Property<double> min_height{this, "min_height", 0.0, "Lowest allowed ground y of each marker (m).", Required::Yes};
+  Property<double> min_height{this, "min_height", 0.0, "Lowest allowed height of each marker along up (m).", Required::Yes};
 
   void initialize(const ProblemInfo& info) override;
   bool isPath() const override { return true; }

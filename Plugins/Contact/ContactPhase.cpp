@@ -6,6 +6,7 @@
 
 #include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
+#include "Plugins/Contact/GroundFrame.h"
 #include "Plugins/Contact/MarkerNames.h"
 
 namespace spacetime {
@@ -21,7 +22,7 @@ void ContactPhase::validate() const {
   if (!(friction_coefficient >= 0)) throw friction_coefficient.error("expected a non-negative number");
   if (num_force_intervals < 0) throw num_force_intervals.error("expected 0 (a node per evaluation point) or more");
   if (!ground_points.get().empty() && ground_points.get().size() != 2 * markers.get().size())
-    throw ground_points.error("expected 2 numbers (x z) per marker, " + std::to_string(2 * markers.get().size()) +
+    throw ground_points.error("expected 2 numbers (along the ground's two tangents) per marker, " + std::to_string(2 * markers.get().size()) +
                               " in all, got " + std::to_string(ground_points.get().size()));
 }
 
@@ -44,6 +45,7 @@ void ContactPhase::initialize(const ProblemInfo& info) {
     if (nodes_.size() < 2) nodes_ = {startTime(), endTime()};
   }
   rows_.clear();
+  frame_ = groundFrame(info.model.up());
   std::vector<std::string> bodies;
   for (size_t m = 0; m < markerIndices_.size(); ++m) {
     const int marker = markerIndices_[m];
@@ -54,7 +56,7 @@ void ContactPhase::initialize(const ProblemInfo& info) {
     if (first) axes.push_back(0);
     if (first && !planar) axes.push_back(2);
     for (int axis : axes) {
-      ContactRow row{marker, markers.get()[m], axis, 0.0, false};
+      ContactRow row{marker, markers.get()[m], axis, frame_.col(axis), 0.0, false};
       if (axis != 1) {
         row.free = freeGroundPoints();
         if (!row.free) row.target = ground_points.get()[2 * m + (axis == 2)];
@@ -86,7 +88,7 @@ void ContactPhase::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd>
   for (size_t r = 0; r < rows_.size(); ++r) {
     if (r == 0 || rows_[r].marker != rows_[r - 1].marker)  // once per marker (its rows are together)
       a = point.model.markerAcceleration(point.data, point.q, point.qd, point.qdd, rows_[r].marker);
-    values[static_cast<int>(r)] = a[rows_[r].axis];
+    values[static_cast<int>(r)] = a.dot(rows_[r].direction);
   }
 }
 
@@ -106,8 +108,8 @@ void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
     point.model.markerJacobian(point.data, point.q, marker, markerJ);
     for (size_t r = first; r < last; ++r) {
       const int row = static_cast<int>(r);
-      J.qdd.row(row) = markerJ.row(rows_[r].axis);
-      point.model.markerPositionHessian(point.data, point.q, marker, Eigen::Vector3d::Unit(rows_[r].axis), P);
+      J.qdd.row(row) = rows_[r].direction.transpose() * markerJ;
+      point.model.markerPositionHessian(point.data, point.q, marker, rows_[r].direction, P);
       J.qd.row(row) = 2 * (P * point.qd).transpose();
     }
     for (int i : point.model.markerTurningCoordinates(marker)) {  // the acceleration's only q
@@ -118,7 +120,7 @@ void ContactPhase::jacobian(const PointState& point, PointJacobian& J) const {
       const Eigen::Vector3d qMinus = point.model.markerAcceleration(point.data, q, point.qd, point.qdd, marker);
       q[i] = point.q[i];
       for (size_t r = first; r < last; ++r)
-        J.q(static_cast<int>(r), i) = (qPlus[rows_[r].axis] - qMinus[rows_[r].axis]) / (2 * hq);
+        J.q(static_cast<int>(r), i) = (qPlus.dot(rows_[r].direction) - qMinus.dot(rows_[r].direction)) / (2 * hq);
     }
     first = last;
   }
@@ -136,7 +138,7 @@ void ContactPhase::hessian(const PointState& point, const Eigen::VectorXd& multi
   H.setZero(4 * n, 4 * n);
   MarkerWeights weights;
   for (size_t r = 0; r < rows_.size(); ++r)
-    addMarkerWeight(weights, rows_[r].marker, rows_[r].axis, multipliers[static_cast<int>(r)]);
+    addMarkerWeight(weights, rows_[r].marker, rows_[r].direction, multipliers[static_cast<int>(r)]);
   const std::vector<int> used = turningCoordinates(point, weights);
   Eigen::MatrixXd P;
   weightedPositionHessian(point, point.q, weights, P);
@@ -186,7 +188,7 @@ void ContactPhase::sparsity(int n, PointSparsity& s) const { s.fill(numRows(), n
 
 std::string ContactPhase::rowName(int row) const {
   const ContactRow& r = rows_.at(row);
-  return r.name + " acceleration along " + "xyz"[r.axis];
+  return r.name + " acceleration along " + directionName(r.direction);
 }
 
 std::vector<Constraint*> ContactPhase::companions() const { return {touchdown_.get()}; }
@@ -209,9 +211,10 @@ void ContactPhase::placeOnGroundPoints(const Model& model) {
   for (int step = 0; step < 30; ++step) {
     for (int k = 0; k < m; ++k) {
       const ContactRow& row = rows_[k];
-      r[k] = model.markerPosition(*data, q, row.marker)[row.axis] - row.target;
+      r[k] = model.markerPosition(*data, q, row.marker).dot(row.direction) - row.target;
       model.markerJacobian(*data, q, row.marker, markerJ);
-      for (size_t j = 0; j < free.size(); ++j) Jr(k, static_cast<int>(j)) = markerJ(row.axis, free[j]);
+      const Eigen::RowVectorXd along = row.direction.transpose() * markerJ;
+      for (size_t j = 0; j < free.size(); ++j) Jr(k, static_cast<int>(j)) = along[free[j]];
     }
     if (r.norm() < 1e-12) break;
     const Eigen::VectorXd dq = Jr.completeOrthogonalDecomposition().solve(-r);
@@ -262,12 +265,14 @@ Eigen::VectorXd ContactPhase::ownInitialGuess() const {
 
 std::string ContactPhase::ownVariableName(int i) const {
   const int axis = i % 3, node = (i / 3) % numNodes(), m = i / 3 / numNodes();
-  return markers.get().at(m) + " force_" + "xyz"[axis] + " at t = " + formatDouble(nodes_.at(node)) + " s";
+  return markers.get().at(m) + " force_" + directionName(frame_.col(axis)) + " at t = " +
+         formatDouble(nodes_.at(node)) + " s";
 }
 
 void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  // |F_t| <= mu F_y per tangential axis as two rows F_t - mu F_y <= 0, -F_t - mu F_y <= 0; in 3D
-  // the pyramid |F_x|, |F_z| <= mu F_y / sqrt(2) lies inside the cone.
+  // |F_t| <= mu F_n per tangent as two rows F_t - mu F_n <= 0, -F_t - mu F_n <= 0 (F_n along up,
+  // the force's components in the ground frame); in 3D the pyramid |F_t1|, |F_t2| <= mu F_n /
+  // sqrt(2) lies inside the cone.
   const double mu = planar ? friction_coefficient.get() : friction_coefficient.get() / std::sqrt(2.0);
   std::vector<Eigen::Triplet<double>> t;
   int row = 0;
@@ -293,9 +298,9 @@ void ContactPhase::markerForces(double time, std::vector<MarkerForceMap>& forces
   const double w = std::clamp((time - nodes_[j]) / (nodes_[j + 1] - nodes_[j]), 0.0, 1.0);
   for (size_t m = 0; m < markerIndices_.size(); ++m) {
     MarkerForceMap f{markerIndices_[m], Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, numOwnVariables())};
-    for (int axis = 0; axis < 3; ++axis) {
-      f.map(axis, forceIndex(static_cast<int>(m), j, axis)) += 1 - w;
-      f.map(axis, forceIndex(static_cast<int>(m), j + 1, axis)) += w;
+    for (int axis = 0; axis < 3; ++axis) {  // the variables are components in the ground frame
+      f.map.col(forceIndex(static_cast<int>(m), j, axis)) += (1 - w) * frame_.col(axis);
+      f.map.col(forceIndex(static_cast<int>(m), j + 1, axis)) += w * frame_.col(axis);
     }
     forces.push_back(std::move(f));
   }

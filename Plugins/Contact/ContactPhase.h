@@ -6,16 +6,18 @@
 
 namespace spacetime {
 
-/// Markers in contact with the ground plane y = 0 during a time interval (Witkin and Kass 1988's
-/// Luxo stance phases), with the contact forces as unknowns.
+/// Markers in contact with the ground plane during a time interval (Witkin and Kass 1988's Luxo
+/// stance phases), with the contact forces as unknowns. The ground is the plane through the origin
+/// normal to the model's up (Model::up(): minus gravity); "height" is a marker's position along
+/// up, and the tangents are those of groundFrame() (x and z for a y-up model, x and y for z-up).
 ///
 /// Kinematics, as in index reduction of a differential-algebraic system (Hairer and Wanner 1996,
 /// "Solving Ordinary Differential Equations II", sec. VII.1; the acceleration-level contact of
 /// Posa, Kuindersma and Tedrake 2016, "Optimization and stabilization of trajectories for
 /// constrained dynamical systems", ICRA): during [start, end] each marker's acceleration is zero
 /// at every evaluation point, and at the first instant (a companion point constraint,
-/// ContactTouchdown) its position is on the ground (y = 0, and x, z at the given ground point if
-/// any) and its velocity zero. Why not the position rows at every point: with collocation, a
+/// ContactTouchdown) its position is on the ground (height 0, and along the tangents at the given
+/// ground point if any) and its velocity zero. Why not the position rows at every point: with collocation, a
 /// marker pinned only at the nodes and midpoints may still oscillate between them, its velocity
 /// and acceleration zigzagging, and the physical law then sees accelerations that no ground contact
 /// gives (a forward replay of such a solution drifts by centimetres). The acceleration rows make
@@ -31,10 +33,10 @@ namespace spacetime {
 /// interval (as the seed did), with a node at every evaluation point in the interval (so the
 /// physical law there sees a free force, and no more unknowns than it can use) or at
 /// `num_force_intervals` + 1 uniform nodes; it enters inverse dynamics through the marker Jacobian
-/// (tau = ... - J^T F). It is unilateral (F_y >= 0) and inside the Coulomb friction cone
-/// |F_t| <= mu F_y, imposed at the force nodes, which makes it hold at every time in between (a
-/// linear interpolation of points inside a convex cone stays inside): exact in 2D (planar), a
-/// pyramid inside the cone in 3D. Outside the interval the markers carry no force. Several phases
+/// (tau = ... - J^T F). It is unilateral (F_n >= 0, F_n its component along up) and inside the
+/// Coulomb friction cone |F_t| <= mu F_n, imposed at the force nodes, which makes it hold at every
+/// time in between (a linear interpolation of points inside a convex cone stays inside): exact in
+/// 2D (planar), a pyramid inside the cone in 3D. Outside the interval the markers carry no force. Several phases
 /// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
 /// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
 /// the motion (and with a soft, impact-free landing: the markers touch down at rest).
@@ -45,7 +47,8 @@ class ContactPhase : public Constraint {
   Property<std::vector<double>> time_interval{this, "time_interval", {0, 1}, "Start and end of the contact (s).",
                                               Required::Yes, 2};
   Property<std::vector<double>> ground_points{
-      this, "ground_points", {}, "x z of each marker's ground point (m), 2 per marker; empty: free (no slip)."};
+      this, "ground_points", {}, "Each marker's ground point along the ground's two tangents (m; x z for a y-up model, x y "
+      "for z-up), 2 per marker; empty: free (no slip)."};
   Property<double> friction_coefficient{this, "friction_coefficient", 0.8, "Coulomb friction coefficient mu."};
   Property<int> num_force_intervals{
       this, "num_force_intervals", 0,
@@ -54,7 +57,8 @@ class ContactPhase : public Constraint {
       this, "zero_force_at_transitions", false,
       "Zero force where the contact begins or ends inside the problem's time range (touchdown, takeoff)."};
   Property<bool> planar{this, "planar", true,
-                        "Motion in the x-y plane: no force along z, no z rows, the cone exact in 2D."};
+                        "Motion in the plane of up and the first tangent (x-y for a y-up model, x-z for z-up): no "
+                        "force along the second tangent, no rows along it, the cone exact in 2D."};
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
@@ -94,6 +98,7 @@ class ContactPhase : public Constraint {
   std::vector<double> nodes_;  // force node times (s)
   std::vector<int> markerIndices_;
   std::vector<ContactRow> rows_;
+  Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();  // the ground frame (groundFrame()) of the model's up
   std::unique_ptr<ContactTouchdown> touchdown_;
   std::vector<GuessHint> hints_;
   bool opensAfterStart_ = false, closesBeforeEnd_ = false;  // touchdown / takeoff inside the problem

@@ -2,6 +2,7 @@
 
 #include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
+#include "Plugins/Contact/GroundFrame.h"
 #include "Plugins/Contact/MarkerNames.h"
 
 namespace spacetime {
@@ -31,11 +32,11 @@ void ContactTouchdown::evaluate(const PointState& point, Eigen::Ref<Eigen::Vecto
   const int np = static_cast<int>(positionRows_.size());
   for (int r = 0; r < np; ++r) {
     const ContactRow& row = rows_[positionRows_[r]];
-    values[r] = point.model.markerPosition(point.data, point.q, row.marker)[row.axis];
+    values[r] = point.model.markerPosition(point.data, point.q, row.marker).dot(row.direction);
   }
   for (size_t r = 0; r < rows_.size(); ++r)
     values[np + static_cast<int>(r)] =
-        point.model.markerVelocity(point.data, point.q, point.qd, rows_[r].marker)[rows_[r].axis];
+        point.model.markerVelocity(point.data, point.q, point.qd, rows_[r].marker).dot(rows_[r].direction);
 }
 
 void ContactTouchdown::jacobian(const PointState& point, PointJacobian& J) const {
@@ -46,7 +47,7 @@ void ContactTouchdown::jacobian(const PointState& point, PointJacobian& J) const
   for (int r = 0; r < np; ++r) {
     const ContactRow& row = rows_[positionRows_[r]];
     point.model.markerJacobian(point.data, point.q, row.marker, markerJ);
-    J.q.row(r) = markerJ.row(row.axis);
+    J.q.row(r) = row.direction.transpose() * markerJ;
   }
   // Velocity v = J(q) q': d v / d q' = J and d v_k / d q = (P_k q')^T exactly (P_k = d^2 p_k / dq^2,
   // Model::markerPositionHessian).
@@ -55,8 +56,8 @@ void ContactTouchdown::jacobian(const PointState& point, PointJacobian& J) const
     const ContactRow& row = rows_[r];
     const int out = np + static_cast<int>(r);
     point.model.markerJacobian(point.data, point.q, row.marker, markerJ);
-    J.qd.row(out) = markerJ.row(row.axis);
-    point.model.markerPositionHessian(point.data, point.q, row.marker, Eigen::Vector3d::Unit(row.axis), P);
+    J.qd.row(out) = row.direction.transpose() * markerJ;
+    point.model.markerPositionHessian(point.data, point.q, row.marker, row.direction, P);
     J.q.row(out) = (P * point.qd).transpose();
   }
 }
@@ -69,9 +70,9 @@ void ContactTouchdown::hessian(const PointState& point, const Eigen::VectorXd& m
   const int np = static_cast<int>(positionRows_.size());
   MarkerWeights wp, wv;
   for (int r = 0; r < np; ++r)
-    addMarkerWeight(wp, rows_[positionRows_[r]].marker, rows_[positionRows_[r]].axis, multipliers[r]);
+    addMarkerWeight(wp, rows_[positionRows_[r]].marker, rows_[positionRows_[r]].direction, multipliers[r]);
   for (size_t r = 0; r < rows_.size(); ++r)
-    addMarkerWeight(wv, rows_[r].marker, rows_[r].axis, multipliers[np + static_cast<int>(r)]);
+    addMarkerWeight(wv, rows_[r].marker, rows_[r].direction, multipliers[np + static_cast<int>(r)]);
   Eigen::MatrixXd Pp, Pv;
   weightedPositionHessian(point, point.q, wp, Pp);
   weightedPositionHessian(point, point.q, wv, Pv);
@@ -88,15 +89,14 @@ void ContactTouchdown::sparsity(int n, PointSparsity& s) const {
 }
 
 std::string ContactTouchdown::rowName(int row) const {
-  static const char* axes = "xyz";
   const int np = static_cast<int>(positionRows_.size());
   if (row < np) {
     const ContactRow& r = rows_.at(positionRows_[row]);
-    return r.name + (r.axis == 1 ? " height" : std::string(" position along ") + axes[r.axis]) + " at touchdown (" +
+    return r.name + (r.axis == 1 ? " height" : " position along " + directionName(r.direction)) + " at touchdown (" +
            formatDouble(time_) + " s)";
   }
   const ContactRow& r = rows_.at(row - np);
-  return r.name + " speed along " + axes[r.axis] + " at touchdown (" + formatDouble(time_) + " s)";
+  return r.name + " speed along " + directionName(r.direction) + " at touchdown (" + formatDouble(time_) + " s)";
 }
 
 }  // namespace spacetime

@@ -7,13 +7,15 @@
 namespace spacetime {
 
 /// One kinematic row of a contact: marker `marker` (index into the model's markers; `name` for
-/// diagnostics) along ground axis `axis` (0 x, 1 y the height, 2 z), and where it must be along
-/// that axis (`target`: the ground point's coordinate, 0 for the height) unless `free` (a
-/// tangential axis with no ground point given).
+/// diagnostics) along axis `axis` of the ground frame (groundFrame(): 0 the first tangent, 1 up
+/// the height, 2 the second tangent), `direction` that axis in ground, and where it must be along
+/// it (`target`: the ground point's coordinate, 0 for the height) unless `free` (a tangential axis
+/// with no ground point given).
 struct ContactRow {
   int marker = 0;
   std::string name;
   int axis = 1;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
   double target = 0;
   bool free = false;
 };

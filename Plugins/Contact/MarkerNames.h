@@ -28,19 +28,21 @@ inline std::vector<int> resolveMarkers(const Model& model, const Property<std::v
   return out;
 }
 
-/// One row per marker: its ground height y at the point.
+/// One row per marker: its height above the ground at the point, p . up (Model::up()).
 inline void markerHeights(const PointState& point, const std::vector<int>& markers, Eigen::Ref<Eigen::VectorXd> values) {
+  const Eigen::Vector3d up = point.model.up();
   for (size_t m = 0; m < markers.size(); ++m)
-    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markers[m]).y();
+    values[static_cast<int>(m)] = point.model.markerPosition(point.data, point.q, markers[m]).dot(up);
 }
 
-/// Their Jacobian: the markers' Jacobians' y rows, in the q block.
+/// Their Jacobian: up^T times the markers' Jacobians, in the q block.
 inline void markerHeightJacobian(const PointState& point, const std::vector<int>& markers, PointJacobian& J) {
   J.resize(static_cast<int>(markers.size()), static_cast<int>(point.q.size()));
+  const Eigen::Vector3d up = point.model.up();
   Eigen::MatrixXd markerJ;
   for (size_t m = 0; m < markers.size(); ++m) {
     point.model.markerJacobian(point.data, point.q, markers[m], markerJ);
-    J.q.row(static_cast<int>(m)) = markerJ.row(1);
+    J.q.row(static_cast<int>(m)) = up.transpose() * markerJ;
   }
 }
 
@@ -48,14 +50,14 @@ inline void markerHeightJacobian(const PointState& point, const std::vector<int>
 /// the order their first row came.
 using MarkerWeights = std::vector<std::pair<int, Eigen::Vector3d>>;
 
-/// Adds `value` to the weight of `marker` along `axis`.
-inline void addMarkerWeight(MarkerWeights& weights, int marker, int axis, double value) {
+/// Adds `value` to the weight of `marker` along `direction` (a unit vector in ground).
+inline void addMarkerWeight(MarkerWeights& weights, int marker, const Eigen::Vector3d& direction, double value) {
   for (auto& [m, w] : weights)
     if (m == marker) {
-      w[axis] += value;
+      w += direction * value;
       return;
     }
-  weights.emplace_back(marker, Eigen::Vector3d::Unit(axis) * value);
+  weights.emplace_back(marker, direction * value);
 }
 
 /// P = sum_m w_m . d^2 p_m / dq^2 at q, n x n, in closed form (Model::markerPositionHessian).
@@ -105,12 +107,13 @@ inline Eigen::MatrixXd positionHessianSpeedDerivative(const PointState& point, c
 }
 
 /// The height rows' Hessian weighted by the multipliers (one per marker), in the point's stacked
-/// inputs (q, q', q'', tau): only the q-q block, sum_m multipliers_m d^2 y_m / dq^2.
+/// inputs (q, q', q'', tau): only the q-q block, sum_m multipliers_m d^2 (up . p_m) / dq^2.
 inline void markerHeightHessian(const PointState& point, const std::vector<int>& markers,
                                 const Eigen::VectorXd& multipliers, Eigen::MatrixXd& H) {
   const int n = static_cast<int>(point.q.size());
   MarkerWeights weights;
-  for (size_t m = 0; m < markers.size(); ++m) addMarkerWeight(weights, markers[m], 1, multipliers[static_cast<int>(m)]);
+  const Eigen::Vector3d up = point.model.up();
+  for (size_t m = 0; m < markers.size(); ++m) addMarkerWeight(weights, markers[m], up, multipliers[static_cast<int>(m)]);
   Eigen::MatrixXd P;
   weightedPositionHessian(point, point.q, weights, P);
   H.setZero(4 * n, 4 * n);

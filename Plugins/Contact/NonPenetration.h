@@ -3,12 +3,13 @@
 
 namespace spacetime {
 
-/// Chosen markers stay on or above the ground plane (y >= 0) at every evaluation point outside
-/// the given contact phases (during them the phase itself holds the marker on the ground).
+/// Chosen markers stay on or above the ground plane (height >= 0, the height a marker's position
+/// along the model's up, Model::up(): minus gravity) at every evaluation point outside the given
+/// contact phases (during them the phase itself holds the marker on the ground).
 /// The rows hold at the evaluation points only: a marker that skims the ground at two
 /// neighbouring points may dip below it between them (the physical soundness check of the
 /// solution samples that). `clearance` keeps such a marker that much above the ground at the
-/// points instead (y >= clearance), a margin for the motion between them.
+/// points instead (height >= clearance), a margin for the motion between them.
 class NonPenetration : public Constraint {
  public:
   std::string typeName() const override { return "NonPenetration"; }
