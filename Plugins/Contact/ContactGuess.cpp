@@ -32,7 +32,7 @@ struct Flight {
 /// The unactuated coordinate that moves `marker` straight up at unit rate at the default pose.
 int verticalCoordinate(const Model& model, int marker) {
   const int n = model.numCoordinates();
-  const Eigen::Vector3d up = -model.gravity().normalized();
+  const Eigen::Vector3d up = model.up();
   auto data = model.createData();
   Eigen::MatrixXd J;
   Eigen::VectorXd q0(n);
