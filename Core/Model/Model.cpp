@@ -303,10 +303,7 @@ void Model::forwardDynamics(ModelData& data, const Eigen::VectorXd& q, const Eig
     setU(ws.state, m.qIndex, qd);
     // Simbody's forward dynamics operator needs the Dynamics stage (articulated inertias).
     m.system.realize(ws.state, SimTK::Stage::Dynamics);
-    ws.bodyForces = m.gravityForce.getBodyForces(ws.state);
-    for (const auto& f : forces)
-      m.matter.addInStationForce(ws.state, m.markerMobod[f.marker], m.markerStation[f.marker],
-                                 toSimTK(f.force), ws.bodyForces);
+    appliedBodyForces(m, ws.state, forces, ws.bodyForces);
     for (int k = 0; k < n; ++k) ws.mobilityForces[m.uIndex[k]] = tau[k];
     m.matter.calcAccelerationIgnoringConstraints(ws.state, ws.mobilityForces, ws.bodyForces,
                                                  ws.udot, ws.A_GB);

@@ -25,11 +25,7 @@ void ModelTesting::simbodyInverseDynamics(const Model& model, ModelData& data, c
   setQ(ws.state, m.qIndex, q);
   setU(ws.state, m.qIndex, qd);
   m.system.realize(ws.state, SimTK::Stage::Velocity);
-  // Gravity is not part of Simbody's residual: it enters as applied body forces.
-  ws.bodyForces = m.gravityForce.getBodyForces(ws.state);
-  for (const auto& f : forces)
-    m.matter.addInStationForce(ws.state, m.markerMobod[f.marker], m.markerStation[f.marker],
-                               toSimTK(f.force), ws.bodyForces);
+  appliedBodyForces(m, ws.state, forces, ws.bodyForces);
   for (int k = 0; k < n; ++k) ws.udot[m.uIndex[k]] = qdd[k];
   m.matter.calcResidualForceIgnoringConstraints(ws.state, ws.zeroMobilityForces, ws.bodyForces,
                                                 ws.udot, ws.residual);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "Core/Common/Error.h"
+#include "Core/Model/Model.h"
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/ModelTopology.h"
 
@@ -128,6 +129,15 @@ void setQ(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd
 void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& qd) {
   SimTK::Vector& U = s.updU();
   for (size_t k = 0; k < qIndex.size(); ++k) U[qIndex[k]] = qd[k];
+}
+
+void appliedBodyForces(const SimbodySystem& system, const SimTK::State& s, const std::vector<MarkerForce>& forces,
+                       SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
+  // Gravity is not part of Simbody's residual or acceleration operators: it enters as body forces.
+  bodyForces = system.gravityForce.getBodyForces(s);
+  for (const auto& f : forces)
+    system.matter.addInStationForce(s, system.markerMobod[f.marker], system.markerStation[f.marker], toSimTK(f.force),
+                                    bodyForces);
 }
 
 }  // namespace spacetime

@@ -10,6 +10,7 @@
 
 namespace spacetime {
 
+struct MarkerForce;
 struct ModelDescription;
 struct ModelTopology;
 
@@ -45,5 +46,10 @@ void buildSimbodySystem(const ModelDescription& description, const ModelTopology
 void setQ(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& q);
 /// Writes qd = u (coordinate order) into a state of the system, as setQ does q.
 void setU(SimTK::State& s, const std::vector<int>& qIndex, const Eigen::VectorXd& qd);
+
+/// The applied body forces Simbody's dynamics operators take: gravity's at `s` (realized to
+/// Velocity at least) plus each marker force at its marker's station.
+void appliedBodyForces(const SimbodySystem& system, const SimTK::State& s, const std::vector<MarkerForce>& forces,
+                       SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
 
 }  // namespace spacetime
