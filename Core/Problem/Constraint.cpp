@@ -6,32 +6,25 @@
 
 namespace spacetime {
 
-void Constraint::evaluate(const PointState&, Eigen::Ref<Eigen::VectorXd>) const {
-  throw Error(typeName() + " is a joint constraint: it is evaluated at all its times together");
-}
-
-void Constraint::evaluateJoint(const std::vector<PointState>&, Eigen::Ref<Eigen::VectorXd>) const {
-  throw Error(typeName() + " is not a joint constraint: it is evaluated at one point at a time");
-}
-
-void Constraint::jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const {
+void MultiPointConstraint::jacobian(const std::vector<PointState>& points,
+                                    std::vector<PointJacobian>& jacobians) const {
   PointSparsity mask;
   sparsity(static_cast<int>(points.at(0).q.size()), mask);
   jacobians.resize(points.size());
   for (size_t k = 0; k < points.size(); ++k) {
-    // Differences at point k with the others held: evaluateJoint over a copy whose k-th entry varies.
+    // Differences at point k with the others held: evaluate() over a copy whose k-th entry varies.
     centralDifferences(
         points[k], numRows(),
         [&](const PointState& varied, Eigen::Ref<Eigen::VectorXd> v) {
           std::vector<PointState> all;
           for (size_t j = 0; j < points.size(); ++j) all.push_back(j == k ? varied : points[j]);
-          evaluateJoint(all, v);
+          evaluate(all, v);
         },
         &mask, jacobians[k]);
   }
 }
 
-void Constraint::jacobian(const PointState& point, PointJacobian& jacobian) const {
+void SinglePointConstraint::jacobian(const PointState& point, PointJacobian& jacobian) const {
   PointSparsity mask;
   sparsity(static_cast<int>(point.q.size()), mask);
   centralDifferences(
@@ -39,7 +32,7 @@ void Constraint::jacobian(const PointState& point, PointJacobian& jacobian) cons
       &mask, jacobian);
 }
 
-void Constraint::hessian(const PointState& point, const Eigen::VectorXd& multipliers,
+void SinglePointConstraint::hessian(const PointState& point, const Eigen::VectorXd& multipliers,
                          Eigen::MatrixXd& hessian) const {
   PointSparsity mask;
   sparsity(static_cast<int>(point.q.size()), mask);

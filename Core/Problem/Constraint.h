@@ -71,8 +71,11 @@ class ForceVariables {
                                Eigen::VectorXd& ownVariables) const {}
 };
 
-/// Rows lower <= c(point) <= upper, applied either at every evaluation point (a path constraint,
-/// e.g. the physical law) or at given times (e.g. a pose at t = 0).
+/// Rows lower <= c <= upper on the motion: what every kind of constraint shares. A constraint
+/// is one of three kinds, each its own base class with its own evaluation contract:
+/// PathConstraint (rows at every evaluation point where it applies), PointConstraint (rows at
+/// each of its times) and MultiPointConstraint (rows once over all its times together). Only
+/// those three derive from Constraint directly.
 ///
 /// Defined once, bound by the problem to the points it applies at: its Jacobian's sparsity
 /// follows from sparsity() and the parameterization's maps (the Drake way).
@@ -82,40 +85,16 @@ class Constraint : public ComponentOfKind<Constraint> {
 
   /// Resolves names against the model, checks properties. Throws InputError.
   virtual void initialize(const ProblemInfo& info) {}
-  /// True: at every evaluation point. False: at times().
-  virtual bool isPath() const = 0;
-  /// For a point constraint, when it applies.
-  virtual std::vector<TimePoint> times() const { return {}; }
-  /// Rows per point.
+  /// Rows (per point for a path or point constraint).
   virtual int numRows() const = 0;
-  /// Bounds of the rows (same at every point).
+  /// Bounds of the rows (the same at every point).
   virtual void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
-  /// Row values at one point (every constraint but a joint one).
-  virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const;
-  /// Derivatives w.r.t. the point's inputs. Default: central differences of evaluate() at this
-  /// one point (only over inputs that sparsity() marks).
-  virtual void jacobian(const PointState& point, PointJacobian& jacobian) const;
-  /// Second derivatives of sum_r multipliers_r c_r w.r.t. the point's inputs stacked as
-  /// (q, qd, qdd, tau): 4n x 4n. Default: central differences of jacobian().
-  virtual void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const;
-  /// Which inputs each row may depend on. Default: all of q, qd, qdd and tau.
+  /// Which inputs each row may depend on (at each of its points). Default: all of q, qd, qdd, tau.
   virtual void sparsity(int numCoordinates, PointSparsity& sparsity) const;
-  /// True for a point constraint whose rows apply once to all of times() together, seeing one
-  /// PointState per time in times() order (e.g. Periodicity: q(end) - q(start) = 0). Such a
-  /// constraint implements evaluateJoint() instead of evaluate(); sparsity() applies to each of
-  /// its points. It adds nothing to the Hessian of the Lagrangian (exact when it is linear).
-  virtual bool isJoint() const { return false; }
-  virtual void evaluateJoint(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const;
-  /// One PointJacobian per point. Default: central differences of evaluateJoint() at each point.
-  virtual void jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const;
   /// Name of row r (for diagnostics), e.g. "q1 value".
   virtual std::string rowName(int row) const { return "row " + std::to_string(row); }
   /// Values the generated initial guess should pass through.
   virtual void guessHints(std::vector<GuessHint>& hints) const {}
-
-  /// For a path constraint: whether it applies at the evaluation point at `time` seconds
-  /// (e.g. a contact only during its interval). Default: everywhere.
-  virtual bool appliesAt(double time) const { return true; }
 
   /// Times (s) at which the accelerations or forces this constraint brings may jump, such as a
   /// contact phase's touchdown and takeoff: the replay never integrates across one, and may
@@ -139,6 +118,60 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// The guess hook: reshapes the motion the generated guess fits, after the guess hints placed it (e.g. a
   /// contact schedule's flight arcs); called on every constraint in order. Default: unchanged.
   virtual void shapeGuess(const GuessContext& context, GuessMotion& motion) const {}
+
+ private:
+  // The kinds are the only direct bases, so every constraint is one of them.
+  Constraint() = default;
+  friend class SinglePointConstraint;
+  friend class MultiPointConstraint;
+};
+
+/// Rows evaluated at one point at a time: the contract PathConstraint and PointConstraint share
+/// (derive from one of those).
+class SinglePointConstraint : public Constraint {
+ public:
+  /// Implements the numRows() row values at `point`. Throws Error.
+  virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const = 0;
+  /// Derivatives of the rows w.r.t. the point's inputs. Default: central differences of
+  /// evaluate() at this one point (only over inputs that sparsity() marks).
+  virtual void jacobian(const PointState& point, PointJacobian& jacobian) const;
+  /// Second derivatives of sum_r multipliers_r c_r w.r.t. the point's inputs stacked as
+  /// (q, qd, qdd, tau): 4n x 4n. Default: central differences of jacobian().
+  virtual void hessian(const PointState& point, const Eigen::VectorXd& multipliers, Eigen::MatrixXd& hessian) const;
+
+ private:
+  SinglePointConstraint() = default;
+  friend class PathConstraint;
+  friend class PointConstraint;
+};
+
+/// Rows at every evaluation point where appliesAt(time) (e.g. the physical law, a contact during
+/// its interval). Implements evaluate() (SinglePointConstraint).
+class PathConstraint : public SinglePointConstraint {
+ public:
+  /// Whether the rows apply at the evaluation point at `time` seconds. Default: everywhere.
+  virtual bool appliesAt(double time) const { return true; }
+};
+
+/// Rows at each of times() separately (e.g. a pose at t = 0). Implements times() and evaluate()
+/// (SinglePointConstraint).
+class PointConstraint : public SinglePointConstraint {
+ public:
+  /// When the rows apply: each time gets its own point and its own numRows() rows.
+  virtual std::vector<TimePoint> times() const = 0;
+};
+
+/// Rows once over all of times() together, seeing one PointState per time in times() order (e.g.
+/// Periodicity: q(end) - q(start) = 0). sparsity() applies to each of its points. It adds nothing
+/// to the Hessian of the Lagrangian (exact when it is linear).
+class MultiPointConstraint : public Constraint {
+ public:
+  /// The times its rows see together.
+  virtual std::vector<TimePoint> times() const = 0;
+  /// Implements the numRows() row values at `points` (one per time, in times() order). Throws Error.
+  virtual void evaluate(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const = 0;
+  /// One PointJacobian per point. Default: central differences of evaluate() at each point.
+  virtual void jacobian(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const;
 };
 
 }  // namespace spacetime

@@ -2,7 +2,8 @@
 
 namespace spacetime {
 
-std::vector<PointState> jointStates(const JointBinding& b, const PointEvaluator& evaluator, double duration) {
+std::vector<PointState> multiPointStates(const MultiPointBinding& b, const PointEvaluator& evaluator,
+                                         double duration) {
   std::vector<PointState> states;
   for (int pi : b.points) states.push_back(evaluator.state(pi, duration));
   return states;
@@ -14,8 +15,8 @@ void ConstraintAssembly::values(const Eigen::VectorXd& x, Eigen::VectorXd& value
   const double D = t_.duration(x);
   for (const Binding& b : t_.bindings.bindings())
     b.constraint->evaluate(evaluator_.state(b.point, D), values.segment(b.firstRow, b.rows));
-  for (const JointBinding& b : t_.bindings.jointBindings())
-    b.constraint->evaluateJoint(jointStates(b, evaluator_, D), values.segment(b.firstRow, b.rows));
+  for (const MultiPointBinding& b : t_.bindings.multiPointBindings())
+    b.constraint->evaluate(multiPointStates(b, evaluator_, D), values.segment(b.firstRow, b.rows));
   values.segment(t_.linear.firstRow(), t_.linear.numRows()) = t_.linear.matrix() * x;
 }
 
@@ -30,7 +31,7 @@ void ConstraintAssembly::jacobianStructure(std::vector<int>& rows, std::vector<i
       cols.push_back(j == static_cast<int>(p.cols.size()) ? tf : p.cols[j]);
     }
   }
-  for (const JointBinding& b : t_.bindings.jointBindings())
+  for (const MultiPointBinding& b : t_.bindings.multiPointBindings())
     for (const auto& [r, j] : b.pattern) {
       rows.push_back(b.firstRow + r);
       cols.push_back(j == static_cast<int>(b.cols.size()) ? tf : b.cols[j]);
@@ -60,18 +61,18 @@ void ConstraintAssembly::jacobianValues(const Eigen::VectorXd& x, Eigen::VectorX
     int k = b.firstEntry;
     for (const auto& [r, j] : b.pattern) values[k++] = j == nc ? chained.finalTime[r] : chained.columns(r, j);
   });
-  jointJacobianValues(D, values);
+  multiPointJacobianValues(D, values);
   int k = t_.bindings.numEntries();
   const SparseRows& A = t_.linear.matrix();
   for (int r = 0; r < A.outerSize(); ++r)
     for (SparseRows::InnerIterator it(A, r); it; ++it) values[k++] = it.value();
 }
 
-void ConstraintAssembly::jointJacobianValues(double D, Eigen::VectorXd& values) const {
+void ConstraintAssembly::multiPointJacobianValues(double D, Eigen::VectorXd& values) const {
   std::vector<PointJacobian> jacobians;
   Chained chained;
-  for (const JointBinding& b : t_.bindings.jointBindings()) {
-    b.constraint->jacobianJoint(jointStates(b, evaluator_, D), jacobians);
+  for (const MultiPointBinding& b : t_.bindings.multiPointBindings()) {
+    b.constraint->jacobian(multiPointStates(b, evaluator_, D), jacobians);
     const int nu = static_cast<int>(b.cols.size());
     Eigen::MatrixXd local = Eigen::MatrixXd::Zero(b.rows, nu + 1);  // last column: tf
     for (size_t kp = 0; kp < b.points.size(); ++kp) {

@@ -1,6 +1,6 @@
 #pragma once
-/// @file The constraint values and their sparse Jacobian: the bindings' rows, the joint
-/// bindings' rows, the linear rows.
+/// @file The constraint values and their sparse Jacobian: the bindings' rows, the
+/// multi-point bindings' rows, the linear rows.
 #include <vector>
 
 #include <Eigen/Dense>
@@ -11,15 +11,16 @@
 
 namespace spacetime {
 
-/// The states a joint binding sees, one per point in times() order (on the calling thread).
-std::vector<PointState> jointStates(const JointBinding& binding, const PointEvaluator& evaluator, double duration);
+/// The states a multi-point binding sees, one per point in times() order (on the calling thread).
+std::vector<PointState> multiPointStates(const MultiPointBinding& binding, const PointEvaluator& evaluator,
+                                         double duration);
 
 class ConstraintAssembly {
  public:
   ConstraintAssembly(const Transcription& transcription, PointEvaluator& evaluator)
       : t_(transcription), evaluator_(evaluator) {}
   void values(const Eigen::VectorXd& x, Eigen::VectorXd& values);
-  /// Entries in order: per binding its pattern, then the joint bindings', then the linear rows'.
+  /// Entries in order: per binding its pattern, then the multi-point bindings', then the linear rows'.
   void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const;
   /// Per binding in parallel, each into its own range of entries.
   void jacobianValues(const Eigen::VectorXd& x, Eigen::VectorXd& values);
@@ -28,7 +29,7 @@ class ConstraintAssembly {
   std::vector<PointGradient>& bindingWorkspaces() { return bindingJacobians_; }
 
  private:
-  void jointJacobianValues(double D, Eigen::VectorXd& values) const;
+  void multiPointJacobianValues(double D, Eigen::VectorXd& values) const;
   const Transcription& t_;
   PointEvaluator& evaluator_;
   std::vector<PointGradient> bindingJacobians_;

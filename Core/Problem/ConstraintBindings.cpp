@@ -24,7 +24,7 @@ bool rowDependsOnFinalTime(const PointSparsity& sp, int r) {
 
 namespace {
 
-Binding bindAtPoint(Constraint* c, int pi, const EvaluationPoint& p, const PointSparsity& sp, int n,
+Binding bindAtPoint(SinglePointConstraint* c, int pi, const EvaluationPoint& p, const PointSparsity& sp, int n,
                     bool freeFinalTime, int firstRow) {
   Binding b;
   b.constraint = c;
@@ -42,9 +42,10 @@ Binding bindAtPoint(Constraint* c, int pi, const EvaluationPoint& p, const Point
   return b;
 }
 
-JointBinding bindJointly(Constraint* c, const std::vector<int>& pointIndices, const std::vector<EvaluationPoint>& points,
-                         const PointSparsity& sp, int n, bool freeFinalTime, int firstRow) {
-  JointBinding b;
+MultiPointBinding bindMultiPoint(MultiPointConstraint* c, const std::vector<int>& pointIndices,
+                                 const std::vector<EvaluationPoint>& points, const PointSparsity& sp, int n,
+                                 bool freeFinalTime, int firstRow) {
+  MultiPointBinding b;
   b.constraint = c;
   b.points = pointIndices;
   b.firstRow = firstRow;
@@ -82,13 +83,15 @@ ConstraintBindings::ConstraintBindings(const std::vector<Constraint*>& constrain
     PointSparsity sp;
     c->sparsity(n, sp);
     const std::vector<int>& pointIndices = points.ofConstraint[ci];
-    if (c->isJoint()) {
-      jointBindings_.push_back(bindJointly(c, pointIndices, points.all, sp, n, freeFinalTime, row));
+    if (auto* multiPoint = dynamic_cast<MultiPointConstraint*>(c)) {
+      multiPointBindings_.push_back(bindMultiPoint(multiPoint, pointIndices, points.all, sp, n, freeFinalTime, row));
       row += c->numRows();
       continue;
     }
+    // Every other constraint is a path or point one (Constraint's only other direct base).
+    auto* singlePoint = static_cast<SinglePointConstraint*>(c);
     for (int pi : pointIndices) {
-      bindings_.push_back(bindAtPoint(c, pi, points.all[pi], sp, n, freeFinalTime, row));
+      bindings_.push_back(bindAtPoint(singlePoint, pi, points.all[pi], sp, n, freeFinalTime, row));
       row += c->numRows();
     }
   }
@@ -100,7 +103,7 @@ ConstraintBindings::ConstraintBindings(const std::vector<Constraint*>& constrain
     numPointEntries_ += static_cast<int>(b.pattern.size());
   }
   numEntries_ = numPointEntries_;
-  for (JointBinding& b : jointBindings_) {
+  for (MultiPointBinding& b : multiPointBindings_) {
     b.firstEntry = numEntries_;
     numEntries_ += static_cast<int>(b.pattern.size());
   }
@@ -113,7 +116,7 @@ void ConstraintBindings::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
     lower.segment(b.firstRow, b.rows) = l;
     upper.segment(b.firstRow, b.rows) = u;
   }
-  for (const JointBinding& b : jointBindings_) {
+  for (const MultiPointBinding& b : multiPointBindings_) {
     b.constraint->bounds(l, u);
     lower.segment(b.firstRow, b.rows) = l;
     upper.segment(b.firstRow, b.rows) = u;
@@ -126,7 +129,7 @@ std::string ConstraintBindings::rowName(int row, const std::vector<double>& poin
       return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + formatDouble(pointTimes[b.point]) +
              " s: " + b.constraint->rowName(row - b.firstRow);
   }
-  for (const JointBinding& b : jointBindings_) {
+  for (const MultiPointBinding& b : multiPointBindings_) {
     if (row >= b.firstRow && row < b.firstRow + b.rows) {
       std::string at;
       for (int pi : b.points) at += (at.empty() ? "" : ", ") + formatDouble(pointTimes[pi]);

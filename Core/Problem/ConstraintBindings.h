@@ -13,7 +13,7 @@ namespace spacetime {
 /// A constraint bound to one point: rows [firstRow, firstRow + rows) of g, and the structural
 /// nonzeros of its Jacobian: (row, local column) pairs, local column == cols.size() meaning tf.
 struct Binding {
-  Constraint* constraint = nullptr;
+  SinglePointConstraint* constraint = nullptr;
   int point = 0;
   int firstRow = 0;
   int rows = 0;
@@ -22,10 +22,10 @@ struct Binding {
   int firstEntry = 0;  ///< where its pattern's values start among the Jacobian's entries
 };
 
-/// A joint constraint bound to several points at once: its Jacobian runs over the union of their
+/// A multi-point constraint bound to several points at once: its Jacobian runs over the union of their
 /// columns (`cols`, then tf), `local[k][j]` being point k's column j in that union.
-struct JointBinding {
-  Constraint* constraint = nullptr;
+struct MultiPointBinding {
+  MultiPointConstraint* constraint = nullptr;
   std::vector<int> points;
   int firstRow = 0;
   int rows = 0;
@@ -43,8 +43,8 @@ void rowColumns(const PointSparsity& sparsity, int r, const EvaluationPoint& poi
 /// Whether row r depends on a free final time (through q', q'' or tau).
 bool rowDependsOnFinalTime(const PointSparsity& sparsity, int r);
 
-/// Every constraint's rows in constraint order: per point binding, or one joint binding for a
-/// joint constraint. Jacobian entries: the bindings' patterns in order, then the joint ones'.
+/// Every constraint's rows in constraint order: per point binding, or one multi-point binding for a
+/// multi-point constraint. Jacobian entries: the bindings' patterns in order, then the multi-point ones'.
 class ConstraintBindings {
  public:
   ConstraintBindings() = default;
@@ -52,7 +52,7 @@ class ConstraintBindings {
                      int numCoordinates, bool freeFinalTime);
 
   const std::vector<Binding>& bindings() const { return bindings_; }
-  const std::vector<JointBinding>& jointBindings() const { return jointBindings_; }
+  const std::vector<MultiPointBinding>& multiPointBindings() const { return multiPointBindings_; }
   /// Per point, the indices of its bindings (in order).
   const std::vector<int>& atPoint(int point) const { return atPoint_[point]; }
   int numRows() const { return numRows_; }
@@ -66,7 +66,7 @@ class ConstraintBindings {
 
  private:
   std::vector<Binding> bindings_;
-  std::vector<JointBinding> jointBindings_;
+  std::vector<MultiPointBinding> multiPointBindings_;
   std::vector<std::vector<int>> atPoint_;
   int numRows_ = 0, numPointEntries_ = 0, numEntries_ = 0;
 };

@@ -39,7 +39,7 @@ void addEvaluationPoints(int n, const TrajectoryParameterization& parameterizati
   bool pathNeedsTau = false;
   for (Objective* o : objectives) pathNeedsTau |= (o->hasIntegral() && o->integrandUsesTau()) || o->hasPairs();
   for (Constraint* c : constraints) {
-    if (!c->isPath()) continue;
+    if (!dynamic_cast<const PathConstraint*>(c)) continue;
     PointSparsity sp;
     c->sparsity(n, sp);
     pathNeedsTau |= sp.needsTau();
@@ -54,8 +54,14 @@ void addEvaluationPoints(int n, const TrajectoryParameterization& parameterizati
   }
 }
 
+/// The times a point or multi-point constraint applies at.
+std::vector<TimePoint> timesOf(const Constraint& c) {
+  if (const auto* point = dynamic_cast<const PointConstraint*>(&c)) return point->times();
+  return dynamic_cast<const MultiPointConstraint&>(c).times();
+}
+
 /// Each constraint's points: the evaluation points where a path constraint applies, a new point
-/// per time of a point constraint.
+/// per time of a point or multi-point constraint.
 void addConstraintPoints(int n, const TrajectoryParameterization& parameterization, const TranscriptionTimes& times,
                          const std::vector<Constraint*>& constraints, TranscriptionPoints& points) {
   points.ofConstraint.assign(constraints.size(), {});
@@ -64,11 +70,11 @@ void addConstraintPoints(int n, const TrajectoryParameterization& parameterizati
     PointSparsity sp;
     c->sparsity(n, sp);
     std::vector<int>& pointIndices = points.ofConstraint[ci];
-    if (c->isPath()) {
+    if (const auto* path = dynamic_cast<const PathConstraint*>(c)) {
       for (int k = 0; k < points.numEvaluation; ++k)
-        if (c->appliesAt(times.pointTime(points.all[k].s, times.fixedDuration()))) pointIndices.push_back(k);
+        if (path->appliesAt(times.pointTime(points.all[k].s, times.fixedDuration()))) pointIndices.push_back(k);
     } else {
-      for (const TimePoint& t : c->times()) {
+      for (const TimePoint& t : timesOf(*c)) {
         EvaluationPoint p;
         p.s = times.toNormalized(t, *c);
         p.needsTau = sp.needsTau();

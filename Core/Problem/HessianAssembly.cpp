@@ -25,7 +25,7 @@ void HessianAssembly::values(const Eigen::VectorXd& x, double objectiveFactor, c
   evaluator_.forEach(numPoints, [&](int k, ModelData& data) { objectiveCurvature(k, D, objectiveFactor, data); });
   if (exact()) {
     pairTauWeights(D, objectiveFactor);
-    jointTauWeights(D, multipliers);
+    multiPointTauWeights(D, multipliers);
   }
   // Per point in parallel (each point's Lin, mu and Hx are its own; a constraint's hessian() and
   // jacobian() see only the point and that thread's ModelData).
@@ -79,15 +79,15 @@ void HessianAssembly::pairTauWeights(double D, double objectiveFactor) {
   }
 }
 
-void HessianAssembly::jointTauWeights(double D, const Eigen::VectorXd& multipliers) {
-  // Joint constraints: their weight on tau (they add no curvature of their own: exact when linear).
-  std::vector<PointJacobian> jointJacobians;
-  for (const JointBinding& b : t_.bindings.jointBindings()) {
+void HessianAssembly::multiPointTauWeights(double D, const Eigen::VectorXd& multipliers) {
+  // Multi-point constraints: their weight on tau (no curvature of their own: exact when linear).
+  std::vector<PointJacobian> jacobians;
+  for (const MultiPointBinding& b : t_.bindings.multiPointBindings()) {
     const Eigen::VectorXd lambda = multipliers.segment(b.firstRow, b.rows);
     if (lambda.isZero(0)) continue;
-    b.constraint->jacobianJoint(jointStates(b, evaluator_, D), jointJacobians);
+    b.constraint->jacobian(multiPointStates(b, evaluator_, D), jacobians);
     for (size_t k = 0; k < b.points.size(); ++k)
-      if (t_.points.all[b.points[k]].needsTau) pointHessians_[b.points[k]].mu += jointJacobians[k].tau.transpose() * lambda;
+      if (t_.points.all[b.points[k]].needsTau) pointHessians_[b.points[k]].mu += jacobians[k].tau.transpose() * lambda;
   }
 }
 

@@ -42,7 +42,7 @@ class HessianAssembly {
   bool exact() const { return kind_ == NonlinearProgram::HessianKind::Exact; }
   void objectiveCurvature(int k, double D, double objectiveFactor, ModelData& data);
   void pairTauWeights(double D, double objectiveFactor);
-  void jointTauWeights(double D, const Eigen::VectorXd& multipliers);
+  void multiPointTauWeights(double D, const Eigen::VectorXd& multipliers);
   void pointCurvature(int pi, double D, const Eigen::VectorXd& multipliers, ModelData& data);
   void carryToColumns(const EvaluationPoint& p, PointHessian& w) const;
   void addPairCurvature(const Objective& o, double D, double objectiveFactor, Eigen::VectorXd& values);

@@ -19,7 +19,7 @@ namespace spacetime {
 ///   range (rangeMin / rangeMax).
 /// - `speed_lower`, `speed_upper`: speed bounds (rad/s or m/s), one per coordinate each; empty:
 ///   no bound on that side (both empty: no speed rows).
-class CoordinateBounds : public Constraint {
+class CoordinateBounds : public PathConstraint {
  public:
   std::string typeName() const override { return "CoordinateBounds"; }
   Property<std::vector<std::string>> coordinates{
@@ -34,7 +34,6 @@ class CoordinateBounds : public Constraint {
                                             "Upper speed bound per coordinate (rad/s or m/s); empty: none."};
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   int numRows() const override { return static_cast<int>(rows_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;

@@ -6,7 +6,7 @@ namespace spacetime {
 /// The magnitude of the generalized forces of chosen coordinates is at most `max_magnitude` at
 /// every evaluation point: a jet of limited thrust that can point anywhere (the spacetime
 /// particle's problem B). Written as sum_i tau_i^2 <= max^2, which is smooth.
-class ForceMagnitudeLimit : public Constraint {
+class ForceMagnitudeLimit : public PathConstraint {
  public:
   std::string typeName() const override { return "ForceMagnitudeLimit"; }
   Property<std::vector<std::string>> coordinates{
@@ -15,7 +15,6 @@ class ForceMagnitudeLimit : public Constraint {
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   int numRows() const override { return 1; }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;

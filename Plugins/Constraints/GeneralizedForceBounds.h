@@ -14,7 +14,7 @@ namespace spacetime {
 /// - `coordinates`: which coordinates (names or paths); empty: every actuated one.
 /// - `lower`, `upper`: bounds (N or N m), one per coordinate each; empty: from the actuator
 ///   (a side may be -inf / inf; a coordinate without actuator then needs them given).
-class GeneralizedForceBounds : public Constraint {
+class GeneralizedForceBounds : public PathConstraint {
  public:
   std::string typeName() const override { return "GeneralizedForceBounds"; }
   Property<std::vector<std::string>> coordinates{
@@ -25,7 +25,6 @@ class GeneralizedForceBounds : public Constraint {
       this, "upper", {}, "Upper bound per coordinate (N or N m); empty: max_control * optimal_force."};
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   int numRows() const override { return static_cast<int>(rows_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;

@@ -14,7 +14,7 @@ namespace spacetime {
 /// - `axes`: which ground axes to constrain, a subset of "x y z" in any order, each at most once
 ///   (default all three).
 /// - `position` (required): the target, one number (m) per axis, in the order of `axes`.
-class MarkerAtTime : public Constraint {
+class MarkerAtTime : public PointConstraint {
  public:
   std::string typeName() const override { return "MarkerAtTime"; }
   Property<std::string> marker{this, "marker", "", "The marker's name.", Required::Yes};
@@ -27,7 +27,6 @@ class MarkerAtTime : public Constraint {
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return false; }
   std::vector<TimePoint> times() const override { return {time_}; }
   int numRows() const override { return static_cast<int>(axisIndex_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

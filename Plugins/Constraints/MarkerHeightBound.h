@@ -8,7 +8,7 @@ namespace spacetime {
 /// lamp passes over it). A height is a marker's position along the model's up (Model::up(): minus
 /// gravity). Its time interval is where the bound holds, not where forces may jump: it declares
 /// no discontinuity times.
-class MarkerHeightBound : public Constraint {
+class MarkerHeightBound : public PathConstraint {
  public:
   std::string typeName() const override { return "MarkerHeightBound"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers kept high.", Required::Yes};
@@ -16,7 +16,6 @@ class MarkerHeightBound : public Constraint {
   Property<double> min_height{this, "min_height", 0.0, "Lowest allowed height of each marker along up (m).", Required::Yes};
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   bool appliesAt(double time) const override;
   std::vector<int> groundMarkers() const override { return markerIndices_; }
   int numRows() const override { return static_cast<int>(markers.get().size()); }

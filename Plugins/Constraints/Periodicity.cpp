@@ -28,7 +28,7 @@ void Periodicity::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   upper = lower;
 }
 
-void Periodicity::evaluateJoint(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> out) const {
+void Periodicity::evaluate(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> out) const {
   const PointState& start = points.at(0);
   const PointState& end = points.at(1);
   int r = 0;
@@ -38,7 +38,7 @@ void Periodicity::evaluateJoint(const std::vector<PointState>& points, Eigen::Re
     for (int i : indices_) out[r++] = end.qd[i] - start.qd[i];
 }
 
-void Periodicity::jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& J) const {
+void Periodicity::jacobian(const std::vector<PointState>& points, std::vector<PointJacobian>& J) const {
   const int n = static_cast<int>(points.at(0).q.size());
   J.assign(2, PointJacobian{});
   J[0].resize(numRows(), n);

@@ -5,8 +5,8 @@ namespace spacetime {
 
 /// Chosen coordinates end as they start: q_i(tf) - q_i(t0) = offset_i and/or
 /// q'_i(tf) - q'_i(t0) = 0 (a cyclic motion such as a gait; the offset lets a base advance by a
-/// stride). A joint constraint over the start and end points; linear in the variables.
-class Periodicity : public Constraint {
+/// stride). A multi-point constraint over the start and end points; linear in the variables.
+class Periodicity : public MultiPointConstraint {
  public:
   std::string typeName() const override { return "Periodicity"; }
   Property<std::vector<std::string>> coordinates{this, "coordinates", {}, "Which coordinates.", Required::Yes};
@@ -16,13 +16,11 @@ class Periodicity : public Constraint {
       this, "value_offsets", {}, "q(tf) - q(t0) per coordinate (rad or m); empty: all 0."};
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return false; }
-  bool isJoint() const override { return true; }
   std::vector<TimePoint> times() const override;
   int numRows() const override;
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
-  void evaluateJoint(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const override;
-  void jacobianJoint(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const override;
+  void evaluate(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const override;
+  void jacobian(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const override;
   void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
   std::string rowName(int row) const override;
 

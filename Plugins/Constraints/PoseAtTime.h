@@ -5,7 +5,7 @@ namespace spacetime {
 
 /// Values and/or speeds of chosen coordinates at one time: boundary conditions and via points.
 /// Linear in the variables (the parameterization's maps at that time).
-class PoseAtTime : public Constraint {
+class PoseAtTime : public PointConstraint {
  public:
   std::string typeName() const override { return "PoseAtTime"; }
   Property<std::string> time{this, "time", "start", "When: 'start', 'end', or a time in seconds."};
@@ -15,7 +15,6 @@ class PoseAtTime : public Constraint {
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return false; }
   std::vector<TimePoint> times() const override { return {time_}; }
   int numRows() const override { return static_cast<int>(values.get().size() + speeds.get().size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

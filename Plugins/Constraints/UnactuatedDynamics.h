@@ -11,12 +11,11 @@ namespace spacetime {
 /// own tau_i (linear in tau). A model with no unactuated coordinate gives zero rows.
 ///
 /// Properties: none (besides `name`).
-class UnactuatedDynamics : public Constraint {
+class UnactuatedDynamics : public PathConstraint {
  public:
   std::string typeName() const override { return "UnactuatedDynamics"; }
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   int numRows() const override { return static_cast<int>(indices_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;

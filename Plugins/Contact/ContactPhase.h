@@ -40,7 +40,7 @@ namespace spacetime {
 /// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
 /// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
 /// the motion (and with a soft, impact-free landing: the markers touch down at rest).
-class ContactPhase : public Constraint, public ForceVariables {
+class ContactPhase : public PathConstraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers in contact.", Required::Yes};
@@ -62,7 +62,6 @@ class ContactPhase : public Constraint, public ForceVariables {
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   bool appliesAt(double time) const override;
   int numRows() const override;
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

@@ -24,13 +24,12 @@ struct ContactRow {
 /// along the axis at the target, unless free) and at rest (its velocity along the axis zero).
 /// With the phase's zero acceleration at every point after it, the marker then stays where it
 /// touched down. Made and owned by ContactPhase (ContactPhase::companions()), not by a setup.
-class ContactTouchdown : public Constraint {
+class ContactTouchdown : public PointConstraint {
  public:
   /// `phase` names the owning phase in diagnostics; `time` is its start (s).
   ContactTouchdown(const std::string& phase, double time, std::vector<ContactRow> rows);
   std::string typeName() const override { return "ContactPhase"; }
 
-  bool isPath() const override { return false; }
   std::vector<TimePoint> times() const override;
   int numRows() const override { return static_cast<int>(positionRows_.size() + rows_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

@@ -10,7 +10,7 @@ namespace spacetime {
 /// neighbouring points may dip below it between them (the physical soundness check of the
 /// solution samples that). `clearance` keeps such a marker that much above the ground at the
 /// points instead (height >= clearance), a margin for the motion between them.
-class NonPenetration : public Constraint {
+class NonPenetration : public PathConstraint {
  public:
   std::string typeName() const override { return "NonPenetration"; }
   Property<std::vector<std::string>> markers{this, "markers", {}, "Markers kept above the ground.", Required::Yes};
@@ -21,7 +21,6 @@ class NonPenetration : public Constraint {
   void validate() const override;
 
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override { return true; }
   bool appliesAt(double time) const override;
   std::vector<int> groundMarkers() const override { return markerIndices_; }
   int numRows() const override { return static_cast<int>(markers.get().size()); }

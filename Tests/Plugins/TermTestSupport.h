@@ -72,7 +72,7 @@ inline void expectSameJacobian(const PointJacobian& analytic, const PointJacobia
 
 /// The constraint's jacobian() equals central differences of evaluate() over ALL inputs, and
 /// every nonzero lies inside sparsity(); its hessian() equals differences of jacobian().
-inline void expectConstraintDerivativesMatch(const Constraint& c, LocalPoint& p, double tolerance = 1e-6) {
+inline void expectConstraintDerivativesMatch(const SinglePointConstraint& c, LocalPoint& p, double tolerance = 1e-6) {
   PointState s = p.state();
   const int n = static_cast<int>(p.q.size());
   const int m = c.numRows();

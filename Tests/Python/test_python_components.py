@@ -31,13 +31,10 @@ class PythonEffort(spacetime.Objective):
 
 
 @spacetime.register
-class PythonTorqueLimit(spacetime.Constraint):
+class PythonTorqueLimit(spacetime.PathConstraint):
     """|tau_i| <= limit at every evaluation point (written in Python; C++: GeneralizedForceBounds)."""
 
     properties = {"limit": spacetime.Property("number", 100.0, "Largest |tau| (N m).", required=True)}
-
-    def is_path(self):
-        return True
 
     def num_rows(self):
         return 2
@@ -50,7 +47,7 @@ class PythonTorqueLimit(spacetime.Constraint):
 
 
 @spacetime.register
-class PythonMidPose(spacetime.Constraint):
+class PythonMidPose(spacetime.PointConstraint):
     """q_i(time) = value at one time (written in Python; C++: PoseAtTime)."""
 
     properties = {"time": spacetime.Property("number", 0.5, "When (s)."),
@@ -59,9 +56,6 @@ class PythonMidPose(spacetime.Constraint):
 
     def initialize(self, info):
         self.index = info.model.coordinate_index(self["coordinate"])
-
-    def is_path(self):
-        return False
 
     def times(self):
         return [self["time"]]
@@ -80,13 +74,10 @@ class PythonMidPose(spacetime.Constraint):
 
 
 @spacetime.register
-class PythonTipAbove(spacetime.Constraint):
+class PythonTipAbove(spacetime.PointConstraint):
     """The tip marker at least `height` high at the end (uses the point's model)."""
 
     properties = {"height": spacetime.Property("number", 1.9, "Lowest height (m).")}
-
-    def is_path(self):
-        return False
 
     def times(self):
         return ["end"]
@@ -251,3 +242,40 @@ def test_a_python_component_outliving_its_setup_is_a_dead_reference():
     with pytest.raises(spacetime.Error, match="deleted with the setup"):
         effort["weight"]
     assert repr(effort) == "<deleted component>"
+
+
+@pytest.mark.parametrize("constraint", [PythonTorqueLimit("python_limit"), PythonTipAbove("tip_above")],
+                         ids=["path", "point"])
+def test_a_python_constraint_of_either_kind_outliving_its_setup_is_a_dead_reference(constraint):
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    tool.add("constraints", constraint)
+    del tool
+    gc.collect()
+    with pytest.raises(spacetime.Error, match="deleted with the setup"):
+        constraint.name
+    assert repr(constraint) == "<deleted component>"
+
+
+def test_a_python_point_constraint_without_times_is_refused(tmp_path):
+    class Timeless(spacetime.PointConstraint):
+        def num_rows(self):
+            return 1
+
+        def bounds(self):
+            return [0], [0]
+
+        def evaluate(self, point):
+            return [point.q[0]]
+
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    tool.add("constraints", Timeless("timeless"))
+    with pytest.raises(spacetime.Error, match=r"must define times\(self\)"):
+        tool.run(str(tmp_path))
+
+
+def test_register_takes_only_the_python_bases():
+    class NotAComponent:
+        pass
+
+    with pytest.raises(TypeError, match="PathConstraint or spacetime.PointConstraint"):
+        spacetime.register(NotAComponent)

@@ -46,9 +46,9 @@ from ._spacetime import (  # noqa: F401  (re-exported)
 from . import _spacetime
 
 __all__ = [
-    "Component", "Constraint", "Coordinate", "Error", "InputError", "Marker", "Model", "Objective", "Point",
-    "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory", "create", "list_types", "load_library",
-    "load_setup", "read_sto", "register", "set_log_level", "type_names", "write_sto",
+    "Component", "Coordinate", "Error", "InputError", "Marker", "Model", "Objective", "PathConstraint", "Point",
+    "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory", "create", "list_types",
+    "load_library", "load_setup", "read_sto", "register", "set_log_level", "type_names", "write_sto",
 ]
 
 # Property types a Python component may declare, as the C++ Property<T> they become.
@@ -110,14 +110,30 @@ class Objective(_spacetime.Objective):
         _setup_python_component(self, name, values)
 
 
-class Constraint(_spacetime.Constraint):
-    """Base of constraints written in Python: lower <= evaluate(point) <= upper.
+class PathConstraint(_spacetime.PathConstraint):
+    """Base of path constraints written in Python: lower <= evaluate(point) <= upper at every
+    evaluation point.
 
-    Override ``is_path(self)`` (True: at every evaluation point; False: at ``times(self)``, a list
-    of "start", "end" or seconds), ``num_rows(self)``, ``bounds(self)`` -> (lower, upper) and
-    ``evaluate(self, point)`` -> num_rows values; optionally ``applies_at(self, t)``,
-    ``row_name(self, r)``, ``initialize(self, info)``, ``validate(self)``. Its derivatives come
-    from the Constraint base's point-local central differences.
+    Override ``num_rows(self)``, ``bounds(self)`` -> (lower, upper) and ``evaluate(self, point)``
+    -> num_rows values; optionally ``applies_at(self, t)`` (False: not at the point at t seconds),
+    ``row_name(self, r)``, ``initialize(self, info)``, ``validate(self)``. Its derivatives are
+    point-local central differences, as for a C++ constraint that gives only its values.
+    """
+
+    properties = {}
+
+    def __init__(self, name=None, **values):
+        super().__init__()
+        _setup_python_component(self, name, values)
+
+
+class PointConstraint(_spacetime.PointConstraint):
+    """Base of point constraints written in Python: lower <= evaluate(point) <= upper at each of
+    ``times(self)``, a list of "start", "end" or seconds.
+
+    Override ``times(self)``, ``num_rows(self)``, ``bounds(self)`` and ``evaluate(self, point)``;
+    optionally ``row_name(self, r)``, ``initialize(self, info)``, ``validate(self)``, as for
+    :class:`PathConstraint`.
     """
 
     properties = {}
@@ -131,11 +147,12 @@ _python_types = {}  # tag -> class registered from Python
 
 
 def register(cls, doc=None):
-    """Registers a Python Objective or Constraint subclass under its tag (class name, or ``tag``),
-    so setup files and :func:`create` can use it. Registering the same class again does nothing.
-    Returns the class (usable as a decorator)."""
-    if not (isinstance(cls, type) and issubclass(cls, (Objective, Constraint))):
-        raise TypeError("register() takes a subclass of spacetime.Objective or spacetime.Constraint")
+    """Registers a Python Objective, PathConstraint or PointConstraint subclass under its tag
+    (class name, or ``tag``), so setup files and :func:`create` can use it. Registering the same
+    class again does nothing. Returns the class (usable as a decorator)."""
+    if not (isinstance(cls, type) and issubclass(cls, (Objective, PathConstraint, PointConstraint))):
+        raise TypeError("register() takes a subclass of spacetime.Objective, spacetime.PathConstraint or "
+                        "spacetime.PointConstraint")
     tag = cls.__dict__.get("tag", cls.__name__)
     if _python_types.get(tag) is cls:
         return cls

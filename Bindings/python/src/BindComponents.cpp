@@ -494,8 +494,10 @@ void bindComponents(py::module_& m) {
 
   bindPythonKind<Objective, PyObjective>(
       m, "Objective", "Base of objectives written in Python (use spacetime.Objective, which declares `properties`).");
-  bindPythonKind<Constraint, PyConstraint>(m, "Constraint",
-                                           "Base of constraints written in Python (use spacetime.Constraint).");
+  bindPythonKind<PathConstraint, PyPathConstraint>(
+      m, "PathConstraint", "Base of path constraints written in Python (use spacetime.PathConstraint).");
+  bindPythonKind<PointConstraint, PyPointConstraint>(
+      m, "PointConstraint", "Base of point constraints written in Python (use spacetime.PointConstraint).");
 
   bindResult(m);
 

@@ -38,12 +38,19 @@ Component* deadObjective() {
   return dead;
 }
 
-Component* deadConstraint() {
-  static PyConstraint* dead = new PyConstraint();
+Component* deadPathConstraint() {
+  static PyPathConstraint* dead = new PyPathConstraint();
   return dead;
 }
 
-bool isDeadComponent(const Component* c) { return c == deadObjective() || c == deadConstraint(); }
+Component* deadPointConstraint() {
+  static PyPointConstraint* dead = new PyPointConstraint();
+  return dead;
+}
+
+bool isDeadComponent(const Component* c) {
+  return c == deadObjective() || c == deadPathConstraint() || c == deadPointConstraint();
+}
 
 void PythonComponent::release(void* deadValue) {
   if (!self_) return;
@@ -182,7 +189,7 @@ void addDynamicProperty(Component& owner, PythonComponent& python, const std::st
                 "' (expected number, int, bool, string, numbers, ints, bools or strings)");
 }
 
-// ---- What both trampolines do ------------------------------------------------------------------------
+// ---- What every trampoline does -----------------------------------------------------------------------
 
 namespace {
 /// validate() and initialize(info) of a Python component of kind `Kind`: its Python method if it
@@ -279,32 +286,92 @@ double PyObjective::endpointDerivative(double initialTime, double finalTime) con
   });
 }
 
-// ---- PyConstraint -------------------------------------------------------------------------------------
+// ---- Python constraints -----------------------------------------------------------------------------
 
-PyConstraint::~PyConstraint() {
-  if (this != deadConstraint()) release(static_cast<Constraint*>(static_cast<PyConstraint*>(deadConstraint())));
+template <class Kind>
+void PySinglePointConstraint<Kind>::validate() const {
+  validateInPython<Kind>(*this);
 }
 
-void PyConstraint::validate() const { validateInPython<Constraint>(*this); }
-
-void PyConstraint::initialize(const ProblemInfo& info) {
+template <class Kind>
+void PySinglePointConstraint<Kind>::initialize(const ProblemInfo& info) {
   numRows_ = -1;
-  initializeInPython<Constraint>(*this, info);
+  initializeInPython<Kind>(*this, info);
 }
 
-bool PyConstraint::isPath() const {
-  return withPython(*this, "is_path", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "is_path");
-    if (!f) throw Error("a Python Constraint must define is_path(self)");
-    return f().cast<bool>();
+template <class Kind>
+int PySinglePointConstraint<Kind>::numRows() const {
+  if (numRows_ >= 0) return numRows_;
+  numRows_ = withPython(*this, "num_rows", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "num_rows");
+    if (!f) throw Error("a Python constraint must define num_rows(self)");
+    return f().template cast<int>();
+  });
+  return numRows_;
+}
+
+template <class Kind>
+void PySinglePointConstraint<Kind>::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const int rows = numRows();
+  withPython(*this, "bounds", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "bounds");
+    if (!f) throw Error("a Python constraint must define bounds(self) -> (lower, upper)");
+    const py::tuple pair = f().template cast<py::tuple>();
+    if (pair.size() != 2) throw Error("bounds() must return (lower, upper)");
+    lower = pair[0].template cast<Eigen::VectorXd>();
+    upper = pair[1].template cast<Eigen::VectorXd>();
+    if (lower.size() != rows || upper.size() != rows)
+      throw Error("bounds() returned " + std::to_string(lower.size()) + " and " + std::to_string(upper.size()) +
+                  " numbers, expected num_rows() = " + std::to_string(rows));
   });
 }
 
-std::vector<TimePoint> PyConstraint::times() const {
+template <class Kind>
+void PySinglePointConstraint<Kind>::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  withPython(*this, "evaluate", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "evaluate");
+    if (!f) throw Error("a Python constraint must define evaluate(self, point)");
+    const Eigen::VectorXd v = f(toPythonPoint(point)).template cast<Eigen::VectorXd>();
+    if (v.size() != values.size())
+      throw Error("evaluate() returned " + std::to_string(v.size()) + " values, expected " +
+                  std::to_string(values.size()));
+    values = v;
+  });
+}
+
+template <class Kind>
+std::string PySinglePointConstraint<Kind>::rowName(int row) const {
+  return withPython(*this, "row_name", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "row_name");
+    return f ? f(row).template cast<std::string>() : Kind::rowName(row);
+  });
+}
+
+template class PySinglePointConstraint<PathConstraint>;
+template class PySinglePointConstraint<PointConstraint>;
+
+PyPathConstraint::~PyPathConstraint() {
+  if (this != deadPathConstraint())
+    release(static_cast<PathConstraint*>(static_cast<PyPathConstraint*>(deadPathConstraint())));
+}
+
+bool PyPathConstraint::appliesAt(double time) const {
+  return withPython(*this, "applies_at", [&] {
+    py::function f = py::get_override(static_cast<const PathConstraint*>(this), "applies_at");
+    return f ? f(time).cast<bool>() : PathConstraint::appliesAt(time);
+  });
+}
+
+PyPointConstraint::~PyPointConstraint() {
+  if (this != deadPointConstraint())
+    release(static_cast<PointConstraint*>(static_cast<PyPointConstraint*>(deadPointConstraint())));
+}
+
+std::vector<TimePoint> PyPointConstraint::times() const {
   return withPython(*this, "times", [&] {
     std::vector<TimePoint> out;
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "times");
-    if (!f) return out;
+    py::function f = py::get_override(static_cast<const PointConstraint*>(this), "times");
+    if (!f) throw Error("a Python PointConstraint must define times(self)");
     for (py::handle item : f()) {
       TimePoint t;
       if (py::isinstance<py::str>(item)) {
@@ -317,57 +384,6 @@ std::vector<TimePoint> PyConstraint::times() const {
       out.push_back(t);
     }
     return out;
-  });
-}
-
-int PyConstraint::numRows() const {
-  if (numRows_ >= 0) return numRows_;
-  numRows_ = withPython(*this, "num_rows", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "num_rows");
-    if (!f) throw Error("a Python Constraint must define num_rows(self)");
-    return f().cast<int>();
-  });
-  return numRows_;
-}
-
-void PyConstraint::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  const int rows = numRows();
-  withPython(*this, "bounds", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "bounds");
-    if (!f) throw Error("a Python Constraint must define bounds(self) -> (lower, upper)");
-    const py::tuple pair = f().cast<py::tuple>();
-    if (pair.size() != 2) throw Error("bounds() must return (lower, upper)");
-    lower = pair[0].cast<Eigen::VectorXd>();
-    upper = pair[1].cast<Eigen::VectorXd>();
-    if (lower.size() != rows || upper.size() != rows)
-      throw Error("bounds() returned " + std::to_string(lower.size()) + " and " + std::to_string(upper.size()) +
-                  " numbers, expected num_rows() = " + std::to_string(rows));
-  });
-}
-
-void PyConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  withPython(*this, "evaluate", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "evaluate");
-    if (!f) throw Error("a Python Constraint must define evaluate(self, point)");
-    const Eigen::VectorXd v = f(toPythonPoint(point)).cast<Eigen::VectorXd>();
-    if (v.size() != values.size())
-      throw Error("evaluate() returned " + std::to_string(v.size()) + " values, expected " +
-                  std::to_string(values.size()));
-    values = v;
-  });
-}
-
-std::string PyConstraint::rowName(int row) const {
-  return withPython(*this, "row_name", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "row_name");
-    return f ? f(row).cast<std::string>() : Constraint::rowName(row);
-  });
-}
-
-bool PyConstraint::appliesAt(double time) const {
-  return withPython(*this, "applies_at", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "applies_at");
-    return f ? f(time).cast<bool>() : Constraint::appliesAt(time);
   });
 }
 

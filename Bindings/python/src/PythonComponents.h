@@ -1,6 +1,7 @@
 #pragma once
-/// @file Components written in Python: the trampoline classes behind `spacetime.Objective` and
-/// `spacetime.Constraint`, and the ownership rules between Python and the C++ component tree.
+/// @file Components written in Python: the trampoline classes behind `spacetime.Objective`,
+/// `spacetime.PathConstraint` and `spacetime.PointConstraint`, and the ownership rules between
+/// Python and the C++ component tree.
 ///
 /// Ownership. A component made in Python (`spacetime.create(...)`, or a Python subclass) is owned
 /// by its Python object until it is added to another component (`tool.add("objectives", c)`,
@@ -75,7 +76,8 @@ class SPACETIME_PYTHON_HIDDEN PythonComponent {
 
 /// The placeholders dead Python references point at (see PythonComponent::release).
 Component* deadObjective();
-Component* deadConstraint();
+Component* deadPathConstraint();
+Component* deadPointConstraint();
 bool isDeadComponent(const Component* c);
 
 /// Adds a property declared in Python to `owner`. `type` is one of number, int, bool, string,
@@ -139,27 +141,38 @@ class SPACETIME_PYTHON_HIDDEN PyObjective : public Objective, public PythonCompo
   double endpointDerivative(double initialTime, double finalTime) const override;
 };
 
-/// `spacetime.Constraint`: a path or point constraint written in Python (`is_path()`,
-/// `num_rows()`, `bounds()` -> (lower, upper), `evaluate(point)` -> values, and optionally
-/// `times()` (for point constraints: "start", "end" or seconds), `applies_at(t)`,
-/// `row_name(r)`, `initialize(info)`, `validate()`). Its Jacobian and Hessian come from the
-/// Constraint base's point-local central differences.
-class SPACETIME_PYTHON_HIDDEN PyConstraint : public Constraint, public PythonComponent {
+/// What `spacetime.PathConstraint` and `spacetime.PointConstraint` share: a constraint of kind
+/// `Kind` written in Python (`num_rows()`, `bounds()` -> (lower, upper), `evaluate(point)` ->
+/// values, and optionally `row_name(r)`, `initialize(info)`, `validate()`). Its Jacobian and
+/// Hessian come from SinglePointConstraint's point-local central differences.
+template <class Kind>
+class SPACETIME_PYTHON_HIDDEN PySinglePointConstraint : public Kind, public PythonComponent {
  public:
-  ~PyConstraint() override;
   std::string typeName() const override { return tag.empty() ? "PythonConstraint" : tag; }
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool isPath() const override;
-  std::vector<TimePoint> times() const override;
   int numRows() const override;
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
   std::string rowName(int row) const override;
-  bool appliesAt(double time) const override;
 
  private:
   mutable int numRows_ = -1;  ///< num_rows() cached after the first call
+};
+
+/// `spacetime.PathConstraint`: rows at every evaluation point, or where the optional
+/// `applies_at(t)` says.
+class SPACETIME_PYTHON_HIDDEN PyPathConstraint : public PySinglePointConstraint<PathConstraint> {
+ public:
+  ~PyPathConstraint() override;
+  bool appliesAt(double time) const override;
+};
+
+/// `spacetime.PointConstraint`: rows at each of `times()` ("start", "end" or seconds).
+class SPACETIME_PYTHON_HIDDEN PyPointConstraint : public PySinglePointConstraint<PointConstraint> {
+ public:
+  ~PyPointConstraint() override;
+  std::vector<TimePoint> times() const override;
 };
 
 }  // namespace spacetime::python

@@ -161,10 +161,9 @@ TEST(ConstraintViolations, WorstFirstByNameAndRowsWithinBoundsLeftOut) {
 
 /// A test-only path constraint, qd_tx^2 <= 100, whose Jacobian is deliberately wrong: it reports
 /// d(qd^2)/dqd as 3 qd instead of 2 qd. The derivative check of a setup using it must name it.
-class WrongSpeedSquared : public Constraint {
+class WrongSpeedSquared : public PathConstraint {
  public:
   std::string typeName() const override { return "WrongSpeedSquared"; }
-  bool isPath() const override { return true; }
   int numRows() const override { return 1; }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
     lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());

@@ -1,4 +1,4 @@
-// Periodicity: a joint constraint over the start and end points.
+// Periodicity: a multi-point constraint over the start and end points.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -93,14 +93,14 @@ TEST(Periodicity, AnalyticJacobianEqualsItsDefaultDifferences) {
   auto data = f.model->createData();
   const std::vector<PointState> points{{0, a, ad, add, tau, *f.model, *data}, {1, b, bd, bdd, tau, *f.model, *data}};
   std::vector<PointJacobian> analytic, differences;
-  f.cycle.jacobianJoint(points, analytic);
-  f.cycle.Constraint::jacobianJoint(points, differences);
+  f.cycle.jacobian(points, analytic);
+  f.cycle.MultiPointConstraint::jacobian(points, differences);
   for (int k = 0; k < 2; ++k) {
     EXPECT_LT((analytic[k].q - differences[k].q).cwiseAbs().maxCoeff(), 1e-8);
     EXPECT_LT((analytic[k].qd - differences[k].qd).cwiseAbs().maxCoeff(), 1e-8);
   }
   Eigen::VectorXd values(f.cycle.numRows());
-  f.cycle.evaluateJoint(points, values);
+  f.cycle.evaluate(points, values);
   EXPECT_DOUBLE_EQ(values[0], 0.5 - 0.1);
   EXPECT_DOUBLE_EQ(values[3], 0.8 - 0.4);
   Eigen::VectorXd lower, upper;

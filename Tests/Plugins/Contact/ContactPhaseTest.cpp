@@ -106,8 +106,9 @@ TEST(ContactPhase, AccelerationRowsAtEveryPointAndTouchdownRowsAtTheStart) {
   EXPECT_EQ(c.rowName(2), "toe acceleration along y");
   const std::vector<Constraint*> companions = c.companions();
   ASSERT_EQ(companions.size(), 1u);
-  const Constraint& touchdown = *companions[0];
-  EXPECT_FALSE(touchdown.isPath());
+  const auto* atTouchdown = dynamic_cast<const PointConstraint*>(companions[0]);
+  ASSERT_NE(atTouchdown, nullptr);  // its rows apply at its touchdown time, not along the path
+  const PointConstraint& touchdown = *atTouchdown;
   ASSERT_EQ(touchdown.times().size(), 1u);
   EXPECT_DOUBLE_EQ(touchdown.times()[0].seconds, 0.2);
   ASSERT_EQ(touchdown.numRows(), 6);
@@ -192,7 +193,7 @@ TEST(ContactPhase, TheTouchdownRowsJacobianAndHessianAreTheirDerivatives) {
   ContactPhase c;
   stance(c, 0.2, 1, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
-  const Constraint& touchdown = *c.companions().at(0);
+  const auto& touchdown = dynamic_cast<const PointConstraint&>(*c.companions().at(0));
   ASSERT_EQ(touchdown.numRows(), 6);
   auto data = model->createData();
   Eigen::VectorXd x(12), zero = Eigen::VectorXd::Zero(6);  // (q, qd)

@@ -92,7 +92,7 @@ TEST(GroundFrame, AUrdfModelsHeightRowsAreAlongZ) {
   q[x] = 0.2;
   q[z] = 0.3;
   const PointState point{0.5, q, zero, zero, zero, *model, *data};
-  for (Constraint* c : std::vector<Constraint*>{&above, &high}) {
+  for (PathConstraint* c : std::vector<PathConstraint*>{&above, &high}) {
     SCOPED_TRACE(c->typeName());
     Eigen::VectorXd v(1);
     c->evaluate(point, v);
