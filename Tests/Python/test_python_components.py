@@ -93,6 +93,31 @@ class PythonTipAbove(spacetime.PointConstraint):
         return [point.marker_position("tip")[1]]
 
 
+@spacetime.register
+class PythonTurn(spacetime.MultiPointConstraint):
+    """q1(time) - q1(start) = turn, over both points together (the kind of C++'s Periodicity)."""
+
+    properties = {"time": spacetime.Property("number", 0.5, "When the turn is measured (s)."),
+                  "turn": spacetime.Property("number", 0.0, "q1(time) - q1(start) (rad).")}
+
+    def initialize(self, info):
+        self.calls = 0
+
+    def times(self):
+        return ["start", self["time"]]
+
+    def num_rows(self):
+        return 1
+
+    def bounds(self):
+        return [self["turn"]], [self["turn"]]
+
+    def evaluate(self, points):
+        self.calls += 1
+        assert len(points) == 2 and points[0].time == 0 and points[1].time == pytest.approx(self["time"])
+        return [points[1].q[0] - points[0].q[0]]
+
+
 class ExactPythonEffort(PythonEffort):
     """PythonEffort with its exact gradient (the Hessian is still differences of it)."""
 
@@ -177,6 +202,20 @@ def test_a_python_point_constraint_gets_the_cpp_answer(tmp_path):
     assert result.times[row] == pytest.approx(0.5, abs=1e-12) and result.q[row, 0] == pytest.approx(0.3, abs=1e-8)
 
 
+def test_a_python_multi_point_constraint_gets_the_cpp_answer(tmp_path):
+    """q1(0.5) - q1(0) = 0.3 + pi/2 from the hanging start is the point constraint q1(0.5) = 0.3."""
+    cpp = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    cpp.add("constraints", spacetime.create("PoseAtTime", "middle", time="0.5", coordinates=["q1"], values=[0.3]))
+    expected = cpp.run(str(tmp_path / "cpp"))
+    assert expected.success and expected.objective > 542.6  # the constraint changed the motion
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    turn = tool.add("constraints", PythonTurn("turn", time=0.5, turn=0.3 + np.pi / 2))
+    result = tool.run(str(tmp_path / "python"))
+    assert result.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+    assert result.objective == pytest.approx(expected.objective, rel=1e-6)
+    assert turn.calls > 0
+
+
 def test_an_exact_python_gradient_gives_the_same_optimum(double_pendulum_result, tmp_path):
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
     tool["objectives"][0]["weight"] = 0.0
@@ -244,8 +283,8 @@ def test_a_python_component_outliving_its_setup_is_a_dead_reference():
     assert repr(effort) == "<deleted component>"
 
 
-@pytest.mark.parametrize("constraint", [PythonTorqueLimit("python_limit"), PythonTipAbove("tip_above")],
-                         ids=["path", "point"])
+@pytest.mark.parametrize("constraint", [PythonTorqueLimit("python_limit"), PythonTipAbove("tip_above"),
+                                        PythonTurn("turn")], ids=["path", "point", "multi-point"])
 def test_a_python_constraint_of_either_kind_outliving_its_setup_is_a_dead_reference(constraint):
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
     tool.add("constraints", constraint)
@@ -277,5 +316,5 @@ def test_register_takes_only_the_python_bases():
     class NotAComponent:
         pass
 
-    with pytest.raises(TypeError, match="PathConstraint or spacetime.PointConstraint"):
+    with pytest.raises(TypeError, match="PathConstraint, PointConstraint or MultiPointConstraint"):
         spacetime.register(NotAComponent)

@@ -46,9 +46,10 @@ from ._spacetime import (  # noqa: F401  (re-exported)
 from . import _spacetime
 
 __all__ = [
-    "Component", "Coordinate", "Error", "InputError", "Marker", "Model", "Objective", "PathConstraint", "Point",
-    "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory", "create", "list_types",
-    "load_library", "load_setup", "read_sto", "register", "set_log_level", "type_names", "write_sto",
+    "Component", "Coordinate", "Error", "InputError", "Marker", "Model", "MultiPointConstraint", "Objective",
+    "PathConstraint", "Point", "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory",
+    "create", "list_types", "load_library", "load_setup", "read_sto", "register", "set_log_level", "type_names",
+    "write_sto",
 ]
 
 # Property types a Python component may declare, as the C++ Property<T> they become.
@@ -143,16 +144,33 @@ class PointConstraint(_spacetime.PointConstraint):
         _setup_python_component(self, name, values)
 
 
+class MultiPointConstraint(_spacetime.MultiPointConstraint):
+    """Base of multi-point constraints written in Python: lower <= evaluate(points) <= upper once
+    over all of ``times(self)`` together (e.g. q(end) - q(start) = 0).
+
+    Override ``times(self)``, ``num_rows(self)``, ``bounds(self)`` and ``evaluate(self, points)``
+    (``points``: one per time, in that order); optionally ``row_name(self, r)``,
+    ``initialize(self, info)``, ``validate(self)``, as for :class:`PathConstraint`.
+    """
+
+    properties = {}
+
+    def __init__(self, name=None, **values):
+        super().__init__()
+        _setup_python_component(self, name, values)
+
+
+_CONSTRAINT_KINDS = (PathConstraint, PointConstraint, MultiPointConstraint)
 _python_types = {}  # tag -> class registered from Python
 
 
 def register(cls, doc=None):
-    """Registers a Python Objective, PathConstraint or PointConstraint subclass under its tag
-    (class name, or ``tag``), so setup files and :func:`create` can use it. Registering the same
-    class again does nothing. Returns the class (usable as a decorator)."""
-    if not (isinstance(cls, type) and issubclass(cls, (Objective, PathConstraint, PointConstraint))):
-        raise TypeError("register() takes a subclass of spacetime.Objective, spacetime.PathConstraint or "
-                        "spacetime.PointConstraint")
+    """Registers a Python Objective, PathConstraint, PointConstraint or MultiPointConstraint
+    subclass under its tag (class name, or ``tag``), so setup files and :func:`create` can use it.
+    Registering the same class again does nothing. Returns the class (usable as a decorator)."""
+    if not (isinstance(cls, type) and issubclass(cls, (Objective,) + _CONSTRAINT_KINDS)):
+        raise TypeError("register() takes a subclass of spacetime.Objective, PathConstraint, PointConstraint or "
+                        "MultiPointConstraint")
     tag = cls.__dict__.get("tag", cls.__name__)
     if _python_types.get(tag) is cls:
         return cls

@@ -498,6 +498,9 @@ void bindComponents(py::module_& m) {
       m, "PathConstraint", "Base of path constraints written in Python (use spacetime.PathConstraint).");
   bindPythonKind<PointConstraint, PyPointConstraint>(
       m, "PointConstraint", "Base of point constraints written in Python (use spacetime.PointConstraint).");
+  bindPythonKind<MultiPointConstraint, PyMultiPointConstraint>(
+      m, "MultiPointConstraint",
+      "Base of multi-point constraints written in Python (use spacetime.MultiPointConstraint).");
 
   bindResult(m);
 

@@ -48,8 +48,14 @@ Component* deadPointConstraint() {
   return dead;
 }
 
+Component* deadMultiPointConstraint() {
+  static PyMultiPointConstraint* dead = new PyMultiPointConstraint();
+  return dead;
+}
+
 bool isDeadComponent(const Component* c) {
-  return c == deadObjective() || c == deadPathConstraint() || c == deadPointConstraint();
+  return c == deadObjective() || c == deadPathConstraint() || c == deadPointConstraint() ||
+         c == deadMultiPointConstraint();
 }
 
 void PythonComponent::release(void* deadValue) {
@@ -289,18 +295,18 @@ double PyObjective::endpointDerivative(double initialTime, double finalTime) con
 // ---- Python constraints -----------------------------------------------------------------------------
 
 template <class Kind>
-void PySinglePointConstraint<Kind>::validate() const {
+void PyConstraintOf<Kind>::validate() const {
   validateInPython<Kind>(*this);
 }
 
 template <class Kind>
-void PySinglePointConstraint<Kind>::initialize(const ProblemInfo& info) {
+void PyConstraintOf<Kind>::initialize(const ProblemInfo& info) {
   numRows_ = -1;
   initializeInPython<Kind>(*this, info);
 }
 
 template <class Kind>
-int PySinglePointConstraint<Kind>::numRows() const {
+int PyConstraintOf<Kind>::numRows() const {
   if (numRows_ >= 0) return numRows_;
   numRows_ = withPython(*this, "num_rows", [&] {
     py::function f = py::get_override(static_cast<const Kind*>(this), "num_rows");
@@ -311,7 +317,7 @@ int PySinglePointConstraint<Kind>::numRows() const {
 }
 
 template <class Kind>
-void PySinglePointConstraint<Kind>::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+void PyConstraintOf<Kind>::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   const int rows = numRows();
   withPython(*this, "bounds", [&] {
     py::function f = py::get_override(static_cast<const Kind*>(this), "bounds");
@@ -327,11 +333,26 @@ void PySinglePointConstraint<Kind>::bounds(Eigen::VectorXd& lower, Eigen::Vector
 }
 
 template <class Kind>
-void PySinglePointConstraint<Kind>::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  withPython(*this, "evaluate", [&] {
-    py::function f = py::get_override(static_cast<const Kind*>(this), "evaluate");
-    if (!f) throw Error("a Python constraint must define evaluate(self, point)");
-    const Eigen::VectorXd v = f(toPythonPoint(point)).template cast<Eigen::VectorXd>();
+std::string PyConstraintOf<Kind>::rowName(int row) const {
+  return withPython(*this, "row_name", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "row_name");
+    return f ? f(row).template cast<std::string>() : Kind::rowName(row);
+  });
+}
+
+template class PyConstraintOf<PathConstraint>;
+template class PyConstraintOf<PointConstraint>;
+template class PyConstraintOf<MultiPointConstraint>;
+
+namespace {
+/// A Python constraint's evaluate(makeArgument()) (the argument made under the GIL): its values,
+/// checked to be as many as `values`.
+template <class Kind, class MakeArgument>
+void evaluateInPython(const Kind& self, MakeArgument makeArgument, Eigen::Ref<Eigen::VectorXd> values) {
+  withPython(self, "evaluate", [&] {
+    py::function f = py::get_override(&self, "evaluate");
+    if (!f) throw Error("a Python constraint must define evaluate(self, ...)");
+    const Eigen::VectorXd v = f(makeArgument()).template cast<Eigen::VectorXd>();
     if (v.size() != values.size())
       throw Error("evaluate() returned " + std::to_string(v.size()) + " values, expected " +
                   std::to_string(values.size()));
@@ -339,20 +360,36 @@ void PySinglePointConstraint<Kind>::evaluate(const PointState& point, Eigen::Ref
   });
 }
 
+/// A Python constraint's times(): "start", "end" or seconds. `kindName` names its kind in errors.
 template <class Kind>
-std::string PySinglePointConstraint<Kind>::rowName(int row) const {
-  return withPython(*this, "row_name", [&] {
-    py::function f = py::get_override(static_cast<const Kind*>(this), "row_name");
-    return f ? f(row).template cast<std::string>() : Kind::rowName(row);
+std::vector<TimePoint> timesInPython(const Kind& self, const char* kindName) {
+  return withPython(self, "times", [&] {
+    std::vector<TimePoint> out;
+    py::function f = py::get_override(&self, "times");
+    if (!f) throw Error(std::string("a Python ") + kindName + " must define times(self)");
+    for (py::handle item : f()) {
+      TimePoint t;
+      if (py::isinstance<py::str>(item)) {
+        if (!TimePoint::parse(item.cast<std::string>(), t))
+          throw Error("times() returned '" + item.cast<std::string>() + "' (expected start, end or seconds)");
+      } else {
+        t.kind = TimePoint::Kind::Seconds;
+        t.seconds = item.cast<double>();
+      }
+      out.push_back(t);
+    }
+    return out;
   });
 }
-
-template class PySinglePointConstraint<PathConstraint>;
-template class PySinglePointConstraint<PointConstraint>;
+}  // namespace
 
 PyPathConstraint::~PyPathConstraint() {
   if (this != deadPathConstraint())
     release(static_cast<PathConstraint*>(static_cast<PyPathConstraint*>(deadPathConstraint())));
+}
+
+void PyPathConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  evaluateInPython<PathConstraint>(*this, [&] { return toPythonPoint(point); }, values);
 }
 
 bool PyPathConstraint::appliesAt(double time) const {
@@ -368,23 +405,30 @@ PyPointConstraint::~PyPointConstraint() {
 }
 
 std::vector<TimePoint> PyPointConstraint::times() const {
-  return withPython(*this, "times", [&] {
-    std::vector<TimePoint> out;
-    py::function f = py::get_override(static_cast<const PointConstraint*>(this), "times");
-    if (!f) throw Error("a Python PointConstraint must define times(self)");
-    for (py::handle item : f()) {
-      TimePoint t;
-      if (py::isinstance<py::str>(item)) {
-        if (!TimePoint::parse(item.cast<std::string>(), t))
-          throw Error("times() returned '" + item.cast<std::string>() + "' (expected start, end or seconds)");
-      } else {
-        t.kind = TimePoint::Kind::Seconds;
-        t.seconds = item.cast<double>();
-      }
-      out.push_back(t);
-    }
-    return out;
-  });
+  return timesInPython<PointConstraint>(*this, "PointConstraint");
+}
+
+void PyPointConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  evaluateInPython<PointConstraint>(*this, [&] { return toPythonPoint(point); }, values);
+}
+
+PyMultiPointConstraint::~PyMultiPointConstraint() {
+  if (this != deadMultiPointConstraint())
+    release(static_cast<MultiPointConstraint*>(static_cast<PyMultiPointConstraint*>(deadMultiPointConstraint())));
+}
+
+std::vector<TimePoint> PyMultiPointConstraint::times() const {
+  return timesInPython<MultiPointConstraint>(*this, "MultiPointConstraint");
+}
+
+void PyMultiPointConstraint::evaluate(const std::vector<PointState>& points,
+                                      Eigen::Ref<Eigen::VectorXd> values) const {
+  const auto pythonPoints = [&] {
+    py::list list;
+    for (const PointState& p : points) list.append(toPythonPoint(p));
+    return list;
+  };
+  evaluateInPython<MultiPointConstraint>(*this, pythonPoints, values);
 }
 
 }  // namespace spacetime::python

@@ -1,7 +1,7 @@
 #pragma once
-/// @file Components written in Python: the trampoline classes behind `spacetime.Objective`,
-/// `spacetime.PathConstraint` and `spacetime.PointConstraint`, and the ownership rules between
-/// Python and the C++ component tree.
+/// @file Components written in Python: the trampoline classes behind `spacetime.Objective`
+/// and the three constraint kinds (`spacetime.PathConstraint`, ...), and the ownership rules
+/// between Python and the C++ component tree.
 ///
 /// Ownership. A component made in Python (`spacetime.create(...)`, or a Python subclass) is owned
 /// by its Python object until it is added to another component (`tool.add("objectives", c)`,
@@ -78,6 +78,7 @@ class SPACETIME_PYTHON_HIDDEN PythonComponent {
 Component* deadObjective();
 Component* deadPathConstraint();
 Component* deadPointConstraint();
+Component* deadMultiPointConstraint();
 bool isDeadComponent(const Component* c);
 
 /// Adds a property declared in Python to `owner`. `type` is one of number, int, bool, string,
@@ -141,38 +142,48 @@ class SPACETIME_PYTHON_HIDDEN PyObjective : public Objective, public PythonCompo
   double endpointDerivative(double initialTime, double finalTime) const override;
 };
 
-/// What `spacetime.PathConstraint` and `spacetime.PointConstraint` share: a constraint of kind
-/// `Kind` written in Python (`num_rows()`, `bounds()` -> (lower, upper), `evaluate(point)` ->
-/// values, and optionally `row_name(r)`, `initialize(info)`, `validate()`). Its Jacobian and
-/// Hessian come from SinglePointConstraint's point-local central differences.
+/// What the Python constraints share: a constraint of kind `Kind` written in Python
+/// (`num_rows()`, `bounds()` -> (lower, upper), and optionally `row_name(r)`, `initialize(info)`,
+/// `validate()`). Its derivatives come from the kind's central differences.
 template <class Kind>
-class SPACETIME_PYTHON_HIDDEN PySinglePointConstraint : public Kind, public PythonComponent {
+class SPACETIME_PYTHON_HIDDEN PyConstraintOf : public Kind, public PythonComponent {
  public:
   std::string typeName() const override { return tag.empty() ? "PythonConstraint" : tag; }
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
   int numRows() const override;
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
-  void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
   std::string rowName(int row) const override;
 
  private:
   mutable int numRows_ = -1;  ///< num_rows() cached after the first call
 };
 
-/// `spacetime.PathConstraint`: rows at every evaluation point, or where the optional
-/// `applies_at(t)` says.
-class SPACETIME_PYTHON_HIDDEN PyPathConstraint : public PySinglePointConstraint<PathConstraint> {
+/// `spacetime.PathConstraint`: `evaluate(point)` -> values at every evaluation point, or where
+/// the optional `applies_at(t)` says.
+class SPACETIME_PYTHON_HIDDEN PyPathConstraint : public PyConstraintOf<PathConstraint> {
  public:
   ~PyPathConstraint() override;
+  void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
   bool appliesAt(double time) const override;
 };
 
-/// `spacetime.PointConstraint`: rows at each of `times()` ("start", "end" or seconds).
-class SPACETIME_PYTHON_HIDDEN PyPointConstraint : public PySinglePointConstraint<PointConstraint> {
+/// `spacetime.PointConstraint`: `evaluate(point)` -> values at each of `times()` ("start", "end"
+/// or seconds).
+class SPACETIME_PYTHON_HIDDEN PyPointConstraint : public PyConstraintOf<PointConstraint> {
  public:
   ~PyPointConstraint() override;
   std::vector<TimePoint> times() const override;
+  void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
+};
+
+/// `spacetime.MultiPointConstraint`: `evaluate(points)` -> values once over all of `times()`
+/// together (a list of points, one per time, in that order).
+class SPACETIME_PYTHON_HIDDEN PyMultiPointConstraint : public PyConstraintOf<MultiPointConstraint> {
+ public:
+  ~PyMultiPointConstraint() override;
+  std::vector<TimePoint> times() const override;
+  void evaluate(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const override;
 };
 
 }  // namespace spacetime::python
