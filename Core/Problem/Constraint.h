@@ -130,7 +130,7 @@ class Constraint : public ComponentOfKind<Constraint> {
 /// (derive from one of those).
 class SinglePointConstraint : public Constraint {
  public:
-  /// Implements the numRows() row values at `point`. Throws Error.
+  /// The numRows() row values at `point`. Throws Error.
   virtual void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const = 0;
   /// Derivatives of the rows w.r.t. the point's inputs. Default: central differences of
   /// evaluate() at this one point (only over inputs that sparsity() marks).
@@ -146,15 +146,15 @@ class SinglePointConstraint : public Constraint {
 };
 
 /// Rows at every evaluation point where appliesAt(time) (e.g. the physical law, a contact during
-/// its interval). Implements evaluate() (SinglePointConstraint).
+/// its interval). A plugin implements numRows(), bounds() and evaluate(point); the rest is optional.
 class PathConstraint : public SinglePointConstraint {
  public:
   /// Whether the rows apply at the evaluation point at `time` seconds. Default: everywhere.
   virtual bool appliesAt(double time) const { return true; }
 };
 
-/// Rows at each of times() separately (e.g. a pose at t = 0). Implements times() and evaluate()
-/// (SinglePointConstraint).
+/// Rows at each of times() separately (e.g. a pose at t = 0). A plugin implements times(),
+/// numRows(), bounds() and evaluate(point); the rest is optional.
 class PointConstraint : public SinglePointConstraint {
  public:
   /// When the rows apply: each time gets its own point and its own numRows() rows.
@@ -162,13 +162,13 @@ class PointConstraint : public SinglePointConstraint {
 };
 
 /// Rows once over all of times() together, seeing one PointState per time in times() order (e.g.
-/// Periodicity: q(end) - q(start) = 0). sparsity() applies to each of its points. It adds nothing
-/// to the Hessian of the Lagrangian (exact when it is linear).
+/// Periodicity: q(end) - q(start) = 0). A plugin implements times(), numRows(), bounds() and
+/// evaluate(points); sparsity() applies to each point. No Hessian terms (exact when linear).
 class MultiPointConstraint : public Constraint {
  public:
   /// The times its rows see together.
   virtual std::vector<TimePoint> times() const = 0;
-  /// Implements the numRows() row values at `points` (one per time, in times() order). Throws Error.
+  /// The numRows() row values at `points` (one per time, in times() order). Throws Error.
   virtual void evaluate(const std::vector<PointState>& points, Eigen::Ref<Eigen::VectorXd> values) const = 0;
   /// One PointJacobian per point. Default: central differences of evaluate() at each point.
   virtual void jacobian(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const;
