@@ -38,12 +38,25 @@ Component* deadObjective() {
   return dead;
 }
 
-Component* deadConstraint() {
-  static PyConstraint* dead = new PyConstraint();
+Component* deadPathConstraint() {
+  static PyPathConstraint* dead = new PyPathConstraint();
   return dead;
 }
 
-bool isDeadComponent(const Component* c) { return c == deadObjective() || c == deadConstraint(); }
+Component* deadPointConstraint() {
+  static PyPointConstraint* dead = new PyPointConstraint();
+  return dead;
+}
+
+Component* deadMultiPointConstraint() {
+  static PyMultiPointConstraint* dead = new PyMultiPointConstraint();
+  return dead;
+}
+
+bool isDeadComponent(const Component* c) {
+  return c == deadObjective() || c == deadPathConstraint() || c == deadPointConstraint() ||
+         c == deadMultiPointConstraint();
+}
 
 void PythonComponent::release(void* deadValue) {
   if (!self_) return;
@@ -182,7 +195,7 @@ void addDynamicProperty(Component& owner, PythonComponent& python, const std::st
                 "' (expected number, int, bool, string, numbers, ints, bools or strings)");
 }
 
-// ---- What both trampolines do ------------------------------------------------------------------------
+// ---- What every trampoline does -----------------------------------------------------------------------
 
 namespace {
 /// validate() and initialize(info) of a Python component of kind `Kind`: its Python method if it
@@ -279,32 +292,81 @@ double PyObjective::endpointDerivative(double initialTime, double finalTime) con
   });
 }
 
-// ---- PyConstraint -------------------------------------------------------------------------------------
+// ---- Python constraints -----------------------------------------------------------------------------
 
-PyConstraint::~PyConstraint() {
-  if (this != deadConstraint()) release(static_cast<Constraint*>(static_cast<PyConstraint*>(deadConstraint())));
+template <class Kind>
+void PyConstraintOf<Kind>::validate() const {
+  validateInPython<Kind>(*this);
 }
 
-void PyConstraint::validate() const { validateInPython<Constraint>(*this); }
-
-void PyConstraint::initialize(const ProblemInfo& info) {
+template <class Kind>
+void PyConstraintOf<Kind>::initialize(const ProblemInfo& info) {
   numRows_ = -1;
-  initializeInPython<Constraint>(*this, info);
+  initializeInPython<Kind>(*this, info);
 }
 
-bool PyConstraint::isPath() const {
-  return withPython(*this, "is_path", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "is_path");
-    if (!f) throw Error("a Python Constraint must define is_path(self)");
-    return f().cast<bool>();
+template <class Kind>
+int PyConstraintOf<Kind>::numRows() const {
+  if (numRows_ >= 0) return numRows_;
+  numRows_ = withPython(*this, "num_rows", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "num_rows");
+    if (!f) throw Error("a Python constraint must define num_rows(self)");
+    return f().template cast<int>();
+  });
+  return numRows_;
+}
+
+template <class Kind>
+void PyConstraintOf<Kind>::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const int rows = numRows();
+  withPython(*this, "bounds", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "bounds");
+    if (!f) throw Error("a Python constraint must define bounds(self) -> (lower, upper)");
+    const py::tuple pair = f().template cast<py::tuple>();
+    if (pair.size() != 2) throw Error("bounds() must return (lower, upper)");
+    lower = pair[0].template cast<Eigen::VectorXd>();
+    upper = pair[1].template cast<Eigen::VectorXd>();
+    if (lower.size() != rows || upper.size() != rows)
+      throw Error("bounds() returned " + std::to_string(lower.size()) + " and " + std::to_string(upper.size()) +
+                  " numbers, expected num_rows() = " + std::to_string(rows));
   });
 }
 
-std::vector<TimePoint> PyConstraint::times() const {
-  return withPython(*this, "times", [&] {
+template <class Kind>
+std::string PyConstraintOf<Kind>::rowName(int row) const {
+  return withPython(*this, "row_name", [&] {
+    py::function f = py::get_override(static_cast<const Kind*>(this), "row_name");
+    return f ? f(row).template cast<std::string>() : Kind::rowName(row);
+  });
+}
+
+template class PyConstraintOf<PathConstraint>;
+template class PyConstraintOf<PointConstraint>;
+template class PyConstraintOf<MultiPointConstraint>;
+
+namespace {
+/// A Python constraint's evaluate(makeArgument()) (the argument made under the GIL): its values,
+/// checked to be as many as `values`.
+template <class Kind, class MakeArgument>
+void evaluateInPython(const Kind& self, MakeArgument makeArgument, Eigen::Ref<Eigen::VectorXd> values) {
+  withPython(self, "evaluate", [&] {
+    py::function f = py::get_override(&self, "evaluate");
+    if (!f) throw Error("a Python constraint must define evaluate(self, ...)");
+    const Eigen::VectorXd v = f(makeArgument()).template cast<Eigen::VectorXd>();
+    if (v.size() != values.size())
+      throw Error("evaluate() returned " + std::to_string(v.size()) + " values, expected " +
+                  std::to_string(values.size()));
+    values = v;
+  });
+}
+
+/// A Python constraint's times(): "start", "end" or seconds. `kindName` names its kind in errors.
+template <class Kind>
+std::vector<TimePoint> timesInPython(const Kind& self, const char* kindName) {
+  return withPython(self, "times", [&] {
     std::vector<TimePoint> out;
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "times");
-    if (!f) return out;
+    py::function f = py::get_override(&self, "times");
+    if (!f) throw Error(std::string("a Python ") + kindName + " must define times(self)");
     for (py::handle item : f()) {
       TimePoint t;
       if (py::isinstance<py::str>(item)) {
@@ -319,56 +381,54 @@ std::vector<TimePoint> PyConstraint::times() const {
     return out;
   });
 }
+}  // namespace
 
-int PyConstraint::numRows() const {
-  if (numRows_ >= 0) return numRows_;
-  numRows_ = withPython(*this, "num_rows", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "num_rows");
-    if (!f) throw Error("a Python Constraint must define num_rows(self)");
-    return f().cast<int>();
-  });
-  return numRows_;
+PyPathConstraint::~PyPathConstraint() {
+  if (this != deadPathConstraint())
+    release(static_cast<PathConstraint*>(static_cast<PyPathConstraint*>(deadPathConstraint())));
 }
 
-void PyConstraint::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  const int rows = numRows();
-  withPython(*this, "bounds", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "bounds");
-    if (!f) throw Error("a Python Constraint must define bounds(self) -> (lower, upper)");
-    const py::tuple pair = f().cast<py::tuple>();
-    if (pair.size() != 2) throw Error("bounds() must return (lower, upper)");
-    lower = pair[0].cast<Eigen::VectorXd>();
-    upper = pair[1].cast<Eigen::VectorXd>();
-    if (lower.size() != rows || upper.size() != rows)
-      throw Error("bounds() returned " + std::to_string(lower.size()) + " and " + std::to_string(upper.size()) +
-                  " numbers, expected num_rows() = " + std::to_string(rows));
-  });
+void PyPathConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  evaluateInPython<PathConstraint>(*this, [&] { return toPythonPoint(point); }, values);
 }
 
-void PyConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
-  withPython(*this, "evaluate", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "evaluate");
-    if (!f) throw Error("a Python Constraint must define evaluate(self, point)");
-    const Eigen::VectorXd v = f(toPythonPoint(point)).cast<Eigen::VectorXd>();
-    if (v.size() != values.size())
-      throw Error("evaluate() returned " + std::to_string(v.size()) + " values, expected " +
-                  std::to_string(values.size()));
-    values = v;
-  });
-}
-
-std::string PyConstraint::rowName(int row) const {
-  return withPython(*this, "row_name", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "row_name");
-    return f ? f(row).cast<std::string>() : Constraint::rowName(row);
-  });
-}
-
-bool PyConstraint::appliesAt(double time) const {
+bool PyPathConstraint::appliesAt(double time) const {
   return withPython(*this, "applies_at", [&] {
-    py::function f = py::get_override(static_cast<const Constraint*>(this), "applies_at");
-    return f ? f(time).cast<bool>() : Constraint::appliesAt(time);
+    py::function f = py::get_override(static_cast<const PathConstraint*>(this), "applies_at");
+    return f ? f(time).cast<bool>() : PathConstraint::appliesAt(time);
   });
+}
+
+PyPointConstraint::~PyPointConstraint() {
+  if (this != deadPointConstraint())
+    release(static_cast<PointConstraint*>(static_cast<PyPointConstraint*>(deadPointConstraint())));
+}
+
+std::vector<TimePoint> PyPointConstraint::times() const {
+  return timesInPython<PointConstraint>(*this, "PointConstraint");
+}
+
+void PyPointConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
+  evaluateInPython<PointConstraint>(*this, [&] { return toPythonPoint(point); }, values);
+}
+
+PyMultiPointConstraint::~PyMultiPointConstraint() {
+  if (this != deadMultiPointConstraint())
+    release(static_cast<MultiPointConstraint*>(static_cast<PyMultiPointConstraint*>(deadMultiPointConstraint())));
+}
+
+std::vector<TimePoint> PyMultiPointConstraint::times() const {
+  return timesInPython<MultiPointConstraint>(*this, "MultiPointConstraint");
+}
+
+void PyMultiPointConstraint::evaluate(const std::vector<PointState>& points,
+                                      Eigen::Ref<Eigen::VectorXd> values) const {
+  const auto pythonPoints = [&] {
+    py::list list;
+    for (const PointState& p : points) list.append(toPythonPoint(p));
+    return list;
+  };
+  evaluateInPython<MultiPointConstraint>(*this, pythonPoints, values);
 }
 
 }  // namespace spacetime::python
