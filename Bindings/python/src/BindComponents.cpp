@@ -395,12 +395,9 @@ void bindPythonKind(py::module_& m, const char* name, const char* doc) {
       });
 }
 
-}  // namespace
 
-void bindComponents(py::module_& m) {
-  py::object error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
-  py::register_exception<InputError>(m, "InputError", error);
-
+/// Point and ProblemInfo: what a Python term sees of one point and of the problem.
+void bindPointViews(py::module_& m) {
   py::class_<PythonPoint>(m, "Point",
                           "The motion at one point, as an objective or constraint sees it: time, q, qd, qdd, "
                           "tau (inverse dynamics of q, qd, qdd). Valid only during the call it is passed to.")
@@ -423,7 +420,10 @@ void bindComponents(py::module_& m) {
       .def_readonly("final_time", &PythonProblemInfo::finalTime, "(the guess when the final time is free)")
       .def_readonly("free_final_time", &PythonProblemInfo::freeFinalTime)
       .def_readonly("evaluation_times", &PythonProblemInfo::evaluationTimes);
+}
 
+/// Component: name, properties by name, lists, validation and XML, shared by every kind.
+void bindComponentClass(py::module_& m) {
   py::class_<Component>(m, "Component",
                         "A piece of a setup. Properties by name: c['weight'], c['weight'] = 2 (a typed value "
                         "or its XML text), c.add('objectives', other).")
@@ -491,7 +491,10 @@ void bindComponents(py::module_& m) {
         if (!c || isDeadComponent(c)) return std::string("<deleted component>");
         return "<" + c->typeName() + " name='" + c->name() + "'>";
       });
+}
 
+/// The kinds a Python class derives from: Objective and the three constraint kinds.
+void bindTermKinds(py::module_& m) {
   bindPythonKind<Objective, PyObjective>(
       m, "Objective", "Base of objectives written in Python (use spacetime.Objective, which declares `properties`).");
   bindPythonKind<PathConstraint, PyPathConstraint>(
@@ -501,9 +504,10 @@ void bindComponents(py::module_& m) {
   bindPythonKind<MultiPointConstraint, PyMultiPointConstraint>(
       m, "MultiPointConstraint",
       "Base of multi-point constraints written in Python (use spacetime.MultiPointConstraint).");
+}
 
-  bindResult(m);
-
+/// SpacetimeTool: run and verify a setup.
+void bindTool(py::module_& m) {
   py::class_<SpacetimeTool, Component>(m, "SpacetimeTool",
                                        "A setup: model, time range, parameterization, objectives, constraints, "
                                        "solver. load_setup() reads one; SpacetimeTool() starts an empty one.")
@@ -523,7 +527,10 @@ void bindComponents(py::module_& m) {
           py::arg("solution") = "", py::arg("output_directory") = "",
           "`spacetime-tool verify`: replays a written solution; returns the report as a dict.")
       .def_property_readonly("resolved_results_directory", &SpacetimeTool::resolvedResultsDirectory);
+}
 
+/// The registry's functions: read a setup, create, list and register types, load a library, log level.
+void bindRegistry(py::module_& m) {
   m.def(
       "load_setup",
       [](const std::string& path) { return callCore([&] { return readSetup(path, Registry::global()); }); },
@@ -561,6 +568,20 @@ void bindComponents(py::module_& m) {
   m.def(
       "set_log_level", [](const std::string& level) { spdlog::set_level(spdlog::level::from_str(level)); },
       py::arg("level"), "trace, debug, info, warn, error or off.");
+}
+
+}  // namespace
+
+void bindComponents(py::module_& m) {
+  py::object error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
+  py::register_exception<InputError>(m, "InputError", error);
+
+  bindPointViews(m);
+  bindComponentClass(m);
+  bindTermKinds(m);
+  bindResult(m);
+  bindTool(m);
+  bindRegistry(m);
 }
 
 }  // namespace spacetime::python

@@ -141,9 +141,8 @@ Eigen::MatrixXd dataOf(const Trajectory& t) {
   return data;
 }
 
-}  // namespace
-
-void bindModel(py::module_& m) {
+/// Coordinate and Marker: what a model says of each.
+void bindModelParts(py::module_& m) {
   py::class_<CoordinateInfo>(m, "Coordinate", "One generalized coordinate of a model.")
       .def_readonly("name", &CoordinateInfo::name)
       .def_readonly("joint", &CoordinateInfo::joint)
@@ -166,30 +165,11 @@ void bindModel(py::module_& m) {
       .def_readonly("body", &MarkerInfo::body)
       .def_readonly("location", &MarkerInfo::location)
       .def("__repr__", [](const MarkerInfo& k) { return "<Marker " + k.name + " on " + k.body + ">"; });
+}
 
-  py::class_<ModelHandle>(m, "Model",
-                          "A multibody model (.osim or .urdf). Vectors of generalized quantities are in "
-                          "coordinate order (`coordinate_names`). A model passed to a Python objective or "
-                          "constraint is valid only during that call.")
-      .def(py::init(&ModelHandle::load), py::arg("path"), "Loads a model file (.osim or .urdf).")
-      .def_property_readonly("name", [](const ModelHandle& h) { return modelOf(h).name(); })
-      .def_property_readonly("file", [](const ModelHandle& h) { return modelOf(h).file(); })
-      .def_property_readonly("num_coordinates", [](const ModelHandle& h) { return modelOf(h).numCoordinates(); })
-      .def_property_readonly("coordinates", [](const ModelHandle& h) { return modelOf(h).coordinates(); })
-      .def_property_readonly("coordinate_names",
-                             [](const ModelHandle& h) {
-                               std::vector<std::string> names;
-                               for (const auto& c : modelOf(h).coordinates()) names.push_back(c.name);
-                               return names;
-                             })
-      .def_property_readonly("markers", [](const ModelHandle& h) { return modelOf(h).markers(); })
-      .def_property_readonly("body_names", [](const ModelHandle& h) { return modelOf(h).bodyNames(); })
-      .def_property_readonly("gravity", [](const ModelHandle& h) { return modelOf(h).gravity(); })
-      .def_property_readonly("total_mass", [](const ModelHandle& h) { return modelOf(h).totalMass(); })
-      .def("coordinate_index", [](const ModelHandle& h, const std::string& name) { return modelOf(h).coordinateIndex(name); },
-           py::arg("name"), "Index of a coordinate by name or path.")
-      .def("marker_index", [](const ModelHandle& h, const std::string& name) { return modelOf(h).markerIndex(name); },
-           py::arg("name"))
+/// The model's dynamics and kinematics (vectors in coordinate order), its joints and its repr.
+void bindModelDynamics(py::class_<ModelHandle>& model) {
+  model
       .def(
           "inverse_dynamics",
           [](ModelHandle& h, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
@@ -254,8 +234,11 @@ void bindModel(py::module_& m) {
       .def("__repr__", [](const ModelHandle& h) {
         return h.model ? "<Model " + h.model->name() + ", " + std::to_string(h.model->numCoordinates()) + " coordinates>"
                        : std::string("<Model (empty)>");
-      });
+      });;
+}
 
+/// Trajectory and the .sto files.
+void bindTrajectory(py::module_& m) {
   py::class_<Trajectory>(m, "Trajectory", "Values over time: a time column and named columns (a .sto table).")
       .def(py::init<std::vector<std::string>>(), py::arg("labels"))
       .def_readwrite("name", &Trajectory::name)
@@ -289,6 +272,38 @@ void bindModel(py::module_& m) {
   m.def("read_sto", [](const std::string& path) { return readSto(path); }, py::arg("path"),
         "Reads an OpenSim .sto/.mot file (rotational values as written; inDegrees=yes is kept as is).");
   m.def("write_sto", &writeSto, py::arg("trajectory"), py::arg("path"), "Writes a .sto file (atomically).");
+}
+
+}  // namespace
+
+void bindModel(py::module_& m) {
+  bindModelParts(m);
+  py::class_<ModelHandle> model(m, "Model",
+                                "A multibody model (.osim or .urdf). Vectors of generalized quantities are in "
+                                "coordinate order (`coordinate_names`). A model passed to a Python objective or "
+                                "constraint is valid only during that call.");
+  model
+      .def(py::init(&ModelHandle::load), py::arg("path"), "Loads a model file (.osim or .urdf).")
+      .def_property_readonly("name", [](const ModelHandle& h) { return modelOf(h).name(); })
+      .def_property_readonly("file", [](const ModelHandle& h) { return modelOf(h).file(); })
+      .def_property_readonly("num_coordinates", [](const ModelHandle& h) { return modelOf(h).numCoordinates(); })
+      .def_property_readonly("coordinates", [](const ModelHandle& h) { return modelOf(h).coordinates(); })
+      .def_property_readonly("coordinate_names",
+                             [](const ModelHandle& h) {
+                               std::vector<std::string> names;
+                               for (const auto& c : modelOf(h).coordinates()) names.push_back(c.name);
+                               return names;
+                             })
+      .def_property_readonly("markers", [](const ModelHandle& h) { return modelOf(h).markers(); })
+      .def_property_readonly("body_names", [](const ModelHandle& h) { return modelOf(h).bodyNames(); })
+      .def_property_readonly("gravity", [](const ModelHandle& h) { return modelOf(h).gravity(); })
+      .def_property_readonly("total_mass", [](const ModelHandle& h) { return modelOf(h).totalMass(); })
+      .def("coordinate_index", [](const ModelHandle& h, const std::string& name) { return modelOf(h).coordinateIndex(name); },
+           py::arg("name"), "Index of a coordinate by name or path.")
+      .def("marker_index", [](const ModelHandle& h, const std::string& name) { return modelOf(h).markerIndex(name); },
+           py::arg("name"));
+  bindModelDynamics(model);
+  bindTrajectory(m);
 }
 
 }  // namespace spacetime::python
