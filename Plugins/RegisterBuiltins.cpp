@@ -9,7 +9,6 @@
 #include "Plugins/Constraints/MarkerAtTime.h"
 #include "Plugins/Constraints/Periodicity.h"
 #include "Plugins/Constraints/PoseAtTime.h"
-#include "Plugins/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Objectives/SmoothnessRegularizer.h"
 #include "Plugins/Objectives/FinalTime.h"
@@ -39,7 +38,6 @@ SPACETIME_PLUGIN(registry) {
   registry.add<ForceMagnitudeLimit>("Magnitude of the generalized forces of chosen coordinates at most a limit.");
   registry.add<JointSpringEffort>("Integral of squared torque beyond what joint springs supply (Witkin & Kass 1988, Luxo).");
   registry.add<FinalTime>("The final time (minimum-time problems; needs final_time_bounds).");
-  registry.add<UnactuatedDynamics>("Zero generalized force on every unactuated coordinate (the physical law).");
   registry.add<CoordinateBounds>("Coordinate values (and speeds) within bounds; default: the model's ranges.");
   registry.add<GeneralizedForceBounds>("Generalized forces within bounds; default: the actuators' control limits.");
   registry.add<MarkerAtTime>("A marker at a position in ground (chosen axes) at a time.");

@@ -6,9 +6,9 @@
 
 namespace spacetime {
 
-/// Registers the core's own component types, SpacetimeTool (kind Tool) and
-/// ForwardDynamicsVerifier (kind Verifier), in `registry`.
-/// @throws Error when either tag is already registered there.
+/// Registers the core's own component types, SpacetimeTool (kind Tool), ForwardDynamicsVerifier
+/// (kind Verifier) and UnactuatedDynamics (the physical law, a Constraint), in `registry`.
+/// @throws Error when a tag is already registered there.
 void registerCoreComponents(Registry& registry);
 
 }  // namespace spacetime

@@ -17,6 +17,7 @@
 #include "Core/Common/XmlError.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
+#include "Core/Constraints/UnactuatedDynamics.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Common/AtomicFile.h"
@@ -24,7 +25,24 @@
 
 namespace spacetime {
 
+SpacetimeTool::SpacetimeTool() = default;
+SpacetimeTool::~SpacetimeTool() = default;
+
+namespace {
+
+/// The first listed UnactuatedDynamics, or nullptr.
+const Constraint* listedLaw(const ComponentListProperty<Constraint>& constraints) {
+  for (const auto& c : constraints.items())
+    if (dynamic_cast<const UnactuatedDynamics*>(c.get())) return c.get();
+  return nullptr;
+}
+
+}  // namespace
+
 void SpacetimeTool::validate() const {
+  if (!unactuated_dynamics && listedLaw(constraints))
+    throw unactuated_dynamics.error("false, but constraint '" + listedLaw(constraints)->name() +
+                                    "' (UnactuatedDynamics) imposes the law: remove one of them");
   if (!final_time_bounds.get().empty() && final_time_bounds.get().size() != 2)
     throw final_time_bounds.error("expected 2 numbers (lower upper) or nothing, got " +
                                   std::to_string(final_time_bounds.get().size()));
@@ -181,13 +199,33 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
   }
   std::vector<Objective*> objectiveList;
   for (const auto& o : objectives.items()) objectiveList.push_back(o.get());
-  std::vector<Constraint*> constraintList;
-  for (const auto& c : constraints.items()) constraintList.push_back(c.get());
-  auto problem = std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, constraintList, times);
+  auto problem =
+      std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, boundConstraints(model), times);
   problem->setNumThreads(num_threads);
   if (!initial_guess.text().empty())
     problem->setInitialGuess(guessFromFile(*problem, model, initial_guess.resolved(), &initial_guess));
   return problem;
+}
+
+std::vector<Constraint*> SpacetimeTool::boundConstraints(const Model& model) {
+  std::vector<Constraint*> out;
+  bool unactuated = false;
+  for (const CoordinateInfo& c : model.coordinates()) unactuated = unactuated || !c.actuated;
+  if (unactuated_dynamics && unactuated && !listedLaw(constraints)) {
+    if (!law_) {
+      law_ = std::make_unique<UnactuatedDynamics>();
+      law_->setName("unactuated_dynamics");
+    }
+    out.push_back(law_.get());
+  }
+  if (!unactuated_dynamics && unactuated)
+    spdlog::warn("{}: unactuated_dynamics is false: nothing holds the unactuated coordinates to the physical law",
+                 name());
+  if (const Constraint* listed = listedLaw(constraints))
+    spdlog::info("{}: constraint '{}' (UnactuatedDynamics) states the law that every setup has by default", name(),
+                 listed->name());
+  for (const auto& c : constraints.items()) out.push_back(c.get());
+  return out;
 }
 
 std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Model& model, Result& result) {

@@ -20,6 +20,7 @@ namespace spacetime {
 class Model;
 class Registry;
 class SpacetimeProblem;
+class UnactuatedDynamics;
 
 /// A spacetime study: a model, a time range, a trajectory parameterization, objectives,
 /// constraints and a solver. run() builds the SpacetimeProblem, solves it, verifies the solution
@@ -54,6 +55,11 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
                                               Required::Yes};
   ComponentListProperty<Constraint> constraints{this, "constraints",
                                                 "Physical laws, poses and tasks the motion must satisfy."};
+  Property<bool> unactuated_dynamics{
+      this, "unactuated_dynamics", true,
+      "The physical law: no generalized force on a coordinate that no actuator drives (a floating base, a "
+      "passive joint), at every evaluation point, before the listed constraints. On by default; false "
+      "drops it, and nothing then makes the motion physically possible."};
   ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
   Property<int> num_threads{this, "num_threads", 1,
                             "Threads evaluating the points (0: one per core); results do not depend on it."};
@@ -62,6 +68,11 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       "The forward-dynamics check run after each solve (absent: a default ForwardDynamicsVerifier, enabled).",
       Required::No};
 
+  SpacetimeTool();
+  ~SpacetimeTool() override;
+
+  /// Also throws InputError when `unactuated_dynamics` is false while a listed UnactuatedDynamics
+  /// imposes the law.
   void validate() const override;
 
   /// What a run produced.
@@ -123,6 +134,13 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// A guess fitted to a .sto file's coordinate columns; errors located in `owner` (a property) or the file.
   Eigen::VectorXd guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
                                 const PropertyBase* owner) const;
+  /// The constraints the problem binds: the law first unless a listed UnactuatedDynamics or
+  /// `unactuated_dynamics` false says otherwise (and only where `model` has an unactuated
+  /// coordinate), then the listed ones.
+  std::vector<Constraint*> boundConstraints(const Model& model);
+
+  /// The law the tool adds itself (see unactuated_dynamics).
+  std::unique_ptr<UnactuatedDynamics> law_;
 };
 
 /// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then

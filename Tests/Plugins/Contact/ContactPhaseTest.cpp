@@ -9,7 +9,7 @@
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Plugins/Constraints/CoordinateBounds.h"
 #include "Plugins/Constraints/PoseAtTime.h"
-#include "Plugins/Constraints/UnactuatedDynamics.h"
+#include "Core/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Contact/NonPenetration.h"
 #include "Plugins/Objectives/Effort.h"

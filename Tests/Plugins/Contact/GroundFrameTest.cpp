@@ -7,7 +7,7 @@
 #include "Core/Verification/ForwardDynamicsVerifier.h"
 #include "Core/Verification/PhysicalSoundness.h"
 #include "Plugins/Constraints/MarkerHeightBound.h"
-#include "Plugins/Constraints/UnactuatedDynamics.h"
+#include "Core/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Contact/GroundFrame.h"
 #include "Plugins/Contact/NonPenetration.h"

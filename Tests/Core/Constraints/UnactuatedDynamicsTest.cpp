@@ -1,4 +1,4 @@
-#include "Plugins/Constraints/UnactuatedDynamics.h"
+#include "Core/Constraints/UnactuatedDynamics.h"
 
 #include <gtest/gtest.h>
 

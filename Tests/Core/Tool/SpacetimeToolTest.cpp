@@ -1,0 +1,102 @@
+// Specification: the physical law is part of every setup. A coordinate no actuator drives feels
+// no generalized force unless the setup says `unactuated_dynamics` false; listing
+// UnactuatedDynamics changes nothing; saying both is an input error at the property.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "Core/Common/Error.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
+
+namespace spacetime {
+namespace {
+
+std::filesystem::path folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_tool_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string sourceDir() { return SPACETIME_SOURCE_DIR; }
+
+/// luxo_jump's setup text, its model path made absolute, with each pair's first text replaced by
+/// its second.
+std::string editedLuxoJump(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::ifstream in(sourceDir() + "/Setups/luxo_jump.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  auto replace = [&s](const std::string& a, const std::string& b) {
+    const auto at = s.find(a);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) s.replace(at, a.size(), b);
+  };
+  replace("../Models/luxo.osim", sourceDir() + "/Models/luxo.osim");
+  for (const auto& [from, to] : edits) replace(from, to);
+  return s;
+}
+
+std::unique_ptr<SpacetimeTool> readText(const std::string& text, const std::string& name) {
+  const std::filesystem::path file = folder(name) / "setup.xml";
+  std::ofstream(file) << text;
+  return readSetup(file.string(), test::builtinRegistry());
+}
+
+const std::string kListedLaw = "<UnactuatedDynamics name=\"physics\"/>";
+
+TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
+  auto listed = readText(editedLuxoJump({}), "listed");
+  auto unlisted = readText(editedLuxoJump({{kListedLaw, ""}}), "unlisted");
+  ASSERT_EQ(listed->constraints.items().size(), unlisted->constraints.items().size() + 1);
+  const SpacetimeTool::Result a = listed->run(folder("listed_results").string());
+  const SpacetimeTool::Result b = unlisted->run(folder("unlisted_results").string());
+  ASSERT_TRUE(a.solver.success) << a.solver.status;
+  // The same rows in the same place (the listed law comes first in luxo_jump): the same solve.
+  EXPECT_EQ(b.numConstraints, a.numConstraints);
+  EXPECT_EQ(b.solver.iterations, a.solver.iterations);
+  EXPECT_EQ(b.solver.objective, a.solver.objective);
+  EXPECT_LT(b.soundness.maxUnactuatedResidual, 0.5 * 16.7);  // a third of the lamp's weight
+}
+
+TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
+  const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
+                                                          "<max_iterations>1</max_iterations>"};
+  auto with = readText(editedLuxoJump({{kListedLaw, ""}, oneIteration}), "with");
+  auto without = readText(editedLuxoJump({{kListedLaw, ""},
+                                          {"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"},
+                                          oneIteration}),
+                          "without");
+  EXPECT_TRUE(with->unactuated_dynamics);
+  EXPECT_FALSE(without->unactuated_dynamics);
+  // One iteration each: only the problems' sizes matter here.
+  const SpacetimeTool::Result a = with->run(folder("with_results").string());
+  const SpacetimeTool::Result b = without->run(folder("without_results").string());
+  // Three unactuated base coordinates, one row each at every evaluation point (Hermite-Simpson on
+  // 60 intervals: 121 points).
+  EXPECT_EQ(a.numConstraints - b.numConstraints, 3 * 121);
+}
+
+TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtTheProperty) {
+  const std::string text =
+      editedLuxoJump({{"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"}});
+  try {
+    readText(text, "contradiction");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("setup.xml"), std::string::npos) << message;
+    EXPECT_NE(message.find("unactuated_dynamics"), std::string::npos) << message;
+    EXPECT_NE(message.find("'physics'"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace spacetime
