@@ -24,7 +24,6 @@
         </SmoothnessRegularizer>
     </objectives>
     <constraints>
-        <UnactuatedDynamics name="physics"/>
         <PoseAtTime name="crouched_at_rest">
             <time>start</time>
             <coordinates>q_lower q_upper q_head</coordinates>

@@ -4,8 +4,8 @@
      Contact: heel and toe on the ground on [0, 0.4] s at x = -0.1 and 0.1, flight on [0.4, 0.8] s,
      on the ground again on [0.8, 1.2] s at x = 0.3 and 0.5. The contact phases place the floating
      base (so no pose constraint on it) and give its generated guess, with a free-fall arc in
-     flight. The base is unactuated (UnactuatedDynamics: only the contact forces and gravity move
-     it); the three joints are actuated. Friction mu = 0.8; the forces vanish at takeoff and
+     flight. The base is unactuated (the physical law, on in every setup: only the contact forces
+     and gravity move it); the three joints are actuated. Friction mu = 0.8; the forces vanish at takeoff and
      touchdown (zero_force_at_transitions), as the motion's continuous accelerations require.
      Objective: the torque the joint springs do not supply, integral of
      sum_j (tau_j + k (q_j - q_rest,j))^2 with k = 1 N m/rad and the crouch as rest pose, plus a
@@ -35,7 +35,6 @@
         </SmoothnessRegularizer>
     </objectives>
     <constraints>
-        <UnactuatedDynamics name="physics"/>
         <PoseAtTime name="crouched_at_rest">
             <time>start</time>
             <coordinates>q_lower q_upper q_head</coordinates>

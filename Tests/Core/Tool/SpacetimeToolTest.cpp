@@ -50,16 +50,18 @@ std::unique_ptr<SpacetimeTool> readText(const std::string& text, const std::stri
   return readSetup(file.string(), test::builtinRegistry());
 }
 
-const std::string kListedLaw = "<UnactuatedDynamics name=\"physics\"/>";
+/// luxo_jump's constraints with the law listed first, as a setup may still do.
+const std::pair<std::string, std::string> kListTheLaw{"<constraints>",
+                                                      "<constraints>\n        <UnactuatedDynamics name=\"physics\"/>"};
 
 TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
-  auto listed = readText(editedLuxoJump({}), "listed");
-  auto unlisted = readText(editedLuxoJump({{kListedLaw, ""}}), "unlisted");
+  auto listed = readText(editedLuxoJump({kListTheLaw}), "listed");
+  auto unlisted = readText(editedLuxoJump({}), "unlisted");
   ASSERT_EQ(listed->constraints.items().size(), unlisted->constraints.items().size() + 1);
   const SpacetimeTool::Result a = listed->run(folder("listed_results").string());
   const SpacetimeTool::Result b = unlisted->run(folder("unlisted_results").string());
   ASSERT_TRUE(a.solver.success) << a.solver.status;
-  // The same rows in the same place (the listed law comes first in luxo_jump): the same solve.
+  // The same rows in the same place (the default law comes first): the same solve.
   EXPECT_EQ(b.numConstraints, a.numConstraints);
   EXPECT_EQ(b.solver.iterations, a.solver.iterations);
   EXPECT_EQ(b.solver.objective, a.solver.objective);
@@ -69,9 +71,8 @@ TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
 TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
   const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
                                                           "<max_iterations>1</max_iterations>"};
-  auto with = readText(editedLuxoJump({{kListedLaw, ""}, oneIteration}), "with");
-  auto without = readText(editedLuxoJump({{kListedLaw, ""},
-                                          {"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"},
+  auto with = readText(editedLuxoJump({oneIteration}), "with");
+  auto without = readText(editedLuxoJump({{"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"},
                                           oneIteration}),
                           "without");
   EXPECT_TRUE(with->unactuated_dynamics);
@@ -86,7 +87,7 @@ TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
 
 TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtTheProperty) {
   const std::string text =
-      editedLuxoJump({{"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"}});
+      editedLuxoJump({kListTheLaw, {"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"}});
   try {
     readText(text, "contradiction");
     FAIL() << "expected an InputError";
