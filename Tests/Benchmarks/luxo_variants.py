@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Solves luxo_jump under a user's edits and prints one row per variant: status, iterations,
+seconds, objective, the largest unactuated residual between the points (and as a share of the
+model's weight M g) and the replay's verdict. The variants: jump distances 0.2 to 0.6 m times flight
+durations 0.3, 0.4 and 0.5 s (stance phases of 0.4 s before and after), the heavy base, and a
+head twice as heavy. Each starts from the generated guess; everything else is the shipped
+setup's, but for the verifier's restart times, which follow each variant's phases in the shipped
+pattern (every 0.05 s, every 0.01 s in the first 0.05 s after touchdown).
+
+    Tests/Benchmarks/luxo_variants.py [build-dir]
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT, "build")
+TOOL = os.path.join(BUILD, "bin", "spacetime-tool")
+STANCE = 0.4
+
+
+def weight(model_text):
+    """M |g| of an .osim model: its bodies' masses times its gravity's magnitude."""
+    g = [float(v) for v in re.search(r"<gravity>([^<]*)</gravity>", model_text).group(1).split()]
+    return sum(float(m) for m in re.findall(r"<mass>([^<]*)</mass>", model_text)) * sum(v * v for v in g) ** 0.5
+
+
+def restart_times(takeoff, touchdown, end):
+    """The shipped setup's pattern, over this variant's phases (the boundaries restart anyway)."""
+    times = [round(0.05 * k, 4) for k in range(1, int(round(end / 0.05)))]
+    times += [round(touchdown + 0.01 * k, 4) for k in range(1, 5)]
+    near = lambda t, u: abs(t - u) < 1e-9
+    return sorted(t for t in set(times) if not near(t, takeoff) and not near(t, touchdown) and t < end)
+
+
+def jump_setup(text, distance, flight, model_file):
+    takeoff, touchdown = STANCE, STANCE + flight
+    end = touchdown + STANCE
+    edits = [
+        (r"<model_file>[^<]*</model_file>", f"<model_file>{model_file}</model_file>"),
+        (r"<time_range>[^<]*</time_range>", f"<time_range>0 {end:g}</time_range>"),
+        (r"(<ContactPhase name=\"takeoff\">.*?<time_interval>)[^<]*", rf"\g<1>0 {takeoff:g}"),
+        (r"(<ContactPhase name=\"landing\">.*?<time_interval>)[^<]*", rf"\g<1>{touchdown:g} {end:g}"),
+        (r"(<ContactPhase name=\"landing\">.*?<ground_points>)[^<]*",
+         rf"\g<1>{distance - 0.1:g} 0 {distance + 0.1:g} 0"),
+        (r"<except_intervals>[^<]*</except_intervals>",
+         f"<except_intervals>0 {takeoff:g} {touchdown:g} {end:g}</except_intervals>"),
+        (r"<restart_times>[^<]*</restart_times>",
+         "<restart_times>" + " ".join(f"{t:g}" for t in restart_times(takeoff, touchdown, end)) + "</restart_times>"),
+    ]
+    for pattern, replacement in edits:
+        text, count = re.subn(pattern, replacement, text, count=1, flags=re.S)
+        if count != 1:
+            raise SystemExit(f"luxo_variants: luxo_jump.xml no longer has {pattern!r}")
+    return text
+
+
+def run(name, setup_text, folder):
+    path = os.path.join(folder, name + ".xml")
+    with open(path, "w") as f:
+        f.write(setup_text)
+    results = os.path.join(folder, name)
+    subprocess.run([TOOL, "--results-dir", results, path], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        with open(os.path.join(results, "summary.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def main():
+    with open(os.path.join(ROOT, "Setups", "luxo_jump.xml")) as f:
+        jump = f.read()
+    models = os.path.join(ROOT, "Models")
+    folder = tempfile.mkdtemp(prefix="luxo_variants_")
+    with open(os.path.join(models, "luxo.osim")) as f:
+        heavy_head = re.sub(r"(<Body name=\"head\">\s*<mass>)([^<]*)",
+                            lambda m: m.group(1) + repr(2 * float(m.group(2))), f.read(), count=1)
+    heavy_head_model = os.path.join(folder, "luxo_heavy_head.osim")
+    with open(heavy_head_model, "w") as f:
+        f.write(heavy_head)
+
+    with open(os.path.join(models, "luxo.osim")) as f:
+        lamp = weight(f.read())
+    with open(os.path.join(models, "luxo_heavy_base.osim")) as f:
+        heavy_base = weight(f.read())
+    variants = []  # (name, setup text, M g)
+    for distance in (0.2, 0.3, 0.4, 0.5, 0.6):
+        for flight in (0.3, 0.4, 0.5):
+            variants.append((f"jump_{distance:g}m_flight_{flight:g}s",
+                             jump_setup(jump, distance, flight, os.path.join(models, "luxo.osim")), lamp))
+    with open(os.path.join(ROOT, "Setups", "luxo_jump_heavy_base.xml")) as f:
+        variants.append(("heavy_base", f.read().replace("../Models/", models + "/"), heavy_base))
+    variants.append(("heavy_head", jump_setup(jump, 0.4, 0.4, heavy_head_model), weight(heavy_head)))
+
+    print(f"{'variant':26s} {'status':28s} {'iter':>5s} {'seconds':>8s} {'objective':>11s} "
+          f"{'residual N':>11s} {'% of Mg':>8s} replay")
+    good = 0
+    for name, text, mg in variants:
+        d = run(name, text, folder)
+        if d is None:
+            print(f"{name:26s} no summary (see {folder}/{name})")
+            continue
+        residual = (d.get("physical_soundness") or {}).get("max_unactuated_residual", float("nan"))
+        replay = (d.get("verification") or {}).get("passed")
+        good += bool(d["success"] and replay)
+        print(f"{name:26s} {d['status']:28s} {d['iterations']:5d} {d['solve_seconds']:8.3f} {d['objective']:11.4f} "
+              f"{residual:11.3f} {100 * residual / mg:8.1f} {'passed' if replay else 'FAILED'}")
+    print(f"solved and verified: {good}/{len(variants)} (results in {folder})")
+
+
+if __name__ == "__main__":
+    main()
