@@ -107,6 +107,9 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
 
   int numEvaluationPoints() const { return transcription_.points.numEvaluation; }
+  /// What the user should know about this problem before solving it, one sentence each (e.g. a
+  /// contact's boundary inside a mesh interval); also logged as warnings when it is built.
+  const std::vector<std::string>& warnings() const { return transcription_.warnings; }
   /// Threads that evaluate inverse dynamics at the points (each with its own ModelData).
   /// 0: one per hardware core. Results are identical for any count: each point is computed
   /// alone and every sum runs in point order on the calling thread.

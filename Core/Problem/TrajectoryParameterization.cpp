@@ -17,4 +17,11 @@ std::string TrajectoryParameterization::variableName(int i) const {
   return typeName() + " variable " + std::to_string(i);
 }
 
+std::vector<double> TrajectoryParameterization::meshKnots() const {
+  const int N = meshSize();
+  std::vector<double> knots(N + 1);
+  for (int i = 0; i <= N; ++i) knots[i] = static_cast<double>(i) / N;
+  return knots;
+}
+
 }  // namespace spacetime

@@ -54,6 +54,10 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   /// Sets the mesh size (takes effect at the next initialize()). Throws InputError when the
   /// scheme cannot have that many (e.g. a B-spline needs at least one span).
   virtual void setMeshSize(int intervals) = 0;
+  /// The mesh's knots in normalized time, 0 = s_0 < ... < s_N = 1 (N = meshSize()): inside an
+  /// interval the motion is one polynomial, so its accelerations cannot jump there. Default:
+  /// uniform.
+  virtual std::vector<double> meshKnots() const;
 };
 
 }  // namespace spacetime

@@ -1,6 +1,11 @@
 #include "Core/Problem/Transcription.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "Core/Common/Text.h"
 
 namespace spacetime {
 
@@ -15,6 +20,33 @@ ProblemInfo problemInfo(const Model& model, const TrajectoryParameterization& pa
     info.evaluationTimes.push_back(times.pointTime(s, times.fixedDuration()));
   std::sort(info.evaluationTimes.begin(), info.evaluationTimes.end());
   return info;
+}
+
+/// A sentence for every time a constraint says its forces or accelerations may jump at that falls
+/// strictly inside a mesh interval: there the motion is one polynomial, which smears the jump over
+/// the interval (a contact then breaks between the points). Only with a fixed final time, where
+/// the knots' times are known before solving.
+std::vector<std::string> discontinuitiesInsideIntervals(const TrajectoryParameterization& parameterization,
+                                                        const TranscriptionTimes& times,
+                                                        const std::vector<Constraint*>& constraints) {
+  std::vector<std::string> out;
+  if (times.freeFinalTime()) return out;
+  const std::vector<double> knots = parameterization.meshKnots();
+  const double t0 = times.initialTime(), D = times.fixedDuration();
+  for (const Constraint* c : constraints)
+    for (double t : c->discontinuityTimes()) {
+      const double s = (t - t0) / D;
+      const auto above = std::lower_bound(knots.begin(), knots.end(), s);
+      if (above == knots.begin() || above == knots.end()) continue;  // at or outside the ends
+      const double before = *(above - 1), after = *above;
+      const double tolerance = 1e-9 * (after - before);
+      if (s - before <= tolerance || after - s <= tolerance) continue;
+      out.push_back("constraint '" + c->name() + "' lets forces or accelerations jump at " + formatDouble(t) +
+                    " s, inside the mesh interval [" + formatDouble(t0 + before * D) + ", " +
+                    formatDouble(t0 + after * D) + "] s, where the motion is one polynomial: choose a mesh size "
+                    "whose knots include " + formatDouble(t) + " s");
+    }
+  return out;
 }
 
 }  // namespace
@@ -38,6 +70,8 @@ Transcription::Transcription(const Model& model_, TrajectoryParameterization& pa
   points = buildPoints(n, parameterization, times, objectives, constraints, layout);
   bindings = ConstraintBindings(constraints, points, n, times.freeFinalTime());
   linear = LinearRows(parameterization, constraints, layout, bindings.numRows());
+  warnings = discontinuitiesInsideIntervals(parameterization, times, constraints);
+  for (const std::string& w : warnings) spdlog::warn("{}", w);
 }
 
 }  // namespace spacetime

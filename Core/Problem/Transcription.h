@@ -1,6 +1,7 @@
 #pragma once
 /// @file The transcription's shape, built once per problem: times -> variable layout -> points ->
 /// constraint bindings and linear rows. What every evaluation and assembly reads.
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,6 +35,9 @@ struct Transcription {
   TranscriptionPoints points;
   ConstraintBindings bindings;
   LinearRows linear;
+  /// What the user should know about this transcription before solving it (e.g. a constraint's
+  /// discontinuity inside a mesh interval), one sentence each; also logged as warnings.
+  std::vector<std::string> warnings;
 
   int numConstraints() const { return bindings.numRows() + linear.numRows(); }
   double finalTime(const Eigen::VectorXd& x) const {

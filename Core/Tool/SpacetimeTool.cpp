@@ -278,6 +278,7 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
   summary["num_variables"] = result.numVariables;
   summary["num_constraints"] = result.numConstraints;
   summary["final_time"] = result.finalTime;
+  summary["warnings"] = result.warnings;
   summary["model"] = modelPath;
   summary["files"] = {{"solution", "solution.sto"}, {"history", "history.csv"}};
   if (result.verified) summary["files"]["verification"] = "verification.sto";
@@ -303,6 +304,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
   result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
   result.solution = problem.solution(result.solver.x);
+  result.warnings = problem.warnings();
   result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
 
   std::filesystem::create_directories(result.resultsDirectory);

@@ -84,6 +84,7 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     int numConstraints = 0;
     double finalTime = 0;
     Trajectory solution;
+    std::vector<std::string> warnings;  ///< the final problem's (SpacetimeProblem::warnings)
     bool verified = false;  ///< the verifier ran (it is enabled)
     VerificationReport verification;
     /// The law and the contact conditions on a 1 ms grid (summary.json's `physical_soundness`).

@@ -99,5 +99,26 @@ TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtThePropert
   }
 }
 
+TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
+  const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
+                                                          "<max_iterations>1</max_iterations>"};
+  // 40 intervals on [0, 1.2] s: knots every 0.03 s, so takeoff (0.4 s) and touchdown (0.8 s) fall
+  // inside intervals; at the shipped 60 (every 0.02 s) both are knots.
+  auto coarse = readText(editedLuxoJump({oneIteration, {"<num_intervals>60<", "<num_intervals>40<"}}), "coarse");
+  const SpacetimeTool::Result r = coarse->run(folder("coarse_results").string());
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("'takeoff'"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("[0.39, 0.42] s"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[1].find("'landing'"), std::string::npos) << r.warnings[1];
+  EXPECT_NE(r.warnings[1].find("[0.78, 0.81] s"), std::string::npos) << r.warnings[1];
+  std::ifstream summary(r.resultsDirectory + "/summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  EXPECT_NE(text.str().find("inside the mesh interval [0.78, 0.81] s"), std::string::npos);
+
+  auto shipped = readText(editedLuxoJump({oneIteration}), "shipped");
+  EXPECT_TRUE(shipped->run(folder("shipped_results").string()).warnings.empty());
+}
+
 }  // namespace
 }  // namespace spacetime
