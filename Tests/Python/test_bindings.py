@@ -70,6 +70,7 @@ def test_run_gives_the_solution_history_and_verification_as_arrays(double_pendul
     # The setup's documented optimum (its comment: 542.50).
     assert r.objective == pytest.approx(542.50, rel=1e-4)
     assert r.objective_breakdown == {"effort": pytest.approx(r.objective, rel=1e-12)}
+    assert r.warnings == []  # no constraint with a discontinuity, none inside a mesh interval
     # Arrays agree with the files the run wrote.
     folder = r.results_directory
     written = spacetime.read_sto(folder + "/solution.sto")

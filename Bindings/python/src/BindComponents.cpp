@@ -320,6 +320,9 @@ void bindResult(py::module_& m) {
       .def_property_readonly("num_variables", [](const PythonResult& r) { return r.result.numVariables; })
       .def_property_readonly("num_constraints", [](const PythonResult& r) { return r.result.numConstraints; })
       .def_property_readonly("final_time", [](const PythonResult& r) { return r.result.finalTime; })
+      .def_property_readonly(
+          "warnings", [](const PythonResult& r) { return r.result.warnings; },
+          "What to know about the problem before trusting the solve (summary.json's warnings).")
       .def_property_readonly("results_directory", [](const PythonResult& r) { return r.result.resultsDirectory; })
       .def_property_readonly("solution", [](const PythonResult& r) { return r.result.solution; },
                              "solution.sto as a Trajectory (a copy).")
