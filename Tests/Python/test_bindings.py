@@ -189,3 +189,11 @@ def test_the_readme_script_solves_a_setup_and_prints_its_objective(double_pendul
     assert float(first[2]) == pytest.approx(double_pendulum_result.objective, rel=1e-12)
     assert (tmp_path / "results" / "luxo_jump" / "summary.json").is_file()
     assert "verification: passed" in done.stdout
+
+
+def test_marker_force_columns_are_taken_apart_by_the_core_definition():
+    assert spacetime.marker_force_column("/contactset/takeoff/heel/force_y") == {
+        "group": "/contactset/takeoff", "marker": "heel", "axis": 1}
+    assert spacetime.marker_force_column("/jointset/pin/q/value") is None
+    with pytest.raises(spacetime.Error):
+        spacetime.marker_force_column("/contactset/takeoff/heel/force_w")

@@ -38,6 +38,7 @@ from ._spacetime import (  # noqa: F401  (re-exported)
     list_types,
     load_library,
     load_setup,
+    marker_force_column,
     read_sto,
     set_log_level,
     type_names,

@@ -29,7 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from . import Model, read_sto  # noqa: E402
+from . import Model, marker_force_column, read_sto  # noqa: E402
 
 FRAMES_PER_SECOND = 30
 MAX_FRAMES = 900
@@ -105,10 +105,16 @@ def plot_generalized_forces(solution, rotational):
     return plot_lines(solution.times, lines, "Generalized forces (inverse dynamics of the motion)", "tau (N m or N)")
 
 
+def marker_force_labels(solution):
+    """The solution's marker force columns (SolutionColumns.h: <group>/<marker>/force_<axis>)."""
+    return [label for label in solution.labels if marker_force_column(label) is not None]
+
+
 def plot_contact_forces(solution):
-    # Components that stay zero (out of the plane of a planar model) are left out.
-    lines = [(label[len("/contactset/"):], solution.column(label)) for label in solution.labels
-             if label.startswith("/contactset/") and np.any(solution.column(label) != 0)]
+    # Components that stay zero (out of the plane of a planar model) are left out; each line is
+    # named by the group's last segment (the constraint), the marker and the axis.
+    lines = [("/".join(label.split("/")[-3:]), solution.column(label)) for label in marker_force_labels(solution)
+             if np.any(solution.column(label) != 0)]
     return plot_lines(solution.times, lines, "Contact forces (ground frame)", "force (N)", "x-small")
 
 
@@ -221,8 +227,8 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
     arrows = []
     marker_names = [m.name for m in model.markers]
     axis_names = "xyz"
-    for label in solution.labels:
-        if not (label.startswith("/contactset/") and label.endswith("/force_" + axis_names[across])):
+    for label in marker_force_labels(solution):
+        if not label.endswith("/force_" + axis_names[across]):
             continue
         stem = label[: -len("/force_" + axis_names[across])]
         marker = stem.split("/")[-1]
@@ -468,7 +474,7 @@ def write_report(results_dir, output=None, model_file=None):
 
     plots = [figure("coordinates", plot_coordinates(solution, rotational), "Coordinates over time"),
              figure("generalized-forces", plot_generalized_forces(solution, rotational), "Generalized forces")]
-    if any(label.startswith("/contactset/") for label in solution.labels):
+    if marker_force_labels(solution):
         plots.append(figure("contact-forces", plot_contact_forces(solution), "Contact forces"))
     if history and len(history.get("iteration", [])):
         plots.append(figure("history", plot_history(history), "Convergence history"))

@@ -12,6 +12,7 @@
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Core/Trajectory/SolutionColumns.h"
 #include "Core/Verification/ForwardDynamicsVerifier.h"
 #include "PythonComponents.h"
 
@@ -342,11 +343,13 @@ void bindResult(py::module_& m) {
           [](const PythonResult& r) {
             py::dict d;
             const Trajectory& t = r.result.solution;
+            MarkerForceColumn column;
             for (int j = 0; j < t.numColumns(); ++j)
-              if (t.labels()[j].rfind("/contactset/", 0) == 0) d[py::str(t.labels()[j])] = t.column(j);
+              if (parseMarkerForceColumn(t.labels()[j], column)) d[py::str(t.labels()[j])] = t.column(j);
             return d;
           },
-          "{'/contactset/<constraint>/<marker>/force_<axis>': values over `times`}")
+          "{'<group>/<marker>/force_<axis>': values over `times`} for every marker force column (a "
+          "ContactPhase's group: /contactset/<its name>)")
       .def_property_readonly("history", [](const PythonResult& r) { return historyDict(r.result.solver.history); },
                              "Per iteration: iteration, objective, primal_infeasibility, dual_infeasibility, "
                              "elapsed_seconds (NumPy arrays).")

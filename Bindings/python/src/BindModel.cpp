@@ -12,6 +12,7 @@
 #include "Core/Model/ModelDescription.h"
 #include "Core/Model/OsimReader.h"
 #include "Core/Model/UrdfReader.h"
+#include "Core/Trajectory/SolutionColumns.h"
 #include "Core/Trajectory/StoFile.h"
 #include "Core/Trajectory/Trajectory.h"
 #include "ModelHandle.h"
@@ -272,6 +273,16 @@ void bindTrajectory(py::module_& m) {
   m.def("read_sto", [](const std::string& path) { return readSto(path); }, py::arg("path"),
         "Reads an OpenSim .sto/.mot file (rotational values as written; inDegrees=yes is kept as is).");
   m.def("write_sto", &writeSto, py::arg("trajectory"), py::arg("path"), "Writes a .sto file (atomically).");
+  m.def(
+      "marker_force_column",
+      [](const std::string& label) -> py::object {
+        MarkerForceColumn c;
+        if (!parseMarkerForceColumn(label, c)) return py::none();
+        return py::dict(py::arg("group") = c.group, py::arg("marker") = c.marker, py::arg("axis") = c.axis);
+      },
+      py::arg("label"),
+      "A solution column taken apart when it is a marker force, `<group>/<marker>/force_<x|y|z>`: "
+      "{'group', 'marker', 'axis' (0, 1, 2)}; None for any other column. Raises Error for a malformed one.");
 }
 
 }  // namespace
