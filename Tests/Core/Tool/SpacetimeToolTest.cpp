@@ -1,39 +1,31 @@
 // Specification: the physical law is part of every setup. A coordinate no actuator drives feels
 // no generalized force unless the setup says `unactuated_dynamics` false; listing
-// UnactuatedDynamics changes nothing; saying both is an input error at the property.
+// UnactuatedDynamics changes nothing; saying both is an input error at the property. And what a
+// user should know before trusting a solve (a contact boundary inside a mesh interval) is a
+// warning in the result and in summary.json.
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 #include "Core/Common/Error.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/ToolRuns.h"
 
 namespace spacetime {
 namespace {
 
-std::filesystem::path folder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_tool_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path folder(const std::string& name) { return test::freshTestFolder("spacetime_tool", name); }
 
 std::string sourceDir() { return SPACETIME_SOURCE_DIR; }
 
 /// luxo_jump's setup text, its model path made absolute, with each pair's first text replaced by
 /// its second.
 std::string editedLuxoJump(const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::ifstream in(sourceDir() + "/Setups/luxo_jump.xml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = test::readText(sourceDir() + "/Setups/luxo_jump.xml");
   auto replace = [&s](const std::string& a, const std::string& b) {
     const auto at = s.find(a);
     EXPECT_NE(at, std::string::npos) << a;
@@ -111,10 +103,7 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
   EXPECT_NE(r.warnings[0].find("[0.39, 0.42] s"), std::string::npos) << r.warnings[0];
   EXPECT_NE(r.warnings[1].find("'landing'"), std::string::npos) << r.warnings[1];
   EXPECT_NE(r.warnings[1].find("[0.78, 0.81] s"), std::string::npos) << r.warnings[1];
-  std::ifstream summary(r.resultsDirectory + "/summary.json");
-  std::stringstream text;
-  text << summary.rdbuf();
-  EXPECT_NE(text.str().find("inside the mesh interval [0.78, 0.81] s"), std::string::npos);
+  EXPECT_NE(test::readText(r.resultsDirectory + "/summary.json").find("inside the mesh interval [0.78, 0.81] s"), std::string::npos);
 
   auto shipped = readText(editedLuxoJump({oneIteration}), "shipped");
   EXPECT_TRUE(shipped->run(folder("shipped_results").string()).warnings.empty());

@@ -21,6 +21,8 @@
 #include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Core/Version.h"
+#include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/ToolRuns.h"
 
 /// Expects `text` to contain `part`, printing the whole text if not.
 #define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
@@ -32,68 +34,19 @@ namespace fs = std::filesystem;
 const std::string kTool = SPACETIME_TOOL_PATH;
 const std::string kSource = SPACETIME_SOURCE_DIR;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+using test::lines;
+using test::quoted;
+using test::readText;
+using test::ToolRun;
 
 /// A fresh folder for one test (tests may run in parallel processes), e.g. "scratch" or "capture".
-fs::path freshFolder(const std::string& what = "scratch") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("spacetime_toolcli_" + std::string(info->name()) + "_" +
-                                                    std::to_string(::getpid())) / what;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-struct ToolRun {
-  int exitCode = -1;  ///< -1: killed by a signal
-  std::string out, err;
-};
+fs::path freshFolder(const std::string& what = "scratch") { return test::freshTestFolder("spacetime_toolcli", what); }
 
 /// Runs the tool with `args` (already quoted as needed), capturing stdout and stderr.
-ToolRun runTool(const std::string& args) {
-  const fs::path dir = freshFolder("capture");
-  const std::string command =
-      quoted(kTool) + " " + args + " >" + quoted((dir / "out").string()) + " 2>" + quoted((dir / "err").string());
-  const int status = std::system(command.c_str());
-  ToolRun run;
-  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
-  run.out = readText(dir / "out");
-  run.err = readText(dir / "err");
-  return run;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-/// The lines of stderr that are not log lines ("[info] ...").
-std::vector<std::string> errorLines(const std::string& err) {
-  std::vector<std::string> out;
-  for (const auto& line : lines(err))
-    if (line.rfind("[", 0) != 0) out.push_back(line);
-  return out;
-}
+ToolRun runTool(const std::string& args) { return test::runTool(kTool, args); }
 
 /// A registry like the tool's: the core's components and the built-in plugins.
-Registry& builtins() {
-  static Registry registry = [] {
-    Registry r;
-    registerCoreComponents(r);
-    r.loadBuiltins();
-    return r;
-  }();
-  return registry;
-}
+Registry& builtins() { return test::builtinRegistry(); }
 
 TEST(ToolCli, VersionPrintsTheVersion) {
   const ToolRun run = runTool("--version");
@@ -182,7 +135,7 @@ TEST(ToolCli, PrintXmlOfAnUnknownTypeFails) {
   const ToolRun unknown = runTool("print-xml NoSuchType");
   EXPECT_EQ(unknown.exitCode, 2);
   EXPECT_TRUE(unknown.out.empty()) << unknown.out;
-  EXPECT_EQ(errorLines(unknown.err).size(), 1u) << unknown.err;
+  EXPECT_EQ(unknown.errorLines().size(), 1u) << unknown.err;
   EXPECT_CONTAINS(unknown.err, "error: unknown component type 'NoSuchType'");
   EXPECT_CONTAINS(unknown.err, "IpoptSolver");  // nothing near: the known types are listed
 
@@ -223,7 +176,7 @@ TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
   EXPECT_EQ(history[0], "iteration,objective,primal_infeasibility,dual_infeasibility,elapsed_seconds");
   EXPECT_CONTAINS(readText(results / "solution.sto"), "endheader");
   // Nothing but the (warn-level) log may reach stderr on success.
-  EXPECT_TRUE(errorLines(run.err).empty()) << run.err;
+  EXPECT_TRUE(run.errorLines().empty()) << run.err;
 }
 
 TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
@@ -281,7 +234,7 @@ TEST(ToolCli, CheckDerivativesPassesOnAShippedSetup) {
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   EXPECT_CONTAINS(run.out, "double_pendulum_swingup: derivative check at the initial guess passed: 106 gradient entries");
   EXPECT_CONTAINS(run.out, " 0 above the tolerance 1e-05");
-  EXPECT_TRUE(errorLines(run.err).empty()) << run.err;
+  EXPECT_TRUE(run.errorLines().empty()) << run.err;
 }
 
 TEST(ToolCli, CheckDerivativesExitsFiveAboveItsToleranceNamingTheWorstEntry) {
@@ -292,7 +245,7 @@ TEST(ToolCli, CheckDerivativesExitsFiveAboveItsToleranceNamingTheWorstEntry) {
   EXPECT_EQ(run.exitCode, 5) << run.out << run.err;
   EXPECT_CONTAINS(run.out, "FAILED");
   EXPECT_CONTAINS(run.out, "worst entries (relative error, analytic vs differenced, where):");
-  const auto errors = errorLines(run.err);
+  const auto errors = run.errorLines();
   ASSERT_EQ(errors.size(), 1u) << run.err;
   EXPECT_EQ(errors[0].rfind("error: the derivative check failed: ", 0), 0u) << errors[0];
   EXPECT_CONTAINS(errors[0], "(worst: ");
@@ -321,7 +274,7 @@ TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
   std::ofstream(dir / "typo.xml") << setup;
   const ToolRun run = runTool(quoted((dir / "typo.xml").string()));
   EXPECT_EQ(run.exitCode, 2);
-  EXPECT_EQ(errorLines(run.err).size(), 1u) << run.err;
+  EXPECT_EQ(run.errorLines().size(), 1u) << run.err;
   EXPECT_CONTAINS(run.err, "typo.xml:");
   EXPECT_CONTAINS(run.err, "did you mean 'Effort'");
   EXPECT_FALSE(fs::exists(dir / "results"));

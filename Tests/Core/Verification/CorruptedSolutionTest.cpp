@@ -25,6 +25,7 @@
 #include "Core/Trajectory/StoFile.h"
 #include "Core/Trajectory/Trajectory.h"
 #include "Tests/Support/HeldMotions.h"
+#include "Tests/Support/ToolRuns.h"
 
 #define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
 
@@ -35,49 +36,14 @@ namespace fs = std::filesystem;
 const std::string kTool = SPACETIME_TOOL_PATH;
 const std::string kSource = SPACETIME_SOURCE_DIR;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::quoted;
+using test::readText;
+using test::ToolRun;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+fs::path freshFolder(const std::string& what) { return test::freshTestFolder("spacetime_corrupted", what); }
 
-fs::path freshFolder(const std::string& what) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("spacetime_corrupted_" + std::string(info->name()) + "_" + std::to_string(::getpid())) / what;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-struct ToolRun {
-  int exitCode = -1;
-  std::string out, err;
-  /// stderr without log lines ("[warn] ...").
-  std::vector<std::string> errorLines() const {
-    std::vector<std::string> lines;
-    std::istringstream in(err);
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind("[", 0) != 0) lines.push_back(line);
-    return lines;
-  }
-};
-
-ToolRun runTool(const std::string& args) {
-  static int count = 0;
-  const fs::path dir = freshFolder("capture" + std::to_string(count++));
-  const std::string command = quoted(kTool) + " --log-level warn " + args + " >" + quoted((dir / "out").string()) +
-                              " 2>" + quoted((dir / "err").string());
-  const int status = std::system(command.c_str());
-  ToolRun run;
-  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
-  run.out = readText(dir / "out");
-  run.err = readText(dir / "err");
-  return run;
-}
+/// Runs the tool with `args`, logging warnings and errors only.
+ToolRun runTool(const std::string& args) { return test::runTool(kTool, "--log-level warn " + args); }
 
 /// Writes Setups/NAME.xml into `dir` with its model path absolute, after the replacements.
 fs::path copySetup(const std::string& name, const fs::path& dir,

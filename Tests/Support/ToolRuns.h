@@ -1,0 +1,76 @@
+#pragma once
+/// @file What the tests that run `spacetime-tool` as a process share: fresh folders, reading the
+/// files it wrote, and one run with its exit code and output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace spacetime::test {
+
+/// A file's whole text ("" when it cannot be read).
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `s` in single quotes, for a shell command line.
+inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+/// The lines of `text`, without their line ends.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// A fresh, empty folder `what` of the running test, named after `prefix`, the test and the process
+/// (tests may run in parallel processes).
+inline std::filesystem::path freshTestFolder(const std::string& prefix, const std::string& what) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    (prefix + "_" + std::string(info->name()) + "_" + std::to_string(::getpid())) /
+                                    what;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// One run of the tool.
+struct ToolRun {
+  int exitCode = -1;  ///< -1: killed by a signal
+  std::string out, err;
+  /// The lines of stderr that are not log lines ("[info] ...", "[warning] ...").
+  std::vector<std::string> errorLines() const {
+    std::vector<std::string> out;
+    for (const auto& line : lines(err))
+      if (line.rfind("[", 0) != 0) out.push_back(line);
+    return out;
+  }
+};
+
+/// Runs the tool at `tool` with `args` (already quoted as needed), capturing stdout and stderr in
+/// a fresh folder of the running test.
+inline ToolRun runTool(const std::string& tool, const std::string& args) {
+  static int count = 0;
+  const std::filesystem::path dir = freshTestFolder("spacetime_toolrun", "capture" + std::to_string(count++));
+  const std::string command =
+      quoted(tool) + " " + args + " >" + quoted((dir / "out").string()) + " 2>" + quoted((dir / "err").string());
+  const int status = std::system(command.c_str());
+  ToolRun run;
+  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
+  run.out = readText(dir / "out");
+  run.err = readText(dir / "err");
+  return run;
+}
+
+}  // namespace spacetime::test
