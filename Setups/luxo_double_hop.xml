@@ -43,21 +43,18 @@
             <time_interval>0 0.4</time_interval>
             <ground_points>-0.1 0 0.1 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <ContactPhase name="middle">
             <markers>heel toe</markers>
             <time_interval>0.8 1.2</time_interval>
             <ground_points>0.3 0 0.5 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <ContactPhase name="landing">
             <markers>heel toe</markers>
             <time_interval>1.6 2.0</time_interval>
             <ground_points>0.7 0 0.9 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <NonPenetration name="feet_above_ground">
             <markers>heel toe</markers>

@@ -5,8 +5,9 @@
      on the ground again on [0.8, 1.2] s at x = 0.3 and 0.5. The contact phases place the floating
      base (so no pose constraint on it) and give its generated guess, with a free-fall arc in
      flight. The base is unactuated (the physical law, on in every setup: only the contact forces
-     and gravity move it); the three joints are actuated. Friction mu = 0.8; the forces vanish at takeoff and
-     touchdown (zero_force_at_transitions), as the motion's continuous accelerations require.
+     and gravity move it); the three joints are actuated. Friction mu = 0.8. Takeoff and touchdown are phase
+     boundaries of the mesh, where the accelerations and the contact forces may jump, as rigid
+     contact allows.
      Objective: the torque the joint springs do not supply, integral of
      sum_j (tau_j + k (q_j - q_rest,j))^2 with k = 1 N m/rad and the crouch as rest pose, plus a
      small jerk regularizer, without which the optimum lets Hermite-Simpson's accelerations
@@ -52,14 +53,12 @@
             <time_interval>0 0.4</time_interval>
             <ground_points>-0.1 0 0.1 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <ContactPhase name="landing">
             <markers>heel toe</markers>
             <time_interval>0.8 1.2</time_interval>
             <ground_points>0.3 0 0.5 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <NonPenetration name="feet_above_ground">
             <markers>heel toe</markers>

@@ -42,14 +42,12 @@
             <time_interval>0 0.4</time_interval>
             <ground_points>-0.1 0 0.1 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <ContactPhase name="landing">
             <markers>heel toe</markers>
             <time_interval>0.8 1.2</time_interval>
             <ground_points>0.3 0 0.5 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <NonPenetration name="feet_above_ground">
             <markers>heel toe</markers>

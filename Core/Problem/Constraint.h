@@ -36,6 +36,8 @@ struct GuessContext {
   double finalTime;    ///< seconds: the fixed one, or the guess when it is free
   /// The parameterization's evaluation times in seconds, in its point order (at finalTime).
   std::vector<double> evaluationTimes;
+  /// Each evaluation point's side (Side::Before or After at a phase boundary), in the same order.
+  std::vector<Side> evaluationSides;
   /// Every constraint of the problem (companions included), in binding order.
   const std::vector<Constraint*>& constraints;
 };
@@ -59,9 +61,10 @@ class ForceVariables {
   virtual std::string ownVariableName(int i) const { return "variable " + std::to_string(i); }
   /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
   virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// Forces applied at markers at `time` seconds, linear in the own variables; they enter
-  /// inverse dynamics at every point at that time (tau = ... - sum J^T F).
-  virtual void markerForces(double time, std::vector<MarkerForceMap>& forces) const = 0;
+  /// Forces applied at markers at `time` seconds on `side` of it (a force may jump at a phase
+  /// boundary), linear in the own variables; they enter inverse dynamics at every point at that
+  /// time and side (tau = ... - sum J^T F).
+  virtual void markerForces(double time, Side side, std::vector<MarkerForceMap>& forces) const = 0;
   /// The group of the solution's columns of those forces, `<group>/<marker>/force_<x|y|z>`
   /// (SolutionColumns.h), written by the solution and read back by warm starts and the verifier.
   virtual std::string forceColumnGroup() const = 0;
@@ -145,12 +148,15 @@ class SinglePointConstraint : public Constraint {
   friend class PointConstraint;
 };
 
-/// Rows at every evaluation point where appliesAt(time) (e.g. the physical law, a contact during
-/// its interval). A plugin implements numRows(), bounds() and evaluate(point); the rest is optional.
+/// Rows at every evaluation point where appliesAt(time, side) (e.g. the physical law, a contact
+/// during its interval). A plugin implements numRows(), bounds() and evaluate(point); the rest is
+/// optional.
 class PathConstraint : public SinglePointConstraint {
  public:
-  /// Whether the rows apply at the evaluation point at `time` seconds. Default: everywhere.
-  virtual bool appliesAt(double time) const { return true; }
+  /// Whether the rows apply at the evaluation point at `time` seconds on `side` of it: at a phase
+  /// boundary two points share the time, the end of the phase before (Side::Before) and the start
+  /// of the phase after (Side::After). Default: everywhere.
+  virtual bool appliesAt(double time, Side side) const { return true; }
 };
 
 /// Rows at each of times() separately (e.g. a pose at t = 0). A plugin implements times(),

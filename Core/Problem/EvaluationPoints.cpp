@@ -35,6 +35,7 @@ void addEvaluationPoints(int n, const TrajectoryParameterization& parameterizati
                          TranscriptionPoints& points) {
   const auto s = parameterization.evaluationTimes();
   const auto w = parameterization.quadratureWeights();
+  const auto sides = parameterization.evaluationSides();
   points.numEvaluation = static_cast<int>(s.size());
   bool pathNeedsTau = false;
   for (Objective* o : objectives) pathNeedsTau |= (o->hasIntegral() && o->integrandUsesTau()) || o->hasPairs();
@@ -48,6 +49,7 @@ void addEvaluationPoints(int n, const TrajectoryParameterization& parameterizati
     EvaluationPoint p;
     p.s = s[k];
     p.weight = w[k];
+    p.side = sides[k];
     p.needsTau = pathNeedsTau;
     densify(parameterization.evaluationMaps(k), p.cols, p.P, p.V, p.A);
     points.all.push_back(std::move(p));
@@ -72,13 +74,14 @@ void addConstraintPoints(int n, const TrajectoryParameterization& parameterizati
     std::vector<int>& pointIndices = points.ofConstraint[ci];
     if (const auto* path = dynamic_cast<const PathConstraint*>(c)) {
       for (int k = 0; k < points.numEvaluation; ++k)
-        if (path->appliesAt(times.pointTime(points.all[k].s, times.fixedDuration()))) pointIndices.push_back(k);
+        if (path->appliesAt(times.pointTime(points.all[k].s, times.fixedDuration()), points.all[k].side))
+          pointIndices.push_back(k);
     } else {
       for (const TimePoint& t : timesOf(*c)) {
         EvaluationPoint p;
         p.s = times.toNormalized(t, *c);
         p.needsTau = sp.needsTau();
-        densify(parameterization.mapsAt(p.s), p.cols, p.P, p.V, p.A);
+        densify(parameterization.mapsAt(p.s, p.side), p.cols, p.P, p.V, p.A);
         pointIndices.push_back(static_cast<int>(points.all.size()));
         points.all.push_back(std::move(p));
       }
@@ -101,7 +104,7 @@ void attachMarkerForces(const TranscriptionTimes& times, const std::vector<Const
     const ForceVariables* own = layout.ownVariables(ci);
     if (!own) continue;
     maps.clear();
-    own->markerForces(times.pointTime(p.s, times.fixedDuration()), maps);
+    own->markerForces(times.pointTime(p.s, times.fixedDuration()), p.side, maps);
     for (const MarkerForceMap& m : maps) {
       Entry e{m.marker, {}};
       for (int j = 0; j < m.map.cols(); ++j)

@@ -31,6 +31,8 @@ inline double scaledEntry(const MapEntry& e, double D, int n) {
 /// touches (`cols`): q = P x[cols], q' = V x[cols] / D, q'' = A x[cols] / D^2 (D = tf - t0).
 struct EvaluationPoint {
   double s = 0;
+  /// At a phase boundary, which phase the point belongs to (TrajectoryParameterization::evaluationSides()).
+  Side side = Side::Either;
   double weight = 0;  // quadrature weight (evaluation points only)
   std::vector<int> cols;
   Eigen::MatrixXd P, V, A;

@@ -46,9 +46,11 @@ GuessMotion hintedMotion(const Transcription& t) {
 }  // namespace
 
 GuessContext guessContext(const Transcription& t) {
-  GuessContext context{t.model, t.times.initialTime(), t.times.settings().finalTime, {}, t.constraints};
-  for (int k = 0; k < t.points.numEvaluation; ++k)
+  GuessContext context{t.model, t.times.initialTime(), t.times.settings().finalTime, {}, {}, t.constraints};
+  for (int k = 0; k < t.points.numEvaluation; ++k) {
     context.evaluationTimes.push_back(t.times.pointTime(t.points.all[k].s, t.times.fixedDuration()));
+    context.evaluationSides.push_back(t.points.all[k].side);
+  }
   return context;
 }
 

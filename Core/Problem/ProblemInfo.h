@@ -1,7 +1,11 @@
 #pragma once
 /// @file What a component learns about the problem it is part of when it is initialized.
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "Core/Trajectory/Side.h"
 
 namespace spacetime {
 
@@ -13,8 +17,19 @@ struct ProblemInfo {
   double initialTime;   ///< seconds
   double finalTime;     ///< seconds (the guess, when the final time is free)
   bool freeFinalTime;   ///< true when final_time_bounds frees it
-  /// The parameterization's evaluation times in seconds, sorted (at the guess final time).
+  /// The parameterization's evaluation times in seconds, in its point order, which is time
+  /// order (at the guess final time). At a phase boundary two points share a time.
   std::vector<double> evaluationTimes = {};
+  /// Each evaluation point's side (TrajectoryParameterization::evaluationSides()).
+  std::vector<Side> evaluationSides = {};
+  /// The weights of the evaluation points (indices into evaluationTimes) with which a quantity
+  /// known at them, such as a contact force, varies between them as the motion's accelerations
+  /// do, at `time` seconds on `side` (TrajectoryParameterization::pointInterpolation()). Empty
+  /// when the problem has no parameterization (a component tested alone).
+  std::function<std::vector<std::pair<int, double>>(double time, Side side)> pointInterpolation = {};
+  /// Combinations of the evaluation points whose convex hull holds that interpolation
+  /// (TrajectoryParameterization::interpolationControlPoints()).
+  std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints = {};
 };
 
 /// A time named in a setup: "start", "end", or a number of seconds.

@@ -17,10 +17,10 @@ struct AppliedMarkerForce {
   Eigen::Vector3d force;
 };
 
-/// The forces every constraint applies at markers at `time` seconds, at x (their markerForces()
-/// maps times their own variables).
+/// The forces every constraint applies at markers at `time` seconds on `side`, at x (their
+/// markerForces() maps times their own variables).
 std::vector<AppliedMarkerForce> markerForcesAt(const Transcription& transcription, const Eigen::VectorXd& x,
-                                               double time);
+                                               double time, Side side);
 
 /// The motion at one instant.
 struct MotionInstant {
@@ -29,13 +29,15 @@ struct MotionInstant {
   std::vector<AppliedMarkerForce> forces;
 };
 
-/// The motion at normalized time s at x: q, q', q'' from the parameterization's maps at s, the
-/// constraints' marker forces, tau by inverse dynamics with them (on `data`). The one kinematics
-/// both the solution table and the replay read.
-void motionAtNormalized(const Transcription& transcription, const Eigen::VectorXd& x, double s, ModelData& data,
-                        MotionInstant& out);
+/// The motion at normalized time s at x, on `side` of a phase boundary: q, q', q'' from the
+/// parameterization's maps at s, the constraints' marker forces, tau by inverse dynamics with
+/// them (on `data`). The one kinematics both the solution table and the replay read.
+void motionAtNormalized(const Transcription& transcription, const Eigen::VectorXd& x, double s, Side side,
+                        ModelData& data, MotionInstant& out);
 
-/// The motion at the parameterization's output times: per coordinate `<path>/value`, `/speed`,
+/// The motion at the parameterization's output times (each once; at a phase boundary two rows,
+/// the end of the phase before it a nanosecond per second of the motion earlier, then the start of
+/// the phase after it): per coordinate `<path>/value`, `/speed`,
 /// `/accel`, `/generalized_force`, `/forceset/<actuator>` (the actuator's control, tau /
 /// optimal_force), then every marker force some constraint applies at some output time
 /// (markerForceColumn() of its forceColumnGroup(); zero where it applies none).

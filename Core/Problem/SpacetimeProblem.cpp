@@ -114,10 +114,11 @@ Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
   return solutionTrajectory(transcription_, x, evaluator_.callerData());
 }
 
-void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
-                                Eigen::VectorXd& qdd, Eigen::VectorXd& tau, std::vector<MarkerForce>& forces) {
+void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Side side, Eigen::VectorXd& q,
+                                Eigen::VectorXd& qd, Eigen::VectorXd& qdd, Eigen::VectorXd& tau,
+                                std::vector<MarkerForce>& forces) {
   MotionInstant m;
-  motionAtNormalized(transcription_, x, transcription_.times.clampedNormalized(t, transcription_.duration(x)),
+  motionAtNormalized(transcription_, x, transcription_.times.clampedNormalized(t, transcription_.duration(x)), side,
                      evaluator_.callerData(), m);
   q = std::move(m.q);
   qd = std::move(m.qd);
@@ -127,8 +128,9 @@ void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Eigen::Vecto
   for (const AppliedMarkerForce& f : m.forces) forces.push_back(MarkerForce{f.marker, f.force});
 }
 
-std::vector<AppliedMarkerForce> SpacetimeProblem::markerForcesAt(const Eigen::VectorXd& x, double time) const {
-  return spacetime::markerForcesAt(transcription_, x, time);
+std::vector<AppliedMarkerForce> SpacetimeProblem::markerForcesAt(const Eigen::VectorXd& x, double time,
+                                                                 Side side) const {
+  return spacetime::markerForcesAt(transcription_, x, time, side);
 }
 
 }  // namespace spacetime

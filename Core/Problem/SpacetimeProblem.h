@@ -94,14 +94,14 @@ class SpacetimeProblem : public NonlinearProgram {
   /// (SolutionColumns.h, zero where a constraint applies none), each row from motionAt()'s
   /// kinematics.
   Trajectory solution(const Eigen::VectorXd& x);
-  /// The motion at any time t in [t0, tf(x)] (clamped): q, q', q'' from the parameterization's
-  /// maps at s = (t - t0) / (tf - t0), the constraints' marker forces and tau by inverse dynamics
-  /// with them; the same computation as solution()'s rows (the ForwardDynamicsVerifier replays it
-  /// between the output times).
-  void motionAt(const Eigen::VectorXd& x, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd,
-                Eigen::VectorXd& tau, std::vector<MarkerForce>& forces);
-  /// The forces every constraint applies at markers at `time` seconds, at x.
-  std::vector<AppliedMarkerForce> markerForcesAt(const Eigen::VectorXd& x, double time) const;
+  /// The motion at any time t in [t0, tf(x)] (clamped), on `side` of a phase boundary: q, q',
+  /// q'' from the parameterization's maps at s = (t - t0) / (tf - t0), the constraints' marker
+  /// forces and tau by inverse dynamics with them; the same computation as solution()'s rows
+  /// (the ForwardDynamicsVerifier replays it between the output times).
+  void motionAt(const Eigen::VectorXd& x, double t, Side side, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                Eigen::VectorXd& qdd, Eigen::VectorXd& tau, std::vector<MarkerForce>& forces);
+  /// The forces every constraint applies at markers at `time` seconds on `side`, at x.
+  std::vector<AppliedMarkerForce> markerForcesAt(const Eigen::VectorXd& x, double time, Side side) const;
 
   /// Each objective's weighted value at x, by component name.
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);

@@ -3,9 +3,11 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "Core/Component/Component.h"
+#include "Core/Trajectory/Side.h"
 
 namespace spacetime {
 
@@ -34,10 +36,27 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   virtual std::vector<double> evaluationTimes() const = 0;
   /// Weights w_k such that integral_0^1 f(s) ds ~ sum_k w_k f(s_k).
   virtual std::vector<double> quadratureWeights() const = 0;
+  /// The side of each evaluation point, in evaluationTimes() order: where a phase boundary makes
+  /// two points share a time, the first is Side::Before and the second Side::After; Either
+  /// elsewhere. Default: Either everywhere.
+  virtual std::vector<Side> evaluationSides() const;
   /// The maps at the k-th evaluation time (a scheme may use its own stencil there).
   virtual KinematicMaps evaluationMaps(int k) const = 0;
-  /// The maps at any normalized time s in [0, 1] (for pose constraints and output).
-  virtual KinematicMaps mapsAt(double s) const = 0;
+  /// The maps at any normalized time s in [0, 1] (for pose constraints and output), on `side` of
+  /// a phase boundary (the accelerations may jump there; q and dq/ds do not).
+  virtual KinematicMaps mapsAt(double s, Side side) const = 0;
+  /// The weights w_k of the evaluation points (indices into evaluationTimes()) with which a
+  /// quantity known at the points, such as a contact force, varies between them as this scheme's
+  /// accelerations do: f(s) = sum_k w_k f_k on `side`. Then a law that holds at the points, with
+  /// the force on one side and the accelerations on the other, holds between them to the
+  /// scheme's order. Default: linear between the two points around s (one at a point's time).
+  virtual std::vector<std::pair<int, double>> pointInterpolation(double s, Side side) const;
+  /// Combinations of the evaluation points' values (weights over their indices) whose convex
+  /// hull holds pointInterpolation()'s curve at every time: each interval's Bernstein control
+  /// points (Farin 2002, "Curves and Surfaces for CAGD", 5th ed., ch. 5). A convex condition
+  /// imposed on them, such as a force inside its friction cone, holds between the points too.
+  /// Default: the points themselves (linear interpolation).
+  virtual std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints() const;
   /// Linear constraints lower <= A x <= upper that the scheme itself needs; default none.
   virtual void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   /// Names of those linear constraints' rows, for diagnostics.
@@ -54,10 +73,23 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   /// Sets the mesh size (takes effect at the next initialize()). Throws InputError when the
   /// scheme cannot have that many (e.g. a B-spline needs at least one span).
   virtual void setMeshSize(int intervals) = 0;
-  /// The mesh's knots in normalized time, 0 = s_0 < ... < s_N = 1 (N = meshSize()): inside an
-  /// interval the motion is one polynomial, so its accelerations cannot jump there. Default:
-  /// uniform.
+  /// The mesh's knots in normalized time, 0 = s_0 < ... < s_N = 1: inside an interval the motion
+  /// is one polynomial, so its accelerations cannot jump there. Default: N = meshSize() uniform
+  /// intervals.
   virtual std::vector<double> meshKnots() const;
+
+  /// Normalized times strictly inside (0, 1) where the accelerations and forces may jump (a
+  /// contact schedule's touchdowns and takeoffs; Betts 2010, ch. 4, on phases): a scheme that
+  /// supports phases splits the mesh there into phases, each with its own segment of about its
+  /// share of the intervals (at least one), makes every boundary a knot, keeps q and dq/ds
+  /// continuous across it and lets d2q/ds2 jump. Takes effect at the next initialize(); a scheme
+  /// without phases ignores them (its meshKnots() then tell, and the problem warns). Values
+  /// outside (0, 1) are dropped, the rest sorted, and values within 1e-12 of another merged.
+  void setPhaseBoundaries(std::vector<double> boundaries);
+  const std::vector<double>& phaseBoundaries() const { return phaseBoundaries_; }
+
+ private:
+  std::vector<double> phaseBoundaries_;
 };
 
 }  // namespace spacetime

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -18,8 +19,29 @@ ProblemInfo problemInfo(const Model& model, const TrajectoryParameterization& pa
   ProblemInfo info{model, settings.initialTime, settings.finalTime, settings.freeFinalTime};
   for (double s : parameterization.evaluationTimes())
     info.evaluationTimes.push_back(times.pointTime(s, times.fixedDuration()));
-  std::sort(info.evaluationTimes.begin(), info.evaluationTimes.end());
+  info.evaluationSides = parameterization.evaluationSides();
+  info.interpolationControlPoints = parameterization.interpolationControlPoints();
+  const double t0 = times.initialTime(), D = times.fixedDuration();
+  info.pointInterpolation = [&parameterization, t0, D](double time, Side side) {
+    return parameterization.pointInterpolation((time - t0) / D, side);
+  };
   return info;
+}
+
+/// The normalized times at which the constraints' accelerations or forces may jump (their
+/// discontinuityTimes()): the phase boundaries of the mesh. None with a free final time, whose
+/// phases in seconds have no fixed place in normalized time.
+std::vector<double> phaseBoundaries(const TranscriptionTimes& times, const std::vector<Constraint*>& constraints) {
+  std::vector<double> out;
+  if (times.freeFinalTime()) return out;
+  auto add = [&](const Constraint& c) {
+    for (double t : c.discontinuityTimes()) out.push_back((t - times.initialTime()) / times.fixedDuration());
+  };
+  for (const Constraint* c : constraints) {
+    add(*c);
+    for (const Constraint* companion : c->companions()) add(*companion);
+  }
+  return out;
 }
 
 /// A sentence for every time a constraint says its forces or accelerations may jump at that falls
@@ -60,10 +82,20 @@ Transcription::Transcription(const Model& model_, TrajectoryParameterization& pa
       constraints(std::move(constraints_)),
       times(settings),
       n(model_.numCoordinates()) {
+  // Twice when there are phases: the constraints say where their forces jump only once
+  // initialized, and then the mesh that makes those times knots changes their evaluation times.
+  parameterization.setPhaseBoundaries({});
   parameterization.initialize(n);
-  const ProblemInfo info = problemInfo(model, parameterization, times);
-  for (Objective* o : objectives) o->initialize(info);
-  for (Constraint* c : constraints) c->initialize(info);
+  std::optional<ProblemInfo> info(problemInfo(model, parameterization, times));
+  for (Constraint* c : constraints) c->initialize(*info);
+  const std::vector<double> boundaries = phaseBoundaries(times, constraints);
+  if (!boundaries.empty()) {
+    parameterization.setPhaseBoundaries(boundaries);
+    parameterization.initialize(n);
+    info.emplace(problemInfo(model, parameterization, times));
+    for (Constraint* c : constraints) c->initialize(*info);
+  }
+  for (Objective* o : objectives) o->initialize(*info);
   for (size_t ci = 0, given = constraints.size(); ci < given; ++ci)
     for (Constraint* companion : constraints[ci]->companions()) constraints.push_back(companion);
   layout = VariableLayout(parameterization.numVariables(), times.freeFinalTime(), constraints);

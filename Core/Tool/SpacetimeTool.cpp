@@ -148,8 +148,8 @@ SolutionMotion parameterizedMotion(SpacetimeProblem& problem, const Eigen::Vecto
   motion.finalTime = solution.times().back();
   motion.breakpoints = solution.times();  // the output times: nodes (and midpoints, knots)
   motion.source = "parameterization";
-  motion.evaluate = [&problem, &x](double t, MotionSample& out) {
-    problem.motionAt(x, t, out.q, out.qd, out.qdd, out.tau, out.markerForces);
+  motion.evaluate = [&problem, &x](double t, Side side, MotionSample& out) {
+    problem.motionAt(x, t, side, out.q, out.qd, out.qdd, out.tau, out.markerForces);
   };
   return motion;
 }

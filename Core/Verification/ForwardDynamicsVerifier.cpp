@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
@@ -35,10 +36,13 @@ void ForwardDynamicsVerifier::validate() const {
 namespace {
 
 /// The replay's right-hand side, y = (q, q'), y' = (q', q''): the model's forward dynamics under
-/// the solution's actuated tau and contact forces; and the first failure inside it.
+/// the solution's actuated tau and contact forces; and the first failure inside it. The
+/// integrator never steps past `stepEnd`, the next breakpoint: at it the forcing is the limit
+/// from before (a phase's end), elsewhere from after (a phase's start).
 struct ForwardDynamicsRhs {
   const Model& model;
   const SolutionMotion& motion;
+  double stepEnd = std::numeric_limits<double>::infinity();
   std::unique_ptr<ModelData> data = model.createData();
   MotionSample sample;
   Eigen::VectorXd q, qd, tau, qdd;
@@ -55,7 +59,7 @@ struct ForwardDynamicsRhs {
         q[i] = in[i];
         qd[i] = in[n + i];
       }
-      motion.evaluate(t, sample);
+      motion.evaluate(t, t >= stepEnd ? Side::Before : Side::After, sample);
       for (int i = 0; i < n; ++i) tau[i] = model.coordinates()[i].actuated ? sample.tau[i] : 0.0;
       model.forwardDynamics(*data, q, qd, tau, sample.markerForces, qdd);
     } catch (const std::exception& e) {
@@ -80,7 +84,7 @@ struct SolutionSamples {
   MotionSample sample;
 
   const MotionSample& at(double t) {
-    motion.evaluate(t, sample);
+    motion.evaluate(t, Side::After, sample);  // q and q', the same on both sides
     if (sample.q.size() != n || sample.qd.size() != n || sample.tau.size() != n)
       throw Error("ForwardDynamicsVerifier: the solution's motion does not have the model's " + std::to_string(n) +
                   " coordinates");
@@ -98,7 +102,7 @@ struct SolutionSamples {
 /// Integrates to `target` across the breakpoints from `nextBreak` on; false (with the failure in
 /// the report) if the integrator fails.
 bool integrateTo(double target, const ReplayGrid& grid, size_t& nextBreak, double& tcur, CvodesIntegrator& cv,
-                 const ForwardDynamicsRhs& rhs, VerificationReport& report) {
+                 ForwardDynamicsRhs& rhs, VerificationReport& report) {
   const double tf = grid.breakpoints.back();
   while (tcur < target) {
     const double eps = 1e-12 * std::max(1.0, std::abs(tcur));
@@ -106,6 +110,7 @@ bool integrateTo(double target, const ReplayGrid& grid, size_t& nextBreak, doubl
     const double stop = nextBreak < grid.breakpoints.size() ? grid.breakpoints[nextBreak] : tf;
     const double tout = std::min(target, stop);
     double reached = tcur;
+    rhs.stepEnd = stop;
     const int flag = cv.advance(tout, stop, reached);
     if (flag < 0) {
       report.integratorFailure = !rhs.failure.empty()         ? rhs.failure

@@ -13,12 +13,16 @@ namespace spacetime {
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
                                           double step, double minNormalForRatio) {
   if (!(step > 0)) throw Error("assessPhysicalSoundness: the step must be positive");
-  std::vector<double> times;
+  // The grid's times, and every breakpoint from both sides: a phase boundary is one.
+  std::vector<std::pair<double, Side>> times;
   const double span = motion.finalTime - motion.initialTime;
   const int count = static_cast<int>(std::ceil(span / step - 1e-9));
-  for (int k = 0; k <= count; ++k) times.push_back(std::min(motion.initialTime + k * step, motion.finalTime));
+  for (int k = 0; k <= count; ++k) times.emplace_back(std::min(motion.initialTime + k * step, motion.finalTime), Side::After);
   for (double b : motion.breakpoints)
-    if (b >= motion.initialTime && b <= motion.finalTime) times.push_back(b);
+    if (b >= motion.initialTime && b <= motion.finalTime) {
+      times.emplace_back(b, Side::Before);
+      times.emplace_back(b, Side::After);
+    }
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
 
@@ -28,8 +32,8 @@ PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMoti
   auto data = model.createData();
   MotionSample sample;
   std::vector<std::pair<double, MotionSample>> kept;  // to check heights once the markers are known
-  for (double t : times) {
-    motion.evaluate(t, sample);
+  for (const auto& [t, side] : times) {
+    motion.evaluate(t, side, sample);
     ++out.samples;
     for (int i = 0; i < model.numCoordinates(); ++i) {
       if (model.coordinates()[i].actuated) continue;

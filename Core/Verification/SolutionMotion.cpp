@@ -361,7 +361,8 @@ SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& mo
                            : "interpolated samples (cubic splines of the generalized forces)";
   const double t0 = motion.initialTime, tf = motion.finalTime;
   const Model* modelPointer = &model;
-  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer](double t, MotionSample& out) {
+  // A file has one row per time, so one value at a boundary: both sides get it.
+  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer](double t, Side, MotionSample& out) {
     evaluateInterpolated(*coordinates, contact, *modelPointer, data.get(), std::clamp(t, t0, tf), out);
   };
   return motion;

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "Core/Model/Model.h"
+#include "Core/Trajectory/Side.h"
 #include "Core/Trajectory/Trajectory.h"
 
 namespace spacetime {
@@ -31,8 +32,9 @@ struct SolutionMotion {
   /// Times at which the motion or the forces may have a kink or a jump (sample times, mesh
   /// nodes); the integrator never steps across one.
   std::vector<double> breakpoints;
-  /// Fills `out` at time t (clamped to [initialTime, finalTime]). May throw Error.
-  std::function<void(double t, MotionSample& out)> evaluate;
+  /// Fills `out` at time t (clamped to [initialTime, finalTime]) on `side` of it: at a phase
+  /// boundary the accelerations and forces may jump. May throw Error.
+  std::function<void(double t, Side side, MotionSample& out)> evaluate;
   /// Where the functions come from, for reports ("parameterization", "interpolated samples").
   std::string source;
 };

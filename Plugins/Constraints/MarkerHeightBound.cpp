@@ -17,7 +17,7 @@ void MarkerHeightBound::initialize(const ProblemInfo& info) {
                               "] s lies outside the problem's time range");
 }
 
-bool MarkerHeightBound::appliesAt(double time) const {
+bool MarkerHeightBound::appliesAt(double time, Side) const {
   return time >= time_interval.get()[0] - 1e-9 && time <= time_interval.get()[1] + 1e-9;
 }
 

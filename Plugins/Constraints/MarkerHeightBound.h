@@ -16,7 +16,7 @@ class MarkerHeightBound : public PathConstraint {
   Property<double> min_height{this, "min_height", 0.0, "Lowest allowed height of each marker along up (m).", Required::Yes};
 
   void initialize(const ProblemInfo& info) override;
-  bool appliesAt(double time) const override;
+  bool appliesAt(double time, Side side) const override;
   std::vector<int> groundMarkers() const override { return markerIndices_; }
   int numRows() const override { return static_cast<int>(markers.get().size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

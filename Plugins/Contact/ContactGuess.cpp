@@ -58,7 +58,7 @@ Flight findFlight(const GuessContext& context) {
       const ForceVariables* own = c->forceVariables();
       if (!own || own->numOwnVariables() == 0) continue;
       maps.clear();
-      own->markerForces(t, maps);
+      own->markerForces(t, Side::Either, maps);  // in contact at the boundary too: the arc starts there
       if (!maps.empty()) {
         any = true;
         marker = maps.front().marker;
@@ -110,9 +110,10 @@ void fitMarkerForcesToTrajectory(const ForceVariables& forces, const GuessContex
   Eigen::VectorXd rhs = 1e-6 * y;
   bool any = false;
   std::vector<MarkerForceMap> maps;
-  for (double t : context.evaluationTimes) {
+  for (size_t k = 0; k < context.evaluationTimes.size(); ++k) {
+    const double t = context.evaluationTimes[k];
     maps.clear();
-    forces.markerForces(t, maps);
+    forces.markerForces(t, context.evaluationSides[k], maps);
     for (const MarkerForceMap& f : maps) {
       Eigen::Vector3d F;
       bool found = true;

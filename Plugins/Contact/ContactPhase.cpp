@@ -34,17 +34,11 @@ void ContactPhase::initialize(const ProblemInfo& info) {
     throw time_interval.error("the contact [" + formatDouble(startTime()) + ", " + formatDouble(endTime()) +
                               "] s lies outside the problem's time range [" + formatDouble(info.initialTime) + ", " +
                               formatDouble(info.finalTime) + "]");
+  initialTime_ = info.initialTime;
+  finalTime_ = info.finalTime;
   opensAfterStart_ = zero_force_at_transitions && startTime() > info.initialTime + kTimeTolerance;
   closesBeforeEnd_ = zero_force_at_transitions && endTime() < info.finalTime - kTimeTolerance;
-  nodes_.clear();
-  if (num_force_intervals > 0) {
-    for (int j = 0; j <= num_force_intervals; ++j)
-      nodes_.push_back(startTime() + (endTime() - startTime()) * j / num_force_intervals);
-  } else {
-    for (double t : info.evaluationTimes)
-      if (appliesAt(t) && (nodes_.empty() || t > nodes_.back() + kTimeTolerance)) nodes_.push_back(t);
-    if (nodes_.size() < 2) nodes_ = {startTime(), endTime()};
-  }
+  placeForceNodes(info);
   rows_.clear();
   frame_ = groundFrame(info.model.up());
   std::vector<std::string> bodies;
@@ -71,8 +65,52 @@ void ContactPhase::initialize(const ProblemInfo& info) {
   weightPerMarker_ = info.model.totalMass() * info.model.gravity().norm() / static_cast<double>(markerIndices_.size());
 }
 
-bool ContactPhase::appliesAt(double time) const {
-  return time >= startTime() - kTimeTolerance && time <= endTime() + kTimeTolerance;
+void ContactPhase::placeForceNodes(const ProblemInfo& info) {
+  nodes_.clear();
+  nodePoints_.clear();
+  interpolation_ = nullptr;
+  if (num_force_intervals > 0) {
+    for (int j = 0; j <= num_force_intervals; ++j)
+      nodes_.push_back(startTime() + (endTime() - startTime()) * j / num_force_intervals);
+    return;
+  }
+  for (size_t k = 0; k < info.evaluationTimes.size(); ++k) {
+    const double t = info.evaluationTimes[k];
+    const Side side = k < info.evaluationSides.size() ? info.evaluationSides[k] : Side::Either;
+    if (appliesAt(t, side) && (nodes_.empty() || t > nodes_.back() + kTimeTolerance)) {
+      nodes_.push_back(t);
+      nodePoints_.push_back(static_cast<int>(k));
+    }
+  }
+  controlPoints_.clear();
+  if (nodes_.size() < 2) {
+    nodes_ = {startTime(), endTime()};
+    nodePoints_.clear();
+    return;
+  }
+  interpolation_ = info.pointInterpolation;
+  // The interpolation's control points of more than one node inside the phase: the cone rows
+  // there keep the force in its cone between the nodes too.
+  for (const auto& combination : info.interpolationControlPoints) {
+    std::vector<std::pair<int, double>> onNodes;
+    for (const auto& [point, w] : combination) {
+      const auto at = std::lower_bound(nodePoints_.begin(), nodePoints_.end(), point);
+      if (at == nodePoints_.end() || *at != point) break;
+      onNodes.emplace_back(static_cast<int>(at - nodePoints_.begin()), w);
+    }
+    if (onNodes.size() == combination.size() && onNodes.size() > 1) controlPoints_.push_back(std::move(onNodes));
+  }
+}
+
+bool ContactPhase::appliesAt(double time, Side side) const {
+  if (time < startTime() - kTimeTolerance || time > endTime() + kTimeTolerance) return false;
+  // At a touchdown the limit from before is still flight, at a takeoff the limit from after.
+  if (side == Side::Before && std::abs(time - startTime()) <= kTimeTolerance &&
+      startTime() > initialTime_ + kTimeTolerance)
+    return false;
+  if (side == Side::After && std::abs(time - endTime()) <= kTimeTolerance && endTime() < finalTime_ - kTimeTolerance)
+    return false;
+  return true;
 }
 
 int ContactPhase::numRows() const { return static_cast<int>(rows_.size()); }
@@ -274,6 +312,8 @@ void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, E
   // |F_t| <= mu F_n per tangent as two rows F_t - mu F_n <= 0, -F_t - mu F_n <= 0 (F_n along up,
   // the force's components in the ground frame); in 3D the pyramid |F_t1|, |F_t2| <= mu F_n /
   // sqrt(2) lies inside the cone.
+  // The same rows, and -F_n <= 0, on each control point of the interpolation between the nodes
+  // (a combination of nodes).
   const double mu = planar ? friction_coefficient.get() : friction_coefficient.get() / std::sqrt(2.0);
   std::vector<Eigen::Triplet<double>> t;
   int row = 0;
@@ -285,24 +325,51 @@ void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, E
           t.emplace_back(row, forceIndex(static_cast<int>(m), j, 1), -mu);
           ++row;
         }
+  for (size_t m = 0; m < markers.get().size(); ++m)
+    for (const auto& combination : controlPoints_) {
+      for (const auto& [node, w] : combination) t.emplace_back(row, forceIndex(static_cast<int>(m), node, 1), -w);
+      ++row;
+      for (int axis : planar ? std::vector<int>{0} : std::vector<int>{0, 2})
+        for (double sign : {1.0, -1.0}) {
+          for (const auto& [node, w] : combination) {
+            t.emplace_back(row, forceIndex(static_cast<int>(m), node, axis), sign * w);
+            t.emplace_back(row, forceIndex(static_cast<int>(m), node, 1), -mu * w);
+          }
+          ++row;
+        }
+    }
   A.resize(row, numOwnVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Constant(row, -std::numeric_limits<double>::infinity());
   upper = Eigen::VectorXd::Zero(row);
 }
 
-void ContactPhase::markerForces(double time, std::vector<MarkerForceMap>& forces) const {
-  if (!appliesAt(time)) return;
+std::vector<std::pair<int, double>> ContactPhase::nodeWeights(double time, Side side) const {
+  std::vector<std::pair<int, double>> weights;
+  if (interpolation_) {
+    // As the motion's accelerations vary between the evaluation points; a point outside the
+    // phase (where the force is zero) contributes nothing.
+    for (const auto& [point, w] : interpolation_(time, side)) {
+      const auto at = std::lower_bound(nodePoints_.begin(), nodePoints_.end(), point);
+      if (at != nodePoints_.end() && *at == point) weights.emplace_back(static_cast<int>(at - nodePoints_.begin()), w);
+    }
+    return weights;
+  }
   // Piecewise linear in time between the force nodes.
   const auto upper = std::upper_bound(nodes_.begin(), nodes_.end(), time);
   const int j = std::clamp(static_cast<int>(upper - nodes_.begin()) - 1, 0, numNodes() - 2);
   const double w = std::clamp((time - nodes_[j]) / (nodes_[j + 1] - nodes_[j]), 0.0, 1.0);
+  return {{j, 1 - w}, {j + 1, w}};
+}
+
+void ContactPhase::markerForces(double time, Side side, std::vector<MarkerForceMap>& forces) const {
+  if (!appliesAt(time, side)) return;
+  const std::vector<std::pair<int, double>> weights = nodeWeights(time, side);
   for (size_t m = 0; m < markerIndices_.size(); ++m) {
     MarkerForceMap f{markerIndices_[m], Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, numOwnVariables())};
-    for (int axis = 0; axis < 3; ++axis) {  // the variables are components in the ground frame
-      f.map.col(forceIndex(static_cast<int>(m), j, axis)) += (1 - w) * frame_.col(axis);
-      f.map.col(forceIndex(static_cast<int>(m), j + 1, axis)) += w * frame_.col(axis);
-    }
+    for (const auto& [node, w] : weights)
+      for (int axis = 0; axis < 3; ++axis)  // the variables are components in the ground frame
+        f.map.col(forceIndex(static_cast<int>(m), node, axis)) += w * frame_.col(axis);
     forces.push_back(std::move(f));
   }
 }

@@ -29,17 +29,23 @@ namespace spacetime {
 /// the zero velocity and acceleration. Don't also pose the coordinates the contact fixes (e.g. a
 /// PoseAtTime of a base's height and angle at the contact's start): the rows would repeat.
 ///
-/// Forces: the contact force at each marker is an unknown, piecewise linear in time over the
-/// interval (as the seed did), with a node at every evaluation point in the interval (so the
-/// physical law there sees a free force, and no more unknowns than it can use) or at
-/// `num_force_intervals` + 1 uniform nodes; it enters inverse dynamics through the marker Jacobian
-/// (tau = ... - J^T F). It is unilateral (F_n >= 0, F_n its component along up) and inside the
-/// Coulomb friction cone |F_t| <= mu F_n, imposed at the force nodes, which makes it hold at every
-/// time in between (a linear interpolation of points inside a convex cone stays inside): exact in
-/// 2D (planar), a pyramid inside the cone in 3D. Outside the interval the markers carry no force. Several phases
-/// make a contact schedule. Where a phase begins or ends inside the problem's time range (a
-/// touchdown or takeoff), the force there is zero, consistent with the continuous accelerations of
-/// the motion (and with a soft, impact-free landing: the markers touch down at rest).
+/// Forces: the contact force at each marker is an unknown with a node at every evaluation point in
+/// the interval (so the physical law there sees a free force, and no more unknowns than it can
+/// use). Between the points it varies as the parameterization's accelerations do
+/// (TrajectoryParameterization::pointInterpolation(): quadratic per interval under
+/// Hermite-Simpson, linear under trapezoidal collocation), so the law, which holds at the points,
+/// holds between them to the scheme's order (Posa, Kuindersma and Tedrake 2016 on constraint
+/// forces under Hermite-Simpson). With `num_force_intervals` > 0 the force is instead piecewise
+/// linear on that many uniform pieces (the law then holds at the points only). It enters inverse
+/// dynamics through the marker Jacobian (tau = ... - J^T F). It is unilateral (F_n >= 0, F_n its
+/// component along up) and inside the Coulomb friction cone |F_t| <= mu F_n, imposed at the force
+/// nodes and at the interpolation's control points between them
+/// (TrajectoryParameterization::interpolationControlPoints(): a curve stays in the convex hull of
+/// its Bernstein points), so at every time: exact in 2D (planar), a pyramid inside the cone in 3D. Outside the interval the markers
+/// carry no force. Several phases make a contact schedule; its touchdowns and takeoffs are the
+/// mesh's phase boundaries (discontinuityTimes()), where the accelerations and the force may jump.
+/// With `zero_force_at_transitions` the force is zero where a phase begins or ends inside the
+/// problem's time range (a soft, impact-free touchdown and takeoff).
 class ContactPhase : public PathConstraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
@@ -62,7 +68,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
 
   void validate() const override;
   void initialize(const ProblemInfo& info) override;
-  bool appliesAt(double time) const override;
+  /// During [start, end]; at a touchdown inside the problem not from before, at a takeoff not
+  /// from after.
+  bool appliesAt(double time, Side side) const override;
   int numRows() const override;
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
@@ -85,7 +93,7 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   Eigen::VectorXd ownInitialGuess() const override;
   std::string ownVariableName(int i) const override;
   void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
-  void markerForces(double time, std::vector<MarkerForceMap>& forces) const override;
+  void markerForces(double time, Side side, std::vector<MarkerForceMap>& forces) const override;
   /// "/contactset/<its name>": its force columns are `/contactset/<name>/<marker>/force_<axis>`.
   std::string forceColumnGroup() const override { return "/contactset/" + name(); }
   /// The schedule's flight arcs (ContactGuess.h), by the problem's first contact phase only: the
@@ -104,7 +112,16 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   /// Index of force component `axis` of marker m at node j among the own variables.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   int forceIndex(int m, int node, int axis) const { return (m * numNodes() + node) * 3 + axis; }
-  std::vector<double> nodes_;  // force node times (s)
+  void placeForceNodes(const ProblemInfo& info);
+  /// The force nodes' weights in the force at `time` on `side`.
+  std::vector<std::pair<int, double>> nodeWeights(double time, Side side) const;
+  std::vector<double> nodes_;      // force node times (s)
+  std::vector<int> nodePoints_;    // with a node per evaluation point: each node's point, ascending
+  // With a node per evaluation point: the force varies between them as the accelerations do.
+  std::function<std::vector<std::pair<int, double>>(double, Side)> interpolation_;
+  double initialTime_ = 0, finalTime_ = 0;
+  // The interpolation's control points between the nodes, as weights over nodes.
+  std::vector<std::vector<std::pair<int, double>>> controlPoints_;
   std::vector<int> markerIndices_;
   std::vector<ContactRow> rows_;
   Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();  // the ground frame (groundFrame()) of the model's up

@@ -23,7 +23,7 @@ void NonPenetration::initialize(const ProblemInfo& info) {
                                  std::to_string(except_intervals.get().size()) + " numbers");
 }
 
-bool NonPenetration::appliesAt(double time) const {
+bool NonPenetration::appliesAt(double time, Side) const {
   const auto& e = except_intervals.get();
   for (size_t k = 0; k + 1 < e.size(); k += 2)
     if (time >= e[k] - kTimeTolerance && time <= e[k + 1] + kTimeTolerance) return false;

@@ -21,7 +21,7 @@ class NonPenetration : public PathConstraint {
   void validate() const override;
 
   void initialize(const ProblemInfo& info) override;
-  bool appliesAt(double time) const override;
+  bool appliesAt(double time, Side side) const override;
   std::vector<int> groundMarkers() const override { return markerIndices_; }
   int numRows() const override { return static_cast<int>(markers.get().size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

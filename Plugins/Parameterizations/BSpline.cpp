@@ -106,10 +106,10 @@ std::vector<double> BSpline::quadratureWeights() const {
 KinematicMaps BSpline::evaluationMaps(int k) const {
   std::vector<double> xi, w;
   gaussLegendre(points_per_span, xi, w);
-  return mapsAt((k / points_per_span + xi.at(k % points_per_span)) / numSpans());
+  return mapsAt((k / points_per_span + xi.at(k % points_per_span)) / numSpans(), Side::Either);
 }
 
-KinematicMaps BSpline::mapsAt(double s) const {
+KinematicMaps BSpline::mapsAt(double s, Side) const {
   std::vector<std::vector<double>> basis;
   const int first = basisAt(s, basis);
   std::vector<ScalarTerm> terms;

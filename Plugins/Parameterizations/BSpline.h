@@ -48,7 +48,7 @@ class BSpline : public TrajectoryParameterization {
   std::vector<double> evaluationTimes() const override;
   std::vector<double> quadratureWeights() const override;
   KinematicMaps evaluationMaps(int k) const override;
-  KinematicMaps mapsAt(double s) const override;
+  KinematicMaps mapsAt(double s, Side side) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;

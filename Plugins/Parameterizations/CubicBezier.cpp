@@ -40,10 +40,10 @@ std::vector<double> CubicBezier::quadratureWeights() const {
 KinematicMaps CubicBezier::evaluationMaps(int k) const {
   std::vector<double> xi, w;
   gaussLegendre(points_per_segment, xi, w);
-  return mapsAt((k / points_per_segment + xi.at(k % points_per_segment)) / num_segments);
+  return mapsAt((k / points_per_segment + xi.at(k % points_per_segment)) / num_segments, Side::Either);
 }
 
-KinematicMaps CubicBezier::mapsAt(double s) const {
+KinematicMaps CubicBezier::mapsAt(double s, Side) const {
   const int M = num_segments;
   const double h = 1.0 / M;
   const double x = std::clamp(s, 0.0, 1.0) * M;

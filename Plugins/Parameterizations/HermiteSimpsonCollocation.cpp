@@ -16,35 +16,58 @@ void HermiteSimpsonCollocation::validate() const {
 void HermiteSimpsonCollocation::initialize(int numCoordinates) {
   validate();
   n_ = numCoordinates;
+  mesh_ = PhaseMesh(num_intervals, phaseBoundaries());
+  firstPoint_.assign(mesh_.numPhases() + 1, 0);
+  for (int g = 0; g < mesh_.numPhases(); ++g) firstPoint_[g + 1] = firstPoint_[g] + 2 * mesh_.intervals(g) + 1;
+  numPoints_ = firstPoint_.back();
 }
 
 std::vector<double> HermiteSimpsonCollocation::evaluationTimes() const {
   std::vector<double> s;
-  for (int j = 0; j <= 2 * num_intervals; ++j) s.push_back(uniform(j, 2 * num_intervals));
+  for (int g = 0; g < mesh_.numPhases(); ++g)
+    for (int j = 0; j <= 2 * mesh_.intervals(g); ++j) s.push_back(mesh_.at(g, j, 2 * mesh_.intervals(g)));
   return s;
 }
 
 std::vector<double> HermiteSimpsonCollocation::quadratureWeights() const {
-  const double h = 1.0 / num_intervals;
-  std::vector<double> w(2 * num_intervals + 1);
-  for (int j = 0; j <= 2 * num_intervals; ++j) w[j] = j % 2 == 1 ? 4 * h / 6 : 2 * h / 6;
-  w.front() = w.back() = h / 6;
+  std::vector<double> w;
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const int N = mesh_.intervals(g);
+    const double h = mesh_.step(g);
+    for (int j = 0; j <= 2 * N; ++j) w.push_back(j == 0 || j == 2 * N ? h / 6 : j % 2 == 1 ? 4 * h / 6 : 2 * h / 6);
+  }
   return w;
+}
+
+std::vector<Side> HermiteSimpsonCollocation::evaluationSides() const {
+  std::vector<Side> sides(numPoints_, Side::Either);
+  for (int g = 0; g + 1 < mesh_.numPhases(); ++g) {
+    sides[point(g, 2 * mesh_.intervals(g))] = Side::Before;
+    sides[point(g + 1, 0)] = Side::After;
+  }
+  return sides;
 }
 
 KinematicMaps HermiteSimpsonCollocation::evaluationMaps(int j) const {
   return expandMaps({{3 * j, 1, 0, 0}, {3 * j + 1, 0, 1, 0}, {3 * j + 2, 0, 0, 1}}, n_, numVariables());
 }
 
-KinematicMaps HermiteSimpsonCollocation::mapsAt(double s) const {
-  const int N = num_intervals;
-  const double h = 1.0 / N;
-  const double u = std::clamp(s, 0.0, 1.0);
-  const int nearest = static_cast<int>(std::lround(u * 2 * N));
-  if (std::abs(u * 2 * N - nearest) < 1e-9) return evaluationMaps(nearest);
+HermiteSimpsonCollocation::Location HermiteSimpsonCollocation::locate(double s, Side side) const {
+  const int g = mesh_.phaseAt(s, side), N = mesh_.intervals(g);
+  const double u = std::clamp((s - mesh_.start(g)) / (mesh_.end(g) - mesh_.start(g)), 0.0, 1.0);
   const int k = std::min(static_cast<int>(std::floor(u * N)), N - 1);
-  const double t = u * N - k, t2 = t * t, t3 = t2 * t;
-  const int j0 = 2 * k, jm = 2 * k + 1, j1 = 2 * k + 2;
+  return {g, k, u * N - k};
+}
+
+KinematicMaps HermiteSimpsonCollocation::mapsAt(double s, Side side) const {
+  const auto [g, k, t] = locate(s, side);
+  const int N = mesh_.intervals(g);
+  const double x = (k + t) * 2;  // in half intervals
+  const int nearest = static_cast<int>(std::lround(x));
+  if (std::abs(x - nearest) < 1e-9) return evaluationMaps(point(g, nearest));
+  const double h = mesh_.step(g);
+  const double t2 = t * t, t3 = t2 * t;
+  const int j0 = point(g, 2 * k), jm = point(g, 2 * k + 1), j1 = point(g, 2 * k + 2);
   // Cubic Hermite basis for q (slopes scaled by h), its slope in s.
   const double H00 = 2 * t3 - 3 * t2 + 1, H10 = t3 - 2 * t2 + t, H01 = -2 * t3 + 3 * t2, H11 = t3 - t2;
   // Quadratic Lagrange basis through t = 0, 1/2, 1.
@@ -60,28 +83,63 @@ KinematicMaps HermiteSimpsonCollocation::mapsAt(double s) const {
                     n_, numVariables());
 }
 
+std::vector<std::pair<int, double>> HermiteSimpsonCollocation::pointInterpolation(double s, Side side) const {
+  const auto [g, k, t] = locate(s, side);
+  const int N = mesh_.intervals(g);
+  const double x = (k + t) * 2;
+  const int nearest = static_cast<int>(std::lround(x));
+  if (std::abs(x - nearest) < 1e-9) return {{point(g, nearest), 1.0}};
+  return {{point(g, 2 * k), 2 * (t - 0.5) * (t - 1)},
+          {point(g, 2 * k + 1), -4 * t * (t - 1)},
+          {point(g, 2 * k + 2), 2 * t * (t - 0.5)}};
+}
+
+std::vector<std::vector<std::pair<int, double>>> HermiteSimpsonCollocation::interpolationControlPoints() const {
+  std::vector<std::vector<std::pair<int, double>>> out;
+  for (int g = 0; g < mesh_.numPhases(); ++g)
+    for (int k = 0; k < mesh_.intervals(g); ++k) {
+      const int j0 = point(g, 2 * k);
+      if (k == 0) out.push_back({{j0, 1.0}});
+      out.push_back({{j0, -0.5}, {j0 + 1, 2.0}, {j0 + 2, -0.5}});
+      out.push_back({{j0 + 2, 1.0}});
+    }
+  return out;
+}
+
 void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& lower,
                                                   Eigen::VectorXd& upper) const {
-  const int N = num_intervals;
-  const double h = 1.0 / N;
-  const int rows = 4 * N * n_;
+  const int intervals = mesh_.numIntervals(), links = mesh_.numPhases() - 1;
+  const int rows = (4 * intervals + 2 * links) * n_;
   std::vector<Eigen::Triplet<double>> t;
-  for (int k = 0; k < N; ++k)
-    for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const double h = mesh_.step(g);
+    for (int local = 0; local < mesh_.intervals(g); ++local) {
+      const int k = mesh_.firstInterval(g) + local;
+      for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
+        for (int i = 0; i < n_; ++i) {
+          auto col = [&](int point, int which) { return (3 * point + which) * n_ + i; };
+          const int j0 = point(g, 2 * local), jm = j0 + 1, j1 = j0 + 2;
+          const int simpson = (4 * k + 2 * c) * n_ + i, midpoint = (4 * k + 2 * c + 1) * n_ + i;
+          t.emplace_back(simpson, col(j1, c), 1.0);
+          t.emplace_back(simpson, col(j0, c), -1.0);
+          t.emplace_back(simpson, col(j0, c + 1), -h / 6);
+          t.emplace_back(simpson, col(jm, c + 1), -4 * h / 6);
+          t.emplace_back(simpson, col(j1, c + 1), -h / 6);
+          t.emplace_back(midpoint, col(jm, c), 1.0);
+          t.emplace_back(midpoint, col(j0, c), -0.5);
+          t.emplace_back(midpoint, col(j1, c), -0.5);
+          t.emplace_back(midpoint, col(j0, c + 1), -h / 8);
+          t.emplace_back(midpoint, col(j1, c + 1), h / 8);
+        }
+    }
+  }
+  // Linkage: q and dq/ds the same at a boundary's two nodes; d2q/ds2 free to jump.
+  for (int b = 0; b < links; ++b)
+    for (int c = 0; c < 2; ++c)
       for (int i = 0; i < n_; ++i) {
-        auto col = [&](int point, int which) { return (3 * point + which) * n_ + i; };
-        const int j0 = 2 * k, jm = 2 * k + 1, j1 = 2 * k + 2;
-        const int simpson = (4 * k + 2 * c) * n_ + i, midpoint = (4 * k + 2 * c + 1) * n_ + i;
-        t.emplace_back(simpson, col(j1, c), 1.0);
-        t.emplace_back(simpson, col(j0, c), -1.0);
-        t.emplace_back(simpson, col(j0, c + 1), -h / 6);
-        t.emplace_back(simpson, col(jm, c + 1), -4 * h / 6);
-        t.emplace_back(simpson, col(j1, c + 1), -h / 6);
-        t.emplace_back(midpoint, col(jm, c), 1.0);
-        t.emplace_back(midpoint, col(j0, c), -0.5);
-        t.emplace_back(midpoint, col(j1, c), -0.5);
-        t.emplace_back(midpoint, col(j0, c + 1), -h / 8);
-        t.emplace_back(midpoint, col(j1, c + 1), h / 8);
+        const int row = (4 * intervals + 2 * b + c) * n_ + i;
+        t.emplace_back(row, (3 * point(b, 2 * mesh_.intervals(b)) + c) * n_ + i, 1.0);
+        t.emplace_back(row, (3 * point(b + 1, 0) + c) * n_ + i, -1.0);
       }
   A.resize(rows, numVariables());
   A.setFromTriplets(t.begin(), t.end());
@@ -90,7 +148,13 @@ void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd
 }
 
 std::string HermiteSimpsonCollocation::linearConstraintName(int row) const {
-  const int i = row % n_, kind = (row / n_) % 4, k = row / n_ / 4;
+  const int i = row % n_, intervals = mesh_.numIntervals();
+  if (row >= 4 * intervals * n_) {
+    const int b = (row / n_ - 4 * intervals) / 2, c = (row / n_ - 4 * intervals) % 2;
+    return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(i) +
+           " across the phase boundary at s = " + std::to_string(mesh_.end(b));
+  }
+  const int kind = (row / n_) % 4, k = row / n_ / 4;
   static const char* what[4] = {"Simpson defect of q (from dq/ds)", "Hermite midpoint of q (from dq/ds)",
                                 "Simpson defect of dq/ds (from d2q/ds2)",
                                 "Hermite midpoint of dq/ds (from d2q/ds2)"};
@@ -98,26 +162,42 @@ std::string HermiteSimpsonCollocation::linearConstraintName(int row) const {
 }
 
 Eigen::VectorXd HermiteSimpsonCollocation::fit(const std::function<Eigen::VectorXd(double s)>& q) const {
-  const int N = num_intervals;
   Eigen::VectorXd x(numVariables());
-  for (int j = 0; j <= 2 * N; ++j) {
-    const double s = uniform(j, 2 * N);
-    const auto [v, a] = differences(q, s, 0.25 / N);
-    x.segment(3 * j * n_, n_) = q(s);
-    x.segment((3 * j + 1) * n_, n_) = v;
-    x.segment((3 * j + 2) * n_, n_) = a;
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const int N = mesh_.intervals(g);
+    const double step = 0.25 / N * (mesh_.end(g) - mesh_.start(g));
+    for (int j = 0; j <= 2 * N; ++j) {
+      const double s = mesh_.at(g, j, 2 * N);
+      const auto [v, a] = differences(q, s, step);
+      const int p = point(g, j);
+      x.segment(3 * p * n_, n_) = q(s);
+      x.segment((3 * p + 1) * n_, n_) = v;
+      x.segment((3 * p + 2) * n_, n_) = a;
+    }
   }
   return x;
 }
 
-std::vector<double> HermiteSimpsonCollocation::outputTimes() const { return evaluationTimes(); }
+std::vector<double> HermiteSimpsonCollocation::outputTimes() const {
+  std::vector<double> s = evaluationTimes();
+  s.erase(std::unique(s.begin(), s.end()), s.end());  // a boundary's two nodes
+  return s;
+}
 
 std::string HermiteSimpsonCollocation::variableName(int i) const {
   static const char* what[3] = {"value", "dq/ds", "d2q/ds2"};
   const int slot = i / n_, j = slot / 3;
-  const std::string where = j % 2 == 0 ? "node " + std::to_string(j / 2) : "midpoint of interval " + std::to_string(j / 2);
+  int g = 0;
+  while (g + 1 < mesh_.numPhases() && j >= firstPoint_[g + 1]) ++g;
+  const int local = j - firstPoint_[g], interval = mesh_.firstInterval(g) + local / 2;
+  const Side side = evaluationSides()[j];
+  const std::string where = local % 2 == 1 ? "midpoint of interval " + std::to_string(interval)
+                            : "node " + std::to_string(interval) +
+                                  (side == Side::Before  ? " (the end of the phase before it)"
+                                   : side == Side::After ? " (the start of the phase after it)"
+                                                         : "");
   return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at " + where +
-         " (s = " + std::to_string(uniform(j, 2 * num_intervals)) + ")";
+         " (s = " + std::to_string(mesh_.at(g, local, 2 * mesh_.intervals(g))) + ")";
 }
 
 }  // namespace spacetime

@@ -1,9 +1,10 @@
 #pragma once
 #include "Core/Problem/TrajectoryParameterization.h"
+#include "Plugins/Parameterizations/PhaseMesh.h"
 
 namespace spacetime {
 
-/// Hermite-Simpson direct collocation, separated form, on a uniform mesh of N intervals, with
+/// Hermite-Simpson direct collocation, separated form, on a uniform mesh of N intervals (per phase), with
 /// q, dq/ds and d2q/ds2 as variables at the nodes and the interval midpoints (Kelly 2017, "An
 /// Introduction to Trajectory Optimization: How to Do Your Own Direct Collocation", SIAM Review
 /// 59(4), sec. 4; Betts 2010, "Practical Methods for Optimal Control and Estimation Using
@@ -28,6 +29,13 @@ namespace spacetime {
 /// (quartic) difference of q(s) over a stencil h wide (never outside [0, 1]).
 /// Output: nodes and midpoints.
 ///
+/// Phases (setPhaseBoundaries(), a contact schedule's touchdowns and takeoffs): the mesh is
+/// split there (PhaseMesh), each phase with its own uniform intervals and its own points, so a
+/// boundary is a knot with two nodes, the end of the phase before (Side::Before) and the start of
+/// the phase after (Side::After). Linkage rows make q and dq/ds continuous across it, and
+/// d2q/ds2 may jump (Betts 2010, sec. 4.7). pointInterpolation() is the quadratic of the
+/// accelerations, through an interval's node, midpoint and node.
+///
 /// Convergence order: 4 (local error O(h^5), global O(h^4) in q, v and the objective; Kelly
 /// 2017, Betts 2010). The block move (optimum a cubic) is exact on any mesh; the pendulum
 /// swing's objective converges at the observed order 3.9 (Tests/Plugins/Parameterizations), the
@@ -41,11 +49,15 @@ class HermiteSimpsonCollocation : public TrajectoryParameterization {
 
   void validate() const override;
   void initialize(int numCoordinates) override;
-  int numVariables() const override { return 3 * (2 * num_intervals + 1) * n_; }
+  int numVariables() const override { return 3 * numPoints_ * n_; }
   std::vector<double> evaluationTimes() const override;
   std::vector<double> quadratureWeights() const override;
+  std::vector<Side> evaluationSides() const override;
   KinematicMaps evaluationMaps(int k) const override;
-  KinematicMaps mapsAt(double s) const override;
+  KinematicMaps mapsAt(double s, Side side) const override;
+  std::vector<std::pair<int, double>> pointInterpolation(double s, Side side) const override;
+  /// Per interval: its nodes and the quadratic's middle Bernstein point, 2 f_m - (f_k + f_k+1) / 2.
+  std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints() const override;
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   std::string linearConstraintName(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
@@ -53,9 +65,21 @@ class HermiteSimpsonCollocation : public TrajectoryParameterization {
   std::string variableName(int i) const override;
   int meshSize() const override { return num_intervals; }
   void setMeshSize(int intervals) override { num_intervals = intervals; }
+  std::vector<double> meshKnots() const override { return mesh_.knots(); }
 
  private:
+  /// Where s lies: its phase, its interval k in the phase and the fraction t in [0, 1] of it.
+  struct Location {
+    int phase, interval;
+    double t;
+  };
+  Location locate(double s, Side side) const;
+  /// The global index of point j (0 .. 2 intervals) of a phase.
+  int point(int phase, int j) const { return firstPoint_[phase] + j; }
   int n_ = 0;
+  PhaseMesh mesh_;
+  std::vector<int> firstPoint_{0};
+  int numPoints_ = 0;
 };
 
 }  // namespace spacetime

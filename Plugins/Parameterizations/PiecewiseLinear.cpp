@@ -23,9 +23,9 @@ std::vector<double> PiecewiseLinear::quadratureWeights() const {
   return std::vector<double>(num_intervals - 1, 1.0 / num_intervals);
 }
 
-KinematicMaps PiecewiseLinear::evaluationMaps(int k) const { return mapsAt(static_cast<double>(k + 1) / num_intervals); }
+KinematicMaps PiecewiseLinear::evaluationMaps(int k) const { return mapsAt(static_cast<double>(k + 1) / num_intervals, Side::Either); }
 
-KinematicMaps PiecewiseLinear::mapsAt(double s) const {
+KinematicMaps PiecewiseLinear::mapsAt(double s, Side) const {
   const int N = num_intervals;
   const double h = 1.0 / N;
   const int nv = numVariables();

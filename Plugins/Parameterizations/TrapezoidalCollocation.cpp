@@ -16,34 +16,56 @@ void TrapezoidalCollocation::validate() const {
 void TrapezoidalCollocation::initialize(int numCoordinates) {
   validate();
   n_ = numCoordinates;
+  mesh_ = PhaseMesh(num_intervals, phaseBoundaries());
+  firstNode_.assign(mesh_.numPhases() + 1, 0);
+  for (int g = 0; g < mesh_.numPhases(); ++g) firstNode_[g + 1] = firstNode_[g] + mesh_.intervals(g) + 1;
+  numNodes_ = firstNode_.back();
 }
 
 std::vector<double> TrapezoidalCollocation::evaluationTimes() const {
   std::vector<double> s;
-  for (int k = 0; k <= num_intervals; ++k) s.push_back(uniform(k, num_intervals));
+  for (int g = 0; g < mesh_.numPhases(); ++g)
+    for (int k = 0; k <= mesh_.intervals(g); ++k) s.push_back(mesh_.at(g, k, mesh_.intervals(g)));
   return s;
 }
 
 std::vector<double> TrapezoidalCollocation::quadratureWeights() const {
-  const double h = 1.0 / num_intervals;
-  std::vector<double> w(num_intervals + 1, h);
-  w.front() = w.back() = h / 2;
+  std::vector<double> w;
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const int N = mesh_.intervals(g);
+    const double h = mesh_.step(g);
+    for (int k = 0; k <= N; ++k) w.push_back(k == 0 || k == N ? h / 2 : h);
+  }
   return w;
+}
+
+std::vector<Side> TrapezoidalCollocation::evaluationSides() const {
+  std::vector<Side> sides(numNodes_, Side::Either);
+  for (int g = 0; g + 1 < mesh_.numPhases(); ++g) {
+    sides[node(g, mesh_.intervals(g))] = Side::Before;
+    sides[node(g + 1, 0)] = Side::After;
+  }
+  return sides;
 }
 
 KinematicMaps TrapezoidalCollocation::evaluationMaps(int k) const {
   return expandMaps({{3 * k, 1, 0, 0}, {3 * k + 1, 0, 1, 0}, {3 * k + 2, 0, 0, 1}}, n_, numVariables());
 }
 
-KinematicMaps TrapezoidalCollocation::mapsAt(double s) const {
-  const int N = num_intervals;
-  const double h = 1.0 / N;
-  const double x = std::clamp(s, 0.0, 1.0) * N;
-  const int nearest = static_cast<int>(std::lround(x));
-  if (std::abs(x - nearest) < 1e-9) return evaluationMaps(nearest);
+TrapezoidalCollocation::Location TrapezoidalCollocation::locate(double s, Side side) const {
+  const int g = mesh_.phaseAt(s, side), N = mesh_.intervals(g);
+  const double x = std::clamp((s - mesh_.start(g)) / (mesh_.end(g) - mesh_.start(g)), 0.0, 1.0) * N;
   const int k = std::min(static_cast<int>(std::floor(x)), N - 1);
-  const double w = x - k, tau = w * h;
-  const int q0 = 3 * k, v0 = 3 * k + 1, a0 = 3 * k + 2, v1 = 3 * k + 4, a1 = 3 * k + 5;
+  return {g, k, x - k};
+}
+
+KinematicMaps TrapezoidalCollocation::mapsAt(double s, Side side) const {
+  const auto [g, k, w] = locate(s, side);
+  const int nearest = static_cast<int>(std::lround(k + w));
+  if (std::abs(k + w - nearest) < 1e-9) return evaluationMaps(node(g, nearest));
+  const double h = mesh_.step(g), tau = w * h;
+  const int first = node(g, k);
+  const int q0 = 3 * first, v0 = 3 * first + 1, a0 = 3 * first + 2, v1 = 3 * first + 4, a1 = 3 * first + 5;
   return expandMaps({{q0, 1, 0, 0},
                      {v0, tau - tau * tau / (2 * h), 1 - w, 0},
                      {v1, tau * tau / (2 * h), w, 0},
@@ -52,20 +74,39 @@ KinematicMaps TrapezoidalCollocation::mapsAt(double s) const {
                     n_, numVariables());
 }
 
+std::vector<std::pair<int, double>> TrapezoidalCollocation::pointInterpolation(double s, Side side) const {
+  const auto [g, k, w] = locate(s, side);
+  const int nearest = static_cast<int>(std::lround(k + w));
+  if (std::abs(k + w - nearest) < 1e-9) return {{node(g, nearest), 1.0}};
+  return {{node(g, k), 1 - w}, {node(g, k + 1), w}};
+}
+
 void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  const int N = num_intervals;
-  const double h = 1.0 / N;
-  const int rows = 2 * N * n_;
+  const int intervals = mesh_.numIntervals(), links = mesh_.numPhases() - 1;
+  const int rows = (2 * intervals + 2 * links) * n_;
   std::vector<Eigen::Triplet<double>> t;
-  for (int k = 0; k < N; ++k)
-    for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const double h = mesh_.step(g);
+    for (int local = 0; local < mesh_.intervals(g); ++local) {
+      const int k = mesh_.firstInterval(g) + local, first = node(g, local);
+      for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
+        for (int i = 0; i < n_; ++i) {
+          const int r = (2 * k + c) * n_ + i;
+          auto col = [&](int nodeIndex, int which) { return (3 * nodeIndex + which) * n_ + i; };
+          t.emplace_back(r, col(first + 1, c), 1.0);
+          t.emplace_back(r, col(first, c), -1.0);
+          t.emplace_back(r, col(first, c + 1), -h / 2);
+          t.emplace_back(r, col(first + 1, c + 1), -h / 2);
+        }
+    }
+  }
+  // Linkage: q and dq/ds the same at a boundary's two nodes; d2q/ds2 free to jump.
+  for (int b = 0; b < links; ++b)
+    for (int c = 0; c < 2; ++c)
       for (int i = 0; i < n_; ++i) {
-        const int r = (2 * k + c) * n_ + i;
-        auto col = [&](int node, int which) { return (3 * node + which) * n_ + i; };
-        t.emplace_back(r, col(k + 1, c), 1.0);
-        t.emplace_back(r, col(k, c), -1.0);
-        t.emplace_back(r, col(k, c + 1), -h / 2);
-        t.emplace_back(r, col(k + 1, c + 1), -h / 2);
+        const int row = (2 * intervals + 2 * b + c) * n_ + i;
+        t.emplace_back(row, (3 * node(b, mesh_.intervals(b)) + c) * n_ + i, 1.0);
+        t.emplace_back(row, (3 * node(b + 1, 0) + c) * n_ + i, -1.0);
       }
   A.resize(rows, numVariables());
   A.setFromTriplets(t.begin(), t.end());
@@ -74,35 +115,54 @@ void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& l
 }
 
 std::string TrapezoidalCollocation::linearConstraintName(int row) const {
-  const int i = row % n_, c = (row / n_) % 2, k = row / n_ / 2;
+  const int i = row % n_, intervals = mesh_.numIntervals();
+  if (row >= 2 * intervals * n_) {
+    const int b = (row / n_ - 2 * intervals) / 2, c = (row / n_ - 2 * intervals) % 2;
+    return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(i) +
+           " across the phase boundary at s = " + std::to_string(mesh_.end(b));
+  }
+  const int c = (row / n_) % 2, k = row / n_ / 2;
   return std::string("trapezoidal defect of ") + (c == 0 ? "q (from dq/ds)" : "dq/ds (from d2q/ds2)") +
          " of coordinate " + std::to_string(i) + " on interval " + std::to_string(k);
 }
 
 Eigen::VectorXd TrapezoidalCollocation::fit(const std::function<Eigen::VectorXd(double s)>& q) const {
-  const int N = num_intervals;
   Eigen::VectorXd x(numVariables());
-  for (int k = 0; k <= N; ++k) {
-    const double s = uniform(k, N);
-    const auto [v, a] = differences(q, s, 0.25 / N);
-    x.segment(3 * k * n_, n_) = q(s);
-    x.segment((3 * k + 1) * n_, n_) = v;
-    x.segment((3 * k + 2) * n_, n_) = a;
+  for (int g = 0; g < mesh_.numPhases(); ++g) {
+    const int N = mesh_.intervals(g);
+    const double step = 0.25 / N * (mesh_.end(g) - mesh_.start(g));
+    for (int k = 0; k <= N; ++k) {
+      const double s = mesh_.at(g, k, N);
+      const auto [v, a] = differences(q, s, step);
+      const int p = node(g, k);
+      x.segment(3 * p * n_, n_) = q(s);
+      x.segment((3 * p + 1) * n_, n_) = v;
+      x.segment((3 * p + 2) * n_, n_) = a;
+    }
   }
   return x;
 }
 
 std::vector<double> TrapezoidalCollocation::outputTimes() const {
   std::vector<double> s;
-  for (int j = 0; j <= 2 * num_intervals; ++j) s.push_back(uniform(j, 2 * num_intervals));
+  for (int g = 0; g < mesh_.numPhases(); ++g)
+    for (int j = g == 0 ? 0 : 1; j <= 2 * mesh_.intervals(g); ++j) s.push_back(mesh_.at(g, j, 2 * mesh_.intervals(g)));
   return s;
 }
 
 std::string TrapezoidalCollocation::variableName(int i) const {
   static const char* what[3] = {"value", "dq/ds", "d2q/ds2"};
   const int slot = i / n_, k = slot / 3;
-  return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at node " + std::to_string(k) +
-         " (s = " + std::to_string(uniform(k, num_intervals)) + ")";
+  int g = 0;
+  while (g + 1 < mesh_.numPhases() && k >= firstNode_[g + 1]) ++g;
+  const int local = k - firstNode_[g];
+  const Side side = evaluationSides()[k];
+  return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at node " +
+         std::to_string(mesh_.firstInterval(g) + local) +
+         (side == Side::Before ? " (the end of the phase before it)"
+          : side == Side::After ? " (the start of the phase after it)"
+                                : "") +
+         " (s = " + std::to_string(mesh_.at(g, local, mesh_.intervals(g))) + ")";
 }
 
 }  // namespace spacetime

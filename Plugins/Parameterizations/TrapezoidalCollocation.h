@@ -1,5 +1,6 @@
 #pragma once
 #include "Core/Problem/TrajectoryParameterization.h"
+#include "Plugins/Parameterizations/PhaseMesh.h"
 
 namespace spacetime {
 
@@ -24,6 +25,12 @@ namespace spacetime {
 /// fit(): node values interpolated, v and a from a 5-point (quartic) difference of q(s) over a
 /// stencil h wide (never outside [0, 1]). Output: nodes and interval midpoints.
 ///
+/// Phases (setPhaseBoundaries()): the mesh is split there (PhaseMesh), each phase with its own
+/// uniform intervals and nodes, so a boundary has two nodes, the end of the phase before
+/// (Side::Before) and the start of the phase after (Side::After), whose q and dq/ds linkage rows
+/// make equal while d2q/ds2 may jump (Betts 2010, sec. 4.7). pointInterpolation() is linear
+/// between a phase's nodes, as the accelerations are.
+///
 /// Convergence order: 2 (local error O(h^3), global O(h^2) in q, v and the objective; Betts
 /// 2010, Kelly 2017). The block move's objective converges to 12 at the observed order 1.98, the
 /// double pendulum swing-up's at 1.97 (Tests/Setups/DoublePendulumConvergenceTest.cpp).
@@ -34,11 +41,13 @@ class TrapezoidalCollocation : public TrajectoryParameterization {
 
   void validate() const override;
   void initialize(int numCoordinates) override;
-  int numVariables() const override { return 3 * (num_intervals + 1) * n_; }
+  int numVariables() const override { return 3 * numNodes_ * n_; }
   std::vector<double> evaluationTimes() const override;
   std::vector<double> quadratureWeights() const override;
+  std::vector<Side> evaluationSides() const override;
   KinematicMaps evaluationMaps(int k) const override;
-  KinematicMaps mapsAt(double s) const override;
+  KinematicMaps mapsAt(double s, Side side) const override;
+  std::vector<std::pair<int, double>> pointInterpolation(double s, Side side) const override;
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   std::string linearConstraintName(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
@@ -46,9 +55,21 @@ class TrapezoidalCollocation : public TrajectoryParameterization {
   std::string variableName(int i) const override;
   int meshSize() const override { return num_intervals; }
   void setMeshSize(int intervals) override { num_intervals = intervals; }
+  std::vector<double> meshKnots() const override { return mesh_.knots(); }
 
  private:
+  /// Where s lies: its phase, its interval k in the phase and the fraction w in [0, 1] of it.
+  struct Location {
+    int phase, interval;
+    double w;
+  };
+  Location locate(double s, Side side) const;
+  /// The global index of a phase's node k (0 .. intervals).
+  int node(int phase, int k) const { return firstNode_[phase] + k; }
   int n_ = 0;
+  PhaseMesh mesh_;
+  std::vector<int> firstNode_{0};
+  int numNodes_ = 0;
 };
 
 }  // namespace spacetime

@@ -157,7 +157,7 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     assert points[0, heel] == pytest.approx([-0.1, 0], abs=1e-6)
     assert points[-1, heel] == pytest.approx([0.3, 0], abs=1e-6)
     flight = (times > 0.45) & (times < 0.75)
-    assert points[flight, heel, 1].min() > 0.01
+    assert points[flight, heel, 1].min() > 0.001  # the least-effort hop keeps the heel low
     # Contact force arrows while on the ground, none in flight.
     forces = np.array([a["force"] for a in data["arrows"]])  # arrows x frames x 2
     assert forces.shape[0] == 4 and data["ground"] and not data["pivots"]

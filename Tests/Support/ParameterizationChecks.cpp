@@ -52,7 +52,7 @@ MapErrors mapErrors(const TrajectoryParameterization& p, const Eigen::VectorXd& 
   // A grid that is not aligned with any mesh, plus the ends and the output times.
   std::vector<double> grid = p.outputTimes();
   for (int r = 0; r <= 997; ++r) grid.push_back(r / 997.0);
-  for (double si : grid) accumulate(p.mapsAt(si), x, f, si, e.anywhere);
+  for (double si : grid) accumulate(p.mapsAt(si, Side::Either), x, f, si, e.anywhere);
   return e;
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spacetime::test {
@@ -57,6 +58,21 @@ struct ToolRun {
     return out;
   }
 };
+
+/// A shipped setup's text (Setups/<name>.xml), its model path made absolute, with each pair's
+/// first text replaced by its second (a test fails for one that is not there).
+inline std::string editedSetup(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
+  const std::string source = SPACETIME_SOURCE_DIR;
+  std::string s = readText(source + "/Setups/" + name + ".xml");
+  auto replace = [&s](const std::string& a, const std::string& b) {
+    const auto at = s.find(a);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) s.replace(at, a.size(), b);
+  };
+  replace("../Models/", source + "/Models/");
+  for (const auto& [from, to] : edits) replace(from, to);
+  return s;
+}
 
 /// Runs the tool at `tool` with `args` (already quoted as needed), capturing stdout and stderr in
 /// a fresh folder of the running test.

@@ -392,10 +392,10 @@ void PyPathConstraint::evaluate(const PointState& point, Eigen::Ref<Eigen::Vecto
   evaluateInPython<PathConstraint>(*this, [&] { return toPythonPoint(point); }, values);
 }
 
-bool PyPathConstraint::appliesAt(double time) const {
+bool PyPathConstraint::appliesAt(double time, Side side) const {
   return withPython(*this, "applies_at", [&] {
     py::function f = py::get_override(static_cast<const PathConstraint*>(this), "applies_at");
-    return f ? f(time).cast<bool>() : PathConstraint::appliesAt(time);
+    return f ? f(time).cast<bool>() : PathConstraint::appliesAt(time, side);
   });
 }
 

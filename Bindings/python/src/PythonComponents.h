@@ -165,7 +165,7 @@ class SPACETIME_PYTHON_HIDDEN PyPathConstraint : public PyConstraintOf<PathConst
  public:
   ~PyPathConstraint() override;
   void evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const override;
-  bool appliesAt(double time) const override;
+  bool appliesAt(double time, Side side) const override;
 };
 
 /// `spacetime.PointConstraint`: `evaluate(point)` -> values at each of `times()` ("start", "end"

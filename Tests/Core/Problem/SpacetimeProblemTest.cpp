@@ -321,7 +321,7 @@ class PushingPose : public PoseAtTime, public ForceVariables {
   const ForceVariables* forceVariables() const override { return this; }
   int numOwnVariables() const override { return 3; }
   Eigen::VectorXd ownInitialGuess() const override { return Eigen::Vector3d(1, 2, 3); }
-  void markerForces(double time, std::vector<MarkerForceMap>& forces) const override {
+  void markerForces(double time, Side, std::vector<MarkerForceMap>& forces) const override {
     forces.push_back({marker_, Eigen::Matrix3d::Identity()});
   }
   std::string forceColumnGroup() const override { return "/pushers/" + name(); }

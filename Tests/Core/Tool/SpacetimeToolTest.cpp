@@ -22,18 +22,9 @@ std::filesystem::path folder(const std::string& name) { return test::freshTestFo
 
 std::string sourceDir() { return SPACETIME_SOURCE_DIR; }
 
-/// luxo_jump's setup text, its model path made absolute, with each pair's first text replaced by
-/// its second.
+/// luxo_jump's setup text, edited (test::editedSetup).
 std::string editedLuxoJump(const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string s = test::readText(sourceDir() + "/Setups/luxo_jump.xml");
-  auto replace = [&s](const std::string& a, const std::string& b) {
-    const auto at = s.find(a);
-    EXPECT_NE(at, std::string::npos) << a;
-    if (at != std::string::npos) s.replace(at, a.size(), b);
-  };
-  replace("../Models/luxo.osim", sourceDir() + "/Models/luxo.osim");
-  for (const auto& [from, to] : edits) replace(from, to);
-  return s;
+  return test::editedSetup("luxo_jump", edits);
 }
 
 std::unique_ptr<SpacetimeTool> readText(const std::string& text, const std::string& name) {
@@ -73,8 +64,8 @@ TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
   const SpacetimeTool::Result a = with->run(folder("with_results").string());
   const SpacetimeTool::Result b = without->run(folder("without_results").string());
   // Three unactuated base coordinates, one row each at every evaluation point (Hermite-Simpson on
-  // 60 intervals: 121 points).
-  EXPECT_EQ(a.numConstraints - b.numConstraints, 3 * 121);
+  // 60 intervals in three phases: 121 points, and a second node at each of the two boundaries).
+  EXPECT_EQ(a.numConstraints - b.numConstraints, 3 * 123);
 }
 
 TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtTheProperty) {
@@ -94,9 +85,13 @@ TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtThePropert
 TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
   const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
                                                           "<max_iterations>1</max_iterations>"};
-  // 40 intervals on [0, 1.2] s: knots every 0.03 s, so takeoff (0.4 s) and touchdown (0.8 s) fall
-  // inside intervals; at the shipped 60 (every 0.02 s) both are knots.
-  auto coarse = readText(editedLuxoJump({oneIteration, {"<num_intervals>60<", "<num_intervals>40<"}}), "coarse");
+  // 40 Bezier segments (a scheme without phases) on [0, 1.2] s: knots every 0.03 s, so takeoff
+  // (0.4 s) and touchdown (0.8 s) fall inside intervals.
+  const std::pair<std::string, std::string> bezier{
+      "<HermiteSimpsonCollocation name=\"mesh\">\n            <num_intervals>60</num_intervals>\n        "
+      "</HermiteSimpsonCollocation>",
+      "<CubicBezier name=\"mesh\"><num_segments>40</num_segments></CubicBezier>"};
+  auto coarse = readText(editedLuxoJump({oneIteration, bezier}), "coarse");
   const SpacetimeTool::Result r = coarse->run(folder("coarse_results").string());
   ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_NE(r.warnings[0].find("'takeoff'"), std::string::npos) << r.warnings[0];
@@ -107,6 +102,9 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
 
   auto shipped = readText(editedLuxoJump({oneIteration}), "shipped");
   EXPECT_TRUE(shipped->run(folder("shipped_results").string()).warnings.empty());
+  // Hermite-Simpson on the same 40 intervals makes the boundaries knots of its phases: no warning.
+  auto phases = readText(editedLuxoJump({oneIteration, {"<num_intervals>60<", "<num_intervals>40<"}}), "phases");
+  EXPECT_TRUE(phases->run(folder("phases_results").string()).warnings.empty());
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ SolutionMotion functionMotion(double t0, double tf, const test::GivenMotion& giv
   m.initialTime = t0;
   m.finalTime = tf;
   m.source = "test functions";
-  m.evaluate = [given, forces](double t, MotionSample& out) {
+  m.evaluate = [given, forces](double t, Side, MotionSample& out) {
     given.at(t, out.q, out.qd, out.qdd);
     forces(t, out.q, out.qd, out.qdd, out);
   };
@@ -370,8 +370,8 @@ TEST(ForwardDynamicsVerifier, AnIntegratorFailureIsAFailedReportWithItsTime) {
   const auto model = Model::load(kModels + "block.osim");
   SolutionMotion m = blockMove(1.0);
   const auto inner = m.evaluate;
-  m.evaluate = [inner](double t, MotionSample& out) {
-    inner(t, out);
+  m.evaluate = [inner](double t, Side side, MotionSample& out) {
+    inner(t, side, out);
     if (t > 0.5) out.tau[0] = std::numeric_limits<double>::quiet_NaN();  // forward dynamics refuses
   };
   const VerificationReport r = ForwardDynamicsVerifier().verify(*model, m);

@@ -21,7 +21,7 @@ struct Standing {
     SolutionMotion m;
     m.initialTime = 0;
     m.finalTime = 1;
-    m.evaluate = [this](double, MotionSample& out) {
+    m.evaluate = [this](double, Side, MotionSample& out) {
       out.q = Eigen::VectorXd(6);
       out.q << 0, 0, -sink, 1.0, 1.6, -2.6;
       out.qd = out.qdd = Eigen::VectorXd::Zero(6);

@@ -14,8 +14,8 @@ TEST(MarkerHeightBound, RowsAreTheMarkersHeightsBoundedBelowDuringTheInterval) {
   hurdle.time_interval = std::vector<double>{0.56, 0.64};
   hurdle.min_height = 0.6;
   hurdle.initialize(ProblemInfo{*model, 0, 1.2, false});
-  EXPECT_FALSE(hurdle.appliesAt(0.5));
-  EXPECT_TRUE(hurdle.appliesAt(0.6));
+  EXPECT_FALSE(hurdle.appliesAt(0.5, Side::Either));
+  EXPECT_TRUE(hurdle.appliesAt(0.6, Side::Either));
   Eigen::VectorXd lower, upper;
   hurdle.bounds(lower, upper);
   EXPECT_EQ(lower[0], 0.6);

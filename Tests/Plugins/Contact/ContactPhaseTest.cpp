@@ -57,9 +57,9 @@ TEST(ContactPhase, ForcesArePiecewiseLinearInTheIntervalAndAbsentOutside) {
   c.initialize(ProblemInfo{*model, 0, 1, false});
   ASSERT_EQ(c.numOwnVariables(), 2 * 5 * 3);
   std::vector<MarkerForceMap> maps;
-  c.markerForces(0.1, maps);
+  c.markerForces(0.1, Side::Either, maps);
   EXPECT_TRUE(maps.empty());
-  c.markerForces(0.25, maps);  // half way between force nodes 0 and 1 (0.2 and 0.3)
+  c.markerForces(0.25, Side::Either, maps);  // half way between force nodes 0 and 1 (0.2 and 0.3)
   ASSERT_EQ(maps.size(), 2u);
   EXPECT_DOUBLE_EQ(maps[0].map(1, 1), 0.5);   // heel F_y node 0
   EXPECT_DOUBLE_EQ(maps[0].map(1, 4), 0.5);   // heel F_y node 1
@@ -367,7 +367,8 @@ TEST(ContactPhase, AGuessFromATrajectoryTakesItsContactForceColumns) {
   const Eigen::VectorXd x = problem.guessFromTrajectory(previous);
   int checked = 0;
   for (double t : {0.0, 0.15, 0.3, 0.5}) {
-    for (const auto& f : problem.markerForcesAt(x, t)) {
+    // The stance ends at 0.5 s, a phase boundary: its force there is the limit from before.
+    for (const auto& f : problem.markerForcesAt(x, t, Side::Before)) {
       if (f.marker != model.markerIndex("heel")) {
         EXPECT_NEAR(f.force.y(), model.totalMass() * 9.81 / 2, 1e-3) << "the toe keeps the generated guess";
         continue;
@@ -386,9 +387,9 @@ TEST(NonPenetration, AppliesOutsideItsExceptedIntervalsOnly) {
   above.markers = std::vector<std::string>{"heel", "head"};
   above.except_intervals = std::vector<double>{0, 0.4, 0.8, 1.2};
   above.initialize(ProblemInfo{*model, 0, 1.2, false});
-  EXPECT_FALSE(above.appliesAt(0.2));
-  EXPECT_TRUE(above.appliesAt(0.5));
-  EXPECT_FALSE(above.appliesAt(0.8));
+  EXPECT_FALSE(above.appliesAt(0.2, Side::Either));
+  EXPECT_TRUE(above.appliesAt(0.5, Side::Either));
+  EXPECT_FALSE(above.appliesAt(0.8, Side::Either));
   NonPenetration odd;
   odd.markers = std::vector<std::string>{"heel"};
   odd.except_intervals = std::vector<double>{0};

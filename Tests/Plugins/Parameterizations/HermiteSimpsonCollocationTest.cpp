@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -89,12 +90,12 @@ TEST(HermiteSimpsonCollocation, OnTheDefectsThePositionMapsSlopeIsTheVelocityMap
   ASSERT_LT(test::linearViolation(*p, x), 1e-12);
   for (double s : {0.07, 0.31, 0.5 + 1e-3, 0.9}) {
     const double d = 1e-6;
-    const double slope = ((p->mapsAt(s + d).position * x) - (p->mapsAt(s - d).position * x))[0] / (2 * d);
-    EXPECT_NEAR(slope, (p->mapsAt(s).velocity * x)[0], 1e-7) << s;
+    const double slope = ((p->mapsAt(s + d, Side::Either).position * x) - (p->mapsAt(s - d, Side::Either).position * x))[0] / (2 * d);
+    EXPECT_NEAR(slope, (p->mapsAt(s, Side::Either).velocity * x)[0], 1e-7) << s;
   }
   for (int k = 0; k < 4; ++k) {
     const double s = (k + 0.5) / 4;
-    EXPECT_NEAR((p->mapsAt(s + 1e-8).position * x)[0], (p->evaluationMaps(2 * k + 1).position * x)[0], 1e-7);
+    EXPECT_NEAR((p->mapsAt(s + 1e-8, Side::Either).position * x)[0], (p->evaluationMaps(2 * k + 1).position * x)[0], 1e-7);
   }
 }
 
@@ -150,6 +151,62 @@ TEST(HermiteSimpsonCollocation, BlockMoveSetupSolvesThroughTheTool) {
   ASSERT_EQ(t.size(), 41u);
   for (size_t r = 0; r < t.size(); ++r) EXPECT_NEAR(F[r], 6 - 12 * t[r], 1e-5) << "t = " << t[r];
   EXPECT_TRUE(std::filesystem::exists(folder / "solution.sto"));
+}
+
+TEST(HermiteSimpsonCollocation, APhaseBoundaryIsAKnotWithTwoNodesWhoseAccelerationsMayJump) {
+  HermiteSimpsonCollocation p;
+  p.num_intervals = 4;
+  p.setPhaseBoundaries({0.3});  // inside the second of 4 uniform intervals
+  p.initialize(1);
+  const std::vector<double> s = p.evaluationTimes();
+  const std::vector<Side> sides = p.evaluationSides();
+  ASSERT_EQ(s.size(), 10u);  // 4 intervals (1 + 3), a node more at the boundary
+  EXPECT_EQ(s[2], 0.3);
+  EXPECT_EQ(s[3], 0.3);
+  EXPECT_EQ(sides[2], Side::Before);
+  EXPECT_EQ(sides[3], Side::After);
+  EXPECT_NE(std::find(p.meshKnots().begin(), p.meshKnots().end(), 0.3), p.meshKnots().end());
+  // The weights integrate 1 and s exactly.
+  const std::vector<double> w = p.quadratureWeights();
+  double one = 0, first = 0;
+  for (size_t k = 0; k < s.size(); ++k) one += w[k], first += w[k] * s[k];
+  EXPECT_NEAR(one, 1, 1e-14);
+  EXPECT_NEAR(first, 0.5, 1e-14);
+  // A cubic satisfies every defect and linkage row; so does one whose acceleration jumps at the
+  // boundary (a different acceleration on the phase after: q and dq/ds stay linked).
+  const auto cubic = test::polynomial(3);
+  Eigen::VectorXd x = p.fit(cubic.q);
+  EXPECT_LT(test::linearViolation(p, x), 1e-9);
+  SparseRows A;
+  Eigen::VectorXd lower, upper;
+  p.linearConstraints(A, lower, upper);
+  EXPECT_EQ(A.rows(), 4 * 4 + 2);
+  EXPECT_NE(p.linearConstraintName(4 * 4).find("continuity of q"), std::string::npos);
+  x[3 * 2] += 1e-3;  // q at the boundary's first node: the linkage sees it
+  EXPECT_GT(test::linearViolation(p, x), 1e-4);
+  // The maps pick a side at the boundary: the acceleration rows of the two nodes.
+  EXPECT_EQ(p.mapsAt(0.3, Side::Before).acceleration.coeff(0, 3 * 2 + 2), 1.0);
+  EXPECT_EQ(p.mapsAt(0.3, Side::After).acceleration.coeff(0, 3 * 3 + 2), 1.0);
+}
+
+TEST(HermiteSimpsonCollocation, PointInterpolationIsTheQuadraticOfTheAccelerations) {
+  HermiteSimpsonCollocation p;
+  p.num_intervals = 3;
+  p.setPhaseBoundaries({0.5});
+  p.initialize(1);
+  const Eigen::VectorXd x = p.fit(test::polynomial(3).q);
+  const std::vector<double> s = p.evaluationTimes();
+  for (double at : {0.05, 0.2, 0.49, 0.51, 0.77, 0.93}) {
+    // The point values of d2q/ds2 interpolated as a force would be: the maps' own acceleration.
+    double interpolated = 0;
+    for (const auto& [k, w] : p.pointInterpolation(at, Side::Either)) interpolated += w * x[3 * k + 2];
+    EXPECT_NEAR(interpolated, (p.mapsAt(at, Side::Either).acceleration * x)[0], 1e-12) << at;
+  }
+  // The middle control point of an interval: inside the convex hull argument's weights.
+  const auto control = p.interpolationControlPoints();
+  ASSERT_FALSE(control.empty());
+  EXPECT_EQ(control[1].size(), 3u);
+  EXPECT_DOUBLE_EQ(control[1][1].second, 2.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -86,11 +87,11 @@ TEST(TrapezoidalCollocation, ThePositionMapsSlopeIsTheVelocityMapAndReachesTheNe
   ASSERT_LT(test::linearViolation(*p, x), 1e-12);
   for (double s : {0.07, 0.31, 0.5 + 1e-3, 0.9}) {
     const double d = 1e-6;
-    const double slope = ((p->mapsAt(s + d).position * x) - (p->mapsAt(s - d).position * x))[0] / (2 * d);
-    EXPECT_NEAR(slope, (p->mapsAt(s).velocity * x)[0], 1e-7) << s;
+    const double slope = ((p->mapsAt(s + d, Side::Either).position * x) - (p->mapsAt(s - d, Side::Either).position * x))[0] / (2 * d);
+    EXPECT_NEAR(slope, (p->mapsAt(s, Side::Either).velocity * x)[0], 1e-7) << s;
   }
   for (int k = 1; k <= 4; ++k)  // just before node k, the interval's quadratic reaches q_k
-    EXPECT_NEAR((p->mapsAt(k / 4.0 - 1e-8).position * x)[0], (p->evaluationMaps(k).position * x)[0], 1e-7);
+    EXPECT_NEAR((p->mapsAt(k / 4.0 - 1e-8, Side::Either).position * x)[0], (p->evaluationMaps(k).position * x)[0], 1e-7);
 }
 
 TEST(TrapezoidalCollocation, FewerThanOneIntervalIsAnInputError) {
@@ -118,6 +119,33 @@ TEST(TrapezoidalCollocation, BlockMoveObjectiveConvergesToTwelveAtOrderTwo) {
     EXPECT_LT(order, 2.2) << "refinement " << k;
   }
   EXPECT_LT(errors.back(), 2e-2);
+}
+
+TEST(TrapezoidalCollocation, APhaseBoundaryIsAKnotWithTwoNodesLinkedInQAndSpeed) {
+  TrapezoidalCollocation p;
+  p.num_intervals = 5;
+  p.setPhaseBoundaries({0.5});
+  p.initialize(1);
+  const std::vector<double> s = p.evaluationTimes();
+  const std::vector<Side> sides = p.evaluationSides();
+  ASSERT_EQ(s.size(), 7u);  // 5 intervals (3 + 2, largest remainder), two nodes at 0.5
+  const auto at = std::find(s.begin(), s.end(), 0.5) - s.begin();
+  ASSERT_LT(at + 1, 7);
+  EXPECT_EQ(s[at + 1], 0.5);
+  EXPECT_EQ(sides[at], Side::Before);
+  EXPECT_EQ(sides[at + 1], Side::After);
+  const Eigen::VectorXd x = p.fit(test::polynomial(2).q);
+  EXPECT_LT(test::linearViolation(p, x), 1e-9);
+  Eigen::VectorXd jumped = x;
+  jumped[3 * (at + 1) + 2] += 1.0;  // d2q/ds2 on the phase after
+  jumped[3 * (at + 2) + 2] += 1.0;  // (and at the next node, so the speed defect still holds)
+  SparseRows A;
+  Eigen::VectorXd lower, upper;
+  p.linearConstraints(A, lower, upper);
+  EXPECT_EQ(A.rows(), 2 * 5 + 2);
+  // Only the speed defect of the interval after the boundary sees the jump, not the linkage rows.
+  const Eigen::VectorXd r = A * jumped;
+  EXPECT_NEAR(r.tail(2).norm(), 0, 1e-12);
 }
 
 }  // namespace
