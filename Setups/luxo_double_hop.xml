@@ -3,8 +3,7 @@
      [0, 0.4] s, flight [0.4, 0.8], stance [0.8, 1.2], flight [1.2, 1.6], stance [1.6, 2.0], each
      jump 0.4 m forward (the base at x = 0, 0.4 and 0.8 m); in the middle stance the lamp lands and
      takes off again without coming to rest. The mesh spacing is the single jump's.
-     Verification as in luxo_jump, restarting every 0.01 s after each takeoff and touchdown, where
-     the replay diverges fastest. -->
+     Verification as in luxo_jump. -->
 <SpacetimeTool name="luxo_double_hop">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -70,7 +69,6 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.41 0.42 0.43 0.44 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15 1.21 1.22 1.23 1.24 1.25 1.3 1.35 1.4 1.45 1.5 1.55 1.61 1.62 1.63 1.64 1.65 1.7 1.75 1.8 1.85 1.9 1.95</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>

@@ -2,7 +2,7 @@
 <!-- The Luxo jump (Setups/luxo_jump.xml explains every element) over a hurdle: in mid-flight,
      on [0.56, 0.64] s, the head must be at least 0.6 m above the ground (in the plain jump it
      passes lower), a marker path constraint (MarkerHeightBound).
-     Verification as in luxo_jump, with its restarts every 0.01 s after touchdown. -->
+     Verification as in luxo_jump. -->
 <SpacetimeTool name="luxo_hurdle">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -64,7 +64,6 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.81 0.82 0.83 0.84 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>

@@ -13,8 +13,8 @@
      small jerk regularizer, without which the optimum lets Hermite-Simpson's accelerations
      alternate between nodes and midpoints, a motion that obeys the law only at the points.
      Verification: the open-loop replay of a stance on prescribed forces is unstable (a light base
-     under a tall arm), so the verifier restarts from the solution's state every 0.05 s, at the
-     phase boundaries, and every 0.01 s after touchdown, where it diverges fastest. -->
+     under a tall arm), so the verifier restarts from the solution's state at the phase boundaries
+     and wherever the motion has doubled a small deviation (its max_amplification default). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -71,7 +71,6 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.10 0.15 0.20 0.25 0.30 0.35 0.45 0.50 0.55 0.60 0.65 0.70 0.75 0.81 0.82 0.83 0.84 0.85 0.90 0.95 1.00 1.05 1.10 1.15</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>

@@ -2,15 +2,15 @@
 <!-- The Luxo jump (Setups/luxo_jump.xml explains every element) with the base's mass doubled
      (Models/luxo_heavy_base.osim: 2.0 kg): Witkin and Kass (1988) report that a heavier base
      exaggerates the motion, the arm swinging harder to lift it. Same task, contact schedule,
-     objective, friction and verification, with restarts every 0.01 s after touchdown, where the
-     heavier base's replay diverges fastest. -->
+     objective, friction and verification, on twice the mesh: the heavier base makes takeoff and
+     touchdown faster, and on luxo_jump's mesh the law fails between the points there. -->
 <SpacetimeTool name="luxo_jump_heavy_base">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo_heavy_base.osim</model_file>
     <time_range>0 1.2</time_range>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
-            <num_intervals>60</num_intervals>
+            <num_intervals>120</num_intervals>
         </HermiteSimpsonCollocation>
     </parameterization>
     <objectives>
@@ -63,7 +63,6 @@
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <restart_times>0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.81 0.82 0.83 0.84 0.85 0.9 0.95 1 1.05 1.1 1.15</restart_times>
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>

@@ -10,8 +10,8 @@
      SmoothnessRegularizer force_rate, would do the same, but its differenced gradient fails
      Ipopt's derivative checker here.) Joint ranges (CoordinateBounds) and torque limits
      (GeneralizedForceBounds), both the URDF's, hold at every evaluation point.
-     The open-loop arm under gravity is unstable, so the forward-dynamics replay restarts from the
-     solution's state every 0.25 s. -->
+     The open-loop arm under gravity is unstable: the forward-dynamics replay restarts from the
+     solution's state wherever it has doubled a small deviation (the verifier's default). -->
 <SpacetimeTool name="panda_reach">
     <model_file>../Models/panda_arm.urdf</model_file>
     <time_range>0 1</time_range>
@@ -61,7 +61,6 @@
     </solver>
     <verifier>
         <ForwardDynamicsVerifier name="replay">
-            <restart_times>0.25 0.5 0.75</restart_times>
         </ForwardDynamicsVerifier>
     </verifier>
 </SpacetimeTool>

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
@@ -25,6 +26,9 @@ void ForwardDynamicsVerifier::validate() const {
   positive(absolute_tolerance);
   positive(max_coordinate_error);
   positive(output_step);
+  if (!(max_amplification >= 0) || !std::isfinite(max_amplification))
+    throw max_amplification.error("expected 0 (no automatic restarts) or a positive finite number, got " +
+                                  formatDouble(max_amplification));
   for (double t : restart_times.get())
     if (!std::isfinite(t)) throw restart_times.error("expected finite times, got " + formatDouble(t));
   for (size_t i = 1; i < restart_times.get().size(); ++i)
@@ -125,6 +129,57 @@ bool integrateTo(double target, const ReplayGrid& grid, size_t& nextBreak, doubl
   return true;
 }
 
+/// A second replay from the solution's state with q nudged by `epsilon` along a fixed direction
+/// (a difference of flows, the finite-difference form of the variational equations): how many
+/// times the motion has amplified a small deviation since the last restart. An open-loop replay
+/// of an unstable motion (a stance on prescribed forces, an inverted pendulum) diverges from any
+/// error, however small, so its windows must end where that amplification becomes large.
+struct InstabilityProbe {
+  static constexpr double epsilon = 1e-5;
+  ForwardDynamicsRhs rhs;
+  Eigen::VectorXd direction;  // in q, largest entry 1; its entries differ, so it is in no symmetry
+  CvodesIntegrator cv;
+  size_t nextBreak = 0;
+  double tcur = 0;
+  bool failed = false;
+
+  InstabilityProbe(const Model& model, const SolutionMotion& motion, const CvodesIntegrator::Settings& settings,
+                   double t0, const Eigen::VectorXd& y0)
+      : rhs{model, motion},
+        direction(directionOf(model.numCoordinates())),
+        cv(settings, std::ref(rhs), t0, nudged(y0)),
+        tcur(t0) {}
+  static Eigen::VectorXd directionOf(int n) {
+    Eigen::VectorXd d(n);
+    for (int i = 0; i < n; ++i) d[i] = (i % 2 == 0 ? 1.0 : -1.0) * (n + i) / (2.0 * n - 1);
+    return d;
+  }
+  Eigen::VectorXd nudged(Eigen::VectorXd y) const {
+    y.head(direction.size()) += epsilon * direction;
+    return y;
+  }
+  void advance(double target, const ReplayGrid& grid) {
+    VerificationReport ignored;  // a failure here only means the deviation grew without bound
+    if (!failed) failed = !integrateTo(target, grid, nextBreak, tcur, cv, rhs, ignored);
+  }
+  /// max_i |q_probe,i - q_replay,i| / epsilon; infinite once the probe failed.
+  double amplification(const double* replay) const {
+    if (failed) return std::numeric_limits<double>::infinity();
+    double largest = 0;
+    for (int i = 0; i < direction.size(); ++i) largest = std::max(largest, std::abs(cv.state()[i] - replay[i]));
+    return largest / epsilon;
+  }
+  void restart(double t, const Eigen::VectorXd& y) {
+    cv.restart(t, nudged(y));
+    tcur = t;
+    failed = false;
+  }
+};
+
+bool isAt(const std::vector<double>& times, size_t next, double t) {
+  return next < times.size() && std::abs(times[next] - t) <= 1e-12 * std::max(1.0, std::abs(t));
+}
+
 }  // namespace
 
 VerificationReport ForwardDynamicsVerifier::settingsReport(const SolutionMotion& motion) const {
@@ -154,7 +209,6 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
                             " grid points over the solution's " + formatDouble(tf - t0) + " s; expected at most 2e6");
   const ReplayGrid grid = makeReplayGrid(t0, tf, output_step, restart_times.get(), discontinuities,
                                          restart_at_phase_boundaries, motion.breakpoints);
-  report.restartTimes = grid.restarts;
 
   SolutionSamples solution{motion, n, {}};
   ForwardDynamicsRhs rhs{model, motion};
@@ -169,24 +223,31 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   // or not, depending on rounding in the solution).
   settings.maxStep = output_step;
   CvodesIntegrator cv(settings, std::ref(rhs), t0, solution.stateAt(t0));
+  std::unique_ptr<InstabilityProbe> probe;
+  if (max_amplification > 0)
+    probe = std::make_unique<InstabilityProbe>(model, motion, settings, t0, solution.stateAt(t0));
   DeviationAccumulator deviations(model, max_coordinate_error, grid.outputTimes, report);
 
   const auto start = std::chrono::steady_clock::now();
   deviations.record(0, cv.state(), solution.at(t0));
   size_t nextRestart = 0, nextBreak = 0;
   double tcur = t0;
-  bool failed = false;
-  for (int k = 1; k < static_cast<int>(grid.outputTimes.size()) && !failed; ++k) {
+  const int last = static_cast<int>(grid.outputTimes.size()) - 1;
+  for (int k = 1; k <= last; ++k) {
     const double target = grid.outputTimes[k];
-    failed = !integrateTo(target, grid, nextBreak, tcur, cv, rhs, report);
-    if (failed) break;
+    if (!integrateTo(target, grid, nextBreak, tcur, cv, rhs, report)) break;
     deviations.record(k, cv.state(), solution.at(target));
-    if (nextRestart < grid.restarts.size() &&
-        std::abs(grid.restarts[nextRestart] - target) <= 1e-12 * std::max(1.0, std::abs(target))) {
-      ++nextRestart;
+    if (probe) probe->advance(target, grid);
+    const bool asked = isAt(grid.restarts, nextRestart, target);
+    nextRestart += asked;
+    // The next window starts here when one was asked for, or when a small deviation has grown
+    // too much since the last restart (never at the end: no window follows).
+    if (asked || (k < last && probe && probe->amplification(cv.state()) > max_amplification)) {
+      report.restartTimes.push_back(target);
       deviations.restartAt(k);
       cv.addStatisticsTo(report.statistics);
       cv.restart(target, solution.stateAt(target));
+      if (probe) probe->restart(target, solution.stateAt(target));
     }
   }
   cv.addStatisticsTo(report.statistics);

@@ -30,9 +30,16 @@ namespace spacetime {
 /// On the fine grid t0, t0 + output_step, ..., tf it compares the replayed q with the
 /// solution's: per coordinate the maximum and RMS deviation and the first time
 /// max_coordinate_error is exceeded; and, for unactuated coordinates, the residual of the
-/// physical law (CoordinateDeviation::maxResidual). At each restart time (restart_times, and
-/// the contact phase boundaries when restart_at_phase_boundaries) the replay resets its state to
-/// the solution's, and each stretch is reported as a segment. Passed: every |error| <=
+/// physical law (CoordinateDeviation::maxResidual). At each restart the replay resets its state
+/// to the solution's, and each stretch is reported as a segment. The restarts are chosen from the
+/// motion's instability: a second replay starts from the solution's state with q nudged by 1e-5
+/// along a fixed direction, and where the two replays have drifted apart more than
+/// max_amplification times the nudge (the motion amplifies errors that much: an open-loop replay
+/// of a stance on prescribed forces, or of an inverted pendulum, diverges from any error, however
+/// small), the next window begins (a difference of flows, the finite-difference form of the
+/// variational equations; Hairer, Norsett and Wanner 1993, "Solving Ordinary Differential
+/// Equations I", sec. I.14). Also at restart_times and, when restart_at_phase_boundaries, at the
+/// contact phase boundaries. Passed: every |error| <=
 /// max_coordinate_error and the integrator reached tf.
 ///
 /// The parts: CvodesIntegrator (the CVODES objects and calls), makeReplayGrid (output times,
@@ -59,6 +66,11 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
   Property<std::vector<double>> restart_times{this, "restart_times", {},
                                               "Times (s) at which the replay restarts from the solution's state "
                                               "(for unstable motions); each stretch is reported separately."};
+  Property<double> max_amplification{
+      this, "max_amplification", 2,
+      "Restart from the solution's state wherever the motion has amplified a small deviation of q more "
+      "than this many times since the last restart (measured by a second replay from a nudged state): "
+      "the windows of an unstable motion, chosen from its own instability. 0: no automatic restarts."};
   Property<double> output_step{this, "output_step", 1e-3,
                                "Step (s) of the fine grid on which q is compared and the residual checked."};
 

@@ -45,7 +45,7 @@ struct VerificationReport {
   std::string source;       ///< SolutionMotion::source
   std::string integrator;   ///< "bdf" or "adams"
   double relativeTolerance = 0, absoluteTolerance = 0, maxCoordinateError = 0, outputStep = 0;
-  std::vector<double> restartTimes;  ///< the restarts made (restart_times and phase boundaries)
+  std::vector<double> restartTimes;  ///< the restarts made (restart_times, phase boundaries, automatic)
   double initialTime = 0, finalTime = 0;
   double maxError = 0;  ///< over all coordinates and the whole grid
   /// The coordinate that exceeded the tolerance first (-1: none), when, and by how much.

@@ -38,8 +38,10 @@ TEST(LuxoHurdle, ReplayRestartsAtTheContactPhasesBoundariesAndNotAtTheHurdleWind
   // The hurdle window's ends are neither in restart_times nor phase boundaries.
   EXPECT_FALSE(containsTime(restarts, 0.56));
   EXPECT_FALSE(containsTime(restarts, 0.64));
-  // restart_times' 25 and the two phase boundaries, nothing else.
-  EXPECT_EQ(restarts.size(), 27u);
+  // No restart_times: besides the phase boundaries, only the windows the motion's instability
+  // chooses (the setup lists none), fewer than the 25 it once listed by hand.
+  EXPECT_GT(restarts.size(), 2u);
+  EXPECT_LT(restarts.size(), 27u);
   for (size_t k = 1; k < r.verification.segments.size(); ++k)
     EXPECT_FALSE(std::abs(r.verification.segments[k].start - 0.56) < 1e-9 ||
                  std::abs(r.verification.segments[k].start - 0.64) < 1e-9)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "Core/Common/Error.h"
@@ -341,6 +342,7 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
   ForwardDynamicsVerifier v;
   v.relative_tolerance = 1e-6;
   v.absolute_tolerance = 1e-8;
+  v.max_amplification = 0;  // the restarts by hand only
   const VerificationReport whole = v.verify(*model, m);
   EXPECT_FALSE(whole.passed);
   EXPECT_EQ(whole.segments.size(), 1u);
@@ -361,9 +363,49 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
   ForwardDynamicsVerifier phases;
   phases.relative_tolerance = 1e-6;
   phases.absolute_tolerance = 1e-8;
+  phases.max_amplification = 0;
   EXPECT_FALSE(phases.verify(*model, m, {1, 2, 3, 4, 5}).passed);
   phases.restart_at_phase_boundaries = true;
   EXPECT_EQ(phases.verify(*model, m, {1, 2, 3, 4, 5}).segments.size(), 6u);
+}
+
+TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) {
+  // The same balance about upright (rate 3.1 / s: a deviation doubles in about 0.22 s), with the
+  // default automatic restarts and no restart_times: it passes, each window at most about one
+  // doubling time long; a torque 5 % short fails all the same.
+  const auto model = Model::load(kModels + "pendulum.osim");
+  const test::GivenMotion upright{[](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+    q = test::vec({M_PI / 2 + 0.1 * std::sin(t)});
+    qd = test::vec({0.1 * std::cos(t)});
+    qdd = test::vec({-0.1 * std::sin(t)});
+  }};
+  auto data = model->createData();
+  auto motion = [&](double scale) {
+    return functionMotion(0, 6, upright,
+                          [&, scale](double, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                     const Eigen::VectorXd& qdd, MotionSample& out) {
+                            model->inverseDynamics(*data, q, qd, qdd, {}, out.tau);
+                            out.tau *= scale;
+                          });
+  };
+  ForwardDynamicsVerifier v;
+  const VerificationReport exact = v.verify(*model, motion(1.0));
+  EXPECT_TRUE(exact.passed) << verificationSummaryLine(exact);
+  EXPECT_GT(exact.restartTimes.size(), 10u);
+  double previous = 0;
+  for (double t : exact.restartTimes) {
+    EXPECT_LT(t - previous, 0.5) << "a window ends at " << t << " s";
+    previous = t;
+  }
+  EXPECT_FALSE(v.verify(*model, motion(0.95)).passed);
+}
+
+TEST(ForwardDynamicsVerifier, ANegativeOrInfiniteAmplificationIsAnErrorAtTheProperty) {
+  for (double bad : {-1.0, std::numeric_limits<double>::infinity()}) {
+    ForwardDynamicsVerifier v;
+    v.max_amplification = bad;
+    EXPECT_THROW(v.validate(), InputError) << bad;
+  }
 }
 
 TEST(ForwardDynamicsVerifier, AnIntegratorFailureIsAFailedReportWithItsTime) {
