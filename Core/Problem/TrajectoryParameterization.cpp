@@ -36,14 +36,12 @@ std::vector<std::pair<int, double>> TrajectoryParameterization::pointInterpolati
   if (K == 0) return {};
   // The points around s: the last at or before it and the first after it; at a shared time the
   // side picks the point (the first is the end of the phase before).
-  int before = -1;
-  for (int k = 0; k < K; ++k) {
-    if (times[k] > s) break;
-    before = k;
-    if (times[k] == s && side == Side::Before) return {{k, 1.0}};
-  }
-  if (before >= 0 && times[before] == s) return {{before, 1.0}};
+  const int before = static_cast<int>(std::upper_bound(times.begin(), times.end(), s) - times.begin()) - 1;
   if (before < 0) return {{0, 1.0}};
+  if (times[before] == s) {
+    const int first = static_cast<int>(std::lower_bound(times.begin(), times.end(), s) - times.begin());
+    return {{side == Side::Before ? first : before, 1.0}};
+  }
   if (before == K - 1) return {{K - 1, 1.0}};
   const double w = (s - times[before]) / (times[before + 1] - times[before]);
   return {{before, 1 - w}, {before + 1, w}};

@@ -133,14 +133,9 @@ void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd
         }
     }
   }
-  // Linkage: q and dq/ds the same at a boundary's two nodes; d2q/ds2 free to jump.
-  for (int b = 0; b < links; ++b)
-    for (int c = 0; c < 2; ++c)
-      for (int i = 0; i < n_; ++i) {
-        const int row = (4 * intervals + 2 * b + c) * n_ + i;
-        t.emplace_back(row, (3 * point(b, 2 * mesh_.intervals(b)) + c) * n_ + i, 1.0);
-        t.emplace_back(row, (3 * point(b + 1, 0) + c) * n_ + i, -1.0);
-      }
+  std::vector<std::pair<int, int>> boundaryPoints;
+  for (int b = 0; b < links; ++b) boundaryPoints.emplace_back(point(b, 2 * mesh_.intervals(b)), point(b + 1, 0));
+  appendLinkageRows(4 * intervals * n_, n_, boundaryPoints, t);
   A.resize(rows, numVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Zero(rows);
@@ -149,11 +144,7 @@ void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd
 
 std::string HermiteSimpsonCollocation::linearConstraintName(int row) const {
   const int i = row % n_, intervals = mesh_.numIntervals();
-  if (row >= 4 * intervals * n_) {
-    const int b = (row / n_ - 4 * intervals) / 2, c = (row / n_ - 4 * intervals) % 2;
-    return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(i) +
-           " across the phase boundary at s = " + std::to_string(mesh_.end(b));
-  }
+  if (row >= 4 * intervals * n_) return linkageRowName(mesh_, row - 4 * intervals * n_, n_);
   const int kind = (row / n_) % 4, k = row / n_ / 4;
   static const char* what[4] = {"Simpson defect of q (from dq/ds)", "Hermite midpoint of q (from dq/ds)",
                                 "Simpson defect of dq/ds (from d2q/ds2)",
@@ -192,10 +183,7 @@ std::string HermiteSimpsonCollocation::variableName(int i) const {
   const int local = j - firstPoint_[g], interval = mesh_.firstInterval(g) + local / 2;
   const Side side = evaluationSides()[j];
   const std::string where = local % 2 == 1 ? "midpoint of interval " + std::to_string(interval)
-                            : "node " + std::to_string(interval) +
-                                  (side == Side::Before  ? " (the end of the phase before it)"
-                                   : side == Side::After ? " (the start of the phase after it)"
-                                                         : "");
+                                           : "node " + std::to_string(interval) + sideSuffix(side);
   return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at " + where +
          " (s = " + std::to_string(mesh_.at(g, local, 2 * mesh_.intervals(g))) + ")";
 }

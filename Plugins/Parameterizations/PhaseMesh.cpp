@@ -52,4 +52,27 @@ std::vector<double> PhaseMesh::knots() const {
   return out;
 }
 
+void appendLinkageRows(int firstRow, int n, const std::vector<std::pair<int, int>>& boundaryPoints,
+                       std::vector<Eigen::Triplet<double>>& triplets) {
+  for (size_t b = 0; b < boundaryPoints.size(); ++b)
+    for (int c = 0; c < 2; ++c)
+      for (int i = 0; i < n; ++i) {
+        const int row = firstRow + (2 * static_cast<int>(b) + c) * n + i;
+        triplets.emplace_back(row, (3 * boundaryPoints[b].first + c) * n + i, 1.0);
+        triplets.emplace_back(row, (3 * boundaryPoints[b].second + c) * n + i, -1.0);
+      }
+}
+
+std::string linkageRowName(const PhaseMesh& mesh, int row, int n) {
+  const int b = row / n / 2, c = (row / n) % 2;
+  return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(row % n) +
+         " across the phase boundary at s = " + std::to_string(mesh.end(b));
+}
+
+std::string sideSuffix(Side side) {
+  return side == Side::Before  ? " (the end of the phase before it)"
+         : side == Side::After ? " (the start of the phase after it)"
+                               : "";
+}
+
 }  // namespace spacetime

@@ -1,7 +1,11 @@
 #pragma once
 /// @file The mesh a collocation scheme lays over [0, 1] when a contact schedule splits it into
 /// phases (not a component).
+#include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Sparse>
 
 #include "Core/Trajectory/Side.h"
 
@@ -44,5 +48,16 @@ class PhaseMesh {
   std::vector<int> count_{1};
   std::vector<int> firstInterval_{0, 1};
 };
+
+/// The linkage rows of a scheme whose variables are (3 p + c) n + i (point p, c = 0: q, 1: dq/ds,
+/// 2: d2q/ds2; coordinate i): at boundary b, rows firstRow + (2 b + c) n + i make q and dq/ds of
+/// its two points, `boundaryPoints[b]` = (the end of the phase before, the start of the phase
+/// after), equal; d2q/ds2 stays free to jump.
+void appendLinkageRows(int firstRow, int n, const std::vector<std::pair<int, int>>& boundaryPoints,
+                       std::vector<Eigen::Triplet<double>>& triplets);
+/// The name of linkage row `row` (counted from the first linkage row) of `mesh`'s boundaries.
+std::string linkageRowName(const PhaseMesh& mesh, int row, int n);
+/// What a point's side says in a variable's name: which phase a boundary's point belongs to.
+std::string sideSuffix(Side side);
 
 }  // namespace spacetime

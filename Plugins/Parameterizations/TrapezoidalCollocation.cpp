@@ -100,14 +100,9 @@ void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& l
         }
     }
   }
-  // Linkage: q and dq/ds the same at a boundary's two nodes; d2q/ds2 free to jump.
-  for (int b = 0; b < links; ++b)
-    for (int c = 0; c < 2; ++c)
-      for (int i = 0; i < n_; ++i) {
-        const int row = (2 * intervals + 2 * b + c) * n_ + i;
-        t.emplace_back(row, (3 * node(b, mesh_.intervals(b)) + c) * n_ + i, 1.0);
-        t.emplace_back(row, (3 * node(b + 1, 0) + c) * n_ + i, -1.0);
-      }
+  std::vector<std::pair<int, int>> boundaryNodes;
+  for (int b = 0; b < links; ++b) boundaryNodes.emplace_back(node(b, mesh_.intervals(b)), node(b + 1, 0));
+  appendLinkageRows(2 * intervals * n_, n_, boundaryNodes, t);
   A.resize(rows, numVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Zero(rows);
@@ -116,11 +111,7 @@ void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& l
 
 std::string TrapezoidalCollocation::linearConstraintName(int row) const {
   const int i = row % n_, intervals = mesh_.numIntervals();
-  if (row >= 2 * intervals * n_) {
-    const int b = (row / n_ - 2 * intervals) / 2, c = (row / n_ - 2 * intervals) % 2;
-    return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(i) +
-           " across the phase boundary at s = " + std::to_string(mesh_.end(b));
-  }
+  if (row >= 2 * intervals * n_) return linkageRowName(mesh_, row - 2 * intervals * n_, n_);
   const int c = (row / n_) % 2, k = row / n_ / 2;
   return std::string("trapezoidal defect of ") + (c == 0 ? "q (from dq/ds)" : "dq/ds (from d2q/ds2)") +
          " of coordinate " + std::to_string(i) + " on interval " + std::to_string(k);
@@ -158,10 +149,7 @@ std::string TrapezoidalCollocation::variableName(int i) const {
   const int local = k - firstNode_[g];
   const Side side = evaluationSides()[k];
   return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at node " +
-         std::to_string(mesh_.firstInterval(g) + local) +
-         (side == Side::Before ? " (the end of the phase before it)"
-          : side == Side::After ? " (the start of the phase after it)"
-                                : "") +
+         std::to_string(mesh_.firstInterval(g) + local) + sideSuffix(side) +
          " (s = " + std::to_string(mesh_.at(g, local, mesh_.intervals(g))) + ")";
 }
 
