@@ -157,16 +157,20 @@ ModelData::Workspace& Model::workspace(ModelData& data, const char* query) const
   return *data.ws_;
 }
 
+void checkMarkerForces(const std::vector<MarkerForce>& forces, size_t numMarkers, const char* query) {
+  for (const auto& f : forces)
+    if (f.marker < 0 || f.marker >= static_cast<int>(numMarkers))
+      throw Error(std::string("Model::") + query + ": marker force on marker " + std::to_string(f.marker) +
+                  ", which does not exist");
+}
+
 void checkInverseDynamicsArguments(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                    const Eigen::VectorXd& qdd, const std::vector<MarkerForce>& forces,
                                    int n, size_t numMarkers) {
   checkSize(q, n, "q", "inverseDynamics");
   checkSize(qd, n, "qd", "inverseDynamics");
   checkSize(qdd, n, "qdd", "inverseDynamics");
-  for (const auto& f : forces)
-    if (f.marker < 0 || f.marker >= static_cast<int>(numMarkers))
-      throw Error("Model::inverseDynamics: marker force on marker " + std::to_string(f.marker) +
-                  ", which does not exist");
+  checkMarkerForces(forces, numMarkers, "inverseDynamics");
 }
 
 void Model::inverseDynamics(ModelData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -294,10 +298,7 @@ void Model::forwardDynamics(ModelData& data, const Eigen::VectorXd& q, const Eig
   checkSize(q, n, "q", "forwardDynamics");
   checkSize(qd, n, "qd", "forwardDynamics");
   checkSize(tau, n, "tau", "forwardDynamics");
-  for (const auto& f : forces)
-    if (f.marker < 0 || f.marker >= static_cast<int>(impl_->markers.size()))
-      throw Error("Model::forwardDynamics: marker force on marker " + std::to_string(f.marker) +
-                  ", which does not exist");
+  checkMarkerForces(forces, impl_->markers.size(), "forwardDynamics");
   try {
     setQ(ws.state, m.qIndex, q);
     setU(ws.state, m.qIndex, qd);

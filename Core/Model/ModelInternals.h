@@ -47,6 +47,10 @@ struct Model::Impl {
 /// Throws Error naming `query` ("Model::<query>: ...") if `v` has not `n` entries.
 void checkSize(const Eigen::VectorXd& v, int n, const char* what, const char* query);
 
+/// Throws Error naming `query` ("Model::<query>: ...") for a force on a marker the model does not
+/// have (numMarkers of them).
+void checkMarkerForces(const std::vector<MarkerForce>& forces, size_t numMarkers, const char* query);
+
 /// inverseDynamics' argument checks: q, qd, qdd with n entries, marker forces on existing
 /// markers. Throws Error otherwise.
 void checkInverseDynamicsArguments(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,

@@ -98,11 +98,11 @@ ConstraintBindings::ConstraintBindings(const std::vector<Constraint*>& constrain
   numRows_ = row;
   atPoint_.assign(points.all.size(), {});
   for (size_t bi = 0; bi < bindings_.size(); ++bi) atPoint_[bindings_[bi].point].push_back(static_cast<int>(bi));
+  numEntries_ = 0;  // the per-point bindings' entries first
   for (Binding& b : bindings_) {
-    b.firstEntry = numPointEntries_;
-    numPointEntries_ += static_cast<int>(b.pattern.size());
+    b.firstEntry = numEntries_;
+    numEntries_ += static_cast<int>(b.pattern.size());
   }
-  numEntries_ = numPointEntries_;
   for (MultiPointBinding& b : multiPointBindings_) {
     b.firstEntry = numEntries_;
     numEntries_ += static_cast<int>(b.pattern.size());

@@ -56,8 +56,7 @@ class ConstraintBindings {
   /// Per point, the indices of its bindings (in order).
   const std::vector<int>& atPoint(int point) const { return atPoint_[point]; }
   int numRows() const { return numRows_; }
-  /// Jacobian entries of the (per point) bindings, which come first, and of all bindings.
-  int numPointEntries() const { return numPointEntries_; }
+  /// Jacobian entries of all bindings (the per-point bindings' first).
   int numEntries() const { return numEntries_; }
 
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
@@ -68,7 +67,7 @@ class ConstraintBindings {
   std::vector<Binding> bindings_;
   std::vector<MultiPointBinding> multiPointBindings_;
   std::vector<std::vector<int>> atPoint_;
-  int numRows_ = 0, numPointEntries_ = 0, numEntries_ = 0;
+  int numRows_ = 0, numEntries_ = 0;
 };
 
 }  // namespace spacetime

@@ -33,9 +33,9 @@ void motionAtNormalized(const Transcription& t, const Eigen::VectorXd& x, double
   out.qd = maps.velocity * xt / D;
   out.qdd = maps.acceleration * xt / (D * D);
   out.forces = markerForcesAt(t, x, out.time, side);
-  std::vector<MarkerForce> forces;
-  for (const AppliedMarkerForce& f : out.forces) forces.push_back(MarkerForce{f.marker, f.force});
-  t.model.inverseDynamics(data, out.q, out.qd, out.qdd, forces, out.tau);
+  out.markerForces.clear();
+  for (const AppliedMarkerForce& f : out.forces) out.markerForces.push_back(MarkerForce{f.marker, f.force});
+  t.model.inverseDynamics(data, out.q, out.qd, out.qdd, out.markerForces, out.tau);
 }
 
 namespace {

@@ -27,6 +27,7 @@ struct MotionInstant {
   double time = 0;
   Eigen::VectorXd q, qd, qdd, tau;
   std::vector<AppliedMarkerForce> forces;
+  std::vector<MarkerForce> markerForces;  ///< the same forces as inverse dynamics takes them
 };
 
 /// The motion at normalized time s at x, on `side` of a phase boundary: q, q', q'' from the

@@ -13,7 +13,9 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
       objective_(transcription_, evaluator_),
       constraints_(transcription_, evaluator_),
       hessian_(transcription_, evaluator_, constraints_.bindingWorkspaces()),
-      initialGuess_(spacetime::generateInitialGuess(transcription_)) {}
+      initialGuess_(spacetime::generateInitialGuess(transcription_)) {
+  if (transcription_.times.freeFinalTime()) constraints_.jacobianStructure(jacobianRows_, jacobianCols_);
+}
 
 SpacetimeProblem::~SpacetimeProblem() = default;
 
@@ -67,8 +69,8 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
                                      const Eigen::VectorXd& multipliers, Eigen::VectorXd& values) {
   // A free final time's row differences the whole Lagrangian's gradient, which only the facade
   // assembles (the objective's and the Jacobian's).
-  std::vector<int> rows, cols;
-  if (transcription_.times.freeFinalTime()) jacobianStructure(rows, cols);
+  const std::vector<int>& rows = jacobianRows_;
+  const std::vector<int>& cols = jacobianCols_;
   auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
     Eigen::VectorXd g, jacobian;
     objectiveGradient(at, g);
@@ -117,15 +119,14 @@ Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
 void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Side side, Eigen::VectorXd& q,
                                 Eigen::VectorXd& qd, Eigen::VectorXd& qdd, Eigen::VectorXd& tau,
                                 std::vector<MarkerForce>& forces) {
-  MotionInstant m;
+  MotionInstant& m = motion_;  // its buffers kept: the replay calls this at every step
   motionAtNormalized(transcription_, x, transcription_.times.clampedNormalized(t, transcription_.duration(x)), side,
                      evaluator_.callerData(), m);
-  q = std::move(m.q);
-  qd = std::move(m.qd);
-  qdd = std::move(m.qdd);
-  tau = std::move(m.tau);
-  forces.clear();
-  for (const AppliedMarkerForce& f : m.forces) forces.push_back(MarkerForce{f.marker, f.force});
+  q = m.q;
+  qd = m.qd;
+  qdd = m.qdd;
+  tau = m.tau;
+  forces = m.markerForces;
 }
 
 std::vector<AppliedMarkerForce> SpacetimeProblem::markerForcesAt(const Eigen::VectorXd& x, double time,

@@ -107,6 +107,8 @@ class SpacetimeProblem : public NonlinearProgram {
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
 
   int numEvaluationPoints() const { return transcription_.points.numEvaluation; }
+  /// Every constraint the problem binds, companions included, in binding order.
+  const std::vector<Constraint*>& boundConstraints() const { return transcription_.constraints; }
   /// What the user should know about this problem before solving it, one sentence each (e.g. a
   /// contact's boundary inside a mesh interval); also logged as warnings when it is built.
   const std::vector<std::string>& warnings() const { return transcription_.warnings; }
@@ -127,6 +129,9 @@ class SpacetimeProblem : public NonlinearProgram {
   ConstraintAssembly constraints_;
   HessianAssembly hessian_;
   Eigen::VectorXd initialGuess_;
+  // With a free final time: the Jacobian's structure, which its Hessian row differences through.
+  std::vector<int> jacobianRows_, jacobianCols_;
+  MotionInstant motion_;  // motionAt()'s workspace
 };
 
 }  // namespace spacetime

@@ -21,9 +21,8 @@ ProblemInfo problemInfo(const Model& model, const TrajectoryParameterization& pa
     info.evaluationTimes.push_back(times.pointTime(s, times.fixedDuration()));
   info.evaluationSides = parameterization.evaluationSides();
   info.interpolationControlPoints = parameterization.interpolationControlPoints();
-  const double t0 = times.initialTime(), D = times.fixedDuration();
-  info.pointInterpolation = [&parameterization, t0, D](double time, Side side) {
-    return parameterization.pointInterpolation((time - t0) / D, side);
+  info.pointInterpolation = [&parameterization, times](double time, Side side) {
+    return parameterization.pointInterpolation(times.normalized(time), side);
   };
   return info;
 }
@@ -35,7 +34,7 @@ std::vector<double> phaseBoundaries(const TranscriptionTimes& times, const std::
   std::vector<double> out;
   if (times.freeFinalTime()) return out;
   auto add = [&](const Constraint& c) {
-    for (double t : c.discontinuityTimes()) out.push_back((t - times.initialTime()) / times.fixedDuration());
+    for (double t : c.discontinuityTimes()) out.push_back(times.normalized(t));
   };
   for (const Constraint* c : constraints) {
     add(*c);
@@ -54,18 +53,18 @@ std::vector<std::string> discontinuitiesInsideIntervals(const TrajectoryParamete
   std::vector<std::string> out;
   if (times.freeFinalTime()) return out;
   const std::vector<double> knots = parameterization.meshKnots();
-  const double t0 = times.initialTime(), D = times.fixedDuration();
+  const double D = times.fixedDuration();
   for (const Constraint* c : constraints)
     for (double t : c->discontinuityTimes()) {
-      const double s = (t - t0) / D;
+      const double s = times.normalized(t);
       const auto above = std::lower_bound(knots.begin(), knots.end(), s);
       if (above == knots.begin() || above == knots.end()) continue;  // at or outside the ends
       const double before = *(above - 1), after = *above;
       const double tolerance = 1e-9 * (after - before);
       if (s - before <= tolerance || after - s <= tolerance) continue;
       out.push_back("constraint '" + c->name() + "' lets forces or accelerations jump at " + formatDouble(t) +
-                    " s, inside the mesh interval [" + formatDouble(t0 + before * D) + ", " +
-                    formatDouble(t0 + after * D) + "] s, where the motion is one polynomial: choose a mesh size "
+                    " s, inside the mesh interval [" + formatDouble(times.pointTime(before, D)) + ", " +
+                    formatDouble(times.pointTime(after, D)) + "] s, where the motion is one polynomial: choose a mesh size "
                     "whose knots include " + formatDouble(t) + " s");
     }
   return out;

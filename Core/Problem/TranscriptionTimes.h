@@ -31,6 +31,9 @@ class TranscriptionTimes {
   double fixedDuration() const { return settings_.finalTime - settings_.initialTime; }
   /// The time in seconds of normalized time s at duration D.
   double pointTime(double s, double duration) const { return settings_.initialTime + s * duration; }
+  /// The normalized time of a time in seconds at the settings' duration (fixedDuration()), not
+  /// clamped.
+  double normalized(double t) const { return (t - settings_.initialTime) / fixedDuration(); }
   /// The normalized time of a time in seconds at duration D, clamped to [0, 1].
   double clampedNormalized(double t, double duration) const;
   /// The normalized time of a named time: 0 for start, 1 for end, (t - t0) / (tf - t0) for

@@ -108,8 +108,9 @@ std::unique_ptr<Model> loadModelOf(const PathProperty& model_file) {
   }
 }
 
-/// The setup's constraints and their companions (a contact phase's touchdown rows), as the
-/// problem binds them; a constraint not yet initialized may have none.
+/// The setup's constraints and their companions (a contact phase's touchdown rows), for `verify`,
+/// which builds no problem (after a solve, the problem's boundConstraints()); a constraint not
+/// yet initialized may have none.
 std::vector<const Constraint*> constraintsAndCompanions(const ComponentListProperty<Constraint>& constraints) {
   std::vector<const Constraint*> out;
   for (const auto& c : constraints.items()) out.push_back(c.get());
@@ -121,9 +122,9 @@ std::vector<const Constraint*> constraintsAndCompanions(const ComponentListPrope
 
 /// The times at which the constraints' accelerations or forces may jump (a contact phase's
 /// start and end): the replay never steps across one, and restarts there when asked to.
-std::vector<double> discontinuityTimes(const ComponentListProperty<Constraint>& constraints) {
+std::vector<double> discontinuityTimes(const std::vector<const Constraint*>& constraints) {
   std::vector<double> out;
-  for (const Constraint* c : constraintsAndCompanions(constraints)) {
+  for (const Constraint* c : constraints) {
     const std::vector<double> times = c->discontinuityTimes();
     out.insert(out.end(), times.begin(), times.end());
   }
@@ -132,9 +133,9 @@ std::vector<double> discontinuityTimes(const ComponentListProperty<Constraint>& 
 
 /// The markers whose height the constraints govern (contacts, non-penetration, height bounds):
 /// the markers whose penetration the soundness check watches.
-std::vector<int> groundMarkers(const ComponentListProperty<Constraint>& constraints) {
+std::vector<int> groundMarkers(const std::vector<const Constraint*>& constraints) {
   std::vector<int> out;
-  for (const Constraint* c : constraintsAndCompanions(constraints)) {
+  for (const Constraint* c : constraints) {
     const std::vector<int> markers = c->groundMarkers();
     out.insert(out.end(), markers.begin(), markers.end());
   }
@@ -312,10 +313,11 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   writeSto(result.solution, (dir / "solution.sto").string());
   writeFileAtomically((dir / "history.csv").string(), historyCsv(result.solver.history));
   // The forward-dynamics replay of the solution, with the parameterization's exact forces.
+  const std::vector<const Constraint*> bound(problem.boundConstraints().begin(), problem.boundConstraints().end());
   const ForwardDynamicsVerifier& check = activeVerifier();
   if (check.enabled) {
     result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
-                                       discontinuityTimes(constraints));
+                                       discontinuityTimes(bound));
     result.verified = true;
     writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
   }
@@ -323,7 +325,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   // The law and the contact conditions between the evaluation points, where the transcription
   // does not hold them.
   result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
-                                             groundMarkers(constraints));
+                                             groundMarkers(bound));
   writeFileAtomically((dir / "summary.json").string(), summaryJson(result, modelPath));
   return result;
 }
@@ -345,7 +347,7 @@ VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile
   } catch (const Error& e) {
     throw Error(path + ": error: " + e.what());
   }
-  VerificationReport report = activeVerifier().verify(*model, motion, discontinuityTimes(constraints));
+  VerificationReport report = activeVerifier().verify(*model, motion, discontinuityTimes(constraintsAndCompanions(constraints)));
 
   // The file's time range must be the setup's (a shifted time column fails here even when the
   // shift is a pure translation, which the time-invariant physics cannot see).

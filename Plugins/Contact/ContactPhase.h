@@ -105,7 +105,6 @@ class ContactPhase : public PathConstraint, public ForceVariables {
 
   double startTime() const { return time_interval.get()[0]; }
   double endTime() const { return time_interval.get()[1]; }
-  const std::vector<int>& markerIndices() const { return markerIndices_; }
 
  private:
   bool freeGroundPoints() const { return ground_points.get().empty(); }

@@ -20,14 +20,13 @@
 #include "Core/Problem/Objective.h"
 #include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/Expectations.h"
 
 #ifndef SPACETIME_CORE_LIBRARY_PATH
 #define SPACETIME_CORE_LIBRARY_PATH SPACETIME_BINARY_DIR "/lib/libspacetime.so"
 #endif
 
 /// Expects `text` to contain `part`, printing the whole text if not.
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
-
 namespace spacetime {
 namespace {
 namespace fs = std::filesystem;

@@ -13,14 +13,13 @@
 #include "Core/Problem/Objective.h"
 #include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/Expectations.h"
 
 namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
 /// Expects `text` to contain `part`, printing the whole text if not.
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
-
 bool contains(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }

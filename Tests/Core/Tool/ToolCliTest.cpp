@@ -23,10 +23,9 @@
 #include "Core/Version.h"
 #include "Tests/Support/BuiltinRegistry.h"
 #include "Tests/Support/ToolRuns.h"
+#include "Tests/Support/Expectations.h"
 
 /// Expects `text` to contain `part`, printing the whole text if not.
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
-
 namespace spacetime {
 namespace {
 namespace fs = std::filesystem;

@@ -26,8 +26,7 @@
 #include "Core/Trajectory/Trajectory.h"
 #include "Tests/Support/HeldMotions.h"
 #include "Tests/Support/ToolRuns.h"
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+#include "Tests/Support/Expectations.h"
 
 namespace spacetime {
 namespace {
@@ -48,15 +47,8 @@ ToolRun runTool(const std::string& args) { return test::runTool(kTool, "--log-le
 /// Writes Setups/NAME.xml into `dir` with its model path absolute, after the replacements.
 fs::path copySetup(const std::string& name, const fs::path& dir,
                    const std::vector<std::pair<std::string, std::string>>& replacements = {}) {
-  std::string text = readText(kSource + "/Setups/" + name + ".xml");
-  text = std::regex_replace(text, std::regex("<model_file>\\.\\./Models/"), "<model_file>" + kSource + "/Models/");
-  for (const auto& [from, to] : replacements) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-  }
   const fs::path path = dir / (name + ".xml");
-  std::ofstream(path) << text;
+  std::ofstream(path) << test::editedSetup(name, replacements);
   return path;
 }
 

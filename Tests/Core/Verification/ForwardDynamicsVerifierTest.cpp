@@ -17,8 +17,7 @@
 #include "Core/Verification/SolutionMotion.h"
 #include "Tests/Support/HeldMotions.h"
 #include "Tests/Support/TrajectoryTestHelpers.h"
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+#include "Tests/Support/Expectations.h"
 
 namespace spacetime {
 namespace {

@@ -8,6 +8,7 @@
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Tests/Support/Expectations.h"
 
 namespace spacetime {
 namespace {
@@ -31,8 +32,6 @@ std::string readError(const std::string& children) {
   }
   return "";
 }
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
 
 TEST(IpoptOptions, ReadsNamesAndValuesInOrder) {
   const auto solver = readSolver("<option name=\"mu_strategy\" value=\"adaptive\"/>\n"
