@@ -4,8 +4,7 @@ seconds, objective, the largest unactuated residual between the points (and as a
 model's weight M g) and the replay's verdict. The variants: jump distances 0.2 to 0.6 m times flight
 durations 0.3, 0.4 and 0.5 s (stance phases of 0.4 s before and after), the heavy base, and a
 head twice as heavy. Each starts from the generated guess; everything else is the shipped
-setup's, but for the verifier's restart times, which follow each variant's phases in the shipped
-pattern (every 0.05 s, every 0.01 s in the first 0.05 s after touchdown).
+setup's (the verifier chooses each variant's replay windows itself).
 
     Tests/Benchmarks/luxo_variants.py [build-dir]
 """
@@ -28,14 +27,6 @@ def weight(model_text):
     return sum(float(m) for m in re.findall(r"<mass>([^<]*)</mass>", model_text)) * sum(v * v for v in g) ** 0.5
 
 
-def restart_times(takeoff, touchdown, end):
-    """The shipped setup's pattern, over this variant's phases (the boundaries restart anyway)."""
-    times = [round(0.05 * k, 4) for k in range(1, int(round(end / 0.05)))]
-    times += [round(touchdown + 0.01 * k, 4) for k in range(1, 5)]
-    near = lambda t, u: abs(t - u) < 1e-9
-    return sorted(t for t in set(times) if not near(t, takeoff) and not near(t, touchdown) and t < end)
-
-
 def jump_setup(text, distance, flight, model_file):
     takeoff, touchdown = STANCE, STANCE + flight
     end = touchdown + STANCE
@@ -48,8 +39,6 @@ def jump_setup(text, distance, flight, model_file):
          rf"\g<1>{distance - 0.1:g} 0 {distance + 0.1:g} 0"),
         (r"<except_intervals>[^<]*</except_intervals>",
          f"<except_intervals>0 {takeoff:g} {touchdown:g} {end:g}</except_intervals>"),
-        (r"<restart_times>[^<]*</restart_times>",
-         "<restart_times>" + " ".join(f"{t:g}" for t in restart_times(takeoff, touchdown, end)) + "</restart_times>"),
     ]
     for pattern, replacement in edits:
         text, count = re.subn(pattern, replacement, text, count=1, flags=re.S)
