@@ -76,6 +76,16 @@ def block(q, qd, qdd):
     return [qdd[0]], [[1.0]], {"block_center": [q[0], 0.0, 0.0]}
 
 
+def cartpole(q, qd, qdd):
+    """Cart M = 1 kg on x, point mass m = 0.5 kg on a massless L = 0.5 m pole, angle from +x."""
+    M, m, L = 1.0, 0.5, 0.5
+    s, c = math.sin(q[1]), math.cos(q[1])
+    mass = [[M + m, -m * L * s], [-m * L * s, m * L * L]]
+    tau = [(M + m) * qdd[0] - m * L * s * qdd[1] - m * L * c * qd[1] ** 2,
+           -m * L * s * qdd[0] + m * L * L * qdd[1] + m * G * L * c]
+    return tau, mass, {"tip": [q[0] + L * c, L * s, 0.0]}
+
+
 # (path relative to the repository root, coordinates in file order, closed form or None)
 CASES = [
     ("Models/double_pendulum.osim", ["q1", "q2"], double_pendulum),
@@ -91,6 +101,7 @@ CASES = [
       "wrist_rx", "wrist_ry", "wrist_rz", "hand_q", "load_rx", "load_ry", "load_rz", "load_tx", "load_ty", "load_tz",
       "tail_rz", "tail_tx", "tail_ty"], None),
     ("Models/luxo_heavy_base.osim", ["base_rz", "base_tx", "base_ty", "q_lower", "q_upper", "q_head"], None),
+    ("Models/cartpole.osim", ["x", "theta"], cartpole),
 ]
 STATES_PER_MODEL = 3
 
