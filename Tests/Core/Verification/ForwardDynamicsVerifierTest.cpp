@@ -322,22 +322,29 @@ TEST(ForwardDynamicsVerifier, ContactForceColumnsOfASolutionFileAreAppliedAtThei
   }
 }
 
-TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySegment) {
-  // The pendulum swaying about upright for 6 s, q = pi/2 + 0.1 sin t, driven by exactly the
-  // torque that motion needs: unstable (rate sqrt(g / l) = 3.1 / s), so the integrator's own
-  // errors grow by e^19 over the whole replay.
-  const auto model = Model::load(kModels + "pendulum.osim");
+/// The pendulum swaying about upright for 6 s, q = pi/2 + 0.1 sin t, driven by `scale` times
+/// the torque that motion needs (inverse dynamics on `data`).
+SolutionMotion uprightBalance(const Model& model, ModelData& data, double scale) {
   const test::GivenMotion upright{[](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
     q = test::vec({M_PI / 2 + 0.1 * std::sin(t)});
     qd = test::vec({0.1 * std::cos(t)});
     qdd = test::vec({-0.1 * std::sin(t)});
   }};
+  return functionMotion(0, 6, upright,
+                        [&model, &data, scale](double, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                               const Eigen::VectorXd& qdd, MotionSample& out) {
+                          model.inverseDynamics(data, q, qd, qdd, {}, out.tau);
+                          out.tau *= scale;
+                        });
+}
+
+TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySegment) {
+  // The pendulum swaying about upright for 6 s, q = pi/2 + 0.1 sin t, driven by exactly the
+  // torque that motion needs: unstable (rate sqrt(g / l) = 3.1 / s), so the integrator's own
+  // errors grow by e^19 over the whole replay.
+  const auto model = Model::load(kModels + "pendulum.osim");
   auto data = model->createData();
-  const SolutionMotion m = functionMotion(
-      0, 6, upright,
-      [&](double, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, MotionSample& out) {
-        model->inverseDynamics(*data, q, qd, qdd, {}, out.tau);
-      });
+  const SolutionMotion m = uprightBalance(*model, *data, 1.0);
   ForwardDynamicsVerifier v;
   v.relative_tolerance = 1e-6;
   v.absolute_tolerance = 1e-8;
@@ -373,22 +380,9 @@ TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) 
   // default automatic restarts and no restart_times: it passes, each window at most about one
   // doubling time long; a torque 5 % short fails all the same.
   const auto model = Model::load(kModels + "pendulum.osim");
-  const test::GivenMotion upright{[](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
-    q = test::vec({M_PI / 2 + 0.1 * std::sin(t)});
-    qd = test::vec({0.1 * std::cos(t)});
-    qdd = test::vec({-0.1 * std::sin(t)});
-  }};
   auto data = model->createData();
-  auto motion = [&](double scale) {
-    return functionMotion(0, 6, upright,
-                          [&, scale](double, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                     const Eigen::VectorXd& qdd, MotionSample& out) {
-                            model->inverseDynamics(*data, q, qd, qdd, {}, out.tau);
-                            out.tau *= scale;
-                          });
-  };
   ForwardDynamicsVerifier v;
-  const VerificationReport exact = v.verify(*model, motion(1.0));
+  const VerificationReport exact = v.verify(*model, uprightBalance(*model, *data, 1.0));
   EXPECT_TRUE(exact.passed) << verificationSummaryLine(exact);
   EXPECT_GT(exact.restartTimes.size(), 10u);
   double previous = 0;
@@ -396,7 +390,7 @@ TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) 
     EXPECT_LT(t - previous, 0.5) << "a window ends at " << t << " s";
     previous = t;
   }
-  EXPECT_FALSE(v.verify(*model, motion(0.95)).passed);
+  EXPECT_FALSE(v.verify(*model, uprightBalance(*model, *data, 0.95)).passed);
 }
 
 TEST(ForwardDynamicsVerifier, ANegativeOrInfiniteAmplificationIsAnErrorAtTheProperty) {
