@@ -66,9 +66,15 @@
             <clearance>0.003</clearance>
         </NonPenetration>
     </constraints>
+    <mesh_refinement>
+        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->
+        <MeshRefinement name="error_control"/>
+    </mesh_refinement>
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
+            <!-- The replay of the parameterization holds the default 1e-3 rad; `verify` of the
+                 solution file does not yet (its interpolation of the forces between samples). -->
             <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
@@ -76,6 +82,8 @@
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
+            <linear_solver>mumps</linear_solver>
             <options>
                 <!-- luxo_jump's adaptive barrier update and no second-order corrections, but
                      Ipopt's default step for the multipliers, with which this longer motion

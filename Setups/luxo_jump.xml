@@ -12,9 +12,13 @@
      sum_j (tau_j + k (q_j - q_rest,j))^2 with k = 1 N m/rad and the crouch as rest pose, plus a
      small jerk regularizer, without which the optimum lets Hermite-Simpson's accelerations
      alternate between nodes and midpoints, a motion that obeys the law only at the points.
+     Error control: after the solve on 60 intervals, the intervals where the law's residual between
+     the points exceeds 0.1% of the lamp's weight are halved and the problem solved again from the
+     previous solution, until none does (MeshRefinement's defaults).
      Verification: the open-loop replay of a stance on prescribed forces is unstable (a light base
      under a tall arm), so the verifier restarts from the solution's state at the phase boundaries
-     and wherever the motion has doubled a small deviation (its max_amplification default). -->
+     and wherever the motion has doubled a small deviation (its max_amplification default); its
+     tolerance is the default. -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -68,16 +72,21 @@
             <markers>head</markers>
         </NonPenetration>
     </constraints>
+    <mesh_refinement>
+        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->
+        <MeshRefinement name="error_control"/>
+    </mesh_refinement>
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
     <solver>
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
+            <linear_solver>mumps</linear_solver>
             <options>
                 <!-- The multipliers' step that keeps the dual infeasibility smallest: far
                      fewer iterations here than Ipopt's default step. -->

@@ -60,16 +60,21 @@
             <clearance>0.003</clearance>
         </NonPenetration>
     </constraints>
+    <mesh_refinement>
+        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->
+        <MeshRefinement name="error_control"/>
+    </mesh_refinement>
     <verifier>
         <ForwardDynamicsVerifier name="replay">
             <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <max_coordinate_error>0.05</max_coordinate_error>
         </ForwardDynamicsVerifier>
     </verifier>
     <solver>
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
             <hessian_approximation>exact</hessian_approximation>
+            <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
+            <linear_solver>mumps</linear_solver>
             <options>
                 <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
                      luxo_jump. -->

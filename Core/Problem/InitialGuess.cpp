@@ -43,6 +43,19 @@ GuessMotion hintedMotion(const Transcription& t) {
   };
 }
 
+/// Each constraint's own variables in x fitted to the trajectory by its fitOwnVariables().
+void fitOwnVariables(const Transcription& t, const Trajectory& trajectory, Eigen::VectorXd& x) {
+  const GuessContext context = guessContext(t);
+  for (size_t ci = 0; ci < t.constraints.size(); ++ci) {
+    const ForceVariables* own = t.layout.ownVariables(ci);
+    if (!own) continue;
+    const int m = own->numOwnVariables();
+    Eigen::VectorXd y = x.segment(t.layout.ownFirst(ci), m);
+    own->fitOwnVariables(context, trajectory, y);
+    x.segment(t.layout.ownFirst(ci), m) = y;
+  }
+}
+
 }  // namespace
 
 GuessContext guessContext(const Transcription& t) {
@@ -90,15 +103,23 @@ Eigen::VectorXd guessFromTrajectory(const Transcription& t, const Trajectory& tr
     return out;
   };
   x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fit(q);
-  const GuessContext context = guessContext(t);
-  for (size_t ci = 0; ci < t.constraints.size(); ++ci) {
-    const ForceVariables* own = t.layout.ownVariables(ci);
-    if (!own) continue;
-    const int m = own->numOwnVariables();
-    Eigen::VectorXd y = x.segment(t.layout.ownFirst(ci), m);
-    own->fitOwnVariables(context, trajectory, y);
-    x.segment(t.layout.ownFirst(ci), m) = y;
-  }
+  fitOwnVariables(t, trajectory, x);
+  return x;
+}
+
+Eigen::VectorXd guessFromMotion(const Transcription& t, const TimedMotion& motion, const Trajectory& trajectory) {
+  if (trajectory.numRows() < 1) throw Error("the previous solution has no rows");
+  Eigen::VectorXd x = generateInitialGuess(t);
+  if (t.times.freeFinalTime()) x[t.layout.finalTimeIndex()] = trajectory.times().back();
+  const double D = t.duration(x);
+  Eigen::VectorXd qd, qdd;
+  x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fitMotion(
+      [&](double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
+        motion(t.times.pointTime(s, D), side, q, qd, qdd);
+        dq = qd * D;
+        ddq = qdd * (D * D);
+      });
+  fitOwnVariables(t, trajectory, x);
   return x;
 }
 

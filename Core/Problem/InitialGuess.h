@@ -1,6 +1,8 @@
 #pragma once
 /// @file The guess the transcription starts from: made from the constraints' hints and hooks, or
 /// fitted to a trajectory.
+#include <functional>
+
 #include <Eigen/Dense>
 
 #include "Core/Problem/Transcription.h"
@@ -23,5 +25,17 @@ Eigen::VectorXd generateInitialGuess(const Transcription& transcription);
 /// generated guess otherwise). Throws Error when no coordinate column matches or the trajectory
 /// has no rows.
 Eigen::VectorXd guessFromTrajectory(const Transcription& transcription, const Trajectory& trajectory);
+
+/// A motion known with its derivatives in time: q, q', q'' at t (seconds) on `side` of a phase boundary.
+using TimedMotion = std::function<void(double t, Side side, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                                       Eigen::VectorXd& qdd)>;
+
+/// The parameterization fitted to a motion with its derivatives (fitMotion(): a collocation
+/// scheme takes q, q', q'' at its points as they are, so a previous solution's motion on a
+/// refined mesh starts with its defects nearly met), a free final time at the trajectory's last
+/// time, and each constraint's own variables by its fitOwnVariables() of `trajectory` (the
+/// previous solution's force columns). Throws Error when the trajectory has no rows.
+Eigen::VectorXd guessFromMotion(const Transcription& transcription, const TimedMotion& motion,
+                                const Trajectory& trajectory);
 
 }  // namespace spacetime

@@ -90,7 +90,11 @@ Eigen::VectorXd solutionRow(const Transcription& t, const std::vector<std::pair<
 }  // namespace
 
 Trajectory solutionTrajectory(const Transcription& t, const Eigen::VectorXd& x, ModelData& data) {
-  std::vector<double> times = t.parameterization.outputTimes();
+  return solutionTrajectory(t, x, data, t.parameterization.outputTimes());
+}
+
+Trajectory solutionTrajectory(const Transcription& t, const Eigen::VectorXd& x, ModelData& data,
+                              std::vector<double> times) {
   times.erase(std::unique(times.begin(), times.end()), times.end());  // a phase boundary's two points
   const std::vector<std::pair<int, int>> forced = forcedMarkers(t, x, times);
   const std::vector<std::string> labels = solutionLabels(t, forced);

@@ -43,5 +43,9 @@ void motionAtNormalized(const Transcription& transcription, const Eigen::VectorX
 /// optimal_force), then every marker force some constraint applies at some output time
 /// (markerForceColumn() of its forceColumnGroup(); zero where it applies none).
 Trajectory solutionTrajectory(const Transcription& transcription, const Eigen::VectorXd& x, ModelData& data);
+/// The same table at the given normalized times (sorted, in [0, 1]; a phase boundary among
+/// them gives its two rows) instead of the output times.
+Trajectory solutionTrajectory(const Transcription& transcription, const Eigen::VectorXd& x, ModelData& data,
+                              std::vector<double> times);
 
 }  // namespace spacetime

@@ -112,8 +112,16 @@ Eigen::VectorXd SpacetimeProblem::guessFromTrajectory(const Trajectory& trajecto
   return spacetime::guessFromTrajectory(transcription_, trajectory);
 }
 
+Eigen::VectorXd SpacetimeProblem::guessFromMotion(const TimedMotion& motion, const Trajectory& trajectory) const {
+  return spacetime::guessFromMotion(transcription_, motion, trajectory);
+}
+
 Trajectory SpacetimeProblem::solution(const Eigen::VectorXd& x) {
   return solutionTrajectory(transcription_, x, evaluator_.callerData());
+}
+
+Trajectory SpacetimeProblem::solutionAt(const Eigen::VectorXd& x, const std::vector<double>& normalizedTimes) {
+  return solutionTrajectory(transcription_, x, evaluator_.callerData(), normalizedTimes);
 }
 
 void SpacetimeProblem::motionAt(const Eigen::VectorXd& x, double t, Side side, Eigen::VectorXd& q,

@@ -11,6 +11,7 @@
 #include "Core/Problem/Constraint.h"
 #include "Core/Problem/ConstraintAssembly.h"
 #include "Core/Problem/HessianAssembly.h"
+#include "Core/Problem/InitialGuess.h"
 #include "Core/Problem/NonlinearProgram.h"
 #include "Core/Problem/Objective.h"
 #include "Core/Problem/ObjectiveAssembly.h"
@@ -85,6 +86,9 @@ class SpacetimeProblem : public NonlinearProgram {
   /// solution's force columns: warm starts, mesh continuation). Throws Error when no coordinate
   /// column matches.
   Eigen::VectorXd guessFromTrajectory(const Trajectory& trajectory) const;
+  /// A guess fitted to a motion with its derivatives and a trajectory's force columns
+  /// (guessFromMotion in InitialGuess.h): a previous solution on a refined mesh.
+  Eigen::VectorXd guessFromMotion(const TimedMotion& motion, const Trajectory& trajectory) const;
 
   /// The final time at x.
   double finalTime(const Eigen::VectorXd& x) const { return transcription_.finalTime(x); }
@@ -94,6 +98,8 @@ class SpacetimeProblem : public NonlinearProgram {
   /// (SolutionColumns.h, zero where a constraint applies none), each row from motionAt()'s
   /// kinematics.
   Trajectory solution(const Eigen::VectorXd& x);
+  /// The same table at the given normalized times (sorted, in [0, 1]), e.g. another mesh's points.
+  Trajectory solutionAt(const Eigen::VectorXd& x, const std::vector<double>& normalizedTimes);
   /// The motion at any time t in [t0, tf(x)] (clamped), on `side` of a phase boundary: q, q',
   /// q'' from the parameterization's maps at s = (t - t0) / (tf - t0), the constraints' marker
   /// forces and tau by inverse dynamics with them; the same computation as solution()'s rows

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "Core/Common/Error.h"
+
 namespace spacetime {
 
 void TrajectoryParameterization::linearConstraints(SparseRows& A, Eigen::VectorXd& lower,
@@ -24,6 +26,20 @@ std::vector<double> TrajectoryParameterization::meshKnots() const {
   std::vector<double> knots(N + 1);
   for (int i = 0; i <= N; ++i) knots[i] = static_cast<double>(i) / N;
   return knots;
+}
+
+void TrajectoryParameterization::splitIntervals(const std::vector<int>&) {
+  throw Error(typeName() + " '" + name() + "' has no mesh refinement: its mesh is uniform");
+}
+
+Eigen::VectorXd TrajectoryParameterization::fitMotion(
+    const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq)>&
+        motion) const {
+  return fit([&](double s) {
+    Eigen::VectorXd q, dq, ddq;
+    motion(s, Side::Either, q, dq, ddq);
+    return q;
+  });
 }
 
 std::vector<Side> TrajectoryParameterization::evaluationSides() const {

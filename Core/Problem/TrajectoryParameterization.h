@@ -77,6 +77,21 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   /// is one polynomial, so its accelerations cannot jump there. Default: N = meshSize() uniform
   /// intervals.
   virtual std::vector<double> meshKnots() const;
+  /// Whether splitIntervals() works: a collocation scheme's mesh need not be uniform (mesh
+  /// refinement). Default false.
+  virtual bool supportsMeshRefinement() const { return false; }
+  /// Halves the given intervals (indices into meshKnots()'s intervals, as they are now) at their
+  /// middles, at once and at every initialize() after; phase boundaries stay knots. A problem
+  /// built over the parameterization before is stale: build it again. Rounds accumulate;
+  /// setMeshSize() clears them. Throws Error (and changes nothing) for an interval the mesh does
+  /// not have, or when the scheme does not support refinement (the default).
+  virtual void splitIntervals(const std::vector<int>& intervals);
+  /// Variables that represent a motion known with its derivatives: `motion(s, side, q, dq, ddq)`
+  /// fills q, dq/ds and d2q/ds2 at s on `side` of a phase boundary (a previous solution, for a
+  /// warm start). Default: fit() of its q.
+  virtual Eigen::VectorXd fitMotion(
+      const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq)>&
+          motion) const;
 
   /// Normalized times strictly inside (0, 1) where the accelerations and forces may jump (a
   /// contact schedule's touchdowns and takeoffs; Betts 2010, ch. 4, on phases): a scheme that

@@ -1,6 +1,7 @@
 #include "Core/Tool/CoreComponents.h"
 
 #include "Core/Constraints/UnactuatedDynamics.h"
+#include "Core/Tool/MeshRefinement.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Core/Verification/ForwardDynamicsVerifier.h"
 
@@ -10,6 +11,8 @@ void registerCoreComponents(Registry& registry) {
   registry.add<SpacetimeTool>("A spacetime study: model, time range, parameterization, objectives, constraints, solver.");
   registry.add<ForwardDynamicsVerifier>(
       "Replays a solution's forces by forward dynamics (SUNDIALS CVODES) and compares the motion.");
+  registry.add<MeshRefinement>(
+      "Refines a collocation mesh until the physical law's residual between the points meets a tolerance.");
   registry.add<UnactuatedDynamics>(
       "Zero generalized force on every unactuated coordinate (the physical law; every setup has it unless "
       "its unactuated_dynamics is false).");

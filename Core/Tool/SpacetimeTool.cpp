@@ -65,6 +65,10 @@ void SpacetimeTool::validate() const {
   if (final_time_bounds.get().size() == 2 &&
       !(final_time_bounds.get()[0] > time_range.get()[0] && final_time_bounds.get()[1] >= final_time_bounds.get()[0]))
     throw final_time_bounds.error("expected initial time < lower <= upper");
+  if (mesh_refinement.has() && parameterization.has() && !parameterization->supportsMeshRefinement())
+    throw mesh_refinement.error(parameterization->typeName() + " '" + parameterization->name() +
+                                "' keeps a uniform mesh; mesh refinement needs HermiteSimpsonCollocation or "
+                                "TrapezoidalCollocation");
   if (verifier.has()) {
     const double t0 = time_range.get()[0];
     const double tf = final_time_bounds.get().size() == 2 ? final_time_bounds.get()[1] : time_range.get()[1];
@@ -270,6 +274,17 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
                         {"solve_seconds", stage.solver.seconds}});
     summary["mesh_continuation"] = stages;
   }
+  if (!result.refinement.rounds.empty()) {
+    nlohmann::ordered_json rounds = nlohmann::ordered_json::array();
+    for (const RefinementRound& r : result.refinement.rounds)
+      rounds.push_back({{"intervals", r.intervals},
+                        {"max_residual_share_of_weight", r.maxResidual},
+                        {"status", r.status},
+                        {"iterations", r.iterations},
+                        {"solve_seconds", r.seconds}});
+    summary["mesh_refinement"] = rounds;
+    summary["mesh_refinement_status"] = result.refinement.status;
+  }
   summary["solve_seconds"] = result.solver.seconds;
   summary["primal_infeasibility"] = result.solver.primalInfeasibility;
   nlohmann::ordered_json violations = nlohmann::ordered_json::array();
@@ -293,12 +308,18 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   const std::string modelPath = model_file.resolved();
   std::unique_ptr<Model> model = loadModelOf(model_file);
   Result result;
-  const std::unique_ptr<SpacetimeProblem> built = solveMeshContinuation(*model, result);
-  SpacetimeProblem& problem = *built;
-  spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), problem.numVariables(),
-               problem.numConstraints(), problem.numEvaluationPoints());
+  std::unique_ptr<SpacetimeProblem> built = solveMeshContinuation(*model, result);
+  spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), built->numVariables(),
+               built->numConstraints(), built->numEvaluationPoints());
 
-  result.solver = solver->solve(problem);
+  result.solver = solver->solve(*built);
+  if (mesh_refinement.has()) {
+    RefinementSteps steps{[&] { return buildProblem(*model); }, [&](SpacetimeProblem& p) { return solver->solve(p); },
+                          parameterizedMotion};
+    built = mesh_refinement->refine(*model, parameterization.get(), std::move(built), result.solver, steps,
+                                    result.refinement, name());
+  }
+  SpacetimeProblem& problem = *built;
   result.numVariables = problem.numVariables();
   result.numConstraints = problem.numConstraints();
   result.finalTime = problem.finalTime(result.solver.x);

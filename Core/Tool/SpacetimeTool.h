@@ -11,6 +11,7 @@
 #include "Core/Problem/Solver.h"
 #include "Core/Problem/TrajectoryParameterization.h"
 #include "Core/Tool/Diagnostics.h"
+#include "Core/Tool/MeshRefinement.h"
 #include "Core/Trajectory/Trajectory.h"
 #include "Core/Verification/ForwardDynamicsVerifier.h"
 #include "Core/Verification/PhysicalSoundness.h"
@@ -51,6 +52,11 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       this, "mesh_continuation", {},
       "Coarser mesh sizes (intervals) solved first, in order, each from the previous solution; the "
       "parameterization's own mesh last, from the last of them. Empty: one solve."};
+  ComponentProperty<MeshRefinement> mesh_refinement{
+      this, "mesh_refinement",
+      "Error control: after the solve, the mesh is refined where the law's residual between the points exceeds a "
+      "tolerance, and the problem solved again, until it holds (absent: one mesh).",
+      Required::No};
   ComponentListProperty<Objective> objectives{this, "objectives", "Terms of the performance metric.",
                                               Required::Yes};
   ComponentListProperty<Constraint> constraints{this, "constraints",
@@ -95,6 +101,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       SolverResult solver;
     };
     std::vector<Stage> continuation;
+    /// With mesh_refinement: its rounds (the first the solve on the setup's mesh) and why it stopped.
+    RefinementOutcome refinement;
     /// The 10 constraint rows furthest outside their bounds at the solution (worst first; empty
     /// when every row holds), by component, time and row (also in summary.json).
     std::vector<ConstraintViolation> worstViolations;

@@ -179,13 +179,25 @@ int runCheckDerivatives(const CommandLine& cl, spacetime::Registry& registry) {
 void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::SpacetimeTool::Result& result, bool diagnostics) {
   std::cout << tool.name() << ": " << result.solver.status << ", objective " << spacetime::formatDouble(result.solver.objective)
             << ", " << result.solver.iterations << " iterations, " << result.solver.seconds << " s\n";
+  if (const auto& rounds = result.refinement.rounds; !rounds.empty()) {
+    int iterations = 0;
+    double seconds = 0;
+    for (const auto& r : rounds) {
+      iterations += r.iterations;
+      seconds += r.seconds;
+    }
+    std::cout << "mesh refinement: " << result.refinement.status << ", " << rounds.front().intervals << " -> "
+              << rounds.back().intervals << " intervals in " << rounds.size() << " solves, " << iterations
+              << " iterations, " << seconds << " s in all\n";
+  }
   for (const auto& [component, value] : result.objectiveBreakdown)
     std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
   if (result.verified)
     std::cout << "verification: " << spacetime::verificationSummaryLine(result.verification) << "\n";
   const auto& s = result.soundness;
   std::cout << "physics between points (" << s.samples << " samples): max unactuated residual "
-            << spacetime::formatDouble(s.maxUnactuatedResidual);
+            << spacetime::formatDouble(s.maxUnactuatedResidual) << " (" << 100 * s.maxUnactuatedResidual / s.residualScale
+            << (s.residualScale == 1 ? "% of 1 N)" : "% of the weight M g)");
   if (s.hasContact)
     std::cout << ", min normal force " << spacetime::formatDouble(s.minNormalForce) << " N, max friction cone ratio "
               << spacetime::formatDouble(s.maxFrictionConeRatio) << ", max penetration "

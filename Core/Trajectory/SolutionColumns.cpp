@@ -1,5 +1,7 @@
 #include "Core/Trajectory/SolutionColumns.h"
 
+#include <algorithm>
+
 #include "Core/Common/Error.h"
 
 namespace spacetime {
@@ -30,6 +32,16 @@ bool parseMarkerForceColumn(const std::string& label, MarkerForceColumn& out) {
   out.marker = label.substr(markerStart + 1, last - markerStart - 1);
   out.axis = static_cast<int>(which);
   return true;
+}
+
+double rowTimeOnSide(const Trajectory& table, double t, Side side) { return rowTimeOnSide(table.times(), t, side); }
+
+double rowTimeOnSide(const std::vector<double>& times, double t, Side side) {
+  if (side != Side::Before || times.size() < 2) return t;
+  const auto at = std::lower_bound(times.begin(), times.end(), t);
+  if (at == times.begin()) return t;
+  const double before = *std::prev(at), span = times.back() - times.front();
+  return t - before < 1e-8 * span ? before : t;
 }
 
 }  // namespace spacetime

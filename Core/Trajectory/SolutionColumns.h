@@ -3,6 +3,9 @@
 /// verifier and by warm starts: one definition for both.
 #include <string>
 
+#include "Core/Trajectory/Side.h"
+#include "Core/Trajectory/Trajectory.h"
+
 namespace spacetime {
 
 /// The column of force component `axis` (0, 1, 2: x, y, z; ground frame, N) that a constraint
@@ -21,5 +24,12 @@ struct MarkerForceColumn {
 /// fills `out`. Throws Error when it does but is not `<group>/<marker>/force_{x,y,z}` with a
 /// non-empty group and marker.
 bool parseMarkerForceColumn(const std::string& label, MarkerForceColumn& out);
+
+/// The time of the row that holds time t on `side` in a solution table: the limit from before a
+/// phase boundary is written 1e-9 (tf - t0) before it (solutionTrajectory), so on Side::Before
+/// a row less than 1e-8 (tf - t0) before t stands for t. Otherwise t itself.
+double rowTimeOnSide(const Trajectory& table, double t, Side side);
+/// The same over a table's row times.
+double rowTimeOnSide(const std::vector<double>& times, double t, Side side);
 
 }  // namespace spacetime

@@ -10,6 +10,11 @@
 
 namespace spacetime {
 
+double residualScale(const Model& model) {
+  const double weight = model.totalMass() * model.gravity().norm();
+  return weight > 0 ? weight : 1.0;
+}
+
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
                                           double step, double minNormalForRatio) {
   if (!(step > 0)) throw Error("assessPhysicalSoundness: the step must be positive");
@@ -27,6 +32,7 @@ PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMoti
   times.erase(std::unique(times.begin(), times.end()), times.end());
 
   PhysicalSoundness out;
+  out.residualScale = residualScale(model);
   out.minNormalForce = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d up = model.up();
   auto data = model.createData();
@@ -80,6 +86,8 @@ std::string physicalSoundnessJson(const PhysicalSoundness& s) {
   j["max_unactuated_residual"] = s.maxUnactuatedResidual;
   j["time_of_max_unactuated_residual"] = s.timeOfMaxUnactuatedResidual;
   j["residual_coordinate"] = s.residualCoordinate;
+  j["residual_scale"] = s.residualScale;
+  j["max_unactuated_residual_share"] = s.maxUnactuatedResidual / s.residualScale;
   j["has_contact"] = s.hasContact;
   j["min_normal_force"] = s.minNormalForce;
   j["time_of_min_normal_force"] = s.timeOfMinNormalForce;

@@ -21,6 +21,7 @@ struct PhysicalSoundness {
   double maxUnactuatedResidual = 0;  ///< max |tau_i| over unactuated coordinates (N or N m)
   double timeOfMaxUnactuatedResidual = 0;
   std::string residualCoordinate;    ///< where that maximum is
+  double residualScale = 1;          ///< residualScale(model): what the residual is a share of
   bool hasContact = false;           ///< some sample carries a contact force
   double minNormalForce = 0;         ///< min over contact forces of F . up (N); >= 0 is unilateral
   double timeOfMinNormalForce = 0;
@@ -30,6 +31,10 @@ struct PhysicalSoundness {
   double timeOfMaxPenetration = 0;
   std::string penetratingMarker;
 };
+
+/// What an unactuated residual is measured against: the model's weight M |g| (N), or 1 without
+/// gravity. The residual over it is the backward error of the motion as a share of its weight.
+double residualScale(const Model& model);
 
 /// Samples `motion` on [initialTime, finalTime] every `step` s and at its breakpoints. "Up" is
 /// Model::up() (minus gravity; +y without gravity), as for the contact rows. `markers`: the

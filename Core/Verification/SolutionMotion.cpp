@@ -361,9 +361,12 @@ SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& mo
                            : "interpolated samples (cubic splines of the generalized forces)";
   const double t0 = motion.initialTime, tf = motion.finalTime;
   const Model* modelPointer = &model;
-  // A file has one row per time, so one value at a boundary: both sides get it.
-  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer](double t, Side, MotionSample& out) {
-    evaluateInterpolated(*coordinates, contact, *modelPointer, data.get(), std::clamp(t, t0, tf), out);
+  // A file has one row per time: the limit from before a phase boundary is the row just before
+  // it (rowTimeOnSide), so a replay that ends a segment there sees the jump.
+  auto times = std::make_shared<std::vector<double>>(trajectory.times());
+  motion.evaluate = [coordinates, contact, t0, tf, data, modelPointer, times](double t, Side side, MotionSample& out) {
+    evaluateInterpolated(*coordinates, contact, *modelPointer, data.get(),
+                         std::clamp(rowTimeOnSide(*times, t, side), t0, tf), out);
   };
   return motion;
 }

@@ -121,7 +121,9 @@ void fitMarkerForcesToTrajectory(const ForceVariables& forces, const GuessContex
         const std::string label =
             markerForceColumn(forces.forceColumnGroup(), context.model.markers()[f.marker].name, axis);
         found = trajectory.hasColumn(label);
-        if (found) F[axis] = trajectory.interpolate(trajectory.columnIndex(label), t);
+        if (found)
+          F[axis] = trajectory.interpolate(trajectory.columnIndex(label),
+                                           rowTimeOnSide(trajectory, t, context.evaluationSides[k]));
       }
       if (!found) continue;
       any = true;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Core/Common/Error.h"
+
 #include "Plugins/Parameterizations/ParameterizationTools.h"
 
 namespace spacetime {
@@ -16,7 +18,11 @@ void HermiteSimpsonCollocation::validate() const {
 void HermiteSimpsonCollocation::initialize(int numCoordinates) {
   validate();
   n_ = numCoordinates;
-  mesh_ = PhaseMesh(num_intervals, phaseBoundaries());
+  buildMesh();
+}
+
+void HermiteSimpsonCollocation::buildMesh() {
+  mesh_ = PhaseMesh::refined(num_intervals, phaseBoundaries(), splits_);
   firstPoint_.assign(mesh_.numPhases() + 1, 0);
   for (int g = 0; g < mesh_.numPhases(); ++g) firstPoint_[g + 1] = firstPoint_[g] + 2 * mesh_.intervals(g) + 1;
   numPoints_ = firstPoint_.back();
@@ -25,16 +31,22 @@ void HermiteSimpsonCollocation::initialize(int numCoordinates) {
 std::vector<double> HermiteSimpsonCollocation::evaluationTimes() const {
   std::vector<double> s;
   for (int g = 0; g < mesh_.numPhases(); ++g)
-    for (int j = 0; j <= 2 * mesh_.intervals(g); ++j) s.push_back(mesh_.at(g, j, 2 * mesh_.intervals(g)));
+    for (int j = 0; j <= 2 * mesh_.intervals(g); ++j) s.push_back(pointTime(g, j));
   return s;
 }
 
 std::vector<double> HermiteSimpsonCollocation::quadratureWeights() const {
   std::vector<double> w;
   for (int g = 0; g < mesh_.numPhases(); ++g) {
+    // Simpson's h/6, 4h/6, h/6 per interval, a node's two shares added (2h/6 on a uniform mesh).
     const int N = mesh_.intervals(g);
-    const double h = mesh_.step(g);
-    for (int j = 0; j <= 2 * N; ++j) w.push_back(j == 0 || j == 2 * N ? h / 6 : j % 2 == 1 ? 4 * h / 6 : 2 * h / 6);
+    for (int k = 0; k < N; ++k) {
+      const double h = mesh_.length(g, k);
+      if (k == 0) w.push_back(h / 6);
+      else w.back() += h / 6;
+      w.push_back(4 * h / 6);
+      w.push_back(h / 6);
+    }
   }
   return w;
 }
@@ -52,20 +64,20 @@ KinematicMaps HermiteSimpsonCollocation::evaluationMaps(int j) const {
   return expandMaps({{3 * j, 1, 0, 0}, {3 * j + 1, 0, 1, 0}, {3 * j + 2, 0, 0, 1}}, n_, numVariables());
 }
 
-HermiteSimpsonCollocation::Location HermiteSimpsonCollocation::locate(double s, Side side) const {
-  const int g = mesh_.phaseAt(s, side), N = mesh_.intervals(g);
-  const double u = std::clamp((s - mesh_.start(g)) / (mesh_.end(g) - mesh_.start(g)), 0.0, 1.0);
-  const int k = std::min(static_cast<int>(std::floor(u * N)), N - 1);
-  return {g, k, u * N - k};
+double HermiteSimpsonCollocation::pointTime(int phase, int j) const {
+  return j % 2 == 0 ? mesh_.node(phase, j / 2) : mesh_.midpoint(phase, j / 2);
+}
+
+void HermiteSimpsonCollocation::splitIntervals(const std::vector<int>& intervals) {
+  appendSplitRound(splits_, intervals, [this] { buildMesh(); });
 }
 
 KinematicMaps HermiteSimpsonCollocation::mapsAt(double s, Side side) const {
-  const auto [g, k, t] = locate(s, side);
-  const int N = mesh_.intervals(g);
+  const auto [g, k, t] = mesh_.locate(s, side);
   const double x = (k + t) * 2;  // in half intervals
   const int nearest = static_cast<int>(std::lround(x));
   if (std::abs(x - nearest) < 1e-9) return evaluationMaps(point(g, nearest));
-  const double h = mesh_.step(g);
+  const double h = mesh_.length(g, k);
   const double t2 = t * t, t3 = t2 * t;
   const int j0 = point(g, 2 * k), jm = point(g, 2 * k + 1), j1 = point(g, 2 * k + 2);
   // Cubic Hermite basis for q (slopes scaled by h), its slope in s.
@@ -84,8 +96,7 @@ KinematicMaps HermiteSimpsonCollocation::mapsAt(double s, Side side) const {
 }
 
 std::vector<std::pair<int, double>> HermiteSimpsonCollocation::pointInterpolation(double s, Side side) const {
-  const auto [g, k, t] = locate(s, side);
-  const int N = mesh_.intervals(g);
+  const auto [g, k, t] = mesh_.locate(s, side);
   const double x = (k + t) * 2;
   const int nearest = static_cast<int>(std::lround(x));
   if (std::abs(x - nearest) < 1e-9) return {{point(g, nearest), 1.0}};
@@ -112,9 +123,9 @@ void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd
   const int rows = (4 * intervals + 2 * links) * n_;
   std::vector<Eigen::Triplet<double>> t;
   for (int g = 0; g < mesh_.numPhases(); ++g) {
-    const double h = mesh_.step(g);
     for (int local = 0; local < mesh_.intervals(g); ++local) {
       const int k = mesh_.firstInterval(g) + local;
+      const double h = mesh_.length(g, local);
       for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
         for (int i = 0; i < n_; ++i) {
           auto col = [&](int point, int which) { return (3 * point + which) * n_ + i; };
@@ -156,9 +167,11 @@ Eigen::VectorXd HermiteSimpsonCollocation::fit(const std::function<Eigen::Vector
   Eigen::VectorXd x(numVariables());
   for (int g = 0; g < mesh_.numPhases(); ++g) {
     const int N = mesh_.intervals(g);
-    const double step = 0.25 / N * (mesh_.end(g) - mesh_.start(g));
     for (int j = 0; j <= 2 * N; ++j) {
-      const double s = mesh_.at(g, j, 2 * N);
+      const double s = pointTime(g, j);
+      // A stencil a quarter of the (smaller) interval around the point wide.
+      const int before = std::max((j - 1) / 2, 0), after = std::min(j / 2, N - 1);
+      const double step = std::min(mesh_.scaledLength(g, before, 0.25), mesh_.scaledLength(g, after, 0.25));
       const auto [v, a] = differences(q, s, step);
       const int p = point(g, j);
       x.segment(3 * p * n_, n_) = q(s);
@@ -167,6 +180,12 @@ Eigen::VectorXd HermiteSimpsonCollocation::fit(const std::function<Eigen::Vector
     }
   }
   return x;
+}
+
+Eigen::VectorXd HermiteSimpsonCollocation::fitMotion(
+    const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq)>&
+        motion) const {
+  return pointValuesOfMotion(evaluationTimes(), evaluationSides(), n_, motion);
 }
 
 std::vector<double> HermiteSimpsonCollocation::outputTimes() const {
@@ -185,7 +204,7 @@ std::string HermiteSimpsonCollocation::variableName(int i) const {
   const std::string where = local % 2 == 1 ? "midpoint of interval " + std::to_string(interval)
                                            : "node " + std::to_string(interval) + sideSuffix(side);
   return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at " + where +
-         " (s = " + std::to_string(mesh_.at(g, local, 2 * mesh_.intervals(g))) + ")";
+         " (s = " + std::to_string(pointTime(g, local)) + ")";
 }
 
 }  // namespace spacetime

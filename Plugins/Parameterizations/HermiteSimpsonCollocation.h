@@ -61,23 +61,32 @@ class HermiteSimpsonCollocation : public TrajectoryParameterization {
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   std::string linearConstraintName(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
+  /// Each point's q, dq/ds and d2q/ds2 as the motion gives them.
+  Eigen::VectorXd fitMotion(const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq,
+                                                     Eigen::VectorXd& ddq)>& motion) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;
   int meshSize() const override { return num_intervals; }
-  void setMeshSize(int intervals) override { num_intervals = intervals; }
+  /// Also drops the splits (the mesh is uniform again).
+  void setMeshSize(int intervals) override {
+    num_intervals = intervals;
+    splits_.clear();
+    buildMesh();
+  }
   std::vector<double> meshKnots() const override { return mesh_.knots(); }
+  bool supportsMeshRefinement() const override { return true; }
+  void splitIntervals(const std::vector<int>& intervals) override;
 
  private:
-  /// Where s lies: its phase, its interval k in the phase and the fraction t in [0, 1] of it.
-  struct Location {
-    int phase, interval;
-    double t;
-  };
-  Location locate(double s, Side side) const;
+  /// The mesh of num_intervals, the phase boundaries and the splits, and the points' layout on it.
+  void buildMesh();
+  /// The normalized time of point j (0 .. 2 intervals) of a phase: a node at even j, a midpoint at odd.
+  double pointTime(int phase, int j) const;
   /// The global index of point j (0 .. 2 intervals) of a phase.
   int point(int phase, int j) const { return firstPoint_[phase] + j; }
   int n_ = 0;
   PhaseMesh mesh_;
+  std::vector<std::vector<int>> splits_;  // splitIntervals()'s rounds, in order
   std::vector<int> firstPoint_{0};
   int numPoints_ = 0;
 };

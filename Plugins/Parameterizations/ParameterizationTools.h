@@ -122,4 +122,20 @@ inline std::pair<Eigen::VectorXd, Eigen::VectorXd> differences(const std::functi
 /// Normalized time at `index` of `count` equal parts of [0, 1], exactly 1 at the end.
 inline double uniform(int index, int count) { return index == count ? 1.0 : static_cast<double>(index) / count; }
 
+/// A collocation scheme's variables, (3 p + c) n + i for point p (c = 0: q, 1: dq/ds, 2: d2q/ds2;
+/// coordinate i of n), taken from a motion at its points' times and sides.
+inline Eigen::VectorXd pointValuesOfMotion(
+    const std::vector<double>& times, const std::vector<Side>& sides, int n,
+    const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq)>&
+        motion) {
+  Eigen::VectorXd x(3 * static_cast<Eigen::Index>(times.size()) * n), q, dq, ddq;
+  for (size_t p = 0; p < times.size(); ++p) {
+    motion(times[p], sides[p], q, dq, ddq);
+    x.segment(3 * p * n, n) = q;
+    x.segment((3 * p + 1) * n, n) = dq;
+    x.segment((3 * p + 2) * n, n) = ddq;
+  }
+  return x;
+}
+
 }  // namespace spacetime::parameterization_tools

@@ -7,6 +7,7 @@
 
 #include <Eigen/Sparse>
 
+#include "Core/Common/Error.h"
 #include "Core/Trajectory/Side.h"
 
 namespace spacetime {
@@ -17,35 +18,70 @@ namespace spacetime {
 /// [start(g), end(g)] with intervals(g) uniform intervals, N times its length rounded by largest
 /// remainder (so the counts add up to N) and at least 1 (so a short phase may add one). Without
 /// boundaries it is N uniform intervals, its times computed exactly as i / N.
+///
+/// Mesh refinement (split()) halves chosen intervals, so a phase's knots lie on a dyadic grid:
+/// knot k of phase g is index(k) / denominator(g) of the way through it, computed as
+/// start + (end - start) * index / denominator. Doubling index and denominator gives the same
+/// correctly rounded quotient, so an interval that is never split keeps its times bit for bit.
 class PhaseMesh {
  public:
   PhaseMesh() = default;
   /// `boundaries` sorted, unique, strictly inside (0, 1) (TrajectoryParameterization's
   /// phaseBoundaries()); numIntervals >= 1.
   PhaseMesh(int numIntervals, const std::vector<double>& boundaries);
+  /// The uniform mesh of (numIntervals, boundaries), then each round of `splits` applied in order
+  /// (split()). Throws Error as split() does.
+  static PhaseMesh refined(int numIntervals, const std::vector<double>& boundaries,
+                           const std::vector<std::vector<int>>& splits);
 
-  int numPhases() const { return static_cast<int>(count_.size()); }
+  int numPhases() const { return static_cast<int>(knots_.size()); }
   /// Intervals in all phases.
   int numIntervals() const { return firstInterval_.back(); }
-  int intervals(int phase) const { return count_[phase]; }
+  int intervals(int phase) const { return static_cast<int>(knots_[phase].size()) - 1; }
   /// The global index of the phase's first interval.
   int firstInterval(int phase) const { return firstInterval_[phase]; }
   double start(int phase) const { return edges_[phase]; }
   double end(int phase) const { return edges_[phase + 1]; }
-  /// The phase's interval length.
-  double step(int phase) const { return (end(phase) - start(phase)) / count_[phase]; }
-  /// The normalized time `index` / `parts` of the way through the phase (exactly its end at
-  /// index == parts).
-  double at(int phase, int index, int parts) const;
+  /// Knot k (0 .. intervals(phase)) of the phase: its start at 0, its end at intervals(phase).
+  double node(int phase, int k) const { return at(phase, knots_[phase][k], denominator_[phase]); }
+  /// The middle of the phase's interval k.
+  double midpoint(int phase, int k) const {
+    return at(phase, knots_[phase][k] + knots_[phase][k + 1], 2 * denominator_[phase]);
+  }
+  /// The length of the phase's interval k (the uniform step (end - start) / N unless split).
+  double length(int phase, int k) const {
+    return static_cast<double>(span(phase, k)) * ((end(phase) - start(phase)) / denominator_[phase]);
+  }
+  /// `fraction` of the phase's finest grid step times interval k's span in it: fraction times
+  /// length(phase, k), computed for a uniform phase as fraction / N * (end - start).
+  double scaledLength(int phase, int k, double fraction) const {
+    return fraction / denominator_[phase] * static_cast<double>(span(phase, k)) * (end(phase) - start(phase));
+  }
+  /// Where s in [0, 1] lies: its phase (phaseAt(s, side)), its interval in the phase and the
+  /// fraction t in [0, 1] of that interval.
+  struct Location {
+    int phase, interval;
+    double t;
+  };
+  Location locate(double s, Side side) const;
   /// The phase holding s in [0, 1]: at a boundary the one before it on Side::Before, the one
   /// after it otherwise.
   int phaseAt(double s, Side side) const;
   /// Every interval's ends, each once: 0, ..., 1.
   std::vector<double> knots() const;
+  /// This mesh with the given intervals (global indices, in knots() order) halved at their
+  /// middles; the phase boundaries stay knots. Throws Error for an index outside the mesh.
+  PhaseMesh split(const std::vector<int>& intervals) const;
 
  private:
+  /// The normalized time `index` / `parts` of the way through the phase (exactly its end at
+  /// index == parts).
+  double at(int phase, long long index, long long parts) const;
+  long long span(int phase, int k) const { return knots_[phase][k + 1] - knots_[phase][k]; }
+  void countIntervals();
   std::vector<double> edges_{0.0, 1.0};  // 0, the boundaries, 1
-  std::vector<int> count_{1};
+  std::vector<std::vector<long long>> knots_{{0, 1}};  // per phase: knot indices over denominator_
+  std::vector<long long> denominator_{1};
   std::vector<int> firstInterval_{0, 1};
 };
 
@@ -59,5 +95,20 @@ void appendLinkageRows(int firstRow, int n, const std::vector<std::pair<int, int
 std::string linkageRowName(const PhaseMesh& mesh, int row, int n);
 /// What a point's side says in a variable's name: which phase a boundary's point belongs to.
 std::string sideSuffix(Side side);
+
+/// A scheme's splitIntervals(): appends the round to `splits` and rebuilds the mesh with `build`;
+/// for an interval the mesh does not have (Error) it takes the round out again, rebuilds and
+/// rethrows, so nothing changes.
+template <class Build>
+void appendSplitRound(std::vector<std::vector<int>>& splits, const std::vector<int>& intervals, Build build) {
+  splits.push_back(intervals);
+  try {
+    build();
+  } catch (const Error&) {
+    splits.pop_back();
+    build();
+    throw;
+  }
+}
 
 }  // namespace spacetime

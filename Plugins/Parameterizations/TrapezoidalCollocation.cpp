@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Core/Common/Error.h"
+
 #include "Plugins/Parameterizations/ParameterizationTools.h"
 
 namespace spacetime {
@@ -16,7 +18,11 @@ void TrapezoidalCollocation::validate() const {
 void TrapezoidalCollocation::initialize(int numCoordinates) {
   validate();
   n_ = numCoordinates;
-  mesh_ = PhaseMesh(num_intervals, phaseBoundaries());
+  buildMesh();
+}
+
+void TrapezoidalCollocation::buildMesh() {
+  mesh_ = PhaseMesh::refined(num_intervals, phaseBoundaries(), splits_);
   firstNode_.assign(mesh_.numPhases() + 1, 0);
   for (int g = 0; g < mesh_.numPhases(); ++g) firstNode_[g + 1] = firstNode_[g] + mesh_.intervals(g) + 1;
   numNodes_ = firstNode_.back();
@@ -25,16 +31,20 @@ void TrapezoidalCollocation::initialize(int numCoordinates) {
 std::vector<double> TrapezoidalCollocation::evaluationTimes() const {
   std::vector<double> s;
   for (int g = 0; g < mesh_.numPhases(); ++g)
-    for (int k = 0; k <= mesh_.intervals(g); ++k) s.push_back(mesh_.at(g, k, mesh_.intervals(g)));
+    for (int k = 0; k <= mesh_.intervals(g); ++k) s.push_back(mesh_.node(g, k));
   return s;
 }
 
 std::vector<double> TrapezoidalCollocation::quadratureWeights() const {
   std::vector<double> w;
   for (int g = 0; g < mesh_.numPhases(); ++g) {
-    const int N = mesh_.intervals(g);
-    const double h = mesh_.step(g);
-    for (int k = 0; k <= N; ++k) w.push_back(k == 0 || k == N ? h / 2 : h);
+    // h/2 at each end of an interval, a node's two shares added (h on a uniform mesh).
+    for (int k = 0; k < mesh_.intervals(g); ++k) {
+      const double h = mesh_.length(g, k);
+      if (k == 0) w.push_back(h / 2);
+      else w.back() += h / 2;
+      w.push_back(h / 2);
+    }
   }
   return w;
 }
@@ -52,18 +62,15 @@ KinematicMaps TrapezoidalCollocation::evaluationMaps(int k) const {
   return expandMaps({{3 * k, 1, 0, 0}, {3 * k + 1, 0, 1, 0}, {3 * k + 2, 0, 0, 1}}, n_, numVariables());
 }
 
-TrapezoidalCollocation::Location TrapezoidalCollocation::locate(double s, Side side) const {
-  const int g = mesh_.phaseAt(s, side), N = mesh_.intervals(g);
-  const double x = std::clamp((s - mesh_.start(g)) / (mesh_.end(g) - mesh_.start(g)), 0.0, 1.0) * N;
-  const int k = std::min(static_cast<int>(std::floor(x)), N - 1);
-  return {g, k, x - k};
+void TrapezoidalCollocation::splitIntervals(const std::vector<int>& intervals) {
+  appendSplitRound(splits_, intervals, [this] { buildMesh(); });
 }
 
 KinematicMaps TrapezoidalCollocation::mapsAt(double s, Side side) const {
-  const auto [g, k, w] = locate(s, side);
+  const auto [g, k, w] = mesh_.locate(s, side);
   const int nearest = static_cast<int>(std::lround(k + w));
   if (std::abs(k + w - nearest) < 1e-9) return evaluationMaps(node(g, nearest));
-  const double h = mesh_.step(g), tau = w * h;
+  const double h = mesh_.length(g, k), tau = w * h;
   const int first = node(g, k);
   const int q0 = 3 * first, v0 = 3 * first + 1, a0 = 3 * first + 2, v1 = 3 * first + 4, a1 = 3 * first + 5;
   return expandMaps({{q0, 1, 0, 0},
@@ -75,7 +82,7 @@ KinematicMaps TrapezoidalCollocation::mapsAt(double s, Side side) const {
 }
 
 std::vector<std::pair<int, double>> TrapezoidalCollocation::pointInterpolation(double s, Side side) const {
-  const auto [g, k, w] = locate(s, side);
+  const auto [g, k, w] = mesh_.locate(s, side);
   const int nearest = static_cast<int>(std::lround(k + w));
   if (std::abs(k + w - nearest) < 1e-9) return {{node(g, nearest), 1.0}};
   return {{node(g, k), 1 - w}, {node(g, k + 1), w}};
@@ -86,9 +93,9 @@ void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& l
   const int rows = (2 * intervals + 2 * links) * n_;
   std::vector<Eigen::Triplet<double>> t;
   for (int g = 0; g < mesh_.numPhases(); ++g) {
-    const double h = mesh_.step(g);
     for (int local = 0; local < mesh_.intervals(g); ++local) {
       const int k = mesh_.firstInterval(g) + local, first = node(g, local);
+      const double h = mesh_.length(g, local);
       for (int c = 0; c < 2; ++c)  // c = 0: q from v; c = 1: v from a
         for (int i = 0; i < n_; ++i) {
           const int r = (2 * k + c) * n_ + i;
@@ -121,9 +128,11 @@ Eigen::VectorXd TrapezoidalCollocation::fit(const std::function<Eigen::VectorXd(
   Eigen::VectorXd x(numVariables());
   for (int g = 0; g < mesh_.numPhases(); ++g) {
     const int N = mesh_.intervals(g);
-    const double step = 0.25 / N * (mesh_.end(g) - mesh_.start(g));
     for (int k = 0; k <= N; ++k) {
-      const double s = mesh_.at(g, k, N);
+      const double s = mesh_.node(g, k);
+      // A stencil a quarter of the (smaller) interval around the node wide.
+      const double step = std::min(mesh_.scaledLength(g, std::max(k - 1, 0), 0.25),
+                                   mesh_.scaledLength(g, std::min(k, N - 1), 0.25));
       const auto [v, a] = differences(q, s, step);
       const int p = node(g, k);
       x.segment(3 * p * n_, n_) = q(s);
@@ -134,10 +143,17 @@ Eigen::VectorXd TrapezoidalCollocation::fit(const std::function<Eigen::VectorXd(
   return x;
 }
 
+Eigen::VectorXd TrapezoidalCollocation::fitMotion(
+    const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq)>&
+        motion) const {
+  return pointValuesOfMotion(evaluationTimes(), evaluationSides(), n_, motion);
+}
+
 std::vector<double> TrapezoidalCollocation::outputTimes() const {
   std::vector<double> s;
   for (int g = 0; g < mesh_.numPhases(); ++g)
-    for (int j = g == 0 ? 0 : 1; j <= 2 * mesh_.intervals(g); ++j) s.push_back(mesh_.at(g, j, 2 * mesh_.intervals(g)));
+    for (int j = g == 0 ? 0 : 1; j <= 2 * mesh_.intervals(g); ++j)
+      s.push_back(j % 2 == 0 ? mesh_.node(g, j / 2) : mesh_.midpoint(g, j / 2));
   return s;
 }
 
@@ -150,7 +166,7 @@ std::string TrapezoidalCollocation::variableName(int i) const {
   const Side side = evaluationSides()[k];
   return std::string(what[slot % 3]) + " of coordinate " + std::to_string(i % n_) + " at node " +
          std::to_string(mesh_.firstInterval(g) + local) + sideSuffix(side) +
-         " (s = " + std::to_string(mesh_.at(g, local, mesh_.intervals(g))) + ")";
+         " (s = " + std::to_string(mesh_.node(g, local)) + ")";
 }
 
 }  // namespace spacetime

@@ -51,23 +51,30 @@ class TrapezoidalCollocation : public TrajectoryParameterization {
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   std::string linearConstraintName(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
+  /// Each node's q, dq/ds and d2q/ds2 as the motion gives them.
+  Eigen::VectorXd fitMotion(const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq,
+                                                     Eigen::VectorXd& ddq)>& motion) const override;
   std::vector<double> outputTimes() const override;
   std::string variableName(int i) const override;
   int meshSize() const override { return num_intervals; }
-  void setMeshSize(int intervals) override { num_intervals = intervals; }
+  /// Also drops the splits (the mesh is uniform again).
+  void setMeshSize(int intervals) override {
+    num_intervals = intervals;
+    splits_.clear();
+    buildMesh();
+  }
   std::vector<double> meshKnots() const override { return mesh_.knots(); }
+  bool supportsMeshRefinement() const override { return true; }
+  void splitIntervals(const std::vector<int>& intervals) override;
 
  private:
-  /// Where s lies: its phase, its interval k in the phase and the fraction w in [0, 1] of it.
-  struct Location {
-    int phase, interval;
-    double w;
-  };
-  Location locate(double s, Side side) const;
+  /// The mesh of num_intervals, the phase boundaries and the splits, and the points' layout on it.
+  void buildMesh();
   /// The global index of a phase's node k (0 .. intervals).
   int node(int phase, int k) const { return firstNode_[phase] + k; }
   int n_ = 0;
   PhaseMesh mesh_;
+  std::vector<std::vector<int>> splits_;  // splitIntervals()'s rounds, in order
   std::vector<int> firstNode_{0};
   int numNodes_ = 0;
 };

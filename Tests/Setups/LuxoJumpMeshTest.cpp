@@ -68,8 +68,8 @@ TEST(LuxoJumpMesh, TheResidualBetweenThePointsFallsAtLeastThreefoldWhenTheMeshIs
       "<friction_coefficient>0.8</friction_coefficient>\n        </ContactPhase>\n        <NonPenetration",
       "<friction_coefficient>0.8</friction_coefficient>\n            <zero_force_at_transitions>true</zero_force_at_transitions>\n"
       "        </ContactPhase>\n        <NonPenetration"};
-  const SpacetimeTool::Result coarse = solveLuxoJump({soft, softLanding}, "coarse");
-  const SpacetimeTool::Result fine = solveLuxoJump({soft, softLanding, intervals(120)}, "fine");
+  const SpacetimeTool::Result coarse = solveLuxoJump({soft, softLanding, test::withoutMeshRefinement()}, "coarse");
+  const SpacetimeTool::Result fine = solveLuxoJump({soft, softLanding, test::withoutMeshRefinement(), intervals(120)}, "fine");
   ASSERT_EQ(coarse.solver.status, "Solve_Succeeded");
   ASSERT_EQ(fine.solver.status, "Solve_Succeeded");
   std::cout << "[ residual ] 60 intervals: " << coarse.soundness.maxUnactuatedResidual << " N, 120: "

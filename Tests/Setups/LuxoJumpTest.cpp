@@ -2,7 +2,8 @@
 // success from the generated guess; the base ends at rest 0.4 m ahead (within 1 mm); at every
 // output sample the contact forces are unilateral and inside the friction cone (mu = 0.8); no
 // marker sinks more than 1 mm into the ground on the 1 ms grid of summary.json's soundness
-// figures; and in flight the unactuated base feels no force.
+// figures; in flight the unactuated base feels no force; between the points the law's residual is
+// within 1% of the weight; and the replay passes at the default tolerance.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -65,8 +66,13 @@ TEST(LuxoJump, JumpsPointFourMetresAndLandsWithSoundContactForces) {
     for (const std::string c : {"base_rz", "base_tx", "base_ty"})
       EXPECT_NEAR(at(row, "/jointset/base_joint/" + c + "/generalized_force"), 0, 1e-6) << c << " at t = " << s.times()[row];
   }
+  // Between the points the law holds to 1% of the lamp's weight (its mesh refinement's work),
+  // and the replay holds at the verifier's default tolerance.
+  EXPECT_LE(r.soundness.maxUnactuatedResidual, 0.01 * r.soundness.residualScale)
+      << "at t = " << r.soundness.timeOfMaxUnactuatedResidual;
   EXPECT_TRUE(r.verified);
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
+  EXPECT_EQ(r.verification.maxCoordinateError, ForwardDynamicsVerifier().max_coordinate_error.get());
 }
 
 }  // namespace

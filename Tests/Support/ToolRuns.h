@@ -74,6 +74,15 @@ inline std::string editedSetup(const std::string& name, const std::vector<std::p
   return s;
 }
 
+/// The edit (for editedSetup) that takes the Luxo setups' mesh refinement out: their given mesh alone.
+inline std::pair<std::string, std::string> withoutMeshRefinement() {
+  return {"    <mesh_refinement>\n"
+          "        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->\n"
+          "        <MeshRefinement name=\"error_control\"/>\n"
+          "    </mesh_refinement>\n",
+          ""};
+}
+
 /// Runs the tool at `tool` with `args` (already quoted as needed), capturing stdout and stderr in
 /// a fresh folder of the running test.
 inline ToolRun runTool(const std::string& tool, const std::string& args) {

@@ -105,7 +105,7 @@ TEST(Registry, LoadBuiltinsTwiceIsANoOp) {
 TEST(Registry, CoreComponentsAreRegisteredSeparately) {
   Registry registry;
   registerCoreComponents(registry);
-  EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Constraint", "Tool", "Verifier"}));
+  EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Constraint", "MeshRefinement", "Tool", "Verifier"}));
   EXPECT_EQ(registry.typeNames("Tool"), std::vector<std::string>{"SpacetimeTool"});
   EXPECT_EQ(registry.typeNames("Verifier"), std::vector<std::string>{"ForwardDynamicsVerifier"});
   EXPECT_EQ(registry.typeNames("Constraint"), std::vector<std::string>{"UnactuatedDynamics"});

@@ -91,7 +91,7 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
       "<HermiteSimpsonCollocation name=\"mesh\">\n            <num_intervals>60</num_intervals>\n        "
       "</HermiteSimpsonCollocation>",
       "<CubicBezier name=\"mesh\"><num_segments>40</num_segments></CubicBezier>"};
-  auto coarse = readText(editedLuxoJump({oneIteration, bezier}), "coarse");
+  auto coarse = readText(editedLuxoJump({oneIteration, bezier, test::withoutMeshRefinement()}), "coarse");
   const SpacetimeTool::Result r = coarse->run(folder("coarse_results").string());
   ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_NE(r.warnings[0].find("'takeoff'"), std::string::npos) << r.warnings[0];

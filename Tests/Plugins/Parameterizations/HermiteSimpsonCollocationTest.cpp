@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "Core/Common/Error.h"
 #include "Core/Component/Registry.h"
 #include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -207,6 +208,44 @@ TEST(HermiteSimpsonCollocation, PointInterpolationIsTheQuadraticOfTheAcceleratio
   ASSERT_FALSE(control.empty());
   EXPECT_EQ(control[1].size(), 3u);
   EXPECT_DOUBLE_EQ(control[1][1].second, 2.0);
+}
+
+TEST(HermiteSimpsonCollocation, OnARefinedMeshCubicsAreStillExactAndTheDefectsHold) {
+  auto p = std::make_unique<HermiteSimpsonCollocation>();
+  p->num_intervals = 4;
+  p->setPhaseBoundaries({0.5});
+  p->initialize(2);
+  p->splitIntervals({1});     // an interval just before the boundary
+  p->splitIntervals({2, 4});  // one of its halves, and the last one after the boundary
+  p->initialize(2);           // the splits hold across initialize()
+  ASSERT_EQ(p->meshKnots().size(), 8u);
+  EXPECT_NE(std::find(p->meshKnots().begin(), p->meshKnots().end(), 0.5), p->meshKnots().end());
+  for (int d = 0; d <= 3; ++d) {
+    const auto f = test::polynomial(d);
+    EXPECT_LT(test::mapErrors(*p, p->fit(f.q), f).worst(), 1e-8) << d;
+    EXPECT_LT(test::linearViolation(*p, p->fit(f.q)), 1e-9) << d;
+    EXPECT_LT(test::quadratureError(*p, d), 1e-15) << d;
+  }
+  // fitMotion takes the motion's own derivatives: exact for a cubic, defects met to rounding.
+  const auto f = test::polynomial(3);
+  const Eigen::VectorXd x = p->fitMotion([&](double s, Side, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
+    q = f.q(s);
+    dq = f.v(s);
+    ddq = f.a(s);
+  });
+  EXPECT_LT(test::mapErrors(*p, x, f).worst(), 1e-12);
+  EXPECT_LT(test::linearViolation(*p, x), 1e-12);
+  p->setMeshSize(4);  // uniform again
+  p->initialize(2);
+  EXPECT_EQ(p->meshKnots().size(), 5u);
+}
+
+TEST(HermiteSimpsonCollocation, SplittingAnIntervalItDoesNotHaveIsAnErrorAndChangesNothing) {
+  const auto p = make(3);
+  EXPECT_THROW(p->splitIntervals({3}), Error);
+  EXPECT_EQ(p->meshKnots().size(), 4u);
+  p->initialize(2);
+  EXPECT_EQ(p->meshKnots().size(), 4u);
 }
 
 }  // namespace

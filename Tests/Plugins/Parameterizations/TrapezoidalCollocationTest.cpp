@@ -148,5 +148,20 @@ TEST(TrapezoidalCollocation, APhaseBoundaryIsAKnotWithTwoNodesLinkedInQAndSpeed)
   EXPECT_NEAR(r.tail(2).norm(), 0, 1e-12);
 }
 
+TEST(TrapezoidalCollocation, OnARefinedMeshQuadraticsAreStillExactAndTheDefectsHold) {
+  auto p = std::make_unique<TrapezoidalCollocation>();
+  p->num_intervals = 5;
+  p->initialize(2);
+  p->splitIntervals({0, 3});
+  p->initialize(2);
+  ASSERT_EQ(p->meshKnots().size(), 8u);
+  for (int d = 0; d <= 2; ++d) {
+    const auto f = test::polynomial(d);
+    EXPECT_LT(test::mapErrors(*p, p->fit(f.q), f).worst(), 1e-8) << d;
+    EXPECT_LT(test::linearViolation(*p, p->fit(f.q)), 1e-9) << d;
+  }
+  for (int d = 0; d <= 1; ++d) EXPECT_LT(test::quadratureError(*p, d), 1e-15) << d;
+}
+
 }  // namespace
 }  // namespace spacetime

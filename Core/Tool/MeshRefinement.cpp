@@ -1,0 +1,155 @@
+#include "Core/Tool/MeshRefinement.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "Core/Common/Error.h"
+#include "Core/Common/Text.h"
+#include "Core/Problem/SpacetimeProblem.h"
+#include "Core/Problem/TrajectoryParameterization.h"
+#include "Core/Trajectory/SolutionColumns.h"
+#include "Core/Verification/PhysicalSoundness.h"
+
+namespace spacetime {
+
+void MeshRefinement::validate() const {
+  if (!(residual_tolerance > 0) || !std::isfinite(residual_tolerance.get()))
+    throw residual_tolerance.error("expected a positive share of the weight, got " + formatDouble(residual_tolerance));
+  if (max_intervals < 1) throw max_intervals.error("expected at least 1, got " + std::to_string(max_intervals));
+  if (max_rounds < 0) throw max_rounds.error("expected 0 or more, got " + std::to_string(max_rounds));
+}
+
+namespace {
+
+/// The interval errors of a solution as shares of the scale, over its mesh in seconds.
+std::vector<double> shareErrors(const Model& model, const TrajectoryParameterization& parameterization,
+                                const SolutionMotion& motion) {
+  std::vector<double> knots = parameterization.meshKnots();
+  const double t0 = motion.initialTime, D = motion.finalTime - motion.initialTime;
+  for (double& s : knots) s = t0 + s * D;
+  std::vector<double> errors = intervalResiduals(model, motion, knots);
+  const double scale = residualScale(model);
+  for (double& e : errors) e /= scale;
+  return errors;
+}
+
+/// The motion a table of samples holds at its own rows (q, q', q'' columns; a boundary's
+/// Before row found by rowTimeOnSide): exact there, which is all a refined mesh's fit asks.
+TimedMotion sampledMotion(const Trajectory& samples, const Model& model) {
+  const int n = model.numCoordinates();
+  std::vector<int> columns;
+  for (const char* what : {"/value", "/speed", "/accel"})
+    for (const CoordinateInfo& c : model.coordinates()) columns.push_back(samples.columnIndex(c.path + what));
+  return [&samples, columns, n](double t, Side side, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+    const double at = rowTimeOnSide(samples, t, side);
+    Eigen::VectorXd* out[3] = {&q, &qd, &qdd};
+    for (int c = 0; c < 3; ++c) {
+      out[c]->resize(n);
+      for (int i = 0; i < n; ++i) (*out[c])[i] = samples.interpolate(columns[c * n + i], at);
+    }
+  };
+}
+
+/// The mesh of `intervals` and the split passes `applied`, as it was when they were applied.
+void restore(TrajectoryParameterization& parameterization, int intervals, const std::vector<std::vector<int>>& applied) {
+  parameterization.setMeshSize(intervals);
+  for (const auto& pass : applied) parameterization.splitIntervals(pass);
+}
+
+}  // namespace
+
+std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, TrajectoryParameterization& parameterization,
+                                                         std::unique_ptr<SpacetimeProblem> problem, SolverResult& solved,
+                                                         const RefinementSteps& steps, RefinementOutcome& outcome,
+                                                         const std::string& label) const {
+  if (!parameterization.supportsMeshRefinement())
+    throw Error(parameterization.typeName() + " '" + parameterization.name() + "' has no mesh refinement");
+  bool unactuated = false;
+  for (const CoordinateInfo& c : model.coordinates()) unactuated = unactuated || !c.actuated;
+  const int ownMesh = parameterization.meshSize();
+  std::vector<std::vector<int>> applied;  // the rounds' splits of the kept solution's mesh
+  for (int round = 0;; ++round) {
+    const Trajectory solution = problem->solution(solved.x);
+    const std::vector<double> errors = shareErrors(model, parameterization, steps.motion(*problem, solved.x, solution));
+    const double worst = errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end());
+    const int intervals = static_cast<int>(errors.size());
+    outcome.rounds.push_back({intervals, worst, solved.iterations, solved.seconds, solved.status});
+    spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% of the weight (tolerance "
+                 "{:.3g}%), {} iterations, {:.2f} s",
+                 label, round, intervals, 100 * worst, 100 * residual_tolerance.get(), solved.iterations,
+                 solved.seconds);
+    if (!unactuated) {
+      outcome.status = "no_unactuated_coordinates";
+      return problem;
+    }
+    if (worst <= residual_tolerance) {
+      outcome.status = "converged";
+      return problem;
+    }
+    if (round == max_rounds) {
+      outcome.status = "max_rounds";
+      return problem;
+    }
+    // Halved once per round: the residual of a smooth motion falls 4 to 8 times with each halving,
+    // and a smaller change keeps the re-solve near the previous solution.
+    const std::vector<int> split = intervalsAbove(errors, residual_tolerance);
+    const int next = intervals + static_cast<int>(split.size());
+    if (next > max_intervals) {
+      spdlog::info("{}: mesh refinement stops: the next mesh would have {} intervals, above max_intervals {}", label,
+                   next, max_intervals.get());
+      outcome.status = "max_intervals";
+      return problem;
+    }
+    // The previous solution, exact, at the refined mesh's points: split to find them, back to
+    // the kept mesh to evaluate (its problem is valid again there), split again to build.
+    parameterization.splitIntervals(split);
+    const std::vector<double> points = parameterization.evaluationTimes();
+    restore(parameterization, ownMesh, applied);
+    const Trajectory samples = problem->solutionAt(solved.x, points);
+    parameterization.splitIntervals(split);
+    std::unique_ptr<SpacetimeProblem> refined = steps.build();
+    refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples));
+    SolverResult result = steps.solve(*refined);
+    if (!result.success) {
+      outcome.rounds.push_back({next, std::nan(""), result.iterations, result.seconds, result.status});  // not measured
+      spdlog::warn("{}: mesh refinement: the solve on {} intervals ended {}; keeping the solution on {} intervals",
+                   label, next, result.status, intervals);
+      outcome.status = "solve_failed";
+      // The kept solution's mesh again, and its problem rebuilt over it (same variables, same x).
+      restore(parameterization, ownMesh, applied);
+      return steps.build();
+    }
+    applied.push_back(split);
+    problem = std::move(refined);
+    solved = std::move(result);
+  }
+}
+
+std::vector<double> intervalResiduals(const Model& model, const SolutionMotion& motion,
+                                      const std::vector<double>& knotTimes) {
+  std::vector<int> unactuated;
+  for (int i = 0; i < model.numCoordinates(); ++i)
+    if (!model.coordinates()[i].actuated) unactuated.push_back(i);
+  std::vector<double> out(knotTimes.size() > 1 ? knotTimes.size() - 1 : 0, 0.0);
+  if (unactuated.empty()) return out;
+  MotionSample sample;
+  const int m = MeshRefinement::kSamplesPerInterval;
+  for (size_t k = 0; k < out.size(); ++k)
+    for (int j = 1; j <= m; ++j) {
+      const double t = knotTimes[k] + (knotTimes[k + 1] - knotTimes[k]) * j / (m + 1);
+      motion.evaluate(t, Side::Either, sample);
+      for (int i : unactuated) out[k] = std::max(out[k], std::abs(sample.tau[i]));
+    }
+  return out;
+}
+
+std::vector<int> intervalsAbove(const std::vector<double>& errors, double tolerance) {
+  std::vector<int> out;
+  for (int k = 0; k < static_cast<int>(errors.size()); ++k)
+    if (errors[k] > tolerance) out.push_back(k);
+  return out;
+}
+
+}  // namespace spacetime

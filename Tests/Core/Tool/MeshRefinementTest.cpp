@@ -1,0 +1,114 @@
+// Specification: error control by mesh refinement (MeshRefinement, SpacetimeTool's
+// mesh_refinement). After the solve, the intervals whose law residual between the points exceeds
+// the tolerance (a share of the weight) are halved and the problem solved again from the previous
+// solution, until none does or a limit stops it; each round is reported; bad limits and a
+// parameterization that keeps a uniform mesh are input errors at their element.
+#include "Core/Tool/MeshRefinement.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "Core/Common/Error.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/Expectations.h"
+#include "Tests/Support/ToolRuns.h"
+
+namespace spacetime {
+namespace {
+
+std::filesystem::path folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("spacetime_refinement_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A shipped setup, edited, written into a fresh folder and read.
+std::unique_ptr<SpacetimeTool> editedTool(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
+  const auto path = folder(name + "_setup") / (name + ".xml");
+  std::ofstream(path) << test::editedSetup(name, edits);
+  return readSetup(path.string(), test::builtinRegistry());
+}
+
+TEST(MeshRefinement, OnlyTheIntervalsAboveTheToleranceAreSplit) {
+  EXPECT_EQ(intervalsAbove({0.5, 2e-3, 1e-3, 0.0, 1.1e-3}, 1e-3), (std::vector<int>{0, 1, 4}));
+  EXPECT_TRUE(intervalsAbove({}, 1e-3).empty());
+}
+
+TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
+  MeshRefinement r;
+  r.residual_tolerance = 0;
+  EXPECT_THROW(r.validate(), InputError);
+  r.residual_tolerance = 1e-3;
+  r.max_rounds = -1;
+  EXPECT_THROW(r.validate(), InputError);
+  r.max_rounds = 2;
+  r.max_intervals = 0;
+  EXPECT_THROW(r.validate(), InputError);
+}
+
+TEST(MeshRefinement, AParameterizationWithAUniformMeshIsAnInputErrorAtTheElement) {
+  try {
+    editedTool("double_pendulum_swingup",
+               {{"    <solver>", "    <mesh_refinement><MeshRefinement name=\"e\"/></mesh_refinement>\n    <solver>"}});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(std::string(e.what()), "keeps a uniform mesh");
+    EXPECT_CONTAINS(std::string(e.what()), "mesh_refinement");
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheTolerance) {
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/luxo_jump.xml", test::builtinRegistry());
+  const auto results = folder("luxo_jump");
+  const SpacetimeTool::Result r = tool->run(results.string());
+  ASSERT_EQ(r.solver.status, "Solve_Succeeded");
+  EXPECT_EQ(r.refinement.status, "converged");
+  const auto& rounds = r.refinement.rounds;
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_EQ(rounds.front().intervals, 60);  // the setup's own mesh first
+  for (size_t k = 1; k < rounds.size(); ++k) {
+    EXPECT_GT(rounds[k].intervals, rounds[k - 1].intervals);
+    EXPECT_LT(rounds[k].maxResidual, rounds[k - 1].maxResidual);
+    EXPECT_EQ(rounds[k].status, "Solve_Succeeded");
+  }
+  const double tolerance = tool->mesh_refinement->residual_tolerance;
+  EXPECT_LE(rounds.back().maxResidual, tolerance);
+  EXPECT_GT(rounds.front().maxResidual, 10 * tolerance);  // the given mesh alone was far from it
+  // The 1 ms grid agrees (to its sampling) with the rounds' own measure: at most 1% of the weight.
+  EXPECT_LE(r.soundness.maxUnactuatedResidual / r.soundness.residualScale, 0.01);
+  EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
+  // summary.json lists the rounds.
+  const std::string summary = test::readText(results / "summary.json");
+  EXPECT_CONTAINS(summary, "\"mesh_refinement\"");
+  EXPECT_CONTAINS(summary, "\"max_residual_share_of_weight\"");
+  EXPECT_CONTAINS(summary, "\"mesh_refinement_status\": \"converged\"");
+}
+
+TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
+  auto measured = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
+                                            "<MeshRefinement name=\"error_control\"><max_rounds>0</max_rounds></MeshRefinement>"}});
+  const SpacetimeTool::Result once = measured->run(folder("rounds").string());
+  EXPECT_EQ(once.refinement.status, "max_rounds");
+  ASSERT_EQ(once.refinement.rounds.size(), 1u);
+  EXPECT_EQ(once.refinement.rounds[0].intervals, 60);
+  EXPECT_GT(once.refinement.rounds[0].maxResidual, 1e-3);
+  EXPECT_EQ(once.solver.status, "Solve_Succeeded");
+
+  auto capped = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
+                                          "<MeshRefinement name=\"error_control\"><max_intervals>65</max_intervals></MeshRefinement>"}});
+  const SpacetimeTool::Result r = capped->run(folder("intervals").string());
+  EXPECT_EQ(r.refinement.status, "max_intervals");
+  ASSERT_EQ(r.refinement.rounds.size(), 1u);
+  EXPECT_EQ(r.solver.objective, once.solver.objective);  // the same solve, kept
+}
+
+}  // namespace
+}  // namespace spacetime
