@@ -16,3 +16,13 @@ add_test(NAME benchmark_perturbed_guesses
 set_tests_properties(benchmark_perturbed_guesses PROPERTIES
   PASS_REGULAR_EXPRESSION "seed 3, largest move [1-9][.0-9]*e-0[67]\\).*3 of 3 succeeded and replayed; iterations"
   LABELS benchmark TIMEOUT 120)
+
+# luxo_jump under a user's edits: jump distances 0.2-0.6 m times flights of 0.3-0.5 s, the heavy
+# base and a heavy head, each from the generated guess with the shipped setup's everything else;
+# it prints the table and fails below 16 of the 17 solved and verified.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME variants.luxo_jump
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/luxo_variants.py ${PROJECT_BINARY_DIR} --require=16)
+  set_tests_properties(variants.luxo_jump PROPERTIES LABELS variants TIMEOUT 1500)
+endif()

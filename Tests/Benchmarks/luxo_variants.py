@@ -4,9 +4,12 @@ seconds, objective, the largest unactuated residual between the points (and as a
 model's weight M g) and the replay's verdict. The variants: jump distances 0.2 to 0.6 m times flight
 durations 0.3, 0.4 and 0.5 s (stance phases of 0.4 s before and after), the heavy base, and a
 head twice as heavy. Each starts from the generated guess; everything else is the shipped
-setup's (the verifier chooses each variant's replay windows itself).
+setup's (the verifier chooses each variant's replay windows itself, its mesh refinement each
+variant's mesh). Iterations and seconds add up every refinement round's solve.
 
-    Tests/Benchmarks/luxo_variants.py [build-dir]
+    Tests/Benchmarks/luxo_variants.py [build-dir] [--require N]
+
+With --require N it exits 1 when fewer than N variants solve and verify (the ctest `variants`).
 """
 import json
 import os
@@ -16,7 +19,9 @@ import sys
 import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT, "build")
+ARGS = [a for a in sys.argv[1:] if not a.startswith("--require")]
+REQUIRED = next((int(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--require=")), 0)
+BUILD = os.path.abspath(ARGS[0]) if ARGS else os.path.join(ROOT, "build")
 TOOL = os.path.join(BUILD, "bin", "spacetime-tool")
 STANCE = 0.4
 
@@ -85,7 +90,7 @@ def main():
         variants.append(("heavy_base", f.read().replace("../Models/", models + "/"), heavy_base))
     variants.append(("heavy_head", jump_setup(jump, 0.4, 0.4, heavy_head_model), weight(heavy_head)))
 
-    print(f"{'variant':26s} {'status':28s} {'iter':>5s} {'seconds':>8s} {'objective':>11s} "
+    print(f"{'variant':26s} {'status':28s} {'mesh':>5s} {'iter':>5s} {'seconds':>8s} {'objective':>11s} "
           f"{'residual N':>11s} {'% of Mg':>8s} replay")
     good = 0
     for name, text, mg in variants:
@@ -96,9 +101,19 @@ def main():
         residual = (d.get("physical_soundness") or {}).get("max_unactuated_residual", float("nan"))
         replay = (d.get("verification") or {}).get("passed")
         good += bool(d["success"] and replay)
-        print(f"{name:26s} {d['status']:28s} {d['iterations']:5d} {d['solve_seconds']:8.3f} {d['objective']:11.4f} "
-              f"{residual:11.3f} {100 * residual / mg:8.1f} {'passed' if replay else 'FAILED'}")
+        rounds = d.get("mesh_refinement") or [{"intervals": 0, "iterations": d["iterations"],
+                                               "solve_seconds": d["solve_seconds"]}]
+        kept = [r for r in rounds if r.get("max_residual_share_of_weight") is not None] or rounds
+        iterations = sum(r["iterations"] for r in rounds)
+        seconds = sum(r["solve_seconds"] for r in rounds)
+        error = (d.get("verification") or {}).get("max_error", float("nan"))
+        print(f"{name:26s} {d['status']:28s} {kept[-1]['intervals']:5d} {iterations:5d} {seconds:8.3f} "
+              f"{d['objective']:11.4f} {residual:11.3f} {100 * residual / mg:8.2f} "
+              f"{'passed' if replay else 'FAILED'} {error:.2g} rad")
     print(f"solved and verified: {good}/{len(variants)} (results in {folder})")
+    if good < REQUIRED:
+        print(f"luxo_variants: fewer than the {REQUIRED} required")
+        sys.exit(1)
 
 
 if __name__ == "__main__":
