@@ -3,7 +3,6 @@
 #include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Contact/NonPenetration.h"
 #include "Plugins/Constraints/MarkerHeightBound.h"
-#include "Plugins/Constraints/CoordinateBounds.h"
 #include "Plugins/Constraints/ForceMagnitudeLimit.h"
 #include "Plugins/Constraints/GeneralizedForceBounds.h"
 #include "Plugins/Constraints/MarkerAtTime.h"
@@ -38,7 +37,6 @@ SPACETIME_PLUGIN(registry) {
   registry.add<ForceMagnitudeLimit>("Magnitude of the generalized forces of chosen coordinates at most a limit.");
   registry.add<JointSpringEffort>("Integral of squared torque beyond what joint springs supply (Witkin & Kass 1988, Luxo).");
   registry.add<FinalTime>("The final time (minimum-time problems; needs final_time_bounds).");
-  registry.add<CoordinateBounds>("Coordinate values (and speeds) within bounds; default: the model's ranges.");
   registry.add<GeneralizedForceBounds>("Generalized forces within bounds; default: the actuators' control limits.");
   registry.add<MarkerAtTime>("A marker at a position in ground (chosen axes) at a time.");
   registry.add<IpoptSolver>("Ipopt interior-point solver with exact sparse first derivatives.");

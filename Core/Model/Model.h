@@ -27,6 +27,9 @@ struct CoordinateInfo {
   double defaultValue = 0;
   double rangeMin = -std::numeric_limits<double>::infinity();
   double rangeMax = std::numeric_limits<double>::infinity();
+  /// The range is a limit of the motion (an .osim Coordinate's `clamped`; never for a URDF joint
+  /// yet): the tool bounds the coordinate by it (SpacetimeTool's coordinate_ranges).
+  bool clamped = false;
   bool rotational = true;  ///< false for translations (m instead of rad)
   bool actuated = false;   ///< true when a CoordinateActuator drives it
   std::string actuator;    ///< that actuator's name ("" when not actuated)

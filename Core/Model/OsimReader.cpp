@@ -446,7 +446,9 @@ class Reader {
         prescribedElement = p;
       } else if (tag == "default_speed_value") {
         number(p);  // validated; the initial speed of a forward simulation is not a model fact here
-      } else if (tag == "clamped" || tag == "is_free_to_satisfy_constraints") {
+      } else if (tag == "clamped") {
+        c.clamped = boolean(p);
+      } else if (tag == "is_free_to_satisfy_constraints") {
         boolean(p);  // validated; no effect on the dynamics spacetime computes
       } else if (tag == "prescribed_function") {
         // Only used when prescribed is true, which is rejected below.

@@ -7,7 +7,7 @@
 /// (BallJoint and FreeJoint: OpenSim's coordinates, body-fixed X-Y-Z angles then translations in
 /// the parent frame, but speeds that are their derivatives; see JointType; frames: owned
 /// PhysicalOffsetFrames, translation + body-fixed XYZ orientation; sockets as relative or
-/// absolute component paths), Coordinate (default_value, range; clamped and the like ignored;
+/// absolute component paths), Coordinate (default_value, range, clamped; the like ignored;
 /// locked or prescribed rejected), MarkerSet/Marker, ForceSet/CoordinateActuator (coordinate,
 /// optimal_force, min_control, max_control).
 ///

@@ -173,7 +173,7 @@ std::string osimText(const ModelDescription& d, const std::string& comment) {
           << "\t\t\t\t\t\t\t<default_value>" << number(c.defaultValue) << "</default_value>\n";
         if (std::isfinite(c.rangeMin) || std::isfinite(c.rangeMax))
           o << "\t\t\t\t\t\t\t<range>" << numbers({c.rangeMin, c.rangeMax}) << "</range>\n";
-        o << "\t\t\t\t\t\t\t<clamped>false</clamped>\n"
+        o << "\t\t\t\t\t\t\t<clamped>" << (c.clamped ? "true" : "false") << "</clamped>\n"
           << "\t\t\t\t\t\t</Coordinate>\n";
       }
       o << "\t\t\t\t\t</coordinates>\n";

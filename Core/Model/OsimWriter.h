@@ -7,7 +7,7 @@
 /// with two PhysicalOffsetFrames (`<body>_offset` on the parent and child sides: translation and
 /// body-fixed XYZ orientation, the description's joint frames; Ball and Free become BallJoint and
 /// FreeJoint) and its Coordinates (default_value,
-/// range when finite on either side, clamped false); a CoordinateActuator per actuated coordinate
+/// range when finite on either side, clamped as the coordinate is); a CoordinateActuator per actuated coordinate
 /// (optimal_force, min_control, max_control); a Marker per marker. Numbers are written with the
 /// shortest text that reads back to the same double.
 ///

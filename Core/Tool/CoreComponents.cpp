@@ -1,5 +1,6 @@
 #include "Core/Tool/CoreComponents.h"
 
+#include "Core/Constraints/CoordinateBounds.h"
 #include "Core/Constraints/UnactuatedDynamics.h"
 #include "Core/Tool/MeshRefinement.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -13,6 +14,9 @@ void registerCoreComponents(Registry& registry) {
       "Replays a solution's forces by forward dynamics (SUNDIALS CVODES) and compares the motion.");
   registry.add<MeshRefinement>(
       "Refines a collocation mesh until the physical law's residual between the points meets a tolerance.");
+  registry.add<CoordinateBounds>(
+      "Coordinate values (and speeds) within bounds; default: the model's ranges (every setup has them unless its "
+      "coordinate_ranges is false).");
   registry.add<UnactuatedDynamics>(
       "Zero generalized force on every unactuated coordinate (the physical law; every setup has it unless "
       "its unactuated_dynamics is false).");

@@ -53,7 +53,7 @@ struct RefinementSteps {
 /// residual_tolerance in two, rebuilds the problem on the refined mesh, starts it from the previous solution (its motion, speeds, accelerations and
 /// forces) and solves again, until every interval meets the tolerance, the next mesh would
 /// exceed max_intervals, max_rounds re-solves have run, or a re-solve fails (then the last
-/// successful solution is kept). The phase boundaries stay knots. Needs a parameterization whose
+/// successful solution is kept). A failed first solve is not refined. The phase boundaries stay knots. Needs a parameterization whose
 /// mesh can be refined (HermiteSimpsonCollocation, TrapezoidalCollocation). A model without
 /// unactuated coordinates has no residual: nothing is refined.
 class MeshRefinement : public ComponentOfKind<MeshRefinement> {

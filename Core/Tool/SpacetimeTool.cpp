@@ -17,6 +17,7 @@
 #include "Core/Common/XmlError.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
+#include "Core/Constraints/CoordinateBounds.h"
 #include "Core/Constraints/UnactuatedDynamics.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
@@ -226,6 +227,17 @@ std::vector<Constraint*> SpacetimeTool::boundConstraints(const Model& model) {
   if (!unactuated_dynamics && unactuated)
     spdlog::warn("{}: unactuated_dynamics is false: nothing holds the unactuated coordinates to the physical law",
                  name());
+  std::vector<std::string> clamped;
+  for (const CoordinateInfo& c : model.coordinates())
+    if (c.clamped && (std::isfinite(c.rangeMin) || std::isfinite(c.rangeMax))) clamped.push_back(c.name);
+  if (coordinate_ranges && !clamped.empty()) {
+    if (!ranges_) {
+      ranges_ = std::make_unique<CoordinateBounds>();
+      ranges_->setName("coordinate_ranges");
+    }
+    ranges_->coordinates = clamped;  // at their ranges: CoordinateBounds' default
+    out.push_back(ranges_.get());
+  }
   if (const Constraint* listed = listedLaw(constraints))
     spdlog::info("{}: constraint '{}' (UnactuatedDynamics) states the law that every setup has by default", name(),
                  listed->name());
@@ -313,7 +325,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
                built->numConstraints(), built->numEvaluationPoints());
 
   result.solver = solver->solve(*built);
-  if (mesh_refinement.has()) {
+  if (mesh_refinement.has() && result.solver.success) {  // refining a failed solve refines nothing sound
     RefinementSteps steps{[&] { return buildProblem(*model); }, [&](SpacetimeProblem& p) { return solver->solve(p); },
                           parameterizedMotion};
     built = mesh_refinement->refine(*model, parameterization.get(), std::move(built), result.solver, steps,

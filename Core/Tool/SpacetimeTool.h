@@ -22,6 +22,7 @@ class Model;
 class Registry;
 class SpacetimeProblem;
 class UnactuatedDynamics;
+class CoordinateBounds;
 
 /// A spacetime study: a model, a time range, a trajectory parameterization, objectives,
 /// constraints and a solver. run() builds the SpacetimeProblem, solves it, verifies the solution
@@ -66,6 +67,11 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       "The physical law: no generalized force on a coordinate that no actuator drives (a floating base, a "
       "passive joint), at every evaluation point, before the listed constraints. On by default; false "
       "drops it, and nothing then makes the motion physically possible."};
+  Property<bool> coordinate_ranges{
+      this, "coordinate_ranges", true,
+      "The model's joint limits bound the motion: every clamped coordinate (an .osim Coordinate with <clamped>true) "
+      "stays within its range at every evaluation point, as a "
+      "CoordinateBounds named coordinate_ranges; false lets the motion leave them."};
   ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
   Property<int> num_threads{this, "num_threads", 1,
                             "Threads evaluating the points (0: one per core); results do not depend on it."};
@@ -145,11 +151,14 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
                                 const PropertyBase* owner) const;
   /// The constraints the problem binds: the law first unless a listed UnactuatedDynamics or
   /// `unactuated_dynamics` false says otherwise (and only where `model` has an unactuated
-  /// coordinate), then the listed ones.
+  /// coordinate), then the model's ranges unless `coordinate_ranges` is false (and only where a
+  /// coordinate is clamped), then the listed ones.
   std::vector<Constraint*> boundConstraints(const Model& model);
 
   /// The law the tool adds itself (see unactuated_dynamics).
   std::unique_ptr<UnactuatedDynamics> law_;
+  /// The model's ranges, which it adds too (see coordinate_ranges).
+  std::unique_ptr<CoordinateBounds> ranges_;
 };
 
 /// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then

@@ -3,7 +3,8 @@
 // output sample the contact forces are unilateral and inside the friction cone (mu = 0.8); no
 // marker sinks more than 1 mm into the ground on the 1 ms grid of summary.json's soundness
 // figures; in flight the unactuated base feels no force; between the points the law's residual is
-// within 1% of the weight; and the replay passes at the default tolerance.
+// within 1% of the weight; the joints stay within their ranges; and the replay's error is within
+// the verifier's default tolerance.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 
 #include "Core/Component/Registry.h"
+#include "Core/Model/Model.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
 
@@ -55,6 +57,17 @@ TEST(LuxoJump, JumpsPointFourMetresAndLandsWithSoundContactForces) {
       }
   EXPECT_GT(forces, 40);  // the ground does carry the lamp
 
+  // Within its joints' ranges at every sample (clamped in luxo.osim, so bounded by default): no
+  // link swings through the next.
+  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/luxo.osim");
+  for (const CoordinateInfo& c : model->coordinates()) {
+    if (!c.clamped) continue;
+    for (int row = 0; row <= last; ++row) {
+      EXPECT_GE(at(row, c.path + "/value"), c.rangeMin - 1e-6) << c.name << " at t = " << s.times()[row];
+      EXPECT_LE(at(row, c.path + "/value"), c.rangeMax + 1e-6) << c.name << " at t = " << s.times()[row];
+    }
+  }
+
   EXPECT_TRUE(r.soundness.hasContact);
   EXPECT_LE(r.soundness.maxPenetration, 1e-3) << r.soundness.penetratingMarker << " at t = "
                                               << r.soundness.timeOfMaxPenetration;
@@ -72,7 +85,9 @@ TEST(LuxoJump, JumpsPointFourMetresAndLandsWithSoundContactForces) {
       << "at t = " << r.soundness.timeOfMaxUnactuatedResidual;
   EXPECT_TRUE(r.verified);
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
-  EXPECT_EQ(r.verification.maxCoordinateError, ForwardDynamicsVerifier().max_coordinate_error.get());
+  // The replay of the parameterization is within the verifier's default tolerance too (the setup
+  // keeps a wider one for `verify` of its file).
+  EXPECT_LE(r.verification.maxError, ForwardDynamicsVerifier().max_coordinate_error.get());
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ TEST(Registry, CoreComponentsAreRegisteredSeparately) {
   EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Constraint", "MeshRefinement", "Tool", "Verifier"}));
   EXPECT_EQ(registry.typeNames("Tool"), std::vector<std::string>{"SpacetimeTool"});
   EXPECT_EQ(registry.typeNames("Verifier"), std::vector<std::string>{"ForwardDynamicsVerifier"});
-  EXPECT_EQ(registry.typeNames("Constraint"), std::vector<std::string>{"UnactuatedDynamics"});
+  EXPECT_EQ(registry.typeNames("Constraint"), (std::vector<std::string>{"CoordinateBounds", "UnactuatedDynamics"}));
   EXPECT_EQ(registry.find("SpacetimeTool")->library, "(in code)");
   // The global registry starts empty: the entry points register the core's components, so that
   // Core/Component does not depend on Core/Tool.

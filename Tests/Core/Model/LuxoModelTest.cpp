@@ -120,10 +120,13 @@ TEST_F(Luxo, DefaultPoseIsTheCrouchStandingAtTheOriginWithinTheRanges) {
   }
   EXPECT_DOUBLE_EQ(c[kLower].rangeMin, 0.1);
   EXPECT_DOUBLE_EQ(c[kLower].rangeMax, 3.0);
-  for (int k : {kUpper, kHead}) {
-    EXPECT_DOUBLE_EQ(c[k].rangeMin, -3.0);
-    EXPECT_DOUBLE_EQ(c[k].rangeMax, 3.0);
-  }
+  // Each fold one way only, short of a link swinging through the next (at pi).
+  EXPECT_DOUBLE_EQ(c[kUpper].rangeMin, 0.0);
+  EXPECT_DOUBLE_EQ(c[kUpper].rangeMax, 3.0);
+  EXPECT_DOUBLE_EQ(c[kHead].rangeMin, -3.0);
+  EXPECT_DOUBLE_EQ(c[kHead].rangeMax, 0.0);
+  // The hinges' ranges are limits (clamped), the floating base's are not.
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(c[k].clamped, k == kLower || k == kUpper || k == kHead) << c[k].name;
   // The crouch is statically stable on the base: its mass centre is between heel and toe.
   const Chain chain(crouch);
   EXPECT_GT(chain.massCenter()[0], -kBaseHalfLength);

@@ -51,21 +51,32 @@ TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
   EXPECT_LT(b.soundness.maxUnactuatedResidual, 0.5 * 16.7);  // a third of the lamp's weight
 }
 
-TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
+/// luxo_jump solved for one iteration as shipped and with `property` set false (its problems'
+/// sizes are what matter).
+std::pair<SpacetimeTool::Result, SpacetimeTool::Result> oneIterationWithAndWithout(const std::string& property) {
   const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
                                                           "<max_iterations>1</max_iterations>"};
-  auto with = readText(editedLuxoJump({oneIteration}), "with");
-  auto without = readText(editedLuxoJump({{"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"},
-                                          oneIteration}),
-                          "without");
-  EXPECT_TRUE(with->unactuated_dynamics);
-  EXPECT_FALSE(without->unactuated_dynamics);
-  // One iteration each: only the problems' sizes matter here.
-  const SpacetimeTool::Result a = with->run(folder("with_results").string());
-  const SpacetimeTool::Result b = without->run(folder("without_results").string());
+  auto with = readText(editedLuxoJump({oneIteration}), property + "_with");
+  auto without = readText(
+      editedLuxoJump({{"<constraints>", "<" + property + ">false</" + property + ">\n    <constraints>"}, oneIteration}),
+      property + "_without");
+  return {with->run(folder(property + "_with_results").string()),
+          without->run(folder(property + "_without_results").string())};
+}
+
+TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
+  const auto [a, b] = oneIterationWithAndWithout("unactuated_dynamics");
   // Three unactuated base coordinates, one row each at every evaluation point (Hermite-Simpson on
   // 60 intervals in three phases: 121 points, and a second node at each of the two boundaries).
   EXPECT_EQ(a.numConstraints - b.numConstraints, 3 * 123);
+}
+
+TEST(SpacetimeTool, TheModelsClampedRangesBoundTheMotionUnlessCoordinateRangesIsFalse) {
+  const auto [a, b] = oneIterationWithAndWithout("coordinate_ranges");
+  // luxo.osim clamps its three hinges (not the floating base): one row each at each of the 123
+  // evaluation points.
+  EXPECT_EQ(a.numConstraints - b.numConstraints, 3 * 123);
+  EXPECT_TRUE(a.refinement.rounds.empty());  // a failed solve is not refined
 }
 
 TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtTheProperty) {

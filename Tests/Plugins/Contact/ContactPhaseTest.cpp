@@ -7,7 +7,7 @@
 
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
-#include "Plugins/Constraints/CoordinateBounds.h"
+#include "Core/Constraints/CoordinateBounds.h"
 #include "Plugins/Constraints/PoseAtTime.h"
 #include "Core/Constraints/UnactuatedDynamics.h"
 #include "Plugins/Contact/ContactPhase.h"

@@ -1,4 +1,4 @@
-#include "Plugins/Constraints/CoordinateBounds.h"
+#include "Core/Constraints/CoordinateBounds.h"
 
 #include <cmath>
 #include <limits>
