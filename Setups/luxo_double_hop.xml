@@ -84,13 +84,6 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
             <linear_solver>mumps</linear_solver>
-            <options>
-                <!-- luxo_jump's adaptive barrier update and no second-order corrections, but
-                     Ipopt's default step for the multipliers, with which this longer motion
-                     reaches a better optimum. -->
-                <option name="mu_strategy" value="adaptive"/>
-                <option name="max_soc" value="0"/>
-            </options>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

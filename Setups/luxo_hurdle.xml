@@ -79,14 +79,6 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
             <linear_solver>mumps</linear_solver>
-            <options>
-                <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
-                     luxo_jump. -->
-                <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- The adaptive barrier update, as in luxo_jump; not its max_soc 0, which leads
-                     here to a worse optimum. -->
-                <option name="mu_strategy" value="adaptive"/>
-            </options>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

@@ -90,16 +90,6 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
             <linear_solver>mumps</linear_solver>
-            <options>
-                <!-- The multipliers' step that keeps the dual infeasibility smallest: far
-                     fewer iterations here than Ipopt's default step. -->
-                <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- The adaptive barrier update (Nocedal, Waechter and Waltz 2009): fewer
-                     iterations on the Luxo setups. -->
-                <option name="mu_strategy" value="adaptive"/>
-                <!-- No second-order corrections: fewer iterations, over perturbed guesses too. -->
-                <option name="max_soc" value="0"/>
-            </options>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

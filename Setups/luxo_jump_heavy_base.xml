@@ -78,15 +78,6 @@
             <hessian_approximation>exact</hessian_approximation>
             <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
             <linear_solver>mumps</linear_solver>
-            <options>
-                <!-- The multipliers' step that keeps the dual infeasibility smallest, as in
-                     luxo_jump. -->
-                <option name="alpha_for_y" value="min-dual-infeas"/>
-                <!-- The adaptive barrier update and no second-order corrections, as in luxo_jump:
-                     fewer iterations. -->
-                <option name="mu_strategy" value="adaptive"/>
-                <option name="max_soc" value="0"/>
-            </options>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>
