@@ -117,9 +117,8 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
       spdlog::warn("{}: mesh refinement: the solve on {} intervals ended {}; keeping the solution on {} intervals",
                    label, next, result.status, intervals);
       outcome.status = "solve_failed";
-      // The kept solution's mesh again, and its problem rebuilt over it (same variables, same x).
-      restore(parameterization, ownMesh, applied);
-      return steps.build();
+      restore(parameterization, ownMesh, applied);  // the kept solution's problem is valid again
+      return problem;
     }
     applied.push_back(split);
     problem = std::move(refined);
