@@ -6,6 +6,21 @@
 
 namespace spacetime {
 
+void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, const Eigen::VectorXd& tau, double t,
+                         VerificationReport& report, Eigen::VectorXd& lacking) {
+  const int n = model.numCoordinates();
+  lacking.resize(n);
+  for (int i = 0; i < n; ++i) {
+    lacking[i] = std::abs(model.coordinates()[i].actuated ? needed[i] - tau[i] : needed[i]);
+    const double r = lacking[i];
+    if (r > report.maxBackwardError || (std::isnan(r) && report.backwardErrorCoordinate < 0)) {
+      report.maxBackwardError = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
+      report.timeOfMaxBackwardError = t;
+      report.backwardErrorCoordinate = i;
+    }
+  }
+}
+
 DeviationAccumulator::DeviationAccumulator(const Model& model, double maxCoordinateError,
                                            const std::vector<double>& outputTimes, VerificationReport& report)
     : model_(model), tolerance_(maxCoordinateError), outputTimes_(outputTimes), report_(report) {
@@ -56,18 +71,17 @@ void DeviationAccumulator::record(int k, const double* y, const MotionSample& so
       }
     }
   }
-  if (anyUnactuated_) {
-    model_.inverseDynamics(*data_, solution.q, solution.qd, solution.qdd, solution.markerForces, needed_);
-    for (int i = 0; i < n; ++i) {
-      CoordinateDeviation& d = report_.coordinates[i];
-      if (d.actuated) continue;
-      const double r = std::abs(needed_[i]);
-      if (r > d.maxResidual || std::isnan(d.timeOfMaxResidual)) {
-        d.maxResidual = r;
-        d.timeOfMaxResidual = t;
-      }
-      residualSquares_[i] += r * r;
+  model_.inverseDynamics(*data_, solution.q, solution.qd, solution.qdd, solution.markerForces, needed_);
+  recordBackwardError(model_, needed_, solution.tau, t, report_, lacking_);
+  for (int i = 0; i < n; ++i) {
+    CoordinateDeviation& d = report_.coordinates[i];
+    if (d.actuated) continue;
+    const double r = lacking_[i];
+    if (r > d.maxResidual || std::isnan(d.timeOfMaxResidual)) {
+      d.maxResidual = r;
+      d.timeOfMaxResidual = t;
     }
+    residualSquares_[i] += r * r;
   }
   rows_ = k + 1;
 }

@@ -11,6 +11,13 @@
 
 namespace spacetime {
 
+/// Keeps in `report` the largest backward error so far: at time t, per coordinate, the force the
+/// motion `needed` by inverse dynamics and did not get (all of it on an unactuated coordinate,
+/// the difference from `tau` on an actuated one). A NaN counts as infinite. Returns, per
+/// coordinate in `lacking`, that force.
+void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, const Eigen::VectorXd& tau, double t,
+                         VerificationReport& report, Eigen::VectorXd& lacking);
+
 /// Gathers, over a replay's output times in order, per coordinate the maximum and RMS of
 /// |replayed q - solution q|, the first time it exceeds the tolerance, and (unactuated
 /// coordinates) the residual of the physical law: the generalized force that the solution's
@@ -40,7 +47,7 @@ class DeviationAccumulator {
   bool anyUnactuated_ = false;
   std::vector<double> sumSquares_, residualSquares_;
   std::unique_ptr<ModelData> data_;  // for the residual's inverse dynamics
-  Eigen::VectorXd needed_;
+  Eigen::VectorXd needed_, lacking_;
   VerificationSegment segment_;
   int rows_ = 0;  // output times recorded
 };

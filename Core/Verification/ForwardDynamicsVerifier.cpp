@@ -10,6 +10,7 @@
 #include "Core/Common/Text.h"
 #include "Core/Verification/CvodesIntegrator.h"
 #include "Core/Verification/DeviationAccumulator.h"
+#include "Core/Verification/PhysicalSoundness.h"
 #include "Core/Verification/ReplayGrid.h"
 
 namespace spacetime {
@@ -26,6 +27,9 @@ void ForwardDynamicsVerifier::validate() const {
   positive(absolute_tolerance);
   positive(max_coordinate_error);
   positive(output_step);
+  if (!(max_backward_error >= 0) || !std::isfinite(max_backward_error))
+    throw max_backward_error.error("expected 0 (not checked) or a positive share of the weight, got " +
+                                   formatDouble(max_backward_error));
   if (!(max_amplification >= 0) || !std::isfinite(max_amplification))
     throw max_amplification.error("expected 0 (no automatic restarts) or a positive finite number, got " +
                                   formatDouble(max_amplification));
@@ -195,6 +199,34 @@ VerificationReport ForwardDynamicsVerifier::settingsReport(const SolutionMotion&
   return report;
 }
 
+void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const SolutionMotion& motion,
+                                                 VerificationReport& report) const {
+  report.backwardErrorScale = residualScale(model);
+  if (motion.interpolated) {
+    // Between a file's samples the error would be the interpolation's: measure at the samples.
+    report.maxBackwardError = 0;
+    report.backwardErrorCoordinate = -1;
+    auto data = model.createData();
+    MotionSample sample;
+    Eigen::VectorXd needed, lacking;
+    for (double t : motion.breakpoints) {
+      motion.evaluate(t, Side::Either, sample);
+      model.inverseDynamics(*data, sample.q, sample.qd, sample.qdd, sample.markerForces, needed);
+      recordBackwardError(model, needed, sample.tau, t, report, lacking);
+    }
+  }
+  report.maxBackwardErrorShare = max_backward_error;
+  if (!(max_backward_error > 0) || report.backwardErrorCoordinate < 0) return;
+  const double share = report.maxBackwardError / report.backwardErrorScale;
+  if (share <= max_backward_error) return;
+  const CoordinateDeviation& c = report.coordinates[report.backwardErrorCoordinate];
+  report.problems.push_back("the motion lacks a generalized force of " + formatDouble(report.maxBackwardError) +
+                            (c.rotational ? " N m" : " N") + " on " + c.name + " (" + c.path + ") at t = " +
+                            formatDouble(report.timeOfMaxBackwardError) + " s: " + formatDouble(100 * share) +
+                            "% of " + (report.backwardErrorScale == 1 ? "1 N" : "the weight M g") +
+                            " > max_backward_error " + formatDouble(100 * max_backward_error.get()) + "%");
+}
+
 VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const SolutionMotion& motion,
                                                    const std::vector<double>& discontinuities) const {
   validate();
@@ -253,6 +285,7 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   cv.addStatisticsTo(report.statistics);
   report.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   deviations.finish(!report.integratorFailure.empty());
+  checkBackwardError(model, motion, report);
   report.passed = report.integratorFailure.empty() && report.firstCoordinate < 0 && report.problems.empty();
   return report;
 }

@@ -29,7 +29,8 @@ namespace spacetime {
 ///
 /// On the fine grid t0, t0 + output_step, ..., tf it compares the replayed q with the
 /// solution's: per coordinate the maximum and RMS deviation and the first time
-/// max_coordinate_error is exceeded; and, for unactuated coordinates, the residual of the
+/// max_coordinate_error is exceeded; the backward error (the generalized force the motion lacks,
+/// max_backward_error of the weight at most); and, for unactuated coordinates, the residual of the
 /// physical law (CoordinateDeviation::maxResidual). At each restart the replay resets its state
 /// to the solution's, and each stretch is reported as a segment. The restarts are chosen from the
 /// motion's instability: a second replay starts from the solution's state with q nudged by 1e-5
@@ -71,6 +72,11 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
       "Restart from the solution's state wherever the motion has amplified a small deviation of q more "
       "than this many times since the last restart (measured by a second replay from a nudged state): "
       "the windows of an unstable motion, chosen from its own instability. 0: no automatic restarts."};
+  Property<double> max_backward_error{
+      this, "max_backward_error", 0.01,
+      "Largest backward error allowed on the grid: the generalized force the solution's motion needs and does "
+      "not get (on an unactuated coordinate, all it needs; on an actuated one, the difference from the "
+      "solution's tau), as a share of the model's weight M g (of 1 N without gravity). 0: not checked."};
   Property<double> output_step{this, "output_step", 1e-3,
                                "Step (s) of the fine grid on which q is compared and the residual checked."};
 
@@ -86,6 +92,10 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
                             const std::vector<double>& discontinuities = {}) const;
 
  private:
+  /// Fails the report (a problem) when its backward error exceeds max_backward_error of the scale.
+  /// For an interpolated motion it measures the error at its samples first (between them the
+  /// error would be the interpolation's).
+  void checkBackwardError(const Model& model, const SolutionMotion& motion, VerificationReport& report) const;
   /// An empty report carrying this verifier's settings and the motion's time range.
   VerificationReport settingsReport(const SolutionMotion& motion) const;
 };

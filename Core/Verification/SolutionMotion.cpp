@@ -356,6 +356,7 @@ SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& mo
   motion.initialTime = trajectory.times().front();
   motion.finalTime = trajectory.times().back();
   motion.breakpoints = trajectory.times();
+  motion.interpolated = true;
   motion.source = complete ? "interpolated samples (inverse dynamics of the interpolated motion, corrected to the "
                              "file's generalized forces at the samples)"
                            : "interpolated samples (cubic splines of the generalized forces)";

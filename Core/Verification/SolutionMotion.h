@@ -37,6 +37,9 @@ struct SolutionMotion {
   std::function<void(double t, Side side, MotionSample& out)> evaluate;
   /// Where the functions come from, for reports ("parameterization", "interpolated samples").
   std::string source;
+  /// True when the functions interpolate samples (the breakpoints): exact only there, so the
+  /// backward error is measured at them, not between.
+  bool interpolated = false;
 };
 
 /// One marker force in a solution file: the columns `<group>/<marker>/force_x`, `force_y`,

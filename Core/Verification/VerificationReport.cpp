@@ -69,6 +69,13 @@ std::string verificationJson(const VerificationReport& r) {
   j["initial_time"] = r.initialTime;
   j["final_time"] = r.finalTime;
   j["max_error"] = number(r.maxError);
+  j["backward_error"] = {
+      {"max", number(r.maxBackwardError)},
+      {"share_of_weight", number(r.maxBackwardError / r.backwardErrorScale)},
+      {"scale", r.backwardErrorScale},
+      {"max_share", r.maxBackwardErrorShare},
+      {"time", number(r.timeOfMaxBackwardError)},
+      {"coordinate", r.backwardErrorCoordinate >= 0 ? json(r.coordinates[r.backwardErrorCoordinate].path) : json(nullptr)}};
   if (r.firstCoordinate >= 0)
     j["first_exceedance"] = {{"coordinate", r.coordinates[r.firstCoordinate].path},
                              {"time", r.firstTime},

@@ -56,6 +56,14 @@ struct VerificationReport {
   /// at integratorFailureTime and the report covers the grid up to there.
   std::string integratorFailure;
   double integratorFailureTime = std::numeric_limits<double>::quiet_NaN();
+  /// The backward error: the largest generalized force the solution's motion needs by inverse
+  /// dynamics (with its contact forces) and does not get, over the grid: on an unactuated
+  /// coordinate all of it, on an actuated one its difference from the solution's tau (N or N m);
+  /// where, and its scale (residualScale(): M |g|, or 1 without gravity).
+  double maxBackwardError = 0;
+  double timeOfMaxBackwardError = std::numeric_limits<double>::quiet_NaN();
+  int backwardErrorCoordinate = -1;
+  double backwardErrorScale = 1, maxBackwardErrorShare = 0;  ///< the tolerance, a share of the scale
   /// Further reasons to fail found outside the replay (e.g. the tool's time-range check).
   std::vector<std::string> problems;
   std::vector<CoordinateDeviation> coordinates;  ///< coordinate order

@@ -128,6 +128,22 @@ TEST(CorruptedSolution, GeneralizedForcesScaledByFivePercentFail) {
   }
 }
 
+TEST(CorruptedSolution, ForcesScaledByFivePercentFailOnTheBackwardErrorWhereTheReplayCannotTell) {
+  // particle_C's replay tolerance (0.3 m, its piecewise-linear motion's drift) hides the scaled
+  // forces' drift; the force the motion lacks at its samples does not hide.
+  const fs::path solution = solve("particle_C");
+  const fs::path setup = kSource + "/Setups/particle_C.xml";
+  expectPasses(verify(setup, solution));
+  const fs::path scaled = corrupt(solution, "scaled", [](const std::string& label, Eigen::VectorXd& column) {
+    if (label.find("/generalized_force") != std::string::npos || label.rfind("/forceset/", 0) == 0) column *= 1.05;
+  });
+  const ToolRun run = verify(setup, scaled);
+  EXPECT_EQ(run.exitCode, 4) << run.out << run.err;
+  ASSERT_EQ(run.errorLines().size(), 1u) << run.err;
+  EXPECT_CONTAINS(run.errorLines()[0], "the motion lacks a generalized force of ");
+  EXPECT_CONTAINS(run.errorLines()[0], "% of the weight M g > max_backward_error 1%");
+}
+
 TEST(CorruptedSolution, TheTimeColumnShiftedByOneSampleFails) {
   auto shift = [](const std::vector<double>& t) {
     std::vector<double> out(t.begin() + 1, t.end());

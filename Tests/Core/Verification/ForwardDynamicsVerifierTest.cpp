@@ -226,6 +226,28 @@ TEST(ForwardDynamicsVerifier, AForceFivePercentTooLargeFailsNamingTheCoordinateA
   EXPECT_CONTAINS(line, "> max_coordinate_error 0.001");
 }
 
+TEST(ForwardDynamicsVerifier, TheBackwardErrorIsTheForceTheMotionLacksAsAShareOfTheWeight) {
+  const auto model = Model::load(kModels + "block.osim");
+  const double weight = model->totalMass() * model->gravity().norm();
+  ForwardDynamicsVerifier v;
+  v.max_coordinate_error = 1.0;  // the replay would let it pass
+  const VerificationReport exact = v.verify(*model, blockMove(1.0));
+  EXPECT_TRUE(exact.passed) << verificationSummaryLine(exact);
+  EXPECT_LT(exact.maxBackwardError, 1e-12);
+  // 5% too much force: it lacks -0.05 F, largest at t = 0 and 1 (|F| = 6 N).
+  const VerificationReport r = v.verify(*model, blockMove(1.05));
+  EXPECT_FALSE(r.passed);
+  EXPECT_NEAR(r.maxBackwardError, 0.3, 1e-9);
+  EXPECT_EQ(r.backwardErrorCoordinate, 0);
+  EXPECT_DOUBLE_EQ(r.backwardErrorScale, weight);
+  EXPECT_CONTAINS(verificationSummaryLine(r), "the motion lacks a generalized force of 0.3");
+  EXPECT_CONTAINS(verificationSummaryLine(r), "> max_backward_error 1%");
+  v.max_backward_error = 0;  // not checked
+  EXPECT_TRUE(v.verify(*model, blockMove(1.05)).passed);
+  v.max_backward_error = -1;
+  EXPECT_THROW(v.validate(), InputError);
+}
+
 TEST(ForwardDynamicsVerifier, OnlyActuatedCoordinatesGetTheirGeneralizedForce) {
   // The pendulum without its actuator, with the swing's torque in its tau column: nothing
   // applies it, so the pendulum falls away from the motion.
