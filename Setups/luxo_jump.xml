@@ -73,7 +73,7 @@
         </NonPenetration>
     </constraints>
     <mesh_refinement>
-        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->
+        <!-- Its default tolerances: the law's residual between the points at most 0.1% of the weight, the kinematic defect 1%. -->
         <MeshRefinement name="error_control"/>
     </mesh_refinement>
     <verifier>

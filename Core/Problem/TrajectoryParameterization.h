@@ -65,6 +65,12 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   virtual Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const = 0;
   /// Normalized times at which the solution is written.
   virtual std::vector<double> outputTimes() const = 0;
+  /// How the speeds written at outputTimes() relate to the values, for `verify`'s kinematic
+  /// check (the solution file's `kinematics` header entry): "integrated", the speeds integrate to
+  /// the values between samples (a motion at most quartic between them: every scheme with a
+  /// smooth q); "central_differences", a sample's speed is the central difference of its
+  /// neighbours' values, one-sided at the ends (a piecewise linear q, whose slope jumps at them).
+  virtual std::string fileKinematics() const { return "integrated"; }
   /// Human-readable name of variable i, for diagnostics.
   virtual std::string variableName(int i) const;
   /// The mesh: how many intervals (segments, knot spans) split [t0, tf]. Mesh continuation solves

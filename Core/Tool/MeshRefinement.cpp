@@ -17,23 +17,28 @@ namespace spacetime {
 void MeshRefinement::validate() const {
   if (!(residual_tolerance > 0) || !std::isfinite(residual_tolerance.get()))
     throw residual_tolerance.error("expected a positive share of the weight, got " + formatDouble(residual_tolerance));
+  if (!(defect_tolerance > 0) || !std::isfinite(defect_tolerance.get()))
+    throw defect_tolerance.error("expected a positive share of the weight, got " + formatDouble(defect_tolerance));
   if (max_intervals < 1) throw max_intervals.error("expected at least 1, got " + std::to_string(max_intervals));
   if (max_rounds < 0) throw max_rounds.error("expected 0 or more, got " + std::to_string(max_rounds));
 }
 
 namespace {
 
-/// The interval errors of a solution as shares of the scale, over its mesh in seconds.
-std::vector<double> shareErrors(const Model& model, const TrajectoryParameterization& parameterization,
-                                const SolutionMotion& motion) {
-  std::vector<double> knots = parameterization.meshKnots();
+/// The interval errors of a solution as shares of the scale, over its mesh `knots` in seconds.
+IntervalErrors shareErrors(const Model& model, const TrajectoryParameterization& parameterization,
+                           const SolutionMotion& motion, std::vector<double>& knots) {
+  knots = parameterization.meshKnots();
   const double t0 = motion.initialTime, D = motion.finalTime - motion.initialTime;
   for (double& s : knots) s = t0 + s * D;
-  std::vector<double> errors = intervalResiduals(model, motion, knots);
-  const double scale = residualScale(model);
-  for (double& e : errors) e /= scale;
+  IntervalErrors errors = intervalErrors(model, motion, knots);
+  const double scale = refinementScale(model, errors);
+  for (double& e : errors.residual) e /= scale;
+  for (double& e : errors.defect) e /= scale;
   return errors;
 }
+
+double largest(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 
 /// The motion a table of samples holds at its own rows (q, q', q'' columns; a boundary's
 /// Before row found by rowTimeOnSide): exact there, which is all a refined mesh's fit asks.
@@ -66,25 +71,24 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
                                                          const std::string& label) const {
   if (!parameterization.supportsMeshRefinement())
     throw Error(parameterization.typeName() + " '" + parameterization.name() + "' has no mesh refinement");
-  bool unactuated = false;
-  for (const CoordinateInfo& c : model.coordinates()) unactuated = unactuated || !c.actuated;
   const int ownMesh = parameterization.meshSize();
   std::vector<std::vector<int>> applied;  // the rounds' splits of the kept solution's mesh
   for (int round = 0;; ++round) {
     const Trajectory solution = problem->solution(solved.x);
-    const std::vector<double> errors = shareErrors(model, parameterization, steps.motion(*problem, solved.x, solution));
-    const double worst = errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end());
-    const int intervals = static_cast<int>(errors.size());
-    outcome.rounds.push_back({intervals, worst, solved.iterations, solved.seconds, solved.status});
-    spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% of the weight (tolerance "
-                 "{:.3g}%), {} iterations, {:.2f} s",
-                 label, round, intervals, 100 * worst, 100 * residual_tolerance.get(), solved.iterations,
-                 solved.seconds);
-    if (!unactuated) {
-      outcome.status = "no_unactuated_coordinates";
-      return problem;
-    }
-    if (worst <= residual_tolerance) {
+    std::vector<double> knots;
+    const IntervalErrors errors =
+        shareErrors(model, parameterization, steps.motion(*problem, solved.x, solution), knots);
+    outcome.knots = knots;  // the kept solution's, whatever comes next
+    outcome.residuals = errors.residual;
+    outcome.defects = errors.defect;
+    const double residual = largest(errors.residual), defect = largest(errors.defect);
+    const int intervals = static_cast<int>(errors.residual.size());
+    outcome.rounds.push_back({intervals, residual, defect, solved.iterations, solved.seconds, solved.status});
+    spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% and kinematic defect {:.3g}% "
+                 "(tolerances {:.3g}%, {:.3g}%), {} iterations, {:.2f} s",
+                 label, round, intervals, 100 * residual, 100 * defect, 100 * residual_tolerance.get(),
+                 100 * defect_tolerance.get(), solved.iterations, solved.seconds);
+    if (residual <= residual_tolerance && defect <= defect_tolerance) {
       outcome.status = "converged";
       return problem;
     }
@@ -94,7 +98,8 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     }
     // Halved once per round: the residual of a smooth motion falls 4 to 8 times with each halving,
     // and a smaller change keeps the re-solve near the previous solution.
-    const std::vector<int> split = intervalsAbove(errors, residual_tolerance);
+    const std::vector<int> split =
+        intervalsAbove(errors.residual, residual_tolerance, errors.defect, defect_tolerance);
     const int next = intervals + static_cast<int>(split.size());
     if (next > max_intervals) {
       spdlog::info("{}: mesh refinement stops: the next mesh would have {} intervals, above max_intervals {}", label,
@@ -113,7 +118,8 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples));
     SolverResult result = steps.solve(*refined);
     if (!result.success) {
-      outcome.rounds.push_back({next, std::nan(""), result.iterations, result.seconds, result.status});  // not measured
+      outcome.rounds.push_back(
+          {next, std::nan(""), std::nan(""), result.iterations, result.seconds, result.status});  // not measured
       spdlog::warn("{}: mesh refinement: the solve on {} intervals ended {}; keeping the solution on {} intervals",
                    label, next, result.status, intervals);
       outcome.status = "solve_failed";
@@ -126,28 +132,46 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
   }
 }
 
-std::vector<double> intervalResiduals(const Model& model, const SolutionMotion& motion,
-                                      const std::vector<double>& knotTimes) {
-  std::vector<int> unactuated;
-  for (int i = 0; i < model.numCoordinates(); ++i)
-    if (!model.coordinates()[i].actuated) unactuated.push_back(i);
-  std::vector<double> out(knotTimes.size() > 1 ? knotTimes.size() - 1 : 0, 0.0);
-  if (unactuated.empty()) return out;
-  MotionSample sample;
+IntervalErrors intervalErrors(const Model& model, const SolutionMotion& motion, const std::vector<double>& knotTimes) {
+  const int intervals = knotTimes.size() > 1 ? static_cast<int>(knotTimes.size()) - 1 : 0;
+  IntervalErrors out;
+  out.residual.assign(intervals, 0.0);
+  out.defect.assign(intervals, 0.0);
+  auto data = model.createData();
+  MotionSample sample, before, after;
+  Eigen::VectorXd rate, needed;
   const int m = MeshRefinement::kSamplesPerInterval;
-  for (size_t k = 0; k < out.size(); ++k)
+  for (int k = 0; k < intervals; ++k) {
+    const double h = knotTimes[k + 1] - knotTimes[k], step = h / (m + 1) / 9;
     for (int j = 1; j <= m; ++j) {
-      const double t = knotTimes[k] + (knotTimes[k + 1] - knotTimes[k]) * j / (m + 1);
+      const double t = knotTimes[k] + h * j / (m + 1);
       motion.evaluate(t, Side::Either, sample);
-      for (int i : unactuated) out[k] = std::max(out[k], std::abs(sample.tau[i]));
+      motion.evaluate(t - step, Side::Either, before);
+      motion.evaluate(t + step, Side::Either, after);
+      rate = (after.qd - before.qd) / (2 * step);
+      // Inverse dynamics is affine in q'': the difference is M(q) (d q'/dt - q'').
+      model.inverseDynamics(*data, sample.q, sample.qd, rate, sample.markerForces, needed);
+      for (int i = 0; i < model.numCoordinates(); ++i) {
+        const double tau = std::abs(sample.tau[i]);
+        if (model.coordinates()[i].actuated) out.largestActuatedForce = std::max(out.largestActuatedForce, tau);
+        else out.residual[k] = std::max(out.residual[k], tau);
+        out.defect[k] = std::max(out.defect[k], std::abs(needed[i] - sample.tau[i]));
+      }
     }
+  }
   return out;
 }
 
-std::vector<int> intervalsAbove(const std::vector<double>& errors, double tolerance) {
+double refinementScale(const Model& model, const IntervalErrors& errors) {
+  if (model.gravity().norm() > 0) return residualScale(model);
+  return errors.largestActuatedForce > 0 ? errors.largestActuatedForce : 1.0;
+}
+
+std::vector<int> intervalsAbove(const std::vector<double>& residuals, double residualTolerance,
+                                const std::vector<double>& defects, double defectTolerance) {
   std::vector<int> out;
-  for (int k = 0; k < static_cast<int>(errors.size()); ++k)
-    if (errors[k] > tolerance) out.push_back(k);
+  for (int k = 0; k < static_cast<int>(residuals.size()); ++k)
+    if (residuals[k] > residualTolerance || defects[k] > defectTolerance) out.push_back(k);
   return out;
 }
 

@@ -18,7 +18,9 @@ class TrajectoryParameterization;
 /// One solve of a refinement: the mesh it ran on and the error it left.
 struct RefinementRound {
   int intervals = 0;
-  double maxResidual = 0;  ///< the largest interval error, a share of residualScale(); NaN for a failed solve
+  /// The largest interval residual and kinematic defect, shares of the scale (refinementScale());
+  /// NaN for a failed solve.
+  double maxResidual = 0, maxDefect = 0;
   int iterations = 0;
   double seconds = 0;
   std::string status;  ///< the solver's
@@ -26,10 +28,12 @@ struct RefinementRound {
 
 /// A refinement's rounds (the first is the solve on the given mesh) and why it stopped:
 /// "converged", "max_rounds", "max_intervals", "solve_failed" (the last round's re-solve; its
-/// solution is not the one kept) or "no_unactuated_coordinates".
+/// solution is not the one kept).
 struct RefinementOutcome {
   std::vector<RefinementRound> rounds;
   std::string status;
+  /// The kept solution's mesh (knot times, s) and its errors per interval, shares of the scale.
+  std::vector<double> knots, residuals, defects;
 };
 
 /// What a refinement needs of the tool: a problem over the parameterization as it is now, a
@@ -46,16 +50,21 @@ struct RefinementSteps {
 /// refinement method for optimal control", Optim. Control Appl. Meth. 36(4), without their
 /// p-increase: our schemes have one degree).
 ///
-/// The error of an interval is its backward error: the largest generalized force on an
-/// unactuated coordinate (the force nothing supplies, which would make the motion exact) at
-/// `kSamplesPerInterval` points inside it, as a share of the model's weight M |g| (of 1 N
-/// without gravity). After each solve SpacetimeTool splits every interval above
-/// residual_tolerance in two, rebuilds the problem on the refined mesh, starts it from the previous solution (its motion, speeds, accelerations and
-/// forces) and solves again, until every interval meets the tolerance, the next mesh would
-/// exceed max_intervals, max_rounds re-solves have run, or a re-solve fails (then the last
-/// successful solution is kept). A failed first solve is not refined. The phase boundaries stay knots. Needs a parameterization whose
-/// mesh can be refined (HermiteSimpsonCollocation, TrapezoidalCollocation). A model without
-/// unactuated coordinates has no residual: nothing is refined.
+/// The error of an interval is measured at `kSamplesPerInterval` points inside it, as two
+/// generalized forces (intervalErrors()), each a share of the scale (refinementScale(): the
+/// model's weight M |g|, or without gravity the solution's largest actuated generalized force):
+/// - the residual: the largest force on an unactuated coordinate, which nothing supplies;
+/// - the kinematic defect: M(q) (q'' - d q'/dt), the force by which the accelerations the law
+///   was evaluated at differ from the speeds' own rate of change (the collocation schemes carry
+///   them as separate polynomials, which agree only at the points). It is what a fully actuated
+///   problem (the sliding mass, Bryson-Denham) has for an error between the points.
+/// After each solve SpacetimeTool splits in two every interval above either tolerance, rebuilds
+/// the problem on the refined mesh, starts it from the previous solution (its motion, speeds,
+/// accelerations and forces) and solves again, until every interval meets both tolerances, the
+/// next mesh would exceed max_intervals, max_rounds re-solves have run, or a re-solve fails
+/// (then the last successful solution is kept). A failed first solve is not refined. The phase
+/// boundaries stay knots. Needs a parameterization whose mesh can be refined
+/// (HermiteSimpsonCollocation, TrapezoidalCollocation).
 class MeshRefinement : public ComponentOfKind<MeshRefinement> {
  public:
   static constexpr const char* kKind = "MeshRefinement";
@@ -64,7 +73,15 @@ class MeshRefinement : public ComponentOfKind<MeshRefinement> {
   Property<double> residual_tolerance{
       this, "residual_tolerance", 1e-3,
       "Largest unactuated generalized force allowed between the points, as a share of the model's weight M g "
-      "(of 1 N without gravity)."};
+      "(without gravity: of the solution's largest actuated generalized force)."};
+  /// Looser than the residual's by default: the defect is 2/3 of the accelerations' departure
+  /// from linear inside an interval, and its integral over the interval is zero (the defects hold
+  /// Simpson's rule), so it moves the motion by O(h) of itself without accumulating; 1% is what
+  /// the verifier's backward error allows.
+  Property<double> defect_tolerance{
+      this, "defect_tolerance", 1e-2,
+      "Largest kinematic defect allowed between the points, the generalized force M(q) (q'' - d q'/dt), as a share "
+      "of the same scale as residual_tolerance."};
   Property<int> max_intervals{this, "max_intervals", 1000, "Refinement stops before a mesh with more intervals."};
   Property<int> max_rounds{this, "max_rounds", 6, "Re-solves on refined meshes at most (0: only measure the error)."};
 
@@ -79,17 +96,29 @@ class MeshRefinement : public ComponentOfKind<MeshRefinement> {
                                            const RefinementSteps& steps, RefinementOutcome& outcome,
                                            const std::string& label) const;
 
-  /// Points inside each interval at which the residual is sampled, at fractions 1/9 .. 8/9.
+  /// Points inside each interval at which the errors are sampled, at fractions 1/9 .. 8/9.
   static constexpr int kSamplesPerInterval = 8;
 };
 
-/// Per interval [knotTimes[k], knotTimes[k + 1]], the largest |generalized force| of `motion` on
-/// an unactuated coordinate at MeshRefinement::kSamplesPerInterval points inside it (zero for a
-/// model without unactuated coordinates). Throws Error if the motion throws.
-std::vector<double> intervalResiduals(const Model& model, const SolutionMotion& motion,
-                                      const std::vector<double>& knotTimes);
+/// The errors of a motion per mesh interval, in N or N m.
+struct IntervalErrors {
+  std::vector<double> residual;  ///< the largest |generalized force| on an unactuated coordinate
+  std::vector<double> defect;    ///< the largest |M(q) (q'' - d q'/dt)| entry
+  double largestActuatedForce = 0;  ///< the largest |generalized force| on an actuated coordinate
+};
 
-/// The intervals whose error exceeds the tolerance, in order.
-std::vector<int> intervalsAbove(const std::vector<double>& errors, double tolerance);
+/// Per interval [knotTimes[k], knotTimes[k + 1]], the errors of `motion` at
+/// MeshRefinement::kSamplesPerInterval points inside it (at fractions 1/9 .. 8/9). d q'/dt is
+/// the central difference of the speeds over a ninth of a step on either side, exact for the
+/// schemes' speeds (at most quadratic inside an interval). Throws Error if the motion throws.
+IntervalErrors intervalErrors(const Model& model, const SolutionMotion& motion, const std::vector<double>& knotTimes);
+
+/// The force the errors are shares of: the model's weight M |g| (residualScale()), or without
+/// gravity the largest actuated generalized force (1 N if that is zero too).
+double refinementScale(const Model& model, const IntervalErrors& errors);
+
+/// The intervals whose residual or defect exceeds its tolerance, in order.
+std::vector<int> intervalsAbove(const std::vector<double>& residuals, double residualTolerance,
+                                const std::vector<double>& defects, double defectTolerance);
 
 }  // namespace spacetime

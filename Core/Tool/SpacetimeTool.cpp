@@ -290,12 +290,18 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
     nlohmann::ordered_json rounds = nlohmann::ordered_json::array();
     for (const RefinementRound& r : result.refinement.rounds)
       rounds.push_back({{"intervals", r.intervals},
-                        {"max_residual_share_of_weight", r.maxResidual},
+                        {"max_residual_share", r.maxResidual},
+                        {"max_kinematic_defect_share", r.maxDefect},
                         {"status", r.status},
                         {"iterations", r.iterations},
                         {"solve_seconds", r.seconds}});
     summary["mesh_refinement"] = rounds;
     summary["mesh_refinement_status"] = result.refinement.status;
+    summary["mesh_refinement_tolerances"] = {{"residual", mesh_refinement->residual_tolerance.get()},
+                                             {"kinematic_defect", mesh_refinement->defect_tolerance.get()}};
+    summary["mesh_refinement_final_mesh"] = {{"knots", result.refinement.knots},
+                                             {"max_residual_share", result.refinement.residuals},
+                                             {"max_kinematic_defect_share", result.refinement.defects}};
   }
   summary["solve_seconds"] = result.solver.seconds;
   summary["primal_infeasibility"] = result.solver.primalInfeasibility;
@@ -338,6 +344,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
   result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
   result.solution = problem.solution(result.solver.x);
+  result.solution.metadata["kinematics"] = parameterization->fileKinematics();
   result.warnings = problem.warnings();
   result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
 
@@ -359,6 +366,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   // does not hold them.
   result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
                                              groundMarkers(bound));
+  if (result.verified) check.checkContactConditions(result.soundness, result.verification);
   writeFileAtomically((dir / "summary.json").string(), summaryJson(result, modelPath));
   return result;
 }

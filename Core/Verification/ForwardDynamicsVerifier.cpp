@@ -30,6 +30,11 @@ void ForwardDynamicsVerifier::validate() const {
   if (!(max_backward_error >= 0) || !std::isfinite(max_backward_error))
     throw max_backward_error.error("expected 0 (not checked) or a positive share of the weight, got " +
                                    formatDouble(max_backward_error));
+  if (!(max_kinematic_defect >= 0) || !std::isfinite(max_kinematic_defect))
+    throw max_kinematic_defect.error("expected 0 (not checked) or a positive share of the span, got " +
+                                     formatDouble(max_kinematic_defect));
+  if (!(max_penetration >= 0) || !std::isfinite(max_penetration))
+    throw max_penetration.error("expected 0 (not checked) or a positive depth in m, got " + formatDouble(max_penetration));
   if (!(max_amplification >= 0) || !std::isfinite(max_amplification))
     throw max_amplification.error("expected 0 (no automatic restarts) or a positive finite number, got " +
                                   formatDouble(max_amplification));
@@ -227,6 +232,87 @@ void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const Solut
                             " > max_backward_error " + formatDouble(100 * max_backward_error.get()) + "%");
 }
 
+namespace {
+
+/// Per sample interval (or, for central differences, per sample), how far a coordinate's
+/// values depart from what its speeds say: the departures, each with the time it starts at.
+std::vector<std::pair<double, double>> kinematicDepartures(const std::vector<double>& t,
+                                                           const std::vector<MotionSample>& starts,
+                                                           const std::vector<MotionSample>& ends, int i,
+                                                           bool centralDifferences) {
+  std::vector<std::pair<double, double>> out;
+  const size_t intervals = t.size() - 1;
+  if (centralDifferences) {
+    // q'_k (t_{k+1} - t_{k-1}) = q_{k+1} - q_{k-1} inside, one-sided at the two ends.
+    out.emplace_back(std::abs(ends[0].q[i] - starts[0].q[i] - (t[1] - t[0]) * starts[0].qd[i]), t[0]);
+    for (size_t k = 1; k < intervals; ++k)
+      out.emplace_back(std::abs(ends[k].q[i] - starts[k - 1].q[i] - (t[k + 1] - t[k - 1]) * starts[k].qd[i]), t[k - 1]);
+    const size_t last = intervals - 1;
+    out.emplace_back(std::abs(ends[last].q[i] - starts[last].q[i] - (t[last + 1] - t[last]) * ends[last].qd[i]), t[last]);
+    return out;
+  }
+  for (size_t k = 0; k < intervals; ++k) {
+    const MotionSample &a = starts[k], &b = ends[k];
+    const double h = t[k + 1] - t[k];
+    // The corrected trapezoidal rule: exact when the speeds are cubic between the samples.
+    const double integral = h / 2 * (a.qd[i] + b.qd[i]) + h * h / 12 * (a.qdd[i] - b.qdd[i]);
+    out.emplace_back(std::abs(b.q[i] - a.q[i] - integral), t[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+void ForwardDynamicsVerifier::checkKinematicDefect(const Model& model, const SolutionMotion& motion,
+                                                   VerificationReport& report) const {
+  report.maxKinematicDefectAllowed = max_kinematic_defect;
+  if (!motion.interpolated || !(max_kinematic_defect > 0) || motion.breakpoints.size() < 2) return;
+  const std::vector<double>& t = motion.breakpoints;
+  // Each interval's ends from inside it: at a phase boundary the accelerations jump.
+  std::vector<MotionSample> starts(t.size() - 1), ends(t.size() - 1);
+  for (size_t k = 0; k + 1 < t.size(); ++k) {
+    motion.evaluate(t[k], Side::After, starts[k]);
+    motion.evaluate(t[k + 1], Side::Before, ends[k]);
+  }
+  for (int i = 0; i < model.numCoordinates(); ++i) {
+    double low = starts[0].q[i], high = low;
+    for (const MotionSample& s : ends) low = std::min(low, s.q[i]), high = std::max(high, s.q[i]);
+    // A coordinate at rest (to round-off) has nothing to compare.
+    if (!(high - low > 1e-9 * std::max({1.0, std::abs(low), std::abs(high)}))) continue;
+    for (const auto& [departure, at] :
+         kinematicDepartures(t, starts, ends, i, motion.kinematics == "central_differences")) {
+      const double share = departure / (high - low);
+      if (share > report.maxKinematicDefectShare || std::isnan(share)) {
+        report.maxKinematicDefectShare = std::isnan(share) ? std::numeric_limits<double>::infinity() : share;
+        report.timeOfMaxKinematicDefect = at;
+        report.kinematicDefectCoordinate = i;
+      }
+    }
+  }
+  if (report.kinematicDefectCoordinate < 0 || report.maxKinematicDefectShare <= max_kinematic_defect) return;
+  const CoordinateInfo& c = model.coordinates()[report.kinematicDefectCoordinate];
+  report.problems.push_back("the values of " + c.name + " (" + c.path + ") depart from its speeds (" +
+                            motion.kinematics + ") after t = " + formatDouble(report.timeOfMaxKinematicDefect) +
+                            " s by " + formatDouble(100 * report.maxKinematicDefectShare) +
+                            "% of its span of motion > max_kinematic_defect " +
+                            formatDouble(100 * max_kinematic_defect.get()) + "%");
+}
+
+void ForwardDynamicsVerifier::checkContactConditions(const PhysicalSoundness& soundness,
+                                                     VerificationReport& report) const {
+  const size_t before = report.problems.size();
+  if (max_penetration > 0 && soundness.maxPenetration > max_penetration)
+    report.problems.push_back("marker " + soundness.penetratingMarker + " is " +
+                              formatDouble(soundness.maxPenetration) + " m below the ground at t = " +
+                              formatDouble(soundness.timeOfMaxPenetration) + " s > max_penetration " +
+                              formatDouble(max_penetration) + " m");
+  if (soundness.hasContact && soundness.minNormalForce < -1e-6 * soundness.residualScale)
+    report.problems.push_back("a contact force pulls on the ground at t = " +
+                              formatDouble(soundness.timeOfMinNormalForce) + " s: normal force " +
+                              formatDouble(soundness.minNormalForce) + " N");
+  if (report.problems.size() > before) report.passed = false;
+}
+
 VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const SolutionMotion& motion,
                                                    const std::vector<double>& discontinuities) const {
   validate();
@@ -286,6 +372,7 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   report.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   deviations.finish(!report.integratorFailure.empty());
   checkBackwardError(model, motion, report);
+  checkKinematicDefect(model, motion, report);
   report.passed = report.integratorFailure.empty() && report.firstCoordinate < 0 && report.problems.empty();
   return report;
 }

@@ -9,6 +9,7 @@
 #include "Core/Component/Component.h"
 #include "Core/Model/Model.h"
 #include "Core/Trajectory/Trajectory.h"
+#include "Core/Verification/PhysicalSoundness.h"
 #include "Core/Verification/SolutionMotion.h"
 #include "Core/Verification/VerificationReport.h"
 
@@ -77,6 +78,15 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
       "Largest backward error allowed on the grid: the generalized force the solution's motion needs and does "
       "not get (on an unactuated coordinate, all it needs; on an actuated one, the difference from the "
       "solution's tau), as a share of the model's weight M g (of 1 N without gravity). 0: not checked."};
+  Property<double> max_kinematic_defect{
+      this, "max_kinematic_defect", 0.01,
+      "Largest kinematic defect allowed in a solution file (verify): over any sample interval, the departure of a "
+      "coordinate's values from the integral of its speeds, as a share of its span of motion (a coordinate at rest, "
+      "its span within 1e-9 of its size, is not checked). 0: not checked."};
+  Property<double> max_penetration{
+      this, "max_penetration", 1e-3,
+      "After a solve: deepest a marker the constraints hold at or above the ground may go below it between the "
+      "points (m). 0: not checked."};
   Property<double> output_step{this, "output_step", 1e-3,
                                "Step (s) of the fine grid on which q is compared and the residual checked."};
 
@@ -91,11 +101,23 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
   VerificationReport verify(const Model& model, const SolutionMotion& motion,
                             const std::vector<double>& discontinuities = {}) const;
 
+  /// Fails `report` (a problem each, naming the marker or the time) when the contact conditions
+  /// between the points break (`soundness`, the solution's motion on the fine grid): a marker
+  /// deeper than max_penetration, or a normal force that pulls, below -1e-6 of the soundness's
+  /// residual scale (the solver holds F_n >= 0 to its tolerance, 1e-8 N). The friction cone is
+  /// not checked here: its coefficient is the contact constraint's own.
+  void checkContactConditions(const PhysicalSoundness& soundness, VerificationReport& report) const;
+
  private:
   /// Fails the report (a problem) when its backward error exceeds max_backward_error of the scale.
   /// For an interpolated motion it measures the error at its samples first (between them the
   /// error would be the interpolation's).
   void checkBackwardError(const Model& model, const SolutionMotion& motion, VerificationReport& report) const;
+  /// Fails the report when the values of an interpolated motion (a file's samples) are not the
+  /// integral of its speeds to max_kinematic_defect of each coordinate's span: a value column
+  /// edited apart from its speeds, which the replay may not see on an unstable motion or within
+  /// a loose max_coordinate_error. The parameterization's own motion holds it by construction.
+  void checkKinematicDefect(const Model& model, const SolutionMotion& motion, VerificationReport& report) const;
   /// An empty report carrying this verifier's settings and the motion's time range.
   VerificationReport settingsReport(const SolutionMotion& motion) const;
 };

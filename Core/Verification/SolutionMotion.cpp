@@ -357,6 +357,11 @@ SolutionMotion interpolateSolution(const Trajectory& trajectory, const Model& mo
   motion.finalTime = trajectory.times().back();
   motion.breakpoints = trajectory.times();
   motion.interpolated = true;
+  if (const auto k = trajectory.metadata.find("kinematics"); k != trajectory.metadata.end()) {
+    if (k->second != "integrated" && k->second != "central_differences")
+      throw Error("the solution's header has kinematics=" + k->second + "; expected integrated or central_differences");
+    motion.kinematics = k->second;
+  }
   motion.source = complete ? "interpolated samples (inverse dynamics of the interpolated motion, corrected to the "
                              "file's generalized forces at the samples)"
                            : "interpolated samples (cubic splines of the generalized forces)";

@@ -40,6 +40,9 @@ struct SolutionMotion {
   /// True when the functions interpolate samples (the breakpoints): exact only there, so the
   /// backward error is measured at them, not between.
   bool interpolated = false;
+  /// For interpolated samples: how their speeds relate to their values
+  /// (TrajectoryParameterization::fileKinematics(): "integrated" or "central_differences").
+  std::string kinematics = "integrated";
 };
 
 /// One marker force in a solution file: the columns `<group>/<marker>/force_x`, `force_y`,

@@ -76,6 +76,11 @@ std::string verificationJson(const VerificationReport& r) {
       {"max_share", r.maxBackwardErrorShare},
       {"time", number(r.timeOfMaxBackwardError)},
       {"coordinate", r.backwardErrorCoordinate >= 0 ? json(r.coordinates[r.backwardErrorCoordinate].path) : json(nullptr)}};
+  if (r.kinematicDefectCoordinate >= 0)
+    j["kinematic_defect"] = {{"share_of_span", number(r.maxKinematicDefectShare)},
+                             {"max_share", r.maxKinematicDefectAllowed},
+                             {"time", number(r.timeOfMaxKinematicDefect)},
+                             {"coordinate", r.coordinates[r.kinematicDefectCoordinate].path}};
   if (r.firstCoordinate >= 0)
     j["first_exceedance"] = {{"coordinate", r.coordinates[r.firstCoordinate].path},
                              {"time", r.firstTime},

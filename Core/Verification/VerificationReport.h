@@ -64,6 +64,15 @@ struct VerificationReport {
   double timeOfMaxBackwardError = std::numeric_limits<double>::quiet_NaN();
   int backwardErrorCoordinate = -1;
   double backwardErrorScale = 1, maxBackwardErrorShare = 0;  ///< the tolerance, a share of the scale
+  /// A solution file's kinematic defect (`verify` only): the largest departure of a coordinate's
+  /// values from the integral of its speeds over one sample interval, q_{k+1} - q_k against
+  /// h/2 (q'_k + q'_{k+1}) + h^2/12 (q''_k - q''_{k+1}) (exact for a quartic), as a share of the
+  /// coordinate's span of motion (its largest minus smallest value); the interval's start, the
+  /// coordinate (-1: not measured), and the tolerance.
+  double maxKinematicDefectShare = 0;
+  double timeOfMaxKinematicDefect = std::numeric_limits<double>::quiet_NaN();
+  int kinematicDefectCoordinate = -1;
+  double maxKinematicDefectAllowed = 0;
   /// Further reasons to fail found outside the replay (e.g. the tool's time-range check).
   std::vector<std::string> problems;
   std::vector<CoordinateDeviation> coordinates;  ///< coordinate order

@@ -27,6 +27,7 @@ class PiecewiseLinear : public TrajectoryParameterization {
   KinematicMaps mapsAt(double s, Side side) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   std::vector<double> outputTimes() const override;
+  std::string fileKinematics() const override { return "central_differences"; }
   std::string variableName(int i) const override;
   int meshSize() const override { return num_intervals; }
   void setMeshSize(int intervals) override { num_intervals = intervals; }

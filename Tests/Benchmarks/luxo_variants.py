@@ -103,7 +103,7 @@ def main():
         good += bool(d["success"] and replay)
         rounds = d.get("mesh_refinement") or [{"intervals": 0, "iterations": d["iterations"],
                                                "solve_seconds": d["solve_seconds"]}]
-        kept = [r for r in rounds if r.get("max_residual_share_of_weight") is not None] or rounds
+        kept = [r for r in rounds if r.get("max_residual_share") is not None] or rounds
         iterations = sum(r["iterations"] for r in rounds)
         seconds = sum(r["solve_seconds"] for r in rounds)
         error = (d.get("verification") or {}).get("max_error", float("nan"))

@@ -49,6 +49,7 @@ def test_the_report_is_self_contained_with_every_plot(report):
         assert match, plot
         assert base64.b64decode(match.group(1))[:8] == b"\x89PNG\r\n\x1a\n"
     assert 'id="plot-contact-forces"' not in html  # the double pendulum has no contact
+    assert 'id="plot-mesh"' not in html  # nor mesh refinement
     assert "Solve_Succeeded" in html and "542.49607" in html
 
 
@@ -148,6 +149,8 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     result, path = luxo_report
     html = open(path, encoding="utf-8").read()
     assert 'id="plot-contact-forces"' in html and result.contact_forces
+    assert re.search(r'<figure class="plot" id="plot-mesh"><img alt="Mesh refinement: interval lengths and errors per '
+                     r'interval" src="data:image/png;base64,', html)
     data = animation_data(html)
     points = np.array(data["points"])
     times = np.array(data["times"])
@@ -164,4 +167,4 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     assert np.abs(forces[:, flight]).max() == 0 and np.abs(forces[:, times < 0.35]).max() > 1
     dom, log = chromium("--virtual-time-budget=900", "--dump-dom", "file://" + path)
     assert [line for line in log.splitlines() if "CONSOLE" in line] == []
-    assert re.search(r'<body[^>]* data-plots-loaded="5"', dom)
+    assert re.search(r'<body[^>]* data-plots-loaded="6"', dom)

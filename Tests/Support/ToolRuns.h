@@ -77,7 +77,7 @@ inline std::string editedSetup(const std::string& name, const std::vector<std::p
 /// The edit (for editedSetup) that takes the Luxo setups' mesh refinement out: their given mesh alone.
 inline std::pair<std::string, std::string> withoutMeshRefinement() {
   return {"    <mesh_refinement>\n"
-          "        <!-- Its default tolerance: the law's residual between the points at most 0.1% of the weight. -->\n"
+          "        <!-- Its default tolerances: the law's residual between the points at most 0.1% of the weight, the kinematic defect 1%. -->\n"
           "        <MeshRefinement name=\"error_control\"/>\n"
           "    </mesh_refinement>\n",
           ""};

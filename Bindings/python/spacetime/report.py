@@ -153,6 +153,31 @@ def plot_verification(verification, tolerance):
     return figure_to_png(fig)
 
 
+def plot_mesh(final_mesh, residual_tolerance, defect_tolerance):
+    """The refined mesh: each interval's length, and its errors against the tolerances."""
+    knots = np.asarray(final_mesh["knots"], dtype=float)
+    lengths = np.diff(knots)
+    floor = 1e-16  # zeros would vanish from a log axis
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    top.stairs(lengths, knots, color="C0")
+    top.set_yscale("log")
+    top.set_ylabel("interval length (s)")
+    top.set_title(f"Refined mesh: {len(lengths)} intervals")
+    top.grid(alpha=0.3, which="both")
+    for key, label, tolerance, color in (("max_residual_share", "residual", residual_tolerance, "C1"),
+                                         ("max_kinematic_defect_share", "kinematic defect", defect_tolerance, "C2")):
+        values = np.array([np.nan if v is None else v for v in final_mesh[key]], dtype=float)
+        bottom.stairs(np.maximum(values, floor), knots, color=color, label=label)
+        if tolerance:
+            bottom.axhline(tolerance, color=color, linestyle="--", linewidth=1, label=f"{label} tolerance {tolerance:g}")
+    bottom.set_yscale("log")
+    bottom.set_xlabel("time (s)")
+    bottom.set_ylabel("share of the scale (M g)")
+    bottom.legend(loc="best", fontsize="small")
+    bottom.grid(alpha=0.3, which="both")
+    return figure_to_png(fig)
+
+
 # ---- The stick figure -------------------------------------------------------------------------------
 
 def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
@@ -482,6 +507,12 @@ def write_report(results_dir, output=None, model_file=None):
         tolerance = summary.get("verification", {}).get("max_coordinate_error")
         plots.append(figure("verification", plot_verification(verification, tolerance),
                             "Deviation of the forward-dynamics replay"))
+
+    final_mesh = summary.get("mesh_refinement_final_mesh")
+    if final_mesh and len(final_mesh.get("knots", [])) > 1:
+        tolerances = summary.get("mesh_refinement_tolerances", {})
+        plots.append(figure("mesh", plot_mesh(final_mesh, tolerances.get("residual"), tolerances.get("kinematic_defect")),
+                            "Mesh refinement: interval lengths and errors per interval"))
 
     animation = stick_figure(model, solution)
     page = PAGE.format(

@@ -9,9 +9,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "Core/Common/Error.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -37,8 +40,9 @@ std::unique_ptr<SpacetimeTool> editedTool(const std::string& name, const std::ve
 }
 
 TEST(MeshRefinement, OnlyTheIntervalsAboveTheToleranceAreSplit) {
-  EXPECT_EQ(intervalsAbove({0.5, 2e-3, 1e-3, 0.0, 1.1e-3}, 1e-3), (std::vector<int>{0, 1, 4}));
-  EXPECT_TRUE(intervalsAbove({}, 1e-3).empty());
+  EXPECT_EQ(intervalsAbove({0.5, 2e-3, 1e-3, 0.0, 1.1e-3}, 1e-3, {0, 0, 0, 0, 0}, 1e-3), (std::vector<int>{0, 1, 4}));
+  EXPECT_EQ(intervalsAbove({0, 0, 0}, 1e-3, {0, 5e-3, 1e-3}, 2e-3), (std::vector<int>{1}));  // either error splits
+  EXPECT_TRUE(intervalsAbove({}, 1e-3, {}, 1e-3).empty());
 }
 
 TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
@@ -46,6 +50,9 @@ TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
   r.residual_tolerance = 0;
   EXPECT_THROW(r.validate(), InputError);
   r.residual_tolerance = 1e-3;
+  r.defect_tolerance = -1;
+  EXPECT_THROW(r.validate(), InputError);
+  r.defect_tolerance = 1e-2;
   r.max_rounds = -1;
   EXPECT_THROW(r.validate(), InputError);
   r.max_rounds = 2;
@@ -74,13 +81,16 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
   const auto& rounds = r.refinement.rounds;
   ASSERT_GE(rounds.size(), 2u);
   EXPECT_EQ(rounds.front().intervals, 60);  // the setup's own mesh first
+  const double tolerance = tool->mesh_refinement->residual_tolerance;
+  const double defectTolerance = tool->mesh_refinement->defect_tolerance;
+  auto worst = [&](const RefinementRound& r) { return std::max(r.maxResidual / tolerance, r.maxDefect / defectTolerance); };
   for (size_t k = 1; k < rounds.size(); ++k) {
     EXPECT_GT(rounds[k].intervals, rounds[k - 1].intervals);
-    EXPECT_LT(rounds[k].maxResidual, rounds[k - 1].maxResidual);
+    EXPECT_LT(worst(rounds[k]), worst(rounds[k - 1]));
     EXPECT_EQ(rounds[k].status, "Solve_Succeeded");
   }
-  const double tolerance = tool->mesh_refinement->residual_tolerance;
   EXPECT_LE(rounds.back().maxResidual, tolerance);
+  EXPECT_LE(rounds.back().maxDefect, defectTolerance);
   EXPECT_GT(rounds.front().maxResidual, 10 * tolerance);  // the given mesh alone was far from it
   // The 1 ms grid agrees (to its sampling) with the rounds' own measure: at most 1% of the weight.
   EXPECT_LE(r.soundness.maxUnactuatedResidual / r.soundness.residualScale, 0.01);
@@ -88,8 +98,17 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
   // summary.json lists the rounds.
   const std::string summary = test::readText(results / "summary.json");
   EXPECT_CONTAINS(summary, "\"mesh_refinement\"");
-  EXPECT_CONTAINS(summary, "\"max_residual_share_of_weight\"");
+  EXPECT_CONTAINS(summary, "\"max_residual_share\"");
+  EXPECT_CONTAINS(summary, "\"max_kinematic_defect_share\"");
   EXPECT_CONTAINS(summary, "\"mesh_refinement_status\": \"converged\"");
+  // And the final mesh with its errors per interval, for report.html's plot.
+  const auto json = nlohmann::json::parse(summary);
+  const auto& mesh = json["mesh_refinement_final_mesh"];
+  ASSERT_EQ(mesh["knots"].size(), static_cast<size_t>(rounds.back().intervals + 1));
+  ASSERT_EQ(mesh["max_kinematic_defect_share"].size(), static_cast<size_t>(rounds.back().intervals));
+  double largest = 0;
+  for (const auto& e : mesh["max_residual_share"]) largest = std::max(largest, e.get<double>());
+  EXPECT_EQ(largest, rounds.back().maxResidual);
 }
 
 TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {

@@ -14,7 +14,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -77,6 +80,7 @@ fs::path corrupt(const fs::path& solution, const std::string& name,
   const std::vector<double> t = times ? times(in.times()) : in.times();
   Trajectory out(in.labels());
   out.name = in.name;
+  out.metadata = in.metadata;  // the header's kinematics, as an editor that keeps the header would
   for (int k = 0; k < in.numRows(); ++k) {
     Eigen::VectorXd row(in.numColumns());
     for (int j = 0; j < in.numColumns(); ++j) row[j] = columns[j][k];
@@ -308,6 +312,66 @@ TEST(CorruptedSolution, ALuxoContactForceDroppedFails) {
   expectDivergence(verify(setup, dropped),
                    {"/jointset/base_joint/base_rz", "/jointset/base_joint/base_tx", "/jointset/base_joint/base_ty",
                     "/jointset/lower_joint/q_lower", "/jointset/upper_joint/q_upper", "/jointset/head_joint/q_head"});
+}
+
+/// True for a solution file's force columns: generalized forces, actuator controls, contact forces.
+bool isForceColumn(const std::string& label) {
+  return label.find("/generalized_force") != std::string::npos || label.rfind("/forceset/", 0) == 0 ||
+         label.find("/force_") != std::string::npos;
+}
+
+TEST(CorruptedSolution, EveryCorruptionFailsOnEverySetup) {
+  // Each shipped setup's own solution passes `verify`; each of three corruptions then fails it:
+  // the forces 5% larger, the forces one sample late, one coordinate's values off by a smooth
+  // bump of 5% of its span over the middle fifth of the samples (its speeds left as they were).
+  std::vector<std::string> setups;
+  for (const auto& entry : fs::directory_iterator(kSource + "/Setups"))
+    if (entry.path().extension() == ".xml") setups.push_back(entry.path().stem().string());
+  std::sort(setups.begin(), setups.end());
+  ASSERT_GE(setups.size(), 14u);
+  for (const std::string& name : setups) {
+    SCOPED_TRACE(name);
+    const fs::path solution = solve(name);
+    const fs::path setup = kSource + "/Setups/" + name + ".xml";
+    expectPasses(verify(setup, solution));
+    const Trajectory original = readSto(solution.string());
+    const int rows = original.numRows();
+    // The coordinate whose values span the most.
+    std::string widest;
+    double span = 0;
+    for (int j = 0; j < original.numColumns(); ++j) {
+      const std::string& label = original.labels()[j];
+      if (label.size() < 6 || label.compare(label.size() - 6, 6, "/value") != 0) continue;
+      const Eigen::VectorXd c = original.column(j);
+      if (c.maxCoeff() - c.minCoeff() > span) span = c.maxCoeff() - c.minCoeff(), widest = label;
+    }
+    ASSERT_GT(span, 0);
+    const std::map<std::string, fs::path> corrupted{
+        {"forces x 1.05", corrupt(solution, "scaled",
+                                  [](const std::string& label, Eigen::VectorXd& c) {
+                                    if (isForceColumn(label)) c *= 1.05;
+                                  })},
+        {"forces one sample late", corrupt(solution, "late",
+                                           [](const std::string& label, Eigen::VectorXd& c) {
+                                             if (!isForceColumn(label)) return;
+                                             for (Eigen::Index k = c.size() - 1; k > 0; --k) c[k] = c[k - 1];
+                                           })},
+        {"a coordinate bumped", corrupt(solution, "bumped", [&](const std::string& label, Eigen::VectorXd& c) {
+           if (label != widest) return;
+           const int first = 2 * rows / 5, last = 3 * rows / 5;
+           for (int k = first; k <= last; ++k)
+             c[k] += 0.05 * span * std::pow(std::sin(M_PI * (k - first) / (last - first)), 2);
+         })}};
+    for (const auto& [what, file] : corrupted) {
+      const ToolRun run = verify(setup, file);
+      EXPECT_EQ(run.exitCode, 4) << what << "\n" << run.out << run.err;
+      const auto lines = run.errorLines();
+      std::cout << "  " << name << ", " << what << ": " << (lines.empty() ? "" : lines[0]) << "\n";
+      // The particles' replay tolerance hides the bump; their files' own kinematics do not.
+      if (name.rfind("particle_", 0) == 0 && what == "a coordinate bumped" && !lines.empty())
+        EXPECT_CONTAINS(lines[0], "depart from its speeds (central_differences)");
+    }
+  }
 }
 
 TEST(CorruptedSolution, VerifyWithoutASolutionOrItsForcesIsAnInputError) {

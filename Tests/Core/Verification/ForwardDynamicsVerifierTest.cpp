@@ -482,6 +482,39 @@ TEST(ForwardDynamicsVerifier, PropertiesAreValidated) {
   v.output_step = 1e-3;
   v.restart_times = std::vector<double>{0.5, 0.2};
   EXPECT_THROW(v.validate(), InputError);
+  v.restart_times = std::vector<double>{};
+  v.max_kinematic_defect = -0.01;
+  EXPECT_THROW(v.validate(), InputError);
+  v.max_kinematic_defect = 0.01;
+  v.max_penetration = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(v.validate(), InputError);
+}
+
+TEST(ForwardDynamicsVerifier, APenetratingMarkerOrAPullingContactForceFailsTheVerdictNamingWhereAndWhen) {
+  ForwardDynamicsVerifier v;
+  PhysicalSoundness sound;
+  sound.hasContact = true;
+  sound.residualScale = 16.7;
+  sound.minNormalForce = -1e-9;     // within the solver's tolerance
+  sound.maxPenetration = 0.9e-3;    // within 1 mm
+  sound.penetratingMarker = "heel";
+  VerificationReport passed;
+  passed.passed = true;
+  v.checkContactConditions(sound, passed);
+  EXPECT_TRUE(passed.passed);
+  EXPECT_TRUE(passed.problems.empty());
+
+  sound.maxPenetration = 2e-3;
+  sound.timeOfMaxPenetration = 0.8;
+  sound.minNormalForce = -0.5;
+  sound.timeOfMinNormalForce = 0.41;
+  VerificationReport failed;
+  failed.passed = true;
+  v.checkContactConditions(sound, failed);
+  EXPECT_FALSE(failed.passed);
+  ASSERT_EQ(failed.problems.size(), 2u);
+  EXPECT_CONTAINS(failed.problems[0], "marker heel is 0.002 m below the ground at t = 0.8 s > max_penetration 0.001 m");
+  EXPECT_CONTAINS(failed.problems[1], "a contact force pulls on the ground at t = 0.41 s: normal force -0.5 N");
 }
 
 }  // namespace
