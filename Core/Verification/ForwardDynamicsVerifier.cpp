@@ -27,14 +27,14 @@ void ForwardDynamicsVerifier::validate() const {
   positive(absolute_tolerance);
   positive(max_coordinate_error);
   positive(output_step);
-  if (!(max_backward_error >= 0) || !std::isfinite(max_backward_error))
-    throw max_backward_error.error("expected 0 (not checked) or a positive share of the weight, got " +
-                                   formatDouble(max_backward_error));
-  if (!(max_kinematic_defect >= 0) || !std::isfinite(max_kinematic_defect))
-    throw max_kinematic_defect.error("expected 0 (not checked) or a positive share of the span, got " +
-                                     formatDouble(max_kinematic_defect));
-  if (!(max_penetration >= 0) || !std::isfinite(max_penetration))
-    throw max_penetration.error("expected 0 (not checked) or a positive depth in m, got " + formatDouble(max_penetration));
+  // The checks that 0 turns off.
+  auto offOrPositive = [](const Property<double>& p, const std::string& what) {
+    if (!(p.get() >= 0) || !std::isfinite(p.get()))
+      throw p.error("expected 0 (not checked) or a positive " + what + ", got " + formatDouble(p.get()));
+  };
+  offOrPositive(max_backward_error, "share of the weight");
+  offOrPositive(max_kinematic_defect, "share of the span");
+  offOrPositive(max_penetration, "depth in m");
   if (!(max_amplification >= 0) || !std::isfinite(max_amplification))
     throw max_amplification.error("expected 0 (no automatic restarts) or a positive finite number, got " +
                                   formatDouble(max_amplification));
