@@ -15,10 +15,11 @@
      Error control: after the solve on 60 intervals, the intervals where the law's residual between
      the points exceeds 0.1% of the lamp's weight are halved and the problem solved again from the
      previous solution, until none does (MeshRefinement's defaults).
-     Verification: the open-loop replay of a stance on prescribed forces is unstable (a light base
-     under a tall arm), so the verifier restarts from the solution's state at the phase boundaries
-     and wherever the motion has doubled a small deviation (its max_amplification default). The
-     hinges stay within luxo.osim's ranges, which it clamps (the tool's coordinate_ranges). -->
+     Verification at the verifier's defaults: the verdict rests on the backward error; the
+     open-loop replay of a stance on prescribed forces is unstable (a light base under a tall arm),
+     so the verifier restarts it from the solution's state wherever the motion has doubled a small
+     deviation (its max_amplification default). The hinges stay within luxo.osim's ranges, which
+     it clamps (the tool's coordinate_ranges). -->
 <SpacetimeTool name="luxo_jump">
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
@@ -76,14 +77,6 @@
         <!-- Its default tolerances: the law's residual between the points at most 0.1% of the weight, the kinematic defect 1%. -->
         <MeshRefinement name="error_control"/>
     </mesh_refinement>
-    <verifier>
-        <ForwardDynamicsVerifier name="replay">
-            <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <!-- The replay of the parameterization holds the default 1e-3 rad; `verify` of the
-                 solution file does not yet (its interpolation of the forces between samples). -->
-            <max_coordinate_error>0.05</max_coordinate_error>
-        </ForwardDynamicsVerifier>
-    </verifier>
     <solver>
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>

@@ -64,14 +64,6 @@
         <!-- Its default tolerances: the law's residual between the points at most 0.1% of the weight, the kinematic defect 1%. -->
         <MeshRefinement name="error_control"/>
     </mesh_refinement>
-    <verifier>
-        <ForwardDynamicsVerifier name="replay">
-            <restart_at_phase_boundaries>true</restart_at_phase_boundaries>
-            <!-- The replay of the parameterization holds the default 1e-3 rad; `verify` of the
-                 solution file does not yet (its interpolation of the forces between samples). -->
-            <max_coordinate_error>0.05</max_coordinate_error>
-        </ForwardDynamicsVerifier>
-    </verifier>
     <solver>
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>

@@ -13,7 +13,7 @@
 #include "Core/Component/Registry.h"
 
 /// Bumped whenever a change to Core breaks compiled plugins (class layouts, virtual functions).
-#define SPACETIME_PLUGIN_ABI_VERSION 5
+#define SPACETIME_PLUGIN_ABI_VERSION 6
 #define SPACETIME_PLUGIN_ENTRY_POINT "spacetime_plugin_register"
 
 extern "C" {

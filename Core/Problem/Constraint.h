@@ -2,6 +2,7 @@
 /// @file The kind that says what a motion must satisfy.
 #include <Eigen/Dense>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,9 @@ class ForceVariables {
   /// columns, e.g. a previous solution's force columns. Default: unchanged.
   virtual void fitOwnVariables(const GuessContext& context, const Trajectory& trajectory,
                                Eigen::VectorXd& ownVariables) const {}
+  /// The Coulomb coefficient mu whose cone |F_t| <= mu F_n the forces stay in (the verdict checks
+  /// it between the points); default infinite: no cone.
+  virtual double frictionCoefficient() const { return std::numeric_limits<double>::infinity(); }
 };
 
 /// Rows lower <= c <= upper on the motion: what every kind of constraint shares. A constraint

@@ -147,6 +147,21 @@ std::vector<int> groundMarkers(const std::vector<const Constraint*>& constraints
   return out;
 }
 
+/// Per marker, the friction coefficient of the cone its contact forces stay in (the largest, where
+/// several constraints push on one marker: the check never fails a force one of them allows).
+std::map<int, double> frictionCoefficients(const std::vector<const Constraint*>& constraints) {
+  std::map<int, double> out;
+  for (const Constraint* c : constraints) {
+    const ForceVariables* forces = c->forceVariables();
+    if (!forces || !std::isfinite(forces->frictionCoefficient())) continue;
+    for (int m : c->groundMarkers()) {
+      auto [it, inserted] = out.emplace(m, forces->frictionCoefficient());
+      if (!inserted) it->second = std::max(it->second, forces->frictionCoefficient());
+    }
+  }
+  return out;
+}
+
 /// The solution as the parameterization represents it, exact at any time.
 SolutionMotion parameterizedMotion(SpacetimeProblem& problem, const Eigen::VectorXd& x, const Trajectory& solution) {
   SolutionMotion motion;
@@ -365,7 +380,7 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   // The law and the contact conditions between the evaluation points, where the transcription
   // does not hold them.
   result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
-                                             groundMarkers(bound));
+                                             groundMarkers(bound), frictionCoefficients(bound));
   if (result.verified) check.checkContactConditions(result.soundness, result.verification);
   writeFileAtomically((dir / "summary.json").string(), summaryJson(result, modelPath));
   return result;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "Core/Verification/PhysicalSoundness.h"
+
 namespace spacetime {
 
 void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, const Eigen::VectorXd& tau, double t,
@@ -23,7 +25,10 @@ void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, cons
 
 DeviationAccumulator::DeviationAccumulator(const Model& model, double maxCoordinateError,
                                            const std::vector<double>& outputTimes, VerificationReport& report)
-    : model_(model), tolerance_(maxCoordinateError), outputTimes_(outputTimes), report_(report) {
+    : model_(model),
+      tolerance_(maxCoordinateError),
+      outputTimes_(outputTimes),
+      report_(report) {
   const int n = model.numCoordinates();
   for (const auto& info : model.coordinates()) {
     CoordinateDeviation d;
@@ -47,7 +52,8 @@ DeviationAccumulator::DeviationAccumulator(const Model& model, double maxCoordin
   segment_.start = outputTimes.front();
 }
 
-void DeviationAccumulator::record(int k, const double* y, const MotionSample& solution) {
+void DeviationAccumulator::record(int k, const double* y, const MotionSample& solution,
+                                  const Eigen::VectorXd& explained, double amplification) {
   const double t = outputTimes_[k];
   const int n = model_.numCoordinates();
   for (int i = 0; i < n; ++i) {
@@ -59,20 +65,29 @@ void DeviationAccumulator::record(int k, const double* y, const MotionSample& so
     if (e > d.maxError || std::isnan(e)) {
       d.maxError = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
       d.timeOfMax = t;
+      d.explainedAtMax = explained[i];
     }
+    d.maxExplained = std::max(d.maxExplained, explained[i]);
     segment_.maxError = std::max(segment_.maxError, std::isnan(e) ? std::numeric_limits<double>::infinity() : e);
-    if (!(e <= tolerance_)) {
+    if (!(e <= tolerance_ + explained[i])) {
       segment_.passed = false;
       if (std::isnan(d.firstExceedance)) d.firstExceedance = t;
       if (report_.firstCoordinate < 0) {
         report_.firstCoordinate = i;
         report_.firstTime = t;
         report_.firstError = e;
+        report_.firstExplained = explained[i];
       }
     }
   }
+  segment_.amplification = std::max(segment_.amplification, amplification);
+  report_.maxAmplification = std::max(report_.maxAmplification, amplification);
   model_.inverseDynamics(*data_, solution.q, solution.qd, solution.qdd, solution.markerForces, needed_);
   recordBackwardError(model_, needed_, solution.tau, t, report_, lacking_);
+  report_.backwardErrorShare.push_back(lacking_.size() ? lacking_.maxCoeff() : 0.0);  // N, scaled in finish()
+  for (int i = 0; i < n; ++i)
+    if (model_.coordinates()[i].actuated && std::isfinite(solution.tau[i]))
+      largestActuatedForce_ = std::max(largestActuatedForce_, std::abs(solution.tau[i]));
   for (int i = 0; i < n; ++i) {
     CoordinateDeviation& d = report_.coordinates[i];
     if (d.actuated) continue;
@@ -99,6 +114,12 @@ void DeviationAccumulator::finish(bool integratorFailed) {
   if (integratorFailed) segment_.passed = false;
   report_.segments.push_back(segment_);
   report_.times.assign(outputTimes_.begin(), outputTimes_.begin() + rows_);
+  report_.backwardErrorShare.resize(rows_);
+  // Without gravity the weight is no scale: the largest actuated force the motion uses is.
+  const bool weighed = model_.gravity().norm() > 0;
+  report_.backwardErrorScale = weighed ? residualScale(model_) : largestActuatedForce_ > 0 ? largestActuatedForce_ : 1.0;
+  report_.backwardErrorScaleName = weighed ? "the weight M g" : largestActuatedForce_ > 0 ? "the largest actuated force" : "1 N";
+  for (double& e : report_.backwardErrorShare) e /= report_.backwardErrorScale;
   report_.solutionQ.conservativeResize(rows_, n);
   report_.replayedQ.conservativeResize(rows_, n);
   for (int i = 0; i < n; ++i) {

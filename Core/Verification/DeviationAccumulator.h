@@ -19,11 +19,13 @@ void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, cons
                          VerificationReport& report, Eigen::VectorXd& lacking);
 
 /// Gathers, over a replay's output times in order, per coordinate the maximum and RMS of
-/// |replayed q - solution q|, the first time it exceeds the tolerance, and (unactuated
+/// |replayed q - solution q|, the first time it exceeds the tolerance plus what the motion
+/// explains (ExplainedDrift, times the motion's amplification of deviations), and (unactuated
 /// coordinates) the residual of the physical law: the generalized force that the solution's
 /// motion needs there by inverse dynamics (with its contact forces) and that nothing supplies.
-/// It also splits the replay into segments at its restarts. Writes into the report it is given:
-/// coordinates, first exceedance, segments, times, solutionQ and replayedQ.
+/// It also splits the replay into segments at its restarts, and sets the backward error's scale:
+/// the weight M g, or without gravity the largest actuated force on the grid (1 N if none). Writes into the report it is given:
+/// coordinates, first exceedance, segments, times, solutionQ, replayedQ and backwardErrorShare.
 class DeviationAccumulator {
  public:
   /// `report` must outlive this; `outputTimes` are the replay's (the first is its start).
@@ -31,8 +33,11 @@ class DeviationAccumulator {
   DeviationAccumulator(const Model& model, double maxCoordinateError, const std::vector<double>& outputTimes,
                        VerificationReport& report);
   /// Records output time k (in order, from 0): the replay's q (the first numCoordinates values of
-  /// `replayed`) against `solution`, the solution's sample at that time.
-  void record(int k, const double* replayed, const MotionSample& solution);
+  /// `replayed`) against `solution`, the solution's sample at that time; `explained` is, per
+  /// coordinate, the drift the motion explains there (added to the tolerance), `amplification`
+  /// how many times the motion has amplified a deviation since the last restart.
+  void record(int k, const double* replayed, const MotionSample& solution, const Eigen::VectorXd& explained,
+              double amplification);
   /// Ends the current segment at output time k (a restart) and begins the next there.
   void restartAt(int k);
   /// Ends the last segment at the last output time recorded (failed if `integratorFailed`) and
@@ -42,6 +47,7 @@ class DeviationAccumulator {
  private:
   const Model& model_;
   double tolerance_;
+  double largestActuatedForce_ = 0;  // over the grid: the backward error's scale without gravity
   const std::vector<double>& outputTimes_;
   VerificationReport& report_;
   bool anyUnactuated_ = false;

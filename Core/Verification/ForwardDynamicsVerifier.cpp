@@ -10,6 +10,7 @@
 #include "Core/Common/Text.h"
 #include "Core/Verification/CvodesIntegrator.h"
 #include "Core/Verification/DeviationAccumulator.h"
+#include "Core/Verification/ExplainedDrift.h"
 #include "Core/Verification/PhysicalSoundness.h"
 #include "Core/Verification/ReplayGrid.h"
 
@@ -185,6 +186,14 @@ struct InstabilityProbe {
   }
 };
 
+/// The drift a motion explains, amplified: a coordinate without drift of its own stays at zero
+/// (an unbounded amplification times nothing explains nothing).
+Eigen::VectorXd explainedDrift(const Eigen::VectorXd& drift, double amplification) {
+  Eigen::VectorXd out(drift.size());
+  for (int i = 0; i < drift.size(); ++i) out[i] = drift[i] > 0 ? amplification * drift[i] : 0.0;
+  return out;
+}
+
 bool isAt(const std::vector<double>& times, size_t next, double t) {
   return next < times.size() && std::abs(times[next] - t) <= 1e-12 * std::max(1.0, std::abs(t));
 }
@@ -206,7 +215,6 @@ VerificationReport ForwardDynamicsVerifier::settingsReport(const SolutionMotion&
 
 void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const SolutionMotion& motion,
                                                  VerificationReport& report) const {
-  report.backwardErrorScale = residualScale(model);
   if (motion.interpolated) {
     // Between a file's samples the error would be the interpolation's: measure at the samples.
     report.maxBackwardError = 0;
@@ -228,27 +236,33 @@ void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const Solut
   report.problems.push_back("the motion lacks a generalized force of " + formatDouble(report.maxBackwardError) +
                             (c.rotational ? " N m" : " N") + " on " + c.name + " (" + c.path + ") at t = " +
                             formatDouble(report.timeOfMaxBackwardError) + " s: " + formatDouble(100 * share) +
-                            "% of " + (report.backwardErrorScale == 1 ? "1 N" : "the weight M g") +
+                            "% of " + report.backwardErrorScaleName +
                             " > max_backward_error " + formatDouble(100 * max_backward_error.get()) + "%");
 }
 
 namespace {
 
-/// Per sample interval (or, for central differences, per sample), how far a coordinate's
-/// values depart from what its speeds say: the departures, each with the time it starts at.
-std::vector<std::pair<double, double>> kinematicDepartures(const std::vector<double>& t,
-                                                           const std::vector<MotionSample>& starts,
-                                                           const std::vector<MotionSample>& ends, int i,
-                                                           bool centralDifferences) {
-  std::vector<std::pair<double, double>> out;
+/// How far a coordinate's values depart from what its speeds say over [from, to], signed.
+struct KinematicDeparture {
+  double departure = 0, from = 0, to = 0;
+};
+
+/// Per sample interval (or, for central differences, per sample), the departures. Central
+/// differences span two intervals each, so each counts half.
+std::vector<KinematicDeparture> kinematicDepartures(const std::vector<double>& t, const std::vector<MotionSample>& starts,
+                                                    const std::vector<MotionSample>& ends, int i,
+                                                    bool centralDifferences) {
+  std::vector<KinematicDeparture> out;
   const size_t intervals = t.size() - 1;
   if (centralDifferences) {
     // q'_k (t_{k+1} - t_{k-1}) = q_{k+1} - q_{k-1} inside, one-sided at the two ends.
-    out.emplace_back(std::abs(ends[0].q[i] - starts[0].q[i] - (t[1] - t[0]) * starts[0].qd[i]), t[0]);
+    out.push_back({ends[0].q[i] - starts[0].q[i] - (t[1] - t[0]) * starts[0].qd[i], t[0], t[1]});
     for (size_t k = 1; k < intervals; ++k)
-      out.emplace_back(std::abs(ends[k].q[i] - starts[k - 1].q[i] - (t[k + 1] - t[k - 1]) * starts[k].qd[i]), t[k - 1]);
+      out.push_back({(ends[k].q[i] - starts[k - 1].q[i] - (t[k + 1] - t[k - 1]) * starts[k].qd[i]) / 2, t[k - 1],
+                     t[k + 1]});
     const size_t last = intervals - 1;
-    out.emplace_back(std::abs(ends[last].q[i] - starts[last].q[i] - (t[last + 1] - t[last]) * ends[last].qd[i]), t[last]);
+    out.push_back({ends[last].q[i] - starts[last].q[i] - (t[last + 1] - t[last]) * ends[last].qd[i], t[last],
+                   t[last + 1]});
     return out;
   }
   for (size_t k = 0; k < intervals; ++k) {
@@ -256,9 +270,27 @@ std::vector<std::pair<double, double>> kinematicDepartures(const std::vector<dou
     const double h = t[k + 1] - t[k];
     // The corrected trapezoidal rule: exact when the speeds are cubic between the samples.
     const double integral = h / 2 * (a.qd[i] + b.qd[i]) + h * h / 12 * (a.qdd[i] - b.qdd[i]);
-    out.emplace_back(std::abs(b.q[i] - a.q[i] - integral), t[k]);
+    out.push_back({b.q[i] - a.q[i] - integral, t[k], t[k + 1]});
   }
   return out;
+}
+
+/// The largest departure over any run of consecutive departures (of their sum, so a smooth edit
+/// spread over many samples counts whole), with the run's times.
+KinematicDeparture largestRun(const std::vector<KinematicDeparture>& departures) {
+  // max over i < j of |S_j - S_i|, S the running sum: from its lowest to its highest point so
+  // far (in either order).
+  KinematicDeparture run{0, departures.front().from, departures.front().from};
+  double sum = 0, low = 0, high = 0, lowAt = run.from, highAt = run.from;
+  for (const KinematicDeparture& d : departures) {
+    sum += d.departure;
+    if (std::isnan(sum)) return {std::numeric_limits<double>::infinity(), d.from, d.to};
+    if (sum - low > run.departure) run = {sum - low, lowAt, d.to};
+    if (high - sum > run.departure) run = {high - sum, highAt, d.to};
+    if (sum < low) low = sum, lowAt = d.to;
+    if (sum > high) high = sum, highAt = d.to;
+  }
+  return run;
 }
 
 }  // namespace
@@ -274,26 +306,28 @@ void ForwardDynamicsVerifier::checkKinematicDefect(const Model& model, const Sol
     motion.evaluate(t[k], Side::After, starts[k]);
     motion.evaluate(t[k + 1], Side::Before, ends[k]);
   }
+  double runEnd = 0;
   for (int i = 0; i < model.numCoordinates(); ++i) {
     double low = starts[0].q[i], high = low;
     for (const MotionSample& s : ends) low = std::min(low, s.q[i]), high = std::max(high, s.q[i]);
     // A coordinate at rest (to round-off) has nothing to compare.
     if (!(high - low > 1e-9 * std::max({1.0, std::abs(low), std::abs(high)}))) continue;
-    for (const auto& [departure, at] :
-         kinematicDepartures(t, starts, ends, i, motion.kinematics == "central_differences")) {
-      const double share = departure / (high - low);
-      if (share > report.maxKinematicDefectShare || std::isnan(share)) {
-        report.maxKinematicDefectShare = std::isnan(share) ? std::numeric_limits<double>::infinity() : share;
-        report.timeOfMaxKinematicDefect = at;
-        report.kinematicDefectCoordinate = i;
-      }
+    const KinematicDeparture run =
+        largestRun(kinematicDepartures(t, starts, ends, i, motion.kinematics == "central_differences"));
+    const double share = run.departure / (high - low);
+    if (share > report.maxKinematicDefectShare) {
+      report.maxKinematicDefectShare = share;
+      report.timeOfMaxKinematicDefect = run.from;
+      report.kinematicDefectCoordinate = i;
+      runEnd = run.to;
     }
   }
   if (report.kinematicDefectCoordinate < 0 || report.maxKinematicDefectShare <= max_kinematic_defect) return;
   const CoordinateInfo& c = model.coordinates()[report.kinematicDefectCoordinate];
   report.problems.push_back("the values of " + c.name + " (" + c.path + ") depart from its speeds (" +
-                            motion.kinematics + ") after t = " + formatDouble(report.timeOfMaxKinematicDefect) +
-                            " s by " + formatDouble(100 * report.maxKinematicDefectShare) +
+                            motion.kinematics + ") between t = " + formatDouble(report.timeOfMaxKinematicDefect) +
+                            " s and " + formatDouble(runEnd) + " s by " +
+                            formatDouble(100 * report.maxKinematicDefectShare) +
                             "% of its span of motion > max_kinematic_defect " +
                             formatDouble(100 * max_kinematic_defect.get()) + "%");
 }
@@ -310,6 +344,10 @@ void ForwardDynamicsVerifier::checkContactConditions(const PhysicalSoundness& so
     report.problems.push_back("a contact force pulls on the ground at t = " +
                               formatDouble(soundness.timeOfMinNormalForce) + " s: normal force " +
                               formatDouble(soundness.minNormalForce) + " N");
+  if (soundness.hasContact && soundness.maxFrictionConeExcess > 1e-3)
+    report.problems.push_back("the contact force at " + soundness.frictionMarker + " leaves its friction cone at t = " +
+                              formatDouble(soundness.timeOfMaxFrictionConeExcess) + " s: |F_t| / F_n exceeds mu by " +
+                              formatDouble(soundness.maxFrictionConeExcess));
   if (report.problems.size() > before) report.passed = false;
 }
 
@@ -341,31 +379,38 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   // or not, depending on rounding in the solution).
   settings.maxStep = output_step;
   CvodesIntegrator cv(settings, std::ref(rhs), t0, solution.stateAt(t0));
-  std::unique_ptr<InstabilityProbe> probe;
-  if (max_amplification > 0)
-    probe = std::make_unique<InstabilityProbe>(model, motion, settings, t0, solution.stateAt(t0));
+  // The probe always measures the motion's amplification (it scales the drift the motion
+  // explains); it places restarts only when max_amplification is positive.
+  InstabilityProbe probe(model, motion, settings, t0, solution.stateAt(t0));
+  ExplainedDrift drift(model, motion, relative_tolerance, absolute_tolerance);
   DeviationAccumulator deviations(model, max_coordinate_error, grid.outputTimes, report);
 
   const auto start = std::chrono::steady_clock::now();
-  deviations.record(0, cv.state(), solution.at(t0));
+  deviations.record(0, cv.state(), solution.at(t0), Eigen::VectorXd::Zero(n), 1);
   size_t nextRestart = 0, nextBreak = 0;
   double tcur = t0;
   const int last = static_cast<int>(grid.outputTimes.size()) - 1;
   for (int k = 1; k <= last; ++k) {
     const double target = grid.outputTimes[k];
     if (!integrateTo(target, grid, nextBreak, tcur, cv, rhs, report)) break;
-    deviations.record(k, cv.state(), solution.at(target));
-    if (probe) probe->advance(target, grid);
+    probe.advance(target, grid);
+    drift.advanceTo(target);
+    const double amplification = std::max(1.0, probe.amplification(cv.state()));
+    // The probe measures one direction of deviation; a window may amplify any up to
+    // max_amplification before it ends, so the drift explained allows that much.
+    const double allowed = std::max(amplification, max_amplification.get());
+    deviations.record(k, cv.state(), solution.at(target), explainedDrift(drift.total(), allowed), amplification);
     const bool asked = isAt(grid.restarts, nextRestart, target);
     nextRestart += asked;
     // The next window starts here when one was asked for, or when a small deviation has grown
     // too much since the last restart (never at the end: no window follows).
-    if (asked || (k < last && probe && probe->amplification(cv.state()) > max_amplification)) {
+    if (asked || (k < last && max_amplification > 0 && amplification > max_amplification)) {
       report.restartTimes.push_back(target);
       deviations.restartAt(k);
       cv.addStatisticsTo(report.statistics);
       cv.restart(target, solution.stateAt(target));
-      if (probe) probe->restart(target, solution.stateAt(target));
+      probe.restart(target, solution.stateAt(target));
+      drift.restartAt(target);
     }
   }
   cv.addStatisticsTo(report.statistics);

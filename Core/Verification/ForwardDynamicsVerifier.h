@@ -15,9 +15,22 @@
 
 namespace spacetime {
 
-/// Replays a solution by forward dynamics and compares: the spacetime solution satisfies the
-/// physical law only at its evaluation points; this checks that its forces, fed to an ordinary
-/// forward simulation, reproduce its motion.
+/// Checks that a spacetime solution is physically real: the solution satisfies the physical law
+/// only at its evaluation points, and this measures it everywhere, then replays its forces in an
+/// ordinary forward simulation and explains how far the replay strays.
+///
+/// The verdict rests first on the backward error (Higham 2002, "Accuracy and Stability of
+/// Numerical Algorithms", sec. 1.5, for the idea): the generalized force the solution's motion
+/// needs by inverse dynamics and does not get, on the fine grid after a solve (at a file's samples
+/// for `verify`), at most max_backward_error of the model's weight M g. Beside it: a file's
+/// kinematic defect (max_kinematic_defect), and after a solve the contact conditions between the
+/// points (checkContactConditions). The replay is reported beside them: it passes when its
+/// deviation stays within max_coordinate_error plus the drift the motion itself explains
+/// (ExplainedDrift: its backward error and kinematic departures integrated as on a free body,
+/// plus the integrator's tolerance, times the amplification of deviations the motion shows or
+/// max_amplification, the most a window allows, whichever is larger), so an
+/// open-loop instability does not fail a good motion, and a replay that departs further (dynamics
+/// the motion does not share) does.
 ///
 /// The replay starts from the solution's q and q' at the initial time and integrates the full
 /// model, M(q) q'' = tau - C(q, q') + G(q) + sum_i J_i^T F_i (Model::forwardDynamics), with
@@ -41,8 +54,9 @@ namespace spacetime {
 /// small), the next window begins (a difference of flows, the finite-difference form of the
 /// variational equations; Hairer, Norsett and Wanner 1993, "Solving Ordinary Differential
 /// Equations I", sec. I.14). Also at restart_times and, when restart_at_phase_boundaries, at the
-/// contact phase boundaries. Passed: every |error| <=
-/// max_coordinate_error and the integrator reached tf.
+/// contact phase boundaries. Passed: the backward error (and the other checks) within their
+/// tolerances, the integrator reached tf, and every |error| <= max_coordinate_error plus the drift
+/// explained.
 ///
 /// The parts: CvodesIntegrator (the CVODES objects and calls), makeReplayGrid (output times,
 /// breakpoints, restarts) and DeviationAccumulator (the deviations, residuals and segments);
@@ -60,8 +74,9 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
   Property<double> absolute_tolerance{this, "absolute_tolerance", 1e-10,
                                       "CVODES absolute error tolerance (rad, m, rad/s, m/s)."};
   Property<double> max_coordinate_error{this, "max_coordinate_error", 1e-3,
-                                        "Largest allowed |replayed q - solution q| of any coordinate over the "
-                                        "whole duration (rad or m)."};
+                                        "Largest allowed |replayed q - solution q| of any coordinate beyond the "
+                                        "drift the motion explains (its backward error and kinematics integrated, "
+                                        "times its amplification of deviations), rad or m."};
   Property<bool> restart_at_phase_boundaries{this, "restart_at_phase_boundaries", false,
                                              "Restart from the solution's state at each contact phase boundary "
                                              "(for unstable motions; no effect without contact phases)."};
@@ -77,11 +92,12 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
       this, "max_backward_error", 0.01,
       "Largest backward error allowed on the grid: the generalized force the solution's motion needs and does "
       "not get (on an unactuated coordinate, all it needs; on an actuated one, the difference from the "
-      "solution's tau), as a share of the model's weight M g (of 1 N without gravity). 0: not checked."};
+      "solution's tau), as a share of the model's weight M g (without gravity, of the largest actuated force the "
+      "motion uses). 0: not checked."};
   Property<double> max_kinematic_defect{
       this, "max_kinematic_defect", 0.01,
-      "Largest kinematic defect allowed in a solution file (verify): over any sample interval, the departure of a "
-      "coordinate's values from the integral of its speeds, as a share of its span of motion (a coordinate at rest, "
+      "Largest kinematic defect allowed in a solution file (verify): over any run of sample intervals, the departure "
+      "of a coordinate's values from the integral of its speeds, as a share of its span of motion (a coordinate at rest, "
       "its span within 1e-9 of its size, is not checked). 0: not checked."};
   Property<double> max_penetration{
       this, "max_penetration", 1e-3,
@@ -104,8 +120,9 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
   /// Fails `report` (a problem each, naming the marker or the time) when the contact conditions
   /// between the points break (`soundness`, the solution's motion on the fine grid): a marker
   /// deeper than max_penetration, or a normal force that pulls, below -1e-6 of the soundness's
-  /// residual scale (the solver holds F_n >= 0 to its tolerance, 1e-8 N). The friction cone is
-  /// not checked here: its coefficient is the contact constraint's own.
+  /// residual scale (the solver holds F_n >= 0 to its tolerance, 1e-8 N), or a force outside its
+  /// friction cone, |F_t| / F_n above mu by more than 1e-3 (assessPhysicalSoundness's ratio is
+  /// within 1e-4 of what the solver holds).
   void checkContactConditions(const PhysicalSoundness& soundness, VerificationReport& report) const;
 
  private:

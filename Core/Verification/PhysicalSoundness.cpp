@@ -16,7 +16,8 @@ double residualScale(const Model& model) {
 }
 
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
-                                          double step, double minNormalForRatio) {
+                                          const std::map<int, double>& frictionCoefficients, double step,
+                                          double minNormalForRatio) {
   if (!(step > 0)) throw Error("assessPhysicalSoundness: the step must be positive");
   // The grid's times, and every breakpoint from both sides: a phase boundary is one.
   std::vector<std::pair<double, Side>> times;
@@ -63,6 +64,12 @@ PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMoti
           out.maxFrictionConeRatio = ratio;
           out.timeOfMaxFrictionConeRatio = t;
         }
+        const auto mu = frictionCoefficients.find(f.marker);
+        if (mu != frictionCoefficients.end() && ratio - mu->second > out.maxFrictionConeExcess) {
+          out.maxFrictionConeExcess = ratio - mu->second;
+          out.timeOfMaxFrictionConeExcess = t;
+          out.frictionMarker = model.markers()[f.marker].name;
+        }
       }
     }
     kept.emplace_back(t, sample);
@@ -93,6 +100,11 @@ std::string physicalSoundnessJson(const PhysicalSoundness& s) {
   j["time_of_min_normal_force"] = s.timeOfMinNormalForce;
   j["max_friction_cone_ratio"] = s.maxFrictionConeRatio;
   j["time_of_max_friction_cone_ratio"] = s.timeOfMaxFrictionConeRatio;
+  if (std::isfinite(s.maxFrictionConeExcess)) {
+    j["max_friction_cone_excess"] = s.maxFrictionConeExcess;
+    j["time_of_max_friction_cone_excess"] = s.timeOfMaxFrictionConeExcess;
+    j["friction_marker"] = s.frictionMarker;
+  }
   j["max_penetration"] = s.maxPenetration;
   j["time_of_max_penetration"] = s.timeOfMaxPenetration;
   j["penetrating_marker"] = s.penetratingMarker;

@@ -7,6 +7,8 @@
 /// a SolutionMotion every `step` seconds (plus its breakpoints) and reports the worst values of
 /// what ground contact and the law demand: unactuated generalized forces zero, normal forces
 /// non-negative, tangential forces inside the friction cone, no marker below the ground.
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,11 @@ struct PhysicalSoundness {
   double timeOfMinNormalForce = 0;
   double maxFrictionConeRatio = 0;   ///< max |F_t| / F_n over forces with F_n > `minNormalForForRatio`
   double timeOfMaxFrictionConeRatio = 0;
+  /// max |F_t| / F_n - mu over the forces whose marker has a friction coefficient mu (and
+  /// F_n > `minNormalForRatio`): positive outside the cone; where, and the marker.
+  double maxFrictionConeExcess = -std::numeric_limits<double>::infinity();
+  double timeOfMaxFrictionConeExcess = 0;
+  std::string frictionMarker;
   double maxPenetration = 0;         ///< max of -(marker height) over the checked markers (m), 0 if none below
   double timeOfMaxPenetration = 0;
   std::string penetratingMarker;
@@ -44,8 +51,11 @@ double residualScale(const Model& model);
 /// minimum but not for the cone ratio, whose quotient is meaningless there: a solver meets the
 /// cone |F_t| <= mu F_n to its constraint tolerance (Ipopt's 1e-8 N), which near F_n = 0 is any
 /// ratio at all (at F_n = 1e-6 N up to mu + 0.01); from 1e-4 N on the ratio is within 1e-4 of
-/// what the solver holds. Throws Error if `step` is not positive or the motion throws.
+/// what the solver holds. `frictionCoefficients`: per marker index, the mu of the cone its forces
+/// must stay in (markers without one are not compared). Throws Error if `step` is not positive
+/// or the motion throws.
 PhysicalSoundness assessPhysicalSoundness(const Model& model, const SolutionMotion& motion, std::vector<int> markers,
+                                          const std::map<int, double>& frictionCoefficients = {},
                                           double step = 1e-3, double minNormalForRatio = 1e-4);
 
 /// The report as a JSON object (text), for summary.json.

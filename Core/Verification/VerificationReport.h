@@ -21,7 +21,12 @@ struct CoordinateDeviation {
   double maxError = 0;  ///< max over the fine grid of |replayed q - solution q|
   double rmsError = 0;  ///< root mean square over the fine grid
   double timeOfMax = 0;
-  /// The first grid time at which |error| exceeded max_coordinate_error; NaN: never.
+  /// The drift the motion explains (ExplainedDrift times the motion's amplification) at
+  /// timeOfMax, and its largest value over the grid.
+  double explainedAtMax = 0;
+  double maxExplained = 0;
+  /// The first grid time at which |error| exceeded max_coordinate_error plus the drift the motion
+  /// explains; NaN: never.
   double firstExceedance = std::numeric_limits<double>::quiet_NaN();
   /// Unactuated coordinates only (NaN otherwise): the generalized force the solution's motion
   /// needs there by inverse dynamics (with its contact forces) on the fine grid, which nothing
@@ -36,6 +41,8 @@ struct CoordinateDeviation {
 struct VerificationSegment {
   double start = 0, end = 0;
   double maxError = 0;  ///< over all coordinates
+  /// The largest amplification of a deviation the motion showed in it (1: none measured).
+  double amplification = 1;
   bool passed = true;
 };
 
@@ -48,10 +55,13 @@ struct VerificationReport {
   std::vector<double> restartTimes;  ///< the restarts made (restart_times, phase boundaries, automatic)
   double initialTime = 0, finalTime = 0;
   double maxError = 0;  ///< over all coordinates and the whole grid
-  /// The coordinate that exceeded the tolerance first (-1: none), when, and by how much.
+  /// The coordinate whose replay departed first by more than max_coordinate_error and the drift
+  /// the motion explains (-1: none), when, by how much, and what was explained there.
   int firstCoordinate = -1;
   double firstTime = std::numeric_limits<double>::quiet_NaN();
-  double firstError = 0;
+  double firstError = 0, firstExplained = 0;
+  /// The largest amplification of a small deviation the motion showed within a window.
+  double maxAmplification = 1;
   /// Non-empty when the integrator (or the model's forward dynamics) failed; the replay ends
   /// at integratorFailureTime and the report covers the grid up to there.
   std::string integratorFailure;
@@ -59,16 +69,18 @@ struct VerificationReport {
   /// The backward error: the largest generalized force the solution's motion needs by inverse
   /// dynamics (with its contact forces) and does not get, over the grid: on an unactuated
   /// coordinate all of it, on an actuated one its difference from the solution's tau (N or N m);
-  /// where, and its scale (residualScale(): M |g|, or 1 without gravity).
+  /// where, and its scale (residualScale(): M |g|; without gravity the largest actuated force the
+  /// motion uses, or 1 N), named for messages.
   double maxBackwardError = 0;
   double timeOfMaxBackwardError = std::numeric_limits<double>::quiet_NaN();
   int backwardErrorCoordinate = -1;
   double backwardErrorScale = 1, maxBackwardErrorShare = 0;  ///< the tolerance, a share of the scale
+  std::string backwardErrorScaleName = "the weight M g";
   /// A solution file's kinematic defect (`verify` only): the largest departure of a coordinate's
-  /// values from the integral of its speeds over one sample interval, q_{k+1} - q_k against
-  /// h/2 (q'_k + q'_{k+1}) + h^2/12 (q''_k - q''_{k+1}) (exact for a quartic), as a share of the
-  /// coordinate's span of motion (its largest minus smallest value); the interval's start, the
-  /// coordinate (-1: not measured), and the tolerance.
+  /// values from the integral of its speeds over any run of sample intervals, per interval
+  /// q_{k+1} - q_k against h/2 (q'_k + q'_{k+1}) + h^2/12 (q''_k - q''_{k+1}) (exact for a
+  /// quartic) summed over the run, as a share of the coordinate's span of motion (its largest
+  /// minus smallest value); the run's start, the coordinate (-1: not measured), and the tolerance.
   double maxKinematicDefectShare = 0;
   double timeOfMaxKinematicDefect = std::numeric_limits<double>::quiet_NaN();
   int kinematicDefectCoordinate = -1;
@@ -82,6 +94,10 @@ struct VerificationReport {
   /// the replay (rows up to the last time reached).
   std::vector<double> times;
   Eigen::MatrixXd solutionQ, replayedQ;
+  /// Per grid time, the largest force the motion lacks there over the scale (backwardErrorScale):
+  /// the backward error over time. For a file's samples interpolated, between the samples this
+  /// holds the interpolation's error too (the verdict measures at the samples).
+  std::vector<double> backwardErrorShare;
 };
 
 /// The verification's one-line verdict: "passed, max |q error| ..." or, for a failure, which
@@ -95,7 +111,8 @@ std::string verificationSummaryLine(const VerificationReport& report);
 std::string verificationJson(const VerificationReport& report);
 
 /// verification.sto's table: time, then per coordinate `<path>/value` (the solution's q) and
-/// `<path>/replayed_value` (the replay's), over the grid times reached.
+/// `<path>/replayed_value` (the replay's), then `backward_error_share`, over the grid times
+/// reached.
 Trajectory verificationTrajectory(const VerificationReport& report);
 
 }  // namespace spacetime

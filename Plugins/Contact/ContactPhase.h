@@ -88,6 +88,7 @@ class ContactPhase : public PathConstraint, public ForceVariables {
 
   /// Its contact forces: itself.
   const ForceVariables* forceVariables() const override { return this; }
+  double frictionCoefficient() const override { return friction_coefficient; }
   int numOwnVariables() const override;
   void ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   Eigen::VectorXd ownInitialGuess() const override;

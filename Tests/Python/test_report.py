@@ -18,7 +18,7 @@ import spacetime.report
 from conftest import SOURCE_DIR
 
 CHROMIUM = shutil.which("chromium")
-PLOTS = ["coordinates", "generalized-forces", "history", "verification"]
+PLOTS = ["coordinates", "generalized-forces", "history", "verification", "backward-error"]
 
 
 @pytest.fixture(scope="module")
@@ -151,6 +151,8 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     assert 'id="plot-contact-forces"' in html and result.contact_forces
     assert re.search(r'<figure class="plot" id="plot-mesh"><img alt="Mesh refinement: interval lengths and errors per '
                      r'interval" src="data:image/png;base64,', html)
+    assert re.search(r'<figure class="plot" id="plot-backward-error"><img alt="Backward error over time \(the verdict\)" '
+                     r'src="data:image/png;base64,', html)
     data = animation_data(html)
     points = np.array(data["points"])
     times = np.array(data["times"])
@@ -167,4 +169,4 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     assert np.abs(forces[:, flight]).max() == 0 and np.abs(forces[:, times < 0.35]).max() > 1
     dom, log = chromium("--virtual-time-budget=900", "--dump-dom", "file://" + path)
     assert [line for line in log.splitlines() if "CONSOLE" in line] == []
-    assert re.search(r'<body[^>]* data-plots-loaded="6"', dom)
+    assert re.search(r'<body[^>]* data-plots-loaded="7"', dom)

@@ -10,6 +10,7 @@
 
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/Expectations.h"
 #include "Tests/Support/ToolRuns.h"
 
 namespace spacetime {
@@ -38,13 +39,17 @@ TEST(CartpoleSwingup, BalancesThePoleUprightAndVerifiesAtTheDefaultTolerance) {
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
   EXPECT_FALSE(r.verification.restartTimes.empty());
 
-  // Without the automatic windows the open-loop replay leaves the balance.
+  // Without the automatic windows the open-loop replay leaves the balance, and the verdict,
+  // resting on the backward error, still passes: the report shows the amplification.
   const SpacetimeTool::Result whole = solveCartpole(
       {{"</constraints>", "</constraints>\n    <verifier><ForwardDynamicsVerifier name=\"replay\">"
                           "<max_amplification>0</max_amplification></ForwardDynamicsVerifier></verifier>"}},
       "no_windows");
   ASSERT_TRUE(whole.verified);
-  EXPECT_FALSE(whole.verification.passed);
+  EXPECT_TRUE(whole.verification.passed) << verificationSummaryLine(whole.verification);
+  EXPECT_GT(whole.verification.maxError, 2e-3);  // twice the tolerance the windows hold
+  EXPECT_GT(whole.verification.maxAmplification, 100);
+  EXPECT_CONTAINS(verificationSummaryLine(whole.verification), "deviations amplified up to ");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Setups/luxo_hurdle.xml end to end: it solves, its head clears the hurdle, and its replay
-// restarts where the setup asks and at the contact phases' boundaries only. The hurdle's
+// restarts where the motion's instability asks only. The hurdle's
 // MarkerHeightBound has a time_interval too, [0.56, 0.64] s, but that is where a bound holds, not
 // where a force may jump: the replay must not restart there.
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ bool containsTime(const std::vector<double>& times, double t) {
   return std::any_of(times.begin(), times.end(), [t](double s) { return std::abs(s - t) < 1e-9; });
 }
 
-TEST(LuxoHurdle, ReplayRestartsAtTheContactPhasesBoundariesAndNotAtTheHurdleWindow) {
+TEST(LuxoHurdle, ReplayWindowsFollowTheMotionsInstabilityNotTheHurdleWindow) {
   auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/luxo_hurdle.xml", test::builtinRegistry());
   const auto folder = std::filesystem::temp_directory_path() / ("spacetime_luxo_hurdle_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
@@ -32,14 +32,11 @@ TEST(LuxoHurdle, ReplayRestartsAtTheContactPhasesBoundariesAndNotAtTheHurdleWind
   ASSERT_TRUE(r.verified);
 
   const std::vector<double>& restarts = r.verification.restartTimes;
-  // restart_at_phase_boundaries: takeoff ends at 0.4 s, landing begins at 0.8 s.
-  EXPECT_TRUE(containsTime(restarts, 0.4));
-  EXPECT_TRUE(containsTime(restarts, 0.8));
-  // The hurdle window's ends are neither in restart_times nor phase boundaries.
+  // The hurdle window's ends are not restarts: the setup lists none, and asks none at its phase
+  // boundaries.
   EXPECT_FALSE(containsTime(restarts, 0.56));
   EXPECT_FALSE(containsTime(restarts, 0.64));
-  // No restart_times: besides the phase boundaries, only the windows the motion's instability
-  // chooses (the setup lists none), fewer than the 25 it once listed by hand.
+  // Only the windows the motion's instability chooses, fewer than the 25 once listed by hand.
   EXPECT_GT(restarts.size(), 2u);
   EXPECT_LT(restarts.size(), 27u);
   for (size_t k = 1; k < r.verification.segments.size(); ++k)

@@ -85,8 +85,8 @@ TEST(LuxoJump, JumpsPointFourMetresAndLandsWithSoundContactForces) {
       << "at t = " << r.soundness.timeOfMaxUnactuatedResidual;
   EXPECT_TRUE(r.verified);
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
-  // The replay of the parameterization is within the verifier's default tolerance too (the setup
-  // keeps a wider one for `verify` of its file).
+  // The replay of the parameterization is within the verifier's default tolerance even before
+  // the drift its backward error explains.
   EXPECT_LE(r.verification.maxError, ForwardDynamicsVerifier().max_coordinate_error.get());
 }
 

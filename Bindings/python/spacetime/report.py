@@ -8,6 +8,7 @@ script and its data are inline) showing what a run of ``spacetime-tool`` (or
 - plots of the coordinates, the generalized forces, the contact forces (when the setup has
   contact), the convergence history (history.csv) and the verifier's deviation over time
   (verification.sto: |solution q - replayed q| per coordinate, with the tolerance);
+- the backward error over time as a share of the weight, with max_backward_error and the verdict;
 - an animation of the model as a stick figure, drawn from the body frames, the joints and the
   markers (positions computed with the model bindings), projected on the vertical plane of the
   motion, with play/pause, a speed choice and a time slider; contact forces are drawn as arrows.
@@ -148,6 +149,23 @@ def plot_verification(verification, tolerance):
     ax.set_title("Forward-dynamics replay: |solution q - replayed q|")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("deviation (rad or m)")
+    ax.legend(loc="best", fontsize="small")
+    ax.grid(alpha=0.3, which="both")
+    return figure_to_png(fig)
+
+
+def plot_backward_error(verification, max_share, passed):
+    """The backward error over time: the largest generalized force the motion lacks, as a share of its weight."""
+    share = 100 * np.asarray(verification.column("backward_error_share"), dtype=float)
+    fig, ax = plt.subplots(figsize=(8, 3.2))
+    ax.semilogy(verification.times, np.maximum(share, 1e-16), color="C3" if not passed else "C0",
+                label="force the motion lacks")
+    if max_share:
+        ax.axhline(100 * max_share, color="k", linestyle="--", linewidth=1,
+                   label=f"max_backward_error {100 * max_share:g}%")
+    ax.set_title("Backward error: " + ("passed" if passed else "failed"))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("% of the weight M g")
     ax.legend(loc="best", fontsize="small")
     ax.grid(alpha=0.3, which="both")
     return figure_to_png(fig)
@@ -507,6 +525,12 @@ def write_report(results_dir, output=None, model_file=None):
         tolerance = summary.get("verification", {}).get("max_coordinate_error")
         plots.append(figure("verification", plot_verification(verification, tolerance),
                             "Deviation of the forward-dynamics replay"))
+        if "backward_error_share" in verification.labels:
+            backward = summary.get("verification", {}).get("backward_error", {})
+            plots.append(figure("backward-error",
+                                plot_backward_error(verification, backward.get("max_share"),
+                                                    summary.get("verification", {}).get("passed", False)),
+                                "Backward error over time (the verdict)"))
 
     final_mesh = summary.get("mesh_refinement_final_mesh")
     if final_mesh and len(final_mesh.get("knots", [])) > 1:

@@ -1,5 +1,5 @@
 // Corrupted solutions must fail `spacetime-tool verify` (exit 4) with one line that names the
-// coordinate that diverged first and when: generalized forces scaled by 5%, the time column
+// coordinate and the time: generalized forces scaled by 5%, the time column
 // shifted by one sample, the model's masses changed by 5%, a solution stopped early (Ipopt
 // max_iterations 3), and a contact force dropped (on a hand-made held pendulum, and on the Luxo
 // jump's solution). Each corrupts a solution the same
@@ -91,23 +91,23 @@ fs::path corrupt(const fs::path& solution, const std::string& name,
   return path;
 }
 
-/// Exit 4 and one error line naming a coordinate of `paths` as the first to diverge, and when.
+/// Exit 4 and one error line naming a coordinate of `paths` and a time: where the motion lacks a
+/// force (the backward error), where its values leave its speeds, or where its replay departs.
 void expectDivergence(const ToolRun& run, const std::vector<std::string>& paths) {
   EXPECT_EQ(run.exitCode, 4) << run.out << run.err;
   const auto lines = run.errorLines();
   ASSERT_EQ(lines.size(), 1u) << run.err;
   std::cout << "  " << lines[0] << "\n";
-  EXPECT_CONTAINS(lines[0], "error: verification failed: coordinate ");
+  EXPECT_CONTAINS(lines[0], "error: verification failed: ");
   bool named = false;
-  for (const auto& p : paths) named = named || lines[0].find("(" + p + ") diverged first") != std::string::npos;
+  for (const auto& p : paths) named = named || lines[0].find("(" + p + ")") != std::string::npos;
   EXPECT_TRUE(named) << lines[0];
-  EXPECT_TRUE(std::regex_search(lines[0], std::regex("diverged first, at t = [0-9.e-]+ s: \\|q error\\| ")))
-      << lines[0];
+  EXPECT_TRUE(std::regex_search(lines[0], std::regex("t = [0-9.e-]+ s"))) << lines[0];
 }
 
 void expectPasses(const ToolRun& run) {
   EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
-  EXPECT_CONTAINS(run.out, ": verification passed, max |q error| ");
+  EXPECT_CONTAINS(run.out, ": verification passed: backward error ");
 }
 
 const std::vector<std::string> kPendulum{"/jointset/pin/q"};
@@ -264,7 +264,7 @@ TEST(CorruptedSolution, ASolutionStoppedEarlyFails) {
   const ToolRun run = runTool("--results-dir " + quoted(results.string()) + " " + quoted(early.string()));
   EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
   EXPECT_CONTAINS(run.err, "error: the solver did not succeed (Maximum_Iterations_Exceeded)");
-  EXPECT_CONTAINS(run.out, "verification: failed: coordinate ");
+  EXPECT_CONTAINS(run.out, "verification: failed: ");
   expectDivergence(verify(early, results / "solution.sto"), kDoublePendulum);
 
   // A fully actuated model's early solution is physical all the same (its tau is the inverse
@@ -367,7 +367,8 @@ TEST(CorruptedSolution, EveryCorruptionFailsOnEverySetup) {
       EXPECT_EQ(run.exitCode, 4) << what << "\n" << run.out << run.err;
       const auto lines = run.errorLines();
       std::cout << "  " << name << ", " << what << ": " << (lines.empty() ? "" : lines[0]) << "\n";
-      // The particles' replay tolerance hides the bump; their files' own kinematics do not.
+      // The replay would count the particles' bump as drift their kinematics explain; the file's
+      // kinematic defect fails it.
       if (name.rfind("particle_", 0) == 0 && what == "a coordinate bumped" && !lines.empty())
         EXPECT_CONTAINS(lines[0], "depart from its speeds (central_differences)");
     }
@@ -410,7 +411,7 @@ TEST(VerifiedRun, TheSummaryHoldsTheVerificationAndVerificationStoTheReplay) {
   EXPECT_GT(v["statistics"]["rhs_evaluations"].get<long>(), 0);
   EXPECT_EQ(summary["files"]["verification"], "verification.sto");
   const Trajectory replay = readSto((dir / "verification.sto").string());
-  EXPECT_EQ(replay.labels(), (std::vector<std::string>{"/jointset/pin/q/value", "/jointset/pin/q/replayed_value"}));
+  EXPECT_EQ(replay.labels(), (std::vector<std::string>{"/jointset/pin/q/value", "/jointset/pin/q/replayed_value", "backward_error_share"}));
   EXPECT_EQ(replay.numRows(), 1001);
 }
 
@@ -432,7 +433,7 @@ TEST(VerifiedRun, ADisabledVerifierIsSaidSoAndVerifyStillChecks) {
   std::ofstream(setup) << text;
   const ToolRun check = runTool("verify " + quoted(setup.string()));
   EXPECT_EQ(check.exitCode, 0) << check.out << check.err;
-  EXPECT_CONTAINS(check.out, "block_move: verification passed, max |q error| ");
+  EXPECT_CONTAINS(check.out, "block_move: verification passed: backward error ");
   EXPECT_TRUE(fs::exists(dir / "results" / "verification.sto"));
   const auto report = nlohmann::json::parse(readText(dir / "results" / "verification.json"));
   EXPECT_EQ(report["verification"]["passed"], true);

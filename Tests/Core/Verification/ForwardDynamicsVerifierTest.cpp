@@ -210,20 +210,53 @@ TEST(ForwardDynamicsVerifier, ABumpInTheForceBetweenTwoSampleTimesWhereItIsEqual
   }
 }
 
-TEST(ForwardDynamicsVerifier, AForceFivePercentTooLargeFailsNamingTheCoordinateAndTheFirstTime) {
+TEST(ForwardDynamicsVerifier, AForceFivePercentTooLargeFailsOnItsBackwardErrorAndTheReplaysDriftIsTheOneItExplains) {
   const auto model = Model::load(kModels + "block.osim");
   ForwardDynamicsVerifier v;
   const VerificationReport r = v.verify(*model, blockMove(1.05));
   EXPECT_FALSE(r.passed);
-  ASSERT_EQ(r.firstCoordinate, 0);
-  // The error is 0.05 x(t): it first exceeds 1e-3 where 3 t^2 - 2 t^3 = 0.02, t = 0.0843 s,
-  // the grid time 0.085 s.
-  EXPECT_NEAR(r.firstTime, 0.085, 1e-9);
+  EXPECT_CONTAINS(verificationSummaryLine(r), "the motion lacks a generalized force of 0.3");
+  EXPECT_CONTAINS(verificationSummaryLine(r), " on x (/jointset/slider/x) at t = ");
+  // The replay drifts by 0.05 x(t), 0.05 m at t = 1; the force's excess 0.05 |x''| integrated
+  // twice explains int_0^1 (1 - s) 0.05 |6 - 12 s| ds = 0.075 m of it, times max_amplification 2
+  // (the most a window allows): 0.15 m.
+  EXPECT_EQ(r.firstCoordinate, -1);
   EXPECT_NEAR(r.coordinates[0].maxError, 0.05, 1e-6);
-  EXPECT_DOUBLE_EQ(r.coordinates[0].firstExceedance, r.firstTime);
-  const std::string line = verificationSummaryLine(r);
-  EXPECT_CONTAINS(line, "coordinate x (/jointset/slider/x) diverged first, at t = 0.08");
-  EXPECT_CONTAINS(line, "> max_coordinate_error 0.001");
+  EXPECT_NEAR(r.coordinates[0].explainedAtMax, 0.15, 2e-4);
+}
+
+/// The block move as a solution file of 101 samples (value, speed, accel, generalized force),
+/// its values raised by `bump(t)`.
+Trajectory blockMoveFile(const std::function<double(double)>& bump) {
+  Trajectory file({"/jointset/slider/x/value", "/jointset/slider/x/speed", "/jointset/slider/x/accel",
+                   "/jointset/slider/x/generalized_force"});
+  for (int k = 0; k <= 100; ++k) {
+    const double t = k / 100.0;
+    file.appendRow(t, test::vec({3 * t * t - 2 * t * t * t + bump(t), 6 * t - 6 * t * t, 6 - 12 * t, 6 - 12 * t}));
+  }
+  return file;
+}
+
+TEST(ForwardDynamicsVerifier, AFilesValuesEditedSmoothlyApartFromItsSpeedsFailOnTheirSumOverTheEdit) {
+  // A bump of 5 % of the span, sin^2 over [0.4, 0.6]: at most 0.8 % of the span in any one sample
+  // interval, 5 % over the run of them.
+  const auto model = Model::load(kModels + "block.osim");
+  const ForwardDynamicsVerifier v;
+  const VerificationReport clean = v.verify(*model, interpolateSolution(blockMoveFile([](double) { return 0.0; }), *model));
+  EXPECT_TRUE(clean.passed) << verificationSummaryLine(clean);
+  EXPECT_LT(clean.maxKinematicDefectShare, 1e-9);
+  const VerificationReport bumped = v.verify(*model, interpolateSolution(blockMoveFile([](double t) {
+                                                                           return t > 0.4 && t < 0.6
+                                                                                      ? 0.05 * std::pow(std::sin(M_PI * (t - 0.4) / 0.2), 2)
+                                                                                      : 0.0;
+                                                                         }),
+                                                                         *model));
+  EXPECT_FALSE(bumped.passed);
+  EXPECT_NEAR(bumped.maxKinematicDefectShare, 0.05, 1e-3);
+  // The run up the bump or the one down it (each 5 %).
+  const double from = bumped.timeOfMaxKinematicDefect;
+  EXPECT_TRUE(std::abs(from - 0.4) < 0.011 || std::abs(from - 0.5) < 0.011) << from;
+  EXPECT_CONTAINS(verificationSummaryLine(bumped), "the values of x (/jointset/slider/x) depart from its speeds (integrated) between t = ");
 }
 
 TEST(ForwardDynamicsVerifier, TheBackwardErrorIsTheForceTheMotionLacksAsAShareOfTheWeight) {
@@ -248,6 +281,18 @@ TEST(ForwardDynamicsVerifier, TheBackwardErrorIsTheForceTheMotionLacksAsAShareOf
   EXPECT_THROW(v.validate(), InputError);
 }
 
+TEST(ForwardDynamicsVerifier, WithoutGravityTheBackwardErrorIsAShareOfTheLargestActuatedForce) {
+  // The 2 kg sliding mass (no gravity) on the block's move with 5 % too much force: it lacks
+  // 0.05 * 2 * 6 = 0.6 N at t = 0, of a largest force of 1.05 * 12 = 12.6 N: 4.8 %.
+  const auto model = Model::load(kModels + "sliding_mass.osim");
+  ASSERT_EQ(model->gravity().norm(), 0.0);
+  const VerificationReport r = ForwardDynamicsVerifier().verify(*model, blockMove(1.05 * 2));
+  EXPECT_FALSE(r.passed);
+  EXPECT_NEAR(r.backwardErrorScale, 12.6, 1e-9);
+  EXPECT_NEAR(r.maxBackwardError, 0.6, 1e-9);
+  EXPECT_CONTAINS(verificationSummaryLine(r), "% of the largest actuated force > max_backward_error 1%");
+}
+
 TEST(ForwardDynamicsVerifier, OnlyActuatedCoordinatesGetTheirGeneralizedForce) {
   // The pendulum without its actuator, with the swing's torque in its tau column: nothing
   // applies it, so the pendulum falls away from the motion.
@@ -261,7 +306,7 @@ TEST(ForwardDynamicsVerifier, OnlyActuatedCoordinatesGetTheirGeneralizedForce) {
       });
   const VerificationReport r = ForwardDynamicsVerifier().verify(*free, m);
   EXPECT_FALSE(r.passed);
-  EXPECT_EQ(r.firstCoordinate, 0);
+  EXPECT_EQ(r.backwardErrorCoordinate, 0);
   // The residual of the physical law: the torque the motion needs at the free pin.
   EXPECT_GT(r.coordinates[0].maxResidual, 1.0);
 
@@ -300,7 +345,8 @@ TEST(ForwardDynamicsVerifier, APendulumHeldByAForceAtItsTipReplaysAndFallsWithou
 
   const VerificationReport dropped = ForwardDynamicsVerifier().verify(*model, held(false));
   EXPECT_FALSE(dropped.passed);
-  EXPECT_CONTAINS(verificationSummaryLine(dropped), "coordinate q (/jointset/pin/q) diverged first, at t = ");
+  EXPECT_CONTAINS(verificationSummaryLine(dropped), "the motion lacks a generalized force of ");
+  EXPECT_CONTAINS(verificationSummaryLine(dropped), " on q (/jointset/pin/q) at t = ");
   EXPECT_GT(dropped.coordinates[0].maxResidual, 1.0);
 }
 
@@ -339,8 +385,8 @@ TEST(ForwardDynamicsVerifier, ContactForceColumnsOfASolutionFileAreAppliedAtThei
     }
     const VerificationReport dropped = ForwardDynamicsVerifier().verify(*model, interpolateSolution(without, *model));
     EXPECT_FALSE(dropped.passed) << c.model;
-    EXPECT_GE(dropped.firstCoordinate, 0) << c.model;
-    EXPECT_CONTAINS(verificationSummaryLine(dropped), "diverged first, at t = ");
+    EXPECT_GE(dropped.backwardErrorCoordinate, 0) << c.model;
+    EXPECT_CONTAINS(verificationSummaryLine(dropped), "the motion lacks a generalized force of ");
   }
 }
 
@@ -371,9 +417,13 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
   v.relative_tolerance = 1e-6;
   v.absolute_tolerance = 1e-8;
   v.max_amplification = 0;  // the restarts by hand only
+  // In one window the replay leaves the balance, by the integrator's own errors amplified: the
+  // verdict passes and the report says how much the motion amplified them.
   const VerificationReport whole = v.verify(*model, m);
-  EXPECT_FALSE(whole.passed);
+  EXPECT_TRUE(whole.passed) << verificationSummaryLine(whole);
   EXPECT_EQ(whole.segments.size(), 1u);
+  EXPECT_GT(whole.maxAmplification, 1e6);
+  EXPECT_GT(whole.maxError, 0.01);
 
   v.restart_times = std::vector<double>{1, 2, 3, 4, 5};
   const VerificationReport restarted = v.verify(*model, m);
@@ -392,7 +442,7 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
   phases.relative_tolerance = 1e-6;
   phases.absolute_tolerance = 1e-8;
   phases.max_amplification = 0;
-  EXPECT_FALSE(phases.verify(*model, m, {1, 2, 3, 4, 5}).passed);
+  EXPECT_EQ(phases.verify(*model, m, {1, 2, 3, 4, 5}).segments.size(), 1u);
   phases.restart_at_phase_boundaries = true;
   EXPECT_EQ(phases.verify(*model, m, {1, 2, 3, 4, 5}).segments.size(), 6u);
 }
@@ -400,7 +450,7 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
 TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) {
   // The same balance about upright (rate 3.1 / s: a deviation doubles in about 0.22 s), with the
   // default automatic restarts and no restart_times: it passes, each window at most about one
-  // doubling time long; a torque 5 % short fails all the same.
+  // doubling time long; a torque 20 % short fails all the same, on its backward error.
   const auto model = Model::load(kModels + "pendulum.osim");
   auto data = model->createData();
   ForwardDynamicsVerifier v;
@@ -412,7 +462,9 @@ TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) 
     EXPECT_LT(t - previous, 0.5) << "a window ends at " << t << " s";
     previous = t;
   }
-  EXPECT_FALSE(v.verify(*model, uprightBalance(*model, *data, 0.95)).passed);
+  const VerificationReport shortTorque = v.verify(*model, uprightBalance(*model, *data, 0.8));
+  EXPECT_FALSE(shortTorque.passed);
+  EXPECT_CONTAINS(verificationSummaryLine(shortTorque), "the motion lacks a generalized force of ");
 }
 
 TEST(ForwardDynamicsVerifier, ANegativeOrInfiniteAmplificationIsAnErrorAtTheProperty) {
@@ -445,7 +497,10 @@ TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndS
   v.output_step = 0.01;
   const VerificationReport r = v.verify(*model, blockMove(1.05));
   const Trajectory t = verificationTrajectory(r);
-  EXPECT_EQ(t.labels(), (std::vector<std::string>{"/jointset/slider/x/value", "/jointset/slider/x/replayed_value"}));
+  EXPECT_EQ(t.labels(), (std::vector<std::string>{"/jointset/slider/x/value", "/jointset/slider/x/replayed_value",
+                                                  "backward_error_share"}));
+  // 5 % too much force: it lacks 0.05 |x''| = 0.3 N at t = 1 (the block weighs 1 kg).
+  EXPECT_NEAR(t.value(100, 2), 0.3 / 9.81, 1e-3);
   EXPECT_EQ(t.numRows(), 101);
   EXPECT_NEAR(t.value(100, 0), 1.0, 1e-12);
   EXPECT_NEAR(t.value(100, 1), 1.05, 1e-6);
@@ -456,9 +511,10 @@ TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndS
   EXPECT_EQ(j["max_coordinate_error"], 1e-3);
   EXPECT_EQ(j["relative_tolerance"], 1e-8);
   EXPECT_EQ(j["output_step"], 0.01);
-  EXPECT_EQ(j["first_exceedance"]["coordinate"], "/jointset/slider/x");
-  EXPECT_NEAR(j["first_exceedance"]["time"].get<double>(), 0.09, 1e-9);  // on the 0.01 s grid
+  EXPECT_TRUE(j["first_exceedance"].is_null());  // the drift is what the force's excess explains
+  EXPECT_NEAR(j["backward_error"]["max"].get<double>(), 0.3, 1e-9);
   const auto& x = j["coordinates"]["/jointset/slider/x"];
+  EXPECT_NEAR(x["explained_at_max"].get<double>(), 0.15, 2e-3);
   EXPECT_EQ(x["unit"], "m");
   EXPECT_NEAR(x["max_error"].get<double>(), 0.05, 1e-6);
   EXPECT_GT(x["rms_error"].get<double>(), 0.0);
@@ -490,7 +546,7 @@ TEST(ForwardDynamicsVerifier, PropertiesAreValidated) {
   EXPECT_THROW(v.validate(), InputError);
 }
 
-TEST(ForwardDynamicsVerifier, APenetratingMarkerOrAPullingContactForceFailsTheVerdictNamingWhereAndWhen) {
+TEST(ForwardDynamicsVerifier, APenetratingMarkerAPullingContactForceOrOneOutsideItsConeFailsTheVerdictNamingWhereAndWhen) {
   ForwardDynamicsVerifier v;
   PhysicalSoundness sound;
   sound.hasContact = true;
@@ -515,6 +571,22 @@ TEST(ForwardDynamicsVerifier, APenetratingMarkerOrAPullingContactForceFailsTheVe
   ASSERT_EQ(failed.problems.size(), 2u);
   EXPECT_CONTAINS(failed.problems[0], "marker heel is 0.002 m below the ground at t = 0.8 s > max_penetration 0.001 m");
   EXPECT_CONTAINS(failed.problems[1], "a contact force pulls on the ground at t = 0.41 s: normal force -0.5 N");
+
+  // Outside its cone by 1e-3 of mu is still the solver's tolerance; by 0.05, a failure.
+  sound.maxPenetration = 0;
+  sound.minNormalForce = 0;
+  sound.maxFrictionConeExcess = 1e-3;
+  VerificationReport cone;
+  cone.passed = true;
+  v.checkContactConditions(sound, cone);
+  EXPECT_TRUE(cone.passed);
+  sound.maxFrictionConeExcess = 0.05;
+  sound.timeOfMaxFrictionConeExcess = 0.39;
+  sound.frictionMarker = "toe";
+  v.checkContactConditions(sound, cone);
+  EXPECT_FALSE(cone.passed);
+  ASSERT_EQ(cone.problems.size(), 1u);
+  EXPECT_CONTAINS(cone.problems[0], "the contact force at toe leaves its friction cone at t = 0.39 s: |F_t| / F_n exceeds mu by 0.05");
 }
 
 }  // namespace

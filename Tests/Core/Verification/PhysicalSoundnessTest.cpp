@@ -1,6 +1,7 @@
 // Specification: the physical soundness figures of summary.json, on motions made by hand where
 // the answer is known: the Luxo lamp standing still on heel and toe, then the same with a base
 // sunk into the ground, a sideways push and a missing force.
+#include <cmath>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -42,7 +43,7 @@ struct Standing {
 
 TEST(PhysicalSoundness, TheLampStandingStillIsSound) {
   Standing s;
-  const PhysicalSoundness r = assessPhysicalSoundness(*s.model, s.motion(), {s.model->markerIndex("head")}, 0.1);
+  const PhysicalSoundness r = assessPhysicalSoundness(*s.model, s.motion(), {s.model->markerIndex("head")}, {}, 0.1);
   EXPECT_EQ(r.samples, 11);
   EXPECT_TRUE(r.hasContact);
   EXPECT_LT(r.maxUnactuatedResidual, 1e-3);  // the mass centre's x is given to 1e-4 m
@@ -54,13 +55,13 @@ TEST(PhysicalSoundness, TheLampStandingStillIsSound) {
 TEST(PhysicalSoundness, PenetrationPushAndMissingForceShow) {
   Standing sunk;
   sunk.sink = 0.002;
-  PhysicalSoundness r = assessPhysicalSoundness(*sunk.model, sunk.motion(), {}, 0.1);
+  PhysicalSoundness r = assessPhysicalSoundness(*sunk.model, sunk.motion(), {}, {}, 0.1);
   EXPECT_NEAR(r.maxPenetration, 0.002, 1e-12);  // heel and toe: markers carrying force are watched
   EXPECT_TRUE(r.penetratingMarker == "heel" || r.penetratingMarker == "toe");
 
   Standing pushed;
   pushed.push = 2.0;
-  r = assessPhysicalSoundness(*pushed.model, pushed.motion(), {}, 0.1);
+  r = assessPhysicalSoundness(*pushed.model, pushed.motion(), {}, {}, 0.1);
   const double heel = pushed.model->totalMass() * 9.81 * 0.09 / 0.2;
   EXPECT_NEAR(r.maxFrictionConeRatio, 2.0 / heel, 1e-12);
   EXPECT_NEAR(r.maxUnactuatedResidual, 2.0, 1e-3);  // the base_tx residual is the push itself
@@ -68,7 +69,7 @@ TEST(PhysicalSoundness, PenetrationPushAndMissingForceShow) {
 
   Standing dropped;
   dropped.dropToe = true;
-  r = assessPhysicalSoundness(*dropped.model, dropped.motion(), {}, 0.1);
+  r = assessPhysicalSoundness(*dropped.model, dropped.motion(), {}, {}, 0.1);
   EXPECT_GT(r.maxUnactuatedResidual, 5.0);  // the toe's share of the weight is missing
 }
 
@@ -77,13 +78,28 @@ TEST(PhysicalSoundness, TheConeRatioLeavesOutNormalForcesAtTheSolversTolerance) 
   // Ipopt's tolerance) would read as a ratio of 0.81; from 1e-4 N on the ratio counts.
   Standing lifting;
   lifting.toeForce = Eigen::Vector3d(0.8e-6 + 1e-8, 1e-6, 0);
-  PhysicalSoundness r = assessPhysicalSoundness(*lifting.model, lifting.motion(), {}, 0.1);
+  PhysicalSoundness r = assessPhysicalSoundness(*lifting.model, lifting.motion(), {}, {}, 0.1);
   EXPECT_EQ(r.maxFrictionConeRatio, 0);
   EXPECT_NEAR(r.minNormalForce, 1e-6, 1e-15);
   Standing sliding;
   sliding.toeForce = Eigen::Vector3d(0.9e-3, 1e-3, 0);
-  r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, 0.1);
+  r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, {}, 0.1);
   EXPECT_NEAR(r.maxFrictionConeRatio, 0.9, 1e-12);
+}
+
+TEST(PhysicalSoundness, AForceOutsideItsMarkersConeShowsByHowMuchAndWhere) {
+  // The toe pushed sideways at 0.9 F_n: outside a cone of mu 0.8 by 0.1, inside one of 1.
+  Standing sliding;
+  const int toe = sliding.model->markerIndex("toe");
+  sliding.toeForce = Eigen::Vector3d(0.9, 1.0, 0);
+  PhysicalSoundness r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, {{toe, 0.8}}, 0.1);
+  EXPECT_NEAR(r.maxFrictionConeExcess, 0.1, 1e-12);
+  EXPECT_EQ(r.frictionMarker, "toe");
+  r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, {{toe, 1.0}}, 0.1);
+  EXPECT_NEAR(r.maxFrictionConeExcess, -0.1, 1e-12);
+  // No coefficient, no comparison.
+  r = assessPhysicalSoundness(*sliding.model, sliding.motion(), {}, {}, 0.1);
+  EXPECT_FALSE(std::isfinite(r.maxFrictionConeExcess));
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #
 # Passes when both exit 0 and, with contact, the physics between the points is sound (below).
 # Prints one line per setup:
-#   verification: NAME: passed, max |q error| E UNIT (COORDINATE at t = T s), tolerance TOL; verify from solution.sto: ...
+#   verification: NAME: passed: backward error B% of the weight M g (max 1%); replay max |q error| ...; verify from solution.sto: ...
 set -u
 tool=$1
 setup=$2

@@ -1,0 +1,40 @@
+// Specification of DeviationAccumulator (Core/Verification): a replay fails where it departs
+// from the solution by more than the tolerance and the drift the motion explains.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Core/Model/Model.h"
+#include "Core/Verification/DeviationAccumulator.h"
+
+namespace spacetime {
+namespace {
+
+const std::string kModels = std::string(SPACETIME_SOURCE_DIR) + "/Models/";
+
+TEST(DeviationAccumulator, AnErrorBeyondTheToleranceAndTheExplainedDriftIsTheFirstExceedance) {
+  const auto model = Model::load(kModels + "block.osim");
+  const std::vector<double> times{0, 0.1, 0.2, 0.3};
+  VerificationReport report;
+  DeviationAccumulator deviations(*model, 1e-3, times, report);
+  MotionSample solution;
+  solution.q = solution.qd = solution.qdd = solution.tau = Eigen::VectorXd::Zero(1);
+  const double errors[] = {0, 0.004, 0.006, 0.02};
+  const double explained[] = {0, 0.004, 0.004, 0.004};
+  for (int k = 0; k < 4; ++k)
+    deviations.record(k, &errors[k], solution, Eigen::VectorXd::Constant(1, explained[k]), 1.5);
+  deviations.finish(false);
+  // At 0.1 s the error is what the motion explains; at 0.2 s it exceeds 0.001 + 0.004.
+  EXPECT_EQ(report.firstCoordinate, 0);
+  EXPECT_DOUBLE_EQ(report.firstTime, 0.2);
+  EXPECT_DOUBLE_EQ(report.firstError, 0.006);
+  EXPECT_DOUBLE_EQ(report.firstExplained, 0.004);
+  EXPECT_DOUBLE_EQ(report.coordinates[0].maxError, 0.02);
+  EXPECT_DOUBLE_EQ(report.coordinates[0].explainedAtMax, 0.004);
+  EXPECT_DOUBLE_EQ(report.maxAmplification, 1.5);
+  ASSERT_EQ(report.segments.size(), 1u);
+  EXPECT_FALSE(report.segments[0].passed);
+}
+
+}  // namespace
+}  // namespace spacetime
