@@ -83,11 +83,12 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     outcome.defects = errors.defect;
     const double residual = largest(errors.residual), defect = largest(errors.defect);
     const int intervals = static_cast<int>(errors.residual.size());
-    outcome.rounds.push_back({intervals, residual, defect, solved.iterations, solved.seconds, solved.status});
+    outcome.rounds.push_back(
+        {intervals, residual, defect, solved.iterations, solved.seconds, solved.status, solved.objective});
     spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% and kinematic defect {:.3g}% "
-                 "(tolerances {:.3g}%, {:.3g}%), {} iterations, {:.2f} s",
+                 "(tolerances {:.3g}%, {:.3g}%), objective {:.10g}, {} iterations, {:.2f} s",
                  label, round, intervals, 100 * residual, 100 * defect, 100 * residual_tolerance.get(),
-                 100 * defect_tolerance.get(), solved.iterations, solved.seconds);
+                 100 * defect_tolerance.get(), solved.objective, solved.iterations, solved.seconds);
     if (residual <= residual_tolerance && defect <= defect_tolerance) {
       outcome.status = "converged";
       return problem;
@@ -119,7 +120,8 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     SolverResult result = steps.solve(*refined);
     if (!result.success) {
       outcome.rounds.push_back(
-          {next, std::nan(""), std::nan(""), result.iterations, result.seconds, result.status});  // not measured
+          {next, std::nan(""), std::nan(""), result.iterations, result.seconds, result.status,
+           result.objective});  // not measured
       spdlog::warn("{}: mesh refinement: the solve on {} intervals ended {}; keeping the solution on {} intervals",
                    label, next, result.status, intervals);
       outcome.status = "solve_failed";

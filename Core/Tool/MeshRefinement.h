@@ -24,6 +24,7 @@ struct RefinementRound {
   int iterations = 0;
   double seconds = 0;
   std::string status;  ///< the solver's
+  double objective = 0;  ///< the round's optimum (its change between rounds shows convergence)
 };
 
 /// A refinement's rounds (the first is the solve on the given mesh) and why it stopped:

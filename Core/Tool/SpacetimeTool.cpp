@@ -308,6 +308,7 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
                         {"max_residual_share", r.maxResidual},
                         {"max_kinematic_defect_share", r.maxDefect},
                         {"status", r.status},
+                        {"objective", r.objective},
                         {"iterations", r.iterations},
                         {"solve_seconds", r.seconds}});
     summary["mesh_refinement"] = rounds;

@@ -51,6 +51,11 @@ TEST(BrysonDenhamSetup, RefinementReachesTheAnalyticOptimumToAPartInAMillion) {
   EXPECT_EQ(r.refinement.status, "converged");
   EXPECT_LE(std::abs(r.solver.objective - kOptimum) / kOptimum, 1e-6) << r.solver.objective;
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
+  // Converged as the rounds show it: the last two optima agree to a part in a million too.
+  const auto& rounds = r.refinement.rounds;
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_LE(std::abs(rounds.back().objective - rounds[rounds.size() - 2].objective) / kOptimum, 1e-6);
+  EXPECT_DOUBLE_EQ(rounds.back().objective, r.solver.objective);
 }
 
 TEST(BrysonDenhamSetup, SoDoOtherWallsAndOtherGivenMeshes) {

@@ -92,6 +92,12 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
   EXPECT_LE(rounds.back().maxResidual, tolerance);
   EXPECT_LE(rounds.back().maxDefect, defectTolerance);
   EXPECT_GT(rounds.front().maxResidual, 10 * tolerance);  // the given mesh alone was far from it
+  // And the optimum has settled: between the last two rounds it moves by less than the
+  // tolerance's effect (a force error of 0.1% of the weight moves an effort by about as much
+  // relatively), and by less than between the first two.
+  const double last = rounds.back().objective, previous = rounds[rounds.size() - 2].objective;
+  EXPECT_LT(std::abs(last - previous), tolerance * std::abs(last));
+  EXPECT_LT(std::abs(last - previous), std::abs(rounds[1].objective - rounds[0].objective));
   // The 1 ms grid agrees (to its sampling) with the rounds' own measure: at most 1% of the weight.
   EXPECT_LE(r.soundness.maxUnactuatedResidual / r.soundness.residualScale, 0.01);
   EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
@@ -100,6 +106,7 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
   EXPECT_CONTAINS(summary, "\"mesh_refinement\"");
   EXPECT_CONTAINS(summary, "\"max_residual_share\"");
   EXPECT_CONTAINS(summary, "\"max_kinematic_defect_share\"");
+  EXPECT_CONTAINS(summary, "\"objective\": ");
   EXPECT_CONTAINS(summary, "\"mesh_refinement_status\": \"converged\"");
   // And the final mesh with its errors per interval, for report.html's plot.
   const auto json = nlohmann::json::parse(summary);
