@@ -90,6 +90,7 @@ std::string verificationJson(const VerificationReport& r) {
   j["backward_error"] = {
       {"max", number(r.maxBackwardError)},
       {"share_of_weight", number(r.maxBackwardError / r.backwardErrorScale)},
+      {"passed", !(r.maxBackwardErrorShare > 0) || r.maxBackwardError / r.backwardErrorScale <= r.maxBackwardErrorShare},
       {"scale", r.backwardErrorScale},
       {"scale_name", r.backwardErrorScaleName},
       {"max_share", r.maxBackwardErrorShare},

@@ -513,6 +513,7 @@ TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndS
   EXPECT_EQ(j["output_step"], 0.01);
   EXPECT_TRUE(j["first_exceedance"].is_null());  // the drift is what the force's excess explains
   EXPECT_NEAR(j["backward_error"]["max"].get<double>(), 0.3, 1e-9);
+  EXPECT_EQ(j["backward_error"]["passed"], false);  // 3.1% of the weight > 1%
   const auto& x = j["coordinates"]["/jointset/slider/x"];
   EXPECT_NEAR(x["explained_at_max"].get<double>(), 0.15, 2e-3);
   EXPECT_EQ(x["unit"], "m");
