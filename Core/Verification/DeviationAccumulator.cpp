@@ -8,27 +8,59 @@
 
 namespace spacetime {
 
+BackwardErrorScales backwardErrorScales(const Model& model, const SolutionMotion& motion,
+                                        const std::vector<double>& times) {
+  const int n = model.numCoordinates();
+  double largest = 0;
+  MotionSample sample;
+  for (double t : times) {
+    motion.evaluate(t, Side::After, sample);
+    for (int i = 0; i < n && i < sample.tau.size(); ++i)
+      if (model.coordinates()[i].actuated && std::isfinite(sample.tau[i]))
+        largest = std::max(largest, std::abs(sample.tau[i]));
+  }
+  const double actuated = largest > 0 ? largest : 1.0;
+  const std::string actuatedName = largest > 0 ? "the largest actuated force" : "1 N";
+  const bool weighed = model.gravity().norm() > 0;
+  BackwardErrorScales scales;
+  scales.perCoordinate.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const bool byWeight = !model.coordinates()[i].actuated && weighed;
+    scales.perCoordinate[i] = byWeight ? residualScale(model) : actuated;
+    scales.names.push_back(byWeight ? "the weight M g" : actuatedName);
+  }
+  return scales;
+}
+
 void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, const Eigen::VectorXd& tau, double t,
-                         VerificationReport& report, Eigen::VectorXd& lacking) {
+                         const BackwardErrorScales& scales, VerificationReport& report, Eigen::VectorXd& lacking) {
   const int n = model.numCoordinates();
   lacking.resize(n);
   for (int i = 0; i < n; ++i) {
-    lacking[i] = std::abs(model.coordinates()[i].actuated ? needed[i] - tau[i] : needed[i]);
-    const double r = lacking[i];
-    if (r > report.maxBackwardError || (std::isnan(r) && report.backwardErrorCoordinate < 0)) {
+    const double r = std::abs(model.coordinates()[i].actuated ? needed[i] - tau[i] : needed[i]);
+    lacking[i] = r / scales.perCoordinate[i];
+    const double share = lacking[i];
+    const double largest = report.backwardErrorCoordinate < 0 ? 0 : report.maxBackwardError / report.backwardErrorScale;
+    if (share > largest || (std::isnan(share) && report.backwardErrorCoordinate < 0)) {
       report.maxBackwardError = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
       report.timeOfMaxBackwardError = t;
       report.backwardErrorCoordinate = i;
+      report.backwardErrorScale = scales.perCoordinate[i];
+      report.backwardErrorScaleName = scales.names[i];
     }
   }
 }
 
 DeviationAccumulator::DeviationAccumulator(const Model& model, double maxCoordinateError,
-                                           const std::vector<double>& outputTimes, VerificationReport& report)
+                                           const std::vector<double>& outputTimes, const BackwardErrorScales& scales,
+                                           VerificationReport& report)
     : model_(model),
       tolerance_(maxCoordinateError),
       outputTimes_(outputTimes),
-      report_(report) {
+      report_(report),
+      scales_(scales) {
+  report.backwardErrorScale = scales.perCoordinate.size() ? scales.perCoordinate.maxCoeff() : 1.0;
+  report.backwardErrorScaleName = scales.names.empty() ? "1 N" : scales.names.front();
   const int n = model.numCoordinates();
   for (const auto& info : model.coordinates()) {
     CoordinateDeviation d;
@@ -83,15 +115,12 @@ void DeviationAccumulator::record(int k, const double* y, const MotionSample& so
   segment_.amplification = std::max(segment_.amplification, amplification);
   report_.maxAmplification = std::max(report_.maxAmplification, amplification);
   model_.inverseDynamics(*data_, solution.q, solution.qd, solution.qdd, solution.markerForces, needed_);
-  recordBackwardError(model_, needed_, solution.tau, t, report_, lacking_);
-  report_.backwardErrorShare.push_back(lacking_.size() ? lacking_.maxCoeff() : 0.0);  // N, scaled in finish()
-  for (int i = 0; i < n; ++i)
-    if (model_.coordinates()[i].actuated && std::isfinite(solution.tau[i]))
-      largestActuatedForce_ = std::max(largestActuatedForce_, std::abs(solution.tau[i]));
+  recordBackwardError(model_, needed_, solution.tau, t, scales_, report_, lacking_);
+  report_.backwardErrorShare.push_back(lacking_.size() ? lacking_.maxCoeff() : 0.0);
   for (int i = 0; i < n; ++i) {
     CoordinateDeviation& d = report_.coordinates[i];
     if (d.actuated) continue;
-    const double r = lacking_[i];
+    const double r = lacking_[i] * scales_.perCoordinate[i];  // N or N m
     if (r > d.maxResidual || std::isnan(d.timeOfMaxResidual)) {
       d.maxResidual = r;
       d.timeOfMaxResidual = t;
@@ -115,11 +144,6 @@ void DeviationAccumulator::finish(bool integratorFailed) {
   report_.segments.push_back(segment_);
   report_.times.assign(outputTimes_.begin(), outputTimes_.begin() + rows_);
   report_.backwardErrorShare.resize(rows_);
-  // Without gravity the weight is no scale: the largest actuated force the motion uses is.
-  const bool weighed = model_.gravity().norm() > 0;
-  report_.backwardErrorScale = weighed ? residualScale(model_) : largestActuatedForce_ > 0 ? largestActuatedForce_ : 1.0;
-  report_.backwardErrorScaleName = weighed ? "the weight M g" : largestActuatedForce_ > 0 ? "the largest actuated force" : "1 N";
-  for (double& e : report_.backwardErrorShare) e /= report_.backwardErrorScale;
   report_.solutionQ.conservativeResize(rows_, n);
   report_.replayedQ.conservativeResize(rows_, n);
   for (int i = 0; i < n; ++i) {

@@ -11,27 +11,38 @@
 
 namespace spacetime {
 
-/// Keeps in `report` the largest backward error so far: at time t, per coordinate, the force the
-/// motion `needed` by inverse dynamics and did not get (all of it on an unactuated coordinate,
-/// the difference from `tau` on an actuated one). A NaN counts as infinite. Returns, per
-/// coordinate in `lacking`, that force.
+/// What the backward error of each coordinate is a share of: on an unactuated coordinate the
+/// model's weight M g (without gravity, the actuated coordinates' scale); on an actuated one the
+/// largest actuated generalized force the motion uses (1 N if it uses none), so that a 5% error in
+/// an arm's torques is 5% whatever its weight.
+struct BackwardErrorScales {
+  Eigen::VectorXd perCoordinate;
+  std::vector<std::string> names;  ///< "the weight M g", "the largest actuated force", "1 N"
+};
+/// The scales of `model` for `motion` sampled at `times`.
+BackwardErrorScales backwardErrorScales(const Model& model, const SolutionMotion& motion,
+                                        const std::vector<double>& times);
+
+/// Keeps in `report` the largest backward error so far, as a share of its coordinate's scale: at
+/// time t, per coordinate, the force the motion `needed` by inverse dynamics and did not get (all
+/// of it on an unactuated coordinate, the difference from `tau` on an actuated one). A NaN counts
+/// as infinite. Returns, per coordinate in `lacking`, that force over its scale.
 void recordBackwardError(const Model& model, const Eigen::VectorXd& needed, const Eigen::VectorXd& tau, double t,
-                         VerificationReport& report, Eigen::VectorXd& lacking);
+                         const BackwardErrorScales& scales, VerificationReport& report, Eigen::VectorXd& lacking);
 
 /// Gathers, over a replay's output times in order, per coordinate the maximum and RMS of
 /// |replayed q - solution q|, the first time it exceeds the tolerance plus what the motion
 /// explains (ExplainedDrift, times the motion's amplification of deviations), and (unactuated
 /// coordinates) the residual of the physical law: the generalized force that the solution's
 /// motion needs there by inverse dynamics (with its contact forces) and that nothing supplies.
-/// It also splits the replay into segments at its restarts, and sets the backward error's scale:
-/// the weight M g, or without gravity the largest actuated force on the grid (1 N if none). Writes into the report it is given:
+/// It also splits the replay into segments at its restarts. Writes into the report it is given:
 /// coordinates, first exceedance, segments, times, solutionQ, replayedQ and backwardErrorShare.
 class DeviationAccumulator {
  public:
-  /// `report` must outlive this; `outputTimes` are the replay's (the first is its start).
-  /// `maxCoordinateError` is the tolerance (rad or m).
+  /// `report` and `scales` must outlive this; `outputTimes` are the replay's (the first is its
+  /// start). `maxCoordinateError` is the tolerance (rad or m).
   DeviationAccumulator(const Model& model, double maxCoordinateError, const std::vector<double>& outputTimes,
-                       VerificationReport& report);
+                       const BackwardErrorScales& scales, VerificationReport& report);
   /// Records output time k (in order, from 0): the replay's q (the first numCoordinates values of
   /// `replayed`) against `solution`, the solution's sample at that time; `explained` is, per
   /// coordinate, the drift the motion explains there (added to the tolerance), `amplification`
@@ -47,7 +58,7 @@ class DeviationAccumulator {
  private:
   const Model& model_;
   double tolerance_;
-  double largestActuatedForce_ = 0;  // over the grid: the backward error's scale without gravity
+  const BackwardErrorScales& scales_;
   const std::vector<double>& outputTimes_;
   VerificationReport& report_;
   bool anyUnactuated_ = false;

@@ -214,6 +214,7 @@ VerificationReport ForwardDynamicsVerifier::settingsReport(const SolutionMotion&
 }
 
 void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const SolutionMotion& motion,
+                                                 const BackwardErrorScales& scales,
                                                  VerificationReport& report) const {
   if (motion.interpolated) {
     // Between a file's samples the error would be the interpolation's: measure at the samples.
@@ -225,7 +226,7 @@ void ForwardDynamicsVerifier::checkBackwardError(const Model& model, const Solut
     for (double t : motion.breakpoints) {
       motion.evaluate(t, Side::Either, sample);
       model.inverseDynamics(*data, sample.q, sample.qd, sample.qdd, sample.markerForces, needed);
-      recordBackwardError(model, needed, sample.tau, t, report, lacking);
+      recordBackwardError(model, needed, sample.tau, t, scales, report, lacking);
     }
   }
   report.maxBackwardErrorShare = max_backward_error;
@@ -383,7 +384,8 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   // explains); it places restarts only when max_amplification is positive.
   InstabilityProbe probe(model, motion, settings, t0, solution.stateAt(t0));
   ExplainedDrift drift(model, motion, relative_tolerance, absolute_tolerance);
-  DeviationAccumulator deviations(model, max_coordinate_error, grid.outputTimes, report);
+  const BackwardErrorScales scales = backwardErrorScales(model, motion, grid.outputTimes);
+  DeviationAccumulator deviations(model, max_coordinate_error, grid.outputTimes, scales, report);
 
   const auto start = std::chrono::steady_clock::now();
   deviations.record(0, cv.state(), solution.at(t0), Eigen::VectorXd::Zero(n), 1);
@@ -416,7 +418,7 @@ VerificationReport ForwardDynamicsVerifier::verify(const Model& model, const Sol
   cv.addStatisticsTo(report.statistics);
   report.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   deviations.finish(!report.integratorFailure.empty());
-  checkBackwardError(model, motion, report);
+  checkBackwardError(model, motion, scales, report);
   checkKinematicDefect(model, motion, report);
   report.passed = report.integratorFailure.empty() && report.firstCoordinate < 0 && report.problems.empty();
   return report;

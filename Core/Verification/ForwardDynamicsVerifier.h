@@ -9,6 +9,7 @@
 #include "Core/Component/Component.h"
 #include "Core/Model/Model.h"
 #include "Core/Trajectory/Trajectory.h"
+#include "Core/Verification/DeviationAccumulator.h"
 #include "Core/Verification/PhysicalSoundness.h"
 #include "Core/Verification/SolutionMotion.h"
 #include "Core/Verification/VerificationReport.h"
@@ -92,8 +93,8 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
       this, "max_backward_error", 0.01,
       "Largest backward error allowed on the grid: the generalized force the solution's motion needs and does "
       "not get (on an unactuated coordinate, all it needs; on an actuated one, the difference from the "
-      "solution's tau), as a share of the model's weight M g (without gravity, of the largest actuated force the "
-      "motion uses). 0: not checked."};
+      "solution's tau), as a share of its scale: on an unactuated coordinate the model's weight M g, on an actuated "
+      "one (and without gravity on every one) the largest actuated force the motion uses. 0: not checked."};
   Property<double> max_kinematic_defect{
       this, "max_kinematic_defect", 0.01,
       "Largest kinematic defect allowed in a solution file (verify): over any run of sample intervals, the departure "
@@ -129,7 +130,8 @@ class ForwardDynamicsVerifier : public ComponentOfKind<ForwardDynamicsVerifier> 
   /// Fails the report (a problem) when its backward error exceeds max_backward_error of the scale.
   /// For an interpolated motion it measures the error at its samples first (between them the
   /// error would be the interpolation's).
-  void checkBackwardError(const Model& model, const SolutionMotion& motion, VerificationReport& report) const;
+  void checkBackwardError(const Model& model, const SolutionMotion& motion, const BackwardErrorScales& scales,
+                          VerificationReport& report) const;
   /// Fails the report when the values of an interpolated motion (a file's samples) are not the
   /// integral of its speeds to max_kinematic_defect of each coordinate's span: a value column
   /// edited apart from its speeds, which the replay may not see on an unstable motion or within

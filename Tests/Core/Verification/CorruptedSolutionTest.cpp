@@ -132,9 +132,9 @@ TEST(CorruptedSolution, GeneralizedForcesScaledByFivePercentFail) {
   }
 }
 
-TEST(CorruptedSolution, ForcesScaledByFivePercentFailOnTheBackwardErrorWhereTheReplayCannotTell) {
-  // particle_C's replay tolerance (0.3 m, its piecewise-linear motion's drift) hides the scaled
-  // forces' drift; the force the motion lacks at its samples does not hide.
+TEST(CorruptedSolution, ForcesScaledByFivePercentFailOnTheBackwardErrorAsFivePercentOfTheForce) {
+  // particle_C's replay drifts by 0.2 m anyway (its piecewise-linear kinematics explain it); the
+  // force the motion lacks at its samples is 0.05 / 1.05 of the largest actuated force.
   const fs::path solution = solve("particle_C");
   const fs::path setup = kSource + "/Setups/particle_C.xml";
   expectPasses(verify(setup, solution));
@@ -145,7 +145,8 @@ TEST(CorruptedSolution, ForcesScaledByFivePercentFailOnTheBackwardErrorWhereTheR
   EXPECT_EQ(run.exitCode, 4) << run.out << run.err;
   ASSERT_EQ(run.errorLines().size(), 1u) << run.err;
   EXPECT_CONTAINS(run.errorLines()[0], "the motion lacks a generalized force of ");
-  EXPECT_CONTAINS(run.errorLines()[0], "% of the weight M g > max_backward_error 1%");
+  EXPECT_CONTAINS(run.errorLines()[0], ": 4.76190476");
+  EXPECT_CONTAINS(run.errorLines()[0], "% of the largest actuated force > max_backward_error 1%");
 }
 
 TEST(CorruptedSolution, TheTimeColumnShiftedByOneSampleFails) {

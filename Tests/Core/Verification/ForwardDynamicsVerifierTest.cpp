@@ -259,9 +259,9 @@ TEST(ForwardDynamicsVerifier, AFilesValuesEditedSmoothlyApartFromItsSpeedsFailOn
   EXPECT_CONTAINS(verificationSummaryLine(bumped), "the values of x (/jointset/slider/x) depart from its speeds (integrated) between t = ");
 }
 
-TEST(ForwardDynamicsVerifier, TheBackwardErrorIsTheForceTheMotionLacksAsAShareOfTheWeight) {
+TEST(ForwardDynamicsVerifier, TheBackwardErrorOfAnActuatedCoordinateIsAShareOfTheLargestActuatedForce) {
+  // The block's slider is actuated: its 5 % excess is 5 % of its force, whatever the block weighs.
   const auto model = Model::load(kModels + "block.osim");
-  const double weight = model->totalMass() * model->gravity().norm();
   ForwardDynamicsVerifier v;
   v.max_coordinate_error = 1.0;  // the replay would let it pass
   const VerificationReport exact = v.verify(*model, blockMove(1.0));
@@ -272,8 +272,9 @@ TEST(ForwardDynamicsVerifier, TheBackwardErrorIsTheForceTheMotionLacksAsAShareOf
   EXPECT_FALSE(r.passed);
   EXPECT_NEAR(r.maxBackwardError, 0.3, 1e-9);
   EXPECT_EQ(r.backwardErrorCoordinate, 0);
-  EXPECT_DOUBLE_EQ(r.backwardErrorScale, weight);
+  EXPECT_NEAR(r.backwardErrorScale, 6.3, 1e-9);  // 1.05 * 6 N at t = 0 and 1
   EXPECT_CONTAINS(verificationSummaryLine(r), "the motion lacks a generalized force of 0.3");
+  EXPECT_CONTAINS(verificationSummaryLine(r), "% of the largest actuated force");
   EXPECT_CONTAINS(verificationSummaryLine(r), "> max_backward_error 1%");
   v.max_backward_error = 0;  // not checked
   EXPECT_TRUE(v.verify(*model, blockMove(1.05)).passed);
@@ -307,6 +308,9 @@ TEST(ForwardDynamicsVerifier, OnlyActuatedCoordinatesGetTheirGeneralizedForce) {
   const VerificationReport r = ForwardDynamicsVerifier().verify(*free, m);
   EXPECT_FALSE(r.passed);
   EXPECT_EQ(r.backwardErrorCoordinate, 0);
+  // An unactuated coordinate's backward error is a share of the weight.
+  EXPECT_DOUBLE_EQ(r.backwardErrorScale, free->totalMass() * free->gravity().norm());
+  EXPECT_EQ(r.backwardErrorScaleName, "the weight M g");
   // The residual of the physical law: the torque the motion needs at the free pin.
   EXPECT_GT(r.coordinates[0].maxResidual, 1.0);
 
@@ -499,8 +503,8 @@ TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndS
   const Trajectory t = verificationTrajectory(r);
   EXPECT_EQ(t.labels(), (std::vector<std::string>{"/jointset/slider/x/value", "/jointset/slider/x/replayed_value",
                                                   "backward_error_share"}));
-  // 5 % too much force: it lacks 0.05 |x''| = 0.3 N at t = 1 (the block weighs 1 kg).
-  EXPECT_NEAR(t.value(100, 2), 0.3 / 9.81, 1e-3);
+  // 5 % too much force: it lacks 0.05 |x''| = 0.3 N at t = 1, of the largest force 6.3 N.
+  EXPECT_NEAR(t.value(100, 2), 0.3 / 6.3, 1e-3);
   EXPECT_EQ(t.numRows(), 101);
   EXPECT_NEAR(t.value(100, 0), 1.0, 1e-12);
   EXPECT_NEAR(t.value(100, 1), 1.05, 1e-6);
@@ -513,7 +517,7 @@ TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndS
   EXPECT_EQ(j["output_step"], 0.01);
   EXPECT_TRUE(j["first_exceedance"].is_null());  // the drift is what the force's excess explains
   EXPECT_NEAR(j["backward_error"]["max"].get<double>(), 0.3, 1e-9);
-  EXPECT_EQ(j["backward_error"]["passed"], false);  // 3.1% of the weight > 1%
+  EXPECT_EQ(j["backward_error"]["passed"], false);  // 4.8% of the largest force > 1%
   const auto& x = j["coordinates"]["/jointset/slider/x"];
   EXPECT_NEAR(x["explained_at_max"].get<double>(), 0.15, 2e-3);
   EXPECT_EQ(x["unit"], "m");
