@@ -136,39 +136,41 @@ def plot_history(history):
     return figure_to_png(fig)
 
 
-def plot_verification(verification, tolerance):
+def semilogy_over_time(times, curves, limit, limit_label, title, ylabel):
+    """One log-scale plot over time: (values, label, colour) curves and a dashed limit line."""
     fig, ax = plt.subplots(figsize=(8, 3.2))
-    for label in verification.labels:
-        if not label.endswith("/replayed_value"):
-            continue
-        stem = label[: -len("/replayed_value")]
-        deviation = np.abs(verification.column(stem + "/value") - verification.column(label))
-        ax.semilogy(verification.times, np.maximum(deviation, 1e-16), label=coordinate_name(stem + "/x"))
-    if tolerance:
-        ax.axhline(tolerance, color="k", linestyle="--", linewidth=1, label=f"tolerance {tolerance:g}")
-    ax.set_title("Forward-dynamics replay: |solution q - replayed q|")
+    for values, label, color in curves:
+        ax.semilogy(times, np.maximum(values, 1e-16), label=label, color=color)  # zeros would vanish
+    if limit:
+        ax.axhline(limit, color="k", linestyle="--", linewidth=1, label=limit_label)
+    ax.set_title(title)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("deviation (rad or m)")
+    ax.set_ylabel(ylabel)
     ax.legend(loc="best", fontsize="small")
     ax.grid(alpha=0.3, which="both")
     return figure_to_png(fig)
+
+
+def plot_verification(verification, tolerance):
+    curves = []
+    for label in verification.labels:
+        if label.endswith("/replayed_value"):
+            stem = label[: -len("/replayed_value")]
+            deviation = np.abs(verification.column(stem + "/value") - verification.column(label))
+            curves.append((deviation, coordinate_name(stem + "/x"), None))
+    return semilogy_over_time(verification.times, curves, tolerance, f"tolerance {tolerance:g}" if tolerance else "",
+                              "Forward-dynamics replay: |solution q - replayed q|", "deviation (rad or m)")
 
 
 def plot_backward_error(verification, max_share, passed):
-    """The backward error over time: the largest generalized force the motion lacks, as a share of its weight."""
+    """The backward error over time: the largest generalized force the motion lacks, each
+    coordinate's as a share of its scale (M g unactuated, the largest actuated force actuated)."""
     share = 100 * np.asarray(verification.column("backward_error_share"), dtype=float)
-    fig, ax = plt.subplots(figsize=(8, 3.2))
-    ax.semilogy(verification.times, np.maximum(share, 1e-16), color="C3" if not passed else "C0",
-                label="force the motion lacks")
-    if max_share:
-        ax.axhline(100 * max_share, color="k", linestyle="--", linewidth=1,
-                   label=f"max_backward_error {100 * max_share:g}%")
-    ax.set_title("Backward error: " + ("passed" if passed else "failed"))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("% of the weight M g")
-    ax.legend(loc="best", fontsize="small")
-    ax.grid(alpha=0.3, which="both")
-    return figure_to_png(fig)
+    return semilogy_over_time(verification.times, [(share, "force the motion lacks", "C0" if passed else "C3")],
+                              100 * max_share if max_share else None,
+                              f"max_backward_error {100 * max_share:g}%" if max_share else "",
+                              "Backward error: " + ("passed" if passed else "failed"),
+                              "% of its scale (M g or largest actuated force)")
 
 
 def plot_mesh(final_mesh, residual_tolerance, defect_tolerance):
