@@ -28,6 +28,7 @@ void ExplainedDrift::restartAt(double t) {
                              &positionDefect_, &speedDefectIntegral_, &fromIntegrator_})
     v->setZero(n);
   nextBreak_ = 0;
+  endReusable_ = false;
   while (nextBreak_ < motion_.breakpoints.size() && motion_.breakpoints[nextBreak_] <= t) ++nextBreak_;
 }
 
@@ -45,8 +46,15 @@ void ExplainedDrift::sampleAt(double t, Side side, MotionSample& sample, Eigen::
 
 void ExplainedDrift::integratePiece(double a, double b) {
   const double h = b - a;
-  sampleAt(a, Side::After, start_, startMismatch_);
+  // The previous piece's end is this one's start unless a breakpoint (a jump) lies between them.
+  if (endReusable_ && endTime_ == a) {
+    std::swap(start_, end_);
+    std::swap(startMismatch_, endMismatch_);
+  } else {
+    sampleAt(a, Side::After, start_, startMismatch_);
+  }
   sampleAt(b, Side::Before, end_, endMismatch_);
+  endTime_ = b;
   const Eigen::VectorXd speedDefectBefore = (start_.qd - windowSpeed_ - accelerationIntegral_).cwiseAbs();
   const Eigen::VectorXd mismatchBefore = mismatchIntegral_;
   mismatchIntegral_ += h / 2 * (startMismatch_ + endMismatch_);
@@ -66,6 +74,7 @@ void ExplainedDrift::advanceTo(double t) {
     while (nextBreak_ < breaks.size() && breaks[nextBreak_] <= time_) ++nextBreak_;
     const double end = nextBreak_ < breaks.size() ? std::min(t, breaks[nextBreak_]) : t;
     integratePiece(time_, end);
+    endReusable_ = !(nextBreak_ < breaks.size() && end == breaks[nextBreak_]);
     time_ = end;
   }
   fromIntegrator_ += relativeTolerance_ * end_.q.cwiseAbs() + Eigen::VectorXd::Constant(end_.q.size(), absoluteTolerance_);

@@ -65,6 +65,8 @@ class ExplainedDrift {
   Eigen::VectorXd positionDefect_, speedDefectIntegral_;  // q - q_w - int q', int |q' - q'_w - int q''|
   Eigen::VectorXd windowPosition_, fromIntegrator_;
   MotionSample start_, end_;
+  double endTime_ = 0;
+  bool endReusable_ = false;  // end_ holds the motion at endTime_ from both sides (no breakpoint there)
   Eigen::VectorXd tau_, qdd_, startMismatch_, endMismatch_;
 };
 
