@@ -3,8 +3,8 @@
      at x = 0, jump 0.4 m forward, land, and come to rest.
      Contact: heel and toe on the ground on [0, 0.4] s at x = -0.1 and 0.1, flight on [0.4, 0.8] s,
      on the ground again on [0.8, 1.2] s at x = 0.3 and 0.5. The contact phases place the floating
-     base (so no pose constraint on it) and give its generated guess, with a free-fall arc in
-     flight. The base is unactuated (the physical law, on in every setup: only the contact forces
+     base (so no pose constraint on it) and give its generated guess, a bump as high as a
+     free-fall arc's in flight. The base is unactuated (the physical law, on in every setup: only the contact forces
      and gravity move it); the three joints are actuated. Friction mu = 0.8. Takeoff and touchdown are phase
      boundaries of the mesh, where the accelerations and the contact forces may jump, as rigid
      contact allows.

@@ -1,6 +1,7 @@
 #include "Plugins/Contact/ContactGuess.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,8 @@
 namespace spacetime {
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 /// Flight intervals (between contact phases) and the vertical floating coordinate.
 struct Flight {
@@ -85,8 +88,8 @@ Flight findFlight(const GuessContext& context) {
 void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion) {
   const Flight flight = findFlight(context);
   if (flight.gaps.empty()) return;
-  // Unactuated coordinates move only in flight, the vertical one on a free-fall arc, and stand
-  // still while their markers are held on the ground.
+  // Unactuated coordinates move only in flight, and stand still while their markers are held on
+  // the ground.
   const Model& model = context.model;
   const double t0 = context.initialTime;
   const double D = context.finalTime - context.initialTime;
@@ -96,9 +99,14 @@ void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion) {
     const Eigen::VectorXd floating = placed((flight.progress(t) - t0) / D);
     for (int i = 0; i < model.numCoordinates(); ++i)
       if (!model.coordinates()[i].actuated) out[i] = floating[i];
+    // The vertical one rises as high as a free-fall arc of the flight would, on a bump that leaves
+    // and lands at rest, as a marker held on the ground requires: the arc itself takes off at a
+    // speed the stance side does not have, an impulse no contact force balances.
     if (flight.vertical >= 0)
       for (const auto& [a, b] : flight.gaps)
-        if (t > a && t < b) out[flight.vertical] += 0.5 * model.gravity().norm() * (t - a) * (b - t);
+        if (t > a && t < b)
+          out[flight.vertical] += model.gravity().norm() * (b - a) * (b - a) / 16 *
+                                  (1 - std::cos(2 * kPi * (t - a) / (b - a)));
     return out;
   };
 }

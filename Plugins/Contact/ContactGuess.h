@@ -10,7 +10,11 @@ namespace spacetime {
 /// Reshapes the generated guess for the problem's contact schedule: unactuated coordinates (a
 /// floating base) change only during flight (the evaluation times at which no constraint applies
 /// a marker force, between two at which one does), and the one that moves a contact marker
-/// straight up follows a free-fall arc there. Unchanged without flight.
+/// straight up rises there as high as a free-fall arc of the flight, on a (1 - cos) bump that
+/// leaves and lands at rest. So the guess's speeds do not jump at a phase boundary, as a marker
+/// held on the ground requires; the free-fall arc itself takes off at a speed the stance side does
+/// not have (an impulse no contact force balances), and from it the solver found worse optima of
+/// the longer jumps (Tests/Benchmarks/RESULTS.md). Unchanged without flight.
 void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion);
 
 /// Least squares of a constraint's own variables y to a trajectory's force columns
