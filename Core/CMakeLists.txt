@@ -18,6 +18,9 @@ target_link_libraries(spacetime
 target_link_options(spacetime PRIVATE "LINKER:--exclude-libs,ALL")
 find_package(Threads REQUIRED)
 set_target_properties(spacetime PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Eigen and the standard library parsed once per target, not once per file (cmake/CommonHeaders.h;
+# the Plugins, Tests and Bindings targets too): a third less build time (Tests/Benchmarks/RESULTS.md).
+target_precompile_headers(spacetime PRIVATE ${PROJECT_SOURCE_DIR}/cmake/CommonHeaders.h)
 
 add_executable(spacetime-tool Tool/spacetime_tool_main.cpp)
 target_link_libraries(spacetime-tool PRIVATE spacetime CLI11::CLI11 spdlog::spdlog)

@@ -7,4 +7,5 @@ add_library(spacetime_plugins SHARED ${SPACETIME_PLUGIN_SOURCES})
 target_link_libraries(spacetime_plugins PRIVATE spacetime PkgConfig::IPOPT ${SUITESPARSE_AMD_LIBRARY}
                                                 ${SUITESPARSE_LDL_LIBRARY})
 target_include_directories(spacetime_plugins PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_precompile_headers(spacetime_plugins PRIVATE ${PROJECT_SOURCE_DIR}/cmake/CommonHeaders.h)
 install(TARGETS spacetime_plugins LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -14,6 +14,7 @@ add_executable(spacetime_tests ${SPACETIME_TEST_SOURCES})
 # Tests use the built-in components directly too (the same library the tool dlopens).
 target_link_libraries(spacetime_tests PRIVATE spacetime spacetime_plugins nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(spacetime_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_precompile_headers(spacetime_tests PRIVATE ${PROJECT_SOURCE_DIR}/cmake/CommonHeaders.h <gtest/gtest.h>)
 target_compile_definitions(spacetime_tests PRIVATE
   SPACETIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPACETIME_TOOL_PATH="$<TARGET_FILE:spacetime-tool>"

@@ -13,6 +13,8 @@ pybind11_add_module(_spacetime MODULE NO_EXTRAS
   src/Module.cpp src/BindComponents.cpp src/BindModel.cpp src/PythonComponents.cpp)
 target_link_libraries(_spacetime PRIVATE spacetime spdlog::spdlog)
 target_include_directories(_spacetime PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_precompile_headers(_spacetime PRIVATE ${PROJECT_SOURCE_DIR}/cmake/CommonHeaders.h <pybind11/pybind11.h>
+                          <pybind11/eigen.h> <pybind11/stl.h>)
 # The module loads the built-in components at import: build them with it.
 add_dependencies(_spacetime spacetime_plugins)
 

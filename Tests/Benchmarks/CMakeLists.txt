@@ -19,10 +19,11 @@ set_tests_properties(benchmark_perturbed_guesses PROPERTIES
 
 # luxo_jump under a user's edits: jump distances 0.2-0.6 m times flights of 0.3-0.5 s, the heavy
 # base and a heavy head, each from the generated guess with the shipped setup's everything else;
-# it prints the table and fails below 16 of the 17 solved and verified.
+# it prints the table and fails below 16 of the 17 solved and verified. Two variants at a time, on
+# the two processors it asks ctest for.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME variants.luxo_jump
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/luxo_variants.py ${PROJECT_BINARY_DIR} --require=16)
-  set_tests_properties(variants.luxo_jump PROPERTIES LABELS variants TIMEOUT 1500)
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/luxo_variants.py ${PROJECT_BINARY_DIR} --require=16 --jobs=2)
+  set_tests_properties(variants.luxo_jump PROPERTIES LABELS variants TIMEOUT 1500 PROCESSORS 2)
 endif()

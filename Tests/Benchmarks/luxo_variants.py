@@ -7,9 +7,11 @@ head twice as heavy. Each starts from the generated guess; everything else is th
 setup's (the verifier chooses each variant's replay windows itself, its mesh refinement each
 variant's mesh). Iterations and seconds add up every refinement round's solve.
 
-    Tests/Benchmarks/luxo_variants.py [build-dir] [--require N]
+    Tests/Benchmarks/luxo_variants.py [build-dir] [--require=N] [--jobs=J]
 
-With --require N it exits 1 when fewer than N variants solve and verify (the ctest `variants`).
+With --require=N it exits 1 when fewer than N variants solve and verify (the ctest `variants`).
+--jobs=J solves J variants at a time (default: the machine's cores; each solve is single-threaded,
+so a variant's seconds are much the same either way).
 """
 import json
 import os
@@ -17,10 +19,12 @@ import re
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-ARGS = [a for a in sys.argv[1:] if not a.startswith("--require")]
+ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
 REQUIRED = next((int(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--require=")), 0)
+JOBS = next((int(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--jobs=")), os.cpu_count() or 1)
 BUILD = os.path.abspath(ARGS[0]) if ARGS else os.path.join(ROOT, "build")
 TOOL = os.path.join(BUILD, "bin", "spacetime-tool")
 STANCE = 0.4
@@ -93,8 +97,9 @@ def main():
     print(f"{'variant':26s} {'status':28s} {'mesh':>5s} {'iter':>5s} {'seconds':>8s} {'objective':>11s} "
           f"{'residual N':>11s} {'% of Mg':>8s} replay")
     good = 0
-    for name, text, mg in variants:
-        d = run(name, text, folder)
+    with ThreadPoolExecutor(JOBS) as pool:
+        summaries = pool.map(lambda v: run(v[0], v[1], folder), variants)
+    for (name, text, mg), d in zip(variants, summaries):
         if d is None:
             print(f"{name:26s} no summary (see {folder}/{name})")
             continue

@@ -28,8 +28,11 @@ if(EXISTS "${_python}")
            COMMAND ${_python} ${_dir}/check_models_in_opensim.py)
   add_test(NAME crosscheck_sto_with_opensim
            COMMAND ${_python} ${_dir}/check_sto_with_opensim.py ${CMAKE_BINARY_DIR})
+  # On the solutions the verification ctests write (their fixture), not solving every setup again.
   add_test(NAME crosscheck_solutions_with_opensim
-           COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin})
+           COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin}
+                   --solutions ${SPACETIME_SOLVED_SETUPS})
+  set_tests_properties(crosscheck_solutions_with_opensim PROPERTIES FIXTURES_REQUIRED solved_setups)
   # (the Luxo setups among them: their flight phases are compared)
   set(_tests crosscheck_models_in_opensim crosscheck_sto_with_opensim crosscheck_solutions_with_opensim
              crosscheck_urdf_with_pinocchio)

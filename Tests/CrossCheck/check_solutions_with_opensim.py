@@ -2,13 +2,15 @@
 """Cross-checks spacetime's solutions with OpenSim 4.6: OpenSim's inverse dynamics on our solution
 trajectories equals our generalized forces, and OpenSim reads our solution files.
 
-  check_solutions_with_opensim.py --bin BUILD/bin [--setup NAME ... | --experimental] [--write-reference]
+  check_solutions_with_opensim.py --bin BUILD/bin [--setup NAME ... | --experimental] [--solutions DIR]
+                                  [--write-reference]
 
 For every setup in Setups/ (or the ones named; with --experimental, those in Setups/experimental/,
 e.g. the Luxo jump, whose flight phase is compared):
 1. runs `spacetime-tool --results-dir WORK/NAME Setups/NAME.xml` (a setup whose solver does not
    succeed is still compared, and says so: its forces are inverse dynamics of its motion all the
-   same; that setups solve is the setup tests' business);
+   same; that setups solve is the setup tests' business), or with --solutions DIR reads
+   DIR/NAME/solution.sto where it exists (the ctest passes the folder its verification tests fill);
 2. loads the setup's model in OpenSim (a .urdf through `spacetime-tool convert`);
 3. reads solution.sto with opensim.TimeSeriesTable and, at every row, sets q (`<coordinate
    path>/value`) and q' (`/speed`), and computes OpenSim's inverse dynamics
@@ -26,6 +28,7 @@ Prints every comparison and the counts; exits 0 when everything agrees, 1 otherw
 """
 import argparse
 import glob
+import json
 import os
 import re
 import subprocess
@@ -77,8 +80,19 @@ def opensim_model(bin_dir, model_file, work):
     return out
 
 
-def check_setup(bin_dir, setup, work, reference):
-    name = os.path.splitext(os.path.basename(setup))[0]
+def solved_by_verification(solutions, name):
+    """The results folder the ctest verification.NAME wrote, and its summary line; None without one."""
+    results = os.path.join(solutions, name) if solutions else None
+    if not results or not os.path.exists(os.path.join(results, "solution.sto")):
+        return None
+    with open(os.path.join(results, "summary.json")) as f:
+        s = json.load(f)
+    return results, "%s: %s, objective %.17g, %d iterations (verification.%s's)" % (
+        name, s["status"], s["objective"], s["iterations"], name)
+
+
+def solve(bin_dir, setup, name, work):
+    """Solves the setup into WORK/NAME: the results folder and the tool's summary line, or None."""
     results = os.path.join(work, name)
     run = subprocess.run([os.path.join(bin_dir, "spacetime-tool"), "--log-level", "warn", "--results-dir", results,
                           setup], capture_output=True, text=True)
@@ -87,9 +101,18 @@ def check_setup(bin_dir, setup, work, reference):
     # inverse dynamics of its motion, which is what this compares (the setup tests check success).
     if run.returncode not in (0, 1) or not os.path.exists(os.path.join(results, "solution.sto")):
         fail("%s: spacetime-tool exit %d: %s" % (name, run.returncode, run.stderr.strip()[-500:]))
-        return 0
+        return None
     if run.returncode == 1:
         summary += " (not converged: compared anyway)"
+    return results, summary
+
+
+def check_setup(bin_dir, setup, work, reference, solutions=None):
+    name = os.path.splitext(os.path.basename(setup))[0]
+    solved = solved_by_verification(solutions, name) or solve(bin_dir, setup, name, work)
+    if solved is None:
+        return 0
+    results, summary = solved
     solution = os.path.join(results, "solution.sto")
     model_file = model_of(setup)
     model = osim.Model(opensim_model(bin_dir, model_file, work))
@@ -188,6 +211,8 @@ def main():
     parser.add_argument("--setup", action="append", help="a setup name in Setups/ (repeatable; default: all)")
     parser.add_argument("--experimental", action="store_true", help="the setups in Setups/experimental/ instead")
     parser.add_argument("--write-reference", action="store_true", help="rewrite " + rel(REFERENCE))
+    parser.add_argument("--solutions", help="a folder of results by setup name (the ctests verification.NAME "
+                                            "write them): a setup found there is not solved again")
     args = parser.parse_args()
     print("OpenSim %s" % osim.GetVersionAndDate())
     setups = sorted(glob.glob(os.path.join(ROOT, "Setups", "experimental" if args.experimental else "", "*.xml")))
@@ -200,7 +225,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="spacetime_solutions_") as work:
         for setup in setups:
             try:
-                rows += check_setup(args.bin, setup, work, reference)
+                rows += check_setup(args.bin, setup, work, reference, args.solutions)
             except RuntimeError as e:
                 fail("%s: %s" % (os.path.basename(setup), e))
     print("compared %d solution rows of %d setups with OpenSim's inverse dynamics; %d solution files read back "

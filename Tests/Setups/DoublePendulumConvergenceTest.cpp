@@ -1,8 +1,10 @@
 // The order each parameterization's objective converges at, measured on
 // Setups/double_pendulum_swingup.xml (the block move is exact for the cubic schemes, so it cannot
 // show their order): three meshes h, h/2, h/4, observed order log2((J1 - J2) / (J2 - J3)),
-// asserted against the order documented in the parameterization's header. The finest objective
-// must be within 0.05% of the setup's converged optimum, 542.50.
+// asserted against the order documented in the parameterization's header. The limit the three
+// meshes point to (Richardson's, at the documented order) must be within 0.05% of the setup's
+// converged optimum, 542.50, and so must the finest objective, except for the first-order
+// PiecewiseLinear, whose finest is allowed 0.3% (0.05% takes it 10^4 intervals).
 //
 // Every solve starts from one coarse Hermite-Simpson solution (20 intervals) given as the
 // initial_guess: from the setup's own guess (q1 linear, q2 = 0) PiecewiseLinear lands in the
@@ -85,9 +87,9 @@ std::string warmStart() {
   return (folder / "solution.sto").string();
 }
 
-/// Solves on meshes m, 2m, 4m; asserts the observed order and the finest objective.
+/// Solves on meshes m, 2m, 4m; asserts the observed order, the limit and the finest objective.
 void expectOrder(const std::string& scheme, const MakeParameterization& make, int coarsest, double documentedOrder,
-                 double margin) {
+                 double margin, double finestTolerance = 0.0005) {
   const std::string guess = warmStart();
   std::vector<double> J;
   for (int mesh = coarsest; mesh <= 4 * coarsest; mesh *= 2) {
@@ -106,7 +108,7 @@ void expectOrder(const std::string& scheme, const MakeParameterization& make, in
               scheme.c_str(), coarsest, 2 * coarsest, 4 * coarsest, J[0], J[1], J[2], order, documentedOrder,
               extrapolated);
   EXPECT_GT(order, documentedOrder - margin) << scheme << ": J = " << J[0] << " " << J[1] << " " << J[2];
-  EXPECT_NEAR(J[2], kOptimum, 0.0005 * kOptimum) << scheme;
+  EXPECT_NEAR(J[2], kOptimum, finestTolerance * kOptimum) << scheme;
   EXPECT_NEAR(extrapolated, kOptimum, 0.0005 * kOptimum) << scheme;
 }
 
@@ -158,13 +160,11 @@ TEST(DoublePendulumConvergence, TrapezoidalCollocationIsSecondOrder) {
 }
 
 TEST(DoublePendulumConvergence, PiecewiseLinearIsFirstOrder) {
-  // Measured: 2560/5120/10240 intervals, order 1.00; 542.6429 on the finest (0.027% high). First
-  // order needs these meshes for 0.05% (1280 intervals: 543.662, 0.21%); most of this file's time.
   expectOrder("PiecewiseLinear", [](int N) {
     auto p = std::make_unique<PiecewiseLinear>();
     p->num_intervals = N;
     return p;
-  }, 2560, 1, 0.15);
+  }, 320, 1, 0.15, 0.003);
 }
 
 }  // namespace

@@ -38,8 +38,11 @@ const std::pair<std::string, std::string> kListTheLaw{"<constraints>",
                                                       "<constraints>\n        <UnactuatedDynamics name=\"physics\"/>"};
 
 TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
-  auto listed = readText(editedLuxoJump({kListTheLaw}), "listed");
-  auto unlisted = readText(editedLuxoJump({}), "unlisted");
+  // One solve on the shipped mesh each (refinement rounds would only repeat the comparison).
+  const std::pair<std::string, std::string> oneMesh{"<MeshRefinement name=\"error_control\"/>",
+                                                    "<MeshRefinement name=\"error_control\"> <max_rounds>0</max_rounds> </MeshRefinement>"};
+  auto listed = readText(editedLuxoJump({kListTheLaw, oneMesh}), "listed");
+  auto unlisted = readText(editedLuxoJump({oneMesh}), "unlisted");
   ASSERT_EQ(listed->constraints.items().size(), unlisted->constraints.items().size() + 1);
   const SpacetimeTool::Result a = listed->run(folder("listed_results").string());
   const SpacetimeTool::Result b = unlisted->run(folder("unlisted_results").string());

@@ -5,11 +5,16 @@
 # that diverged first and when (CorruptedSolutionTest.cpp).
 file(GLOB SPACETIME_VERIFIED_SETUPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/Setups/*.xml)
 list(SORT SPACETIME_VERIFIED_SETUPS)
+# Each keeps its results in SOLVED_SETUPS/NAME: the fixture solved_setups, which the corrupted-
+# solution tests and the OpenSim cross-check read instead of solving every setup again.
+set(SPACETIME_SOLVED_SETUPS ${CMAKE_BINARY_DIR}/verification CACHE INTERNAL "")
 foreach(setup IN LISTS SPACETIME_VERIFIED_SETUPS)
   get_filename_component(setup_name "${setup}" NAME_WE)
   add_test(NAME verification.${setup_name}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_setup.sh $<TARGET_FILE:spacetime-tool> ${setup})
-  set_tests_properties(verification.${setup_name} PROPERTIES LABELS verification TIMEOUT 600)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_setup.sh $<TARGET_FILE:spacetime-tool> ${setup}
+                   ${SPACETIME_SOLVED_SETUPS}/${setup_name})
+  set_tests_properties(verification.${setup_name} PROPERTIES LABELS verification TIMEOUT 600
+                       FIXTURES_SETUP solved_setups)
 endforeach()
 
 add_executable(spacetime_verification_tests CorruptedSolutionTest.cpp)
@@ -20,4 +25,5 @@ target_compile_definitions(spacetime_verification_tests PRIVATE
   SPACETIME_TOOL_PATH="$<TARGET_FILE:spacetime-tool>")
 add_dependencies(spacetime_verification_tests spacetime-tool spacetime_plugins)
 gtest_discover_tests(spacetime_verification_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS verification)
+                     PROPERTIES LABELS verification FIXTURES_REQUIRED solved_setups
+                                ENVIRONMENT SPACETIME_SOLVED_SETUPS=${SPACETIME_SOLVED_SETUPS})

@@ -55,10 +55,21 @@ fs::path copySetup(const std::string& name, const fs::path& dir,
   return path;
 }
 
-/// Solves Setups/NAME.xml into a fresh folder; the solution file.
+/// The solution of Setups/NAME.xml in a fresh folder of the test's own: a copy of the results of
+/// the ctest verification.NAME when SPACETIME_SOLVED_SETUPS names their folder (ctest does: this
+/// file's ctests require those as a fixture), else a fresh solve.
 fs::path solve(const std::string& name) {
+  const fs::path setup = kSource + "/Setups/" + name + ".xml";
   const fs::path results = freshFolder(name + "_results");
-  const ToolRun run = runTool("--results-dir " + quoted(results.string()) + " " + quoted(kSource + "/Setups/" + name + ".xml"));
+  if (const char* solved = std::getenv("SPACETIME_SOLVED_SETUPS")) {
+    const fs::path folder = fs::path(solved) / name;
+    if (fs::exists(folder / "solution.sto")) {
+      fs::copy(folder, results, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      return results / "solution.sto";
+    }
+    ADD_FAILURE() << folder << " has no solution.sto: did the ctest verification." << name << " run?";
+  }
+  const ToolRun run = runTool("--results-dir " + quoted(results.string()) + " " + quoted(setup.string()));
   EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
   return results / "solution.sto";
 }

@@ -2,8 +2,10 @@
 # Solves one setup and checks that its solution replays by forward dynamics, then checks the
 # written solution.sto again with `spacetime-tool verify` (the file's samples interpolated).
 #
-#   verify_setup.sh TOOL SETUP
+#   verify_setup.sh TOOL SETUP [RESULTS]
 #
+# RESULTS (emptied first) keeps the results for the tests that read them (the ctest fixture
+# solved_setups); without it they go to a temporary folder, removed at the end.
 # Passes when both exit 0 and, with contact, the physics between the points is sound (below).
 # Prints one line per setup:
 #   verification: NAME: passed: backward error B% of the weight M g (max 1%); replay max |q error| ...; verify from solution.sto: ...
@@ -11,8 +13,13 @@ set -u
 tool=$1
 setup=$2
 name=$(basename "$setup" .xml)
-results=$(mktemp -d "${TMPDIR:-/tmp}/spacetime_verification_${name}.XXXXXX")
-trap 'rm -rf "$results"' EXIT
+if [ $# -ge 3 ]; then
+  results=$3
+  rm -rf "$results" && mkdir -p "$results" || { echo "FAIL: $name: cannot create $results" >&2; exit 1; }
+else
+  results=$(mktemp -d "${TMPDIR:-/tmp}/spacetime_verification_${name}.XXXXXX")
+  trap 'rm -rf "$results"' EXIT
+fi
 
 fail() {
   echo "FAIL: $name: $*" >&2
@@ -51,7 +58,9 @@ PY
 [ $? -eq 0 ] || fail "could not read physical_soundness from summary.json"
 [ -z "$soundness" ] || fail "physics between the points: $soundness"
 
-verify_out=$(timeout 300 "$tool" --log-level warn verify "$setup" --solution "$results/solution.sto" 2>"$results/verify_stderr")
+# From a copy: `verify` writes its files next to the solution, and the solve's stay as they were.
+mkdir -p "$results/verify" && cp "$results/solution.sto" "$results/verify/" || fail "cannot copy solution.sto"
+verify_out=$(timeout 300 "$tool" --log-level warn verify "$setup" --solution "$results/verify/solution.sto" 2>"$results/verify_stderr")
 rc=$?
 [ "$rc" -eq 0 ] || fail "spacetime-tool verify exited $rc: $(grep -v '^\[' "$results/verify_stderr" | head -n 3)"
 verify_line=${verify_out#"$name: verification "}
