@@ -1,6 +1,7 @@
 #include "Core/Common/Text.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -84,6 +85,14 @@ int editDistance(const std::string& a, const std::string& b) {
 }
 
 std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates) {
+  // The name in another case is the likeliest meaning (poseattime for PoseAtTime), however far
+  // the letters' cases put it.
+  auto lower = [](std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+  };
+  for (const auto& candidate : candidates)
+    if (candidate != name && lower(candidate) == lower(name)) return " (did you mean '" + candidate + "'?)";
   const std::string* best = nullptr;
   int bestDistance = std::numeric_limits<int>::max();
   for (const auto& candidate : candidates) {

@@ -33,7 +33,7 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   static constexpr const char* kKind = "Tool";
   std::string typeName() const override { return "SpacetimeTool"; }
 
-  PathProperty model_file{this, "model_file", "", "The model (.osim), relative to this setup file.",
+  PathProperty model_file{this, "model_file", "", "The model (.osim, or .urdf), relative to this setup file.",
                           Required::Yes};
   Property<std::vector<std::string>> plugins{
       this, "plugins", {}, "Plugin libraries to load before reading the rest, relative to this file."};

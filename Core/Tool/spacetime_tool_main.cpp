@@ -243,7 +243,14 @@ int run(int argc, char** argv) {
   CommandLine cl;
   addMainOptions(app, cl);
   addSubcommands(app, cl);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 prints the message; --help and --version exit 0, and every other parse error is bad
+    // input, exit 2 as documented (not CLI11's own codes, 106 and up).
+    const int code = app.exit(e);
+    return code == static_cast<int>(CLI::ExitCodes::Success) ? 0 : 2;
+  }
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("spacetime"));
   spdlog::set_pattern("[%l] %v");

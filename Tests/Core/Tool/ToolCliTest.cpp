@@ -142,6 +142,22 @@ TEST(ToolCli, PrintXmlOfAnUnknownTypeFails) {
   EXPECT_EQ(nearMiss.exitCode, 2);
   EXPECT_CONTAINS(nearMiss.err, "unknown component type 'IpoptSolvr'");
   EXPECT_CONTAINS(nearMiss.err, "did you mean 'IpoptSolver'");
+
+  const ToolRun otherCase = runTool("print-xml poseattime");
+  EXPECT_EQ(otherCase.exitCode, 2);
+  EXPECT_CONTAINS(otherCase.err, "did you mean 'PoseAtTime'");
+}
+
+TEST(ToolCli, AMissingOrExtraArgumentIsBadInputExitTwo) {
+  // Exit 2 as the help documents for bad input, not CLI11's own codes (106, 109).
+  const ToolRun none = runTool("print-xml");
+  EXPECT_EQ(none.exitCode, 2) << none.err;
+  EXPECT_CONTAINS(none.err, "type is required");
+  const ToolRun two = runTool("print-xml PoseAtTime IpoptSolver");
+  EXPECT_EQ(two.exitCode, 2) << two.err;
+  EXPECT_CONTAINS(two.err, "IpoptSolver");
+  const ToolRun unknownOption = runTool("--no-such-option");
+  EXPECT_EQ(unknownOption.exitCode, 2) << unknownOption.err;
 }
 
 TEST(ToolCli, RunsParticleAIntoTheResultsDir) {

@@ -1,0 +1,26 @@
+// Text: the "did you mean" hint of input errors.
+#include <gtest/gtest.h>
+
+#include "Core/Common/Text.h"
+
+namespace spacetime {
+namespace {
+
+const std::vector<std::string> kTypes{"PoseAtTime", "PiecewiseLinear", "IpoptSolver", "Periodicity"};
+
+TEST(DidYouMean, ANearMissNamesTheCandidate) {
+  EXPECT_EQ(didYouMean("IpoptSolvr", kTypes), " (did you mean 'IpoptSolver'?)");
+}
+
+TEST(DidYouMean, TheNameInAnotherCaseNamesTheCandidateHoweverManyLettersDiffer) {
+  EXPECT_EQ(didYouMean("poseattime", kTypes), " (did you mean 'PoseAtTime'?)");
+  EXPECT_EQ(didYouMean("PIECEWISELINEAR", kTypes), " (did you mean 'PiecewiseLinear'?)");
+}
+
+TEST(DidYouMean, NothingNearAndAnExactNameGiveNoHint) {
+  EXPECT_EQ(didYouMean("NoSuchType", kTypes), "");
+  EXPECT_EQ(didYouMean("PoseAtTime", kTypes), "");
+}
+
+}  // namespace
+}  // namespace spacetime
