@@ -14,8 +14,6 @@ namespace spacetime {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 /// Flight intervals (between contact phases) and the vertical floating coordinate.
 struct Flight {
   std::vector<std::pair<double, double>> gaps;
@@ -106,7 +104,7 @@ void shapeGuessForFlight(const GuessContext& context, GuessMotion& motion) {
       for (const auto& [a, b] : flight.gaps)
         if (t > a && t < b)
           out[flight.vertical] += model.gravity().norm() * (b - a) * (b - a) / 16 *
-                                  (1 - std::cos(2 * kPi * (t - a) / (b - a)));
+                                  (1 - std::cos(2 * M_PI * (t - a) / (b - a)));
     return out;
   };
 }
