@@ -39,7 +39,6 @@
     </constraints>
     <solver>
         <IpoptSolver name="ipopt">
-            <hessian_approximation>exact</hessian_approximation>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

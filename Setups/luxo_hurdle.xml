@@ -68,9 +68,6 @@
     <solver>
         <IpoptSolver name="ipopt">
             <max_iterations>500</max_iterations>
-            <hessian_approximation>exact</hessian_approximation>
-            <!-- MUMPS pivots: the refined meshes' KKT systems stall ldlt (no pivoting). -->
-            <linear_solver>mumps</linear_solver>
         </IpoptSolver>
     </solver>
 </SpacetimeTool>

@@ -62,6 +62,12 @@ std::vector<std::string> splitWhitespace(const std::string& text) {
   return out;
 }
 
+std::string formatShort(double value, int significantDigits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", significantDigits, value);
+  return buffer;
+}
+
 std::string formatDouble(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   if (std::isnan(value)) return "nan";

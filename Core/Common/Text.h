@@ -17,6 +17,8 @@ std::optional<bool> parseBool(const std::string& text);
 std::vector<std::string> splitWhitespace(const std::string& text);
 /// Shortest round-trip text for a double.
 std::string formatDouble(double value);
+/// `value` to `significantDigits` digits (printf's %g), for messages where a round trip is noise.
+std::string formatShort(double value, int significantDigits = 6);
 /// Removes leading and trailing white space.
 std::string trim(const std::string& text);
 

@@ -30,6 +30,8 @@ void CoordinateBounds::initialize(const ProblemInfo& info) {
   }
   const size_t n = indices.size();
   for (const auto* p : {&lower, &upper, &speed_lower, &speed_upper}) checkCount(*p, n);
+  checkWithinRanges(info.model, indices, lower, "lower bound");
+  checkWithinRanges(info.model, indices, upper, "upper bound");
   const double inf = std::numeric_limits<double>::infinity();
   const auto& info_ = info.model.coordinates();
   rows_.clear();

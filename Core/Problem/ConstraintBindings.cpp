@@ -123,21 +123,18 @@ void ConstraintBindings::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
   }
 }
 
-std::string ConstraintBindings::rowName(int row, const std::vector<double>& pointTimes) const {
-  for (const Binding& b : bindings_) {
+ConstraintRowInfo ConstraintBindings::describeRow(int row, const std::vector<double>& pointTimes) const {
+  auto component = [](const Constraint& c) { return c.typeName() + " '" + c.name() + "'"; };
+  for (const Binding& b : bindings_)
     if (row >= b.firstRow && row < b.firstRow + b.rows)
-      return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + formatDouble(pointTimes[b.point]) +
-             " s: " + b.constraint->rowName(row - b.firstRow);
-  }
-  for (const MultiPointBinding& b : multiPointBindings_) {
+      return {component(*b.constraint), b.constraint->rowName(row - b.firstRow), {pointTimes[b.point]}, false};
+  for (const MultiPointBinding& b : multiPointBindings_)
     if (row >= b.firstRow && row < b.firstRow + b.rows) {
-      std::string at;
-      for (int pi : b.points) at += (at.empty() ? "" : ", ") + formatDouble(pointTimes[pi]);
-      return b.constraint->typeName() + " '" + b.constraint->name() + "' at t = " + at + " s: " +
-             b.constraint->rowName(row - b.firstRow);
+      ConstraintRowInfo info{component(*b.constraint), b.constraint->rowName(row - b.firstRow), {}, false};
+      for (int pi : b.points) info.times.push_back(pointTimes[pi]);
+      return info;
     }
-  }
-  return "constraint " + std::to_string(row);
+  return {"constraint " + std::to_string(row), "", {}, false};
 }
 
 }  // namespace spacetime

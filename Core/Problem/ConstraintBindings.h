@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Core/Problem/Constraint.h"
+#include "Core/Problem/ConstraintRowInfo.h"
 #include "Core/Problem/EvaluationPoints.h"
 
 namespace spacetime {
@@ -60,8 +61,8 @@ class ConstraintBindings {
   int numEntries() const { return numEntries_; }
 
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// The constraint and time(s) of `row` (< numRows()), given the point times.
-  std::string rowName(int row, const std::vector<double>& pointTimes) const;
+  /// The constraint, quantity and time(s) of `row` (< numRows()), given the point times.
+  ConstraintRowInfo describeRow(int row, const std::vector<double>& pointTimes) const;
 
  private:
   std::vector<Binding> bindings_;

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Resolving coordinate names given in a setup against the model.
+/// @file Resolving coordinate names, and checking coordinate values, given in a setup against the model.
 #include <string>
 #include <vector>
 
@@ -14,5 +14,11 @@ class Model;
 std::vector<int> resolveCoordinates(const Model& model, const Property<std::vector<std::string>>& names);
 /// All actuated coordinates when `names` is empty, else resolveCoordinates().
 std::vector<int> resolveCoordinatesOrActuated(const Model& model, const Property<std::vector<std::string>>& names);
+/// Throws `values`' InputError (at its element) when values[k] lies outside the model's range of
+/// coordinate indices[k] (its .osim <range> or URDF limits; `what` says what the value is, e.g.
+/// "value"). For an angle whose value read as degrees lies inside the range, the message asks
+/// "did you mean radians?" and gives the value in radians.
+void checkWithinRanges(const Model& model, const std::vector<int>& indices, const Property<std::vector<double>>& values,
+                       const std::string& what);
 
 }  // namespace spacetime

@@ -34,12 +34,14 @@ LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const
   upper_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
 }
 
-std::string LinearRows::rowName(int row, const TrajectoryParameterization& parameterization) const {
+const Constraint* LinearRows::owner(int row, int& ownRow) const {
   for (size_t ci = constraints_.size(); ci-- > 0;)
-    if (owned_[ci] && row >= ownFirst_[ci])
-      return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "' linear row " +
-             std::to_string(row - ownFirst_[ci]);
-  return parameterization.linearConstraintName(row);
+    if (owned_[ci] && row >= ownFirst_[ci]) {
+      ownRow = row - ownFirst_[ci];
+      return constraints_[ci];
+    }
+  ownRow = row;
+  return nullptr;
 }
 
 }  // namespace spacetime

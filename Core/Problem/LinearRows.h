@@ -24,8 +24,9 @@ class LinearRows {
   const Eigen::VectorXd& upper() const { return upper_; }
   int firstRow() const { return firstRow_; }
   int numRows() const { return static_cast<int>(A_.rows()); }
-  /// The constraint's or the parameterization's name of linear row `row` (0-based among them).
-  std::string rowName(int row, const TrajectoryParameterization& parameterization) const;
+  /// The constraint that owns linear row `row` (0-based among them), or nullptr for the
+  /// parameterization's rows; `ownRow` is the row among that constraint's own.
+  const Constraint* owner(int row, int& ownRow) const;
 
  private:
   SparseRows A_;

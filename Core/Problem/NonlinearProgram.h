@@ -4,9 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "Core/Problem/ConstraintRowInfo.h"
+
 namespace spacetime {
 
 class WorkerPool;
+
+/// Whether a bound bounds anything: magnitudes of 1e19 and above are no bound (Ipopt's convention).
+inline bool isFiniteBound(double b) { return b > -1e19 && b < 1e19; }
 
 /// min f(x) s.t. xl <= x <= xu, gl <= g(x) <= gu, with a sparse constraint Jacobian.
 class NonlinearProgram {
@@ -40,8 +45,10 @@ class NonlinearProgram {
   /// the program's evaluation threads, or nullptr (one thread). The program never runs work on
   /// them outside its own calls, and they live as long as the program.
   virtual WorkerPool* threads() { return nullptr; }
-  /// For diagnostics: which component, time and row a constraint index is.
-  virtual std::string constraintName(int row) const { return "constraint " + std::to_string(row); }
+  /// For diagnostics: the component, quantity and times (on x's own time axis) of a constraint row.
+  virtual ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd& x) const {
+    return {"constraint " + std::to_string(row), "", {}, false};
+  }
   virtual std::string variableName(int i) const { return "variable " + std::to_string(i); }
 };
 

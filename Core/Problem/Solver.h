@@ -27,6 +27,12 @@ struct SolverResult {
   double objective = 0;
   double primalInfeasibility = 0;
   double seconds = 0;
+  /// The largest constraint violation the solver accepts (a bound's relative to max(1, |bound|)).
+  double constraintTolerance = 0;
+  /// After a failure: the solver's own options worth trying, one sentence each, best first.
+  std::vector<std::string> whatToTry;
+  /// What the solver did beyond one plain solve (a retry with another linear solver), one sentence each.
+  std::vector<std::string> notes;
   std::vector<IterationRecord> history;
 };
 

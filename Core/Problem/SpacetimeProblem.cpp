@@ -1,5 +1,7 @@
 #include "Core/Problem/SpacetimeProblem.h"
 
+#include <cmath>
+
 #include "Core/Common/Error.h"
 #include "Core/Problem/InitialGuess.h"
 
@@ -82,17 +84,32 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
   hessian_.values(x, objectiveFactor, multipliers, lagrangianGradient, values);
 }
 
-std::string SpacetimeProblem::constraintName(int row) const {
+ConstraintRowInfo SpacetimeProblem::describeConstraint(int row, const Eigen::VectorXd& x) const {
   const Transcription& t = transcription_;
+  const double duration = t.duration(x);
   if (row >= 0 && row < t.bindings.numRows()) {
     std::vector<double> pointTimes;
-    for (size_t p = 0; p < t.points.all.size(); ++p)
-      pointTimes.push_back(t.pointTime(static_cast<int>(p), t.times.fixedDuration()));
-    return t.bindings.rowName(row, pointTimes);
+    for (size_t p = 0; p < t.points.all.size(); ++p) pointTimes.push_back(t.pointTime(static_cast<int>(p), duration));
+    return t.bindings.describeRow(row, pointTimes);
   }
-  if (row >= t.linear.firstRow() && row < t.numConstraints())
-    return t.linear.rowName(row - t.linear.firstRow(), t.parameterization);
-  return "constraint " + std::to_string(row);
+  if (row >= t.linear.firstRow() && row < t.numConstraints()) {
+    int ownRow = 0;
+    if (const Constraint* c = t.linear.owner(row - t.linear.firstRow(), ownRow))
+      return {c->typeName() + " '" + c->name() + "'", "linear row " + std::to_string(ownRow), {}, false};
+    const auto d = t.parameterization.describeLinearConstraint(ownRow);
+    const auto& coordinates = t.model.coordinates();
+    ConstraintRowInfo info{t.parameterization.typeName() + " '" + t.parameterization.name() + "'", d.what, {}, false,
+                           true};
+    if (d.coordinate >= 0 && d.coordinate < static_cast<int>(coordinates.size()))
+      info.quantity += " of " + coordinates[d.coordinate].name;
+    if (!std::isnan(d.begin)) info.times = {t.times.pointTime(d.begin, duration)};
+    if (!std::isnan(d.begin) && d.end != d.begin) {
+      info.times.push_back(t.times.pointTime(d.end, duration));
+      info.spansInterval = true;
+    }
+    return info;
+  }
+  return {"constraint " + std::to_string(row), "", {}, false};
 }
 
 std::string SpacetimeProblem::variableName(int i) const {

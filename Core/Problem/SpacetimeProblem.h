@@ -71,7 +71,7 @@ class SpacetimeProblem : public NonlinearProgram {
   void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
   void hessianValues(const Eigen::VectorXd& x, double objectiveFactor, const Eigen::VectorXd& multipliers,
                      Eigen::VectorXd& values) override;
-  std::string constraintName(int row) const override;
+  ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd& x) const override;
   std::string variableName(int i) const override;
 
   /// Replaces the initial guess. Throws Error when x has another size than numVariables().

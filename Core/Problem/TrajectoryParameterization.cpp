@@ -13,8 +13,10 @@ void TrajectoryParameterization::linearConstraints(SparseRows& A, Eigen::VectorX
   upper.resize(0);
 }
 
-std::string TrajectoryParameterization::linearConstraintName(int row) const {
-  return typeName() + " linear constraint " + std::to_string(row);
+TrajectoryParameterization::LinearRowDescription TrajectoryParameterization::describeLinearConstraint(int index) const {
+  LinearRowDescription row;
+  row.what = "linear constraint " + std::to_string(index);
+  return row;
 }
 
 std::string TrajectoryParameterization::variableName(int i) const {

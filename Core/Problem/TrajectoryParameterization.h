@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -59,8 +60,15 @@ class TrajectoryParameterization : public ComponentOfKind<TrajectoryParameteriza
   virtual std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints() const;
   /// Linear constraints lower <= A x <= upper that the scheme itself needs; default none.
   virtual void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// Names of those linear constraints' rows, for diagnostics.
-  virtual std::string linearConstraintName(int row) const;
+  /// One of those linear rows, for diagnostics: what it ties, the coordinate it belongs to (or -1),
+  /// and the span of normalized time it ties together.
+  struct LinearRowDescription {
+    std::string what;          ///< e.g. "Simpson defect of q (from dq/ds)"
+    int coordinate = -1;
+    /// Normalized times, begin == end at a point; NaN for a row without a time.
+    double begin = std::numeric_limits<double>::quiet_NaN(), end = begin;
+  };
+  virtual LinearRowDescription describeLinearConstraint(int row) const;
   /// Variables that represent the trajectory q(s) (interpolation or least-squares fit).
   virtual Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const = 0;
   /// Normalized times at which the solution is written.

@@ -14,15 +14,9 @@ namespace spacetime {
 
 namespace {
 
-bool isBound(double b) { return std::abs(b) < 1e19; }
+std::string shortNumber(double v) { return formatShort(v); }
 
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6g", v);
-  return text;
-}
-
-std::string boundText(double b) { return isBound(b) ? shortNumber(b) : (b < 0 ? "-inf" : "inf"); }
+std::string boundText(double b) { return isFiniteBound(b) ? shortNumber(b) : (b < 0 ? "-inf" : "inf"); }
 
 /// Keeps the `capacity` largest-error entries seen (a min-heap on error).
 class WorstEntries {
@@ -53,23 +47,32 @@ class WorstEntries {
 }  // namespace
 
 std::vector<ConstraintViolation> worstConstraintViolations(NonlinearProgram& program, const Eigen::VectorXd& x,
-                                                           int count) {
+                                                           int count, double tolerance) {
   Eigen::VectorXd g, lower, upper;
   program.constraints(x, g);
   program.constraintBounds(lower, upper);
   std::vector<ConstraintViolation> all;
   for (int i = 0; i < g.size(); ++i) {
-    double violation = 0;
-    if (isBound(lower[i]) && g[i] < lower[i]) violation = lower[i] - g[i];
-    if (isBound(upper[i]) && g[i] > upper[i]) violation = g[i] - upper[i];
+    double violation = 0, accepted = 0;
+    if (isFiniteBound(lower[i]) && g[i] < lower[i]) {
+      violation = lower[i] - g[i];
+      accepted = tolerance * std::max(1.0, std::abs(lower[i]));
+    }
+    if (isFiniteBound(upper[i]) && g[i] > upper[i]) {
+      violation = g[i] - upper[i];
+      accepted = tolerance * std::max(1.0, std::abs(upper[i]));
+    }
     if (std::isnan(g[i])) violation = std::numeric_limits<double>::infinity();
-    if (violation > 0) all.push_back({i, "", g[i], lower[i], upper[i], violation});
+    if (violation > accepted) all.push_back({i, {}, "", g[i], lower[i], upper[i], violation});
   }
   const size_t keep = std::min(all.size(), static_cast<size_t>(std::max(0, count)));
   std::partial_sort(all.begin(), all.begin() + keep, all.end(),
                     [](const ConstraintViolation& a, const ConstraintViolation& b) { return a.violation > b.violation; });
   all.resize(keep);
-  for (auto& v : all) v.name = program.constraintName(v.row);
+  for (auto& v : all) {
+    v.info = program.describeConstraint(v.row, x);
+    v.name = constraintRowText(v.info);
+  }
   return all;
 }
 
@@ -147,7 +150,7 @@ DerivativeCheckReport checkDerivatives(NonlinearProgram& program, const Eigen::V
   }
   report.worst = worst.sorted();
   for (auto& e : report.worst) {
-    e.rowName = e.row < 0 ? "objective" : program.constraintName(e.row);
+    e.rowName = e.row < 0 ? "objective" : constraintRowText(program.describeConstraint(e.row, x));
     e.variableName = program.variableName(e.column);
   }
   report.passed = report.entriesAboveTolerance == 0;

@@ -1,9 +1,9 @@
 #pragma once
 /// @file What the tool tells a user about a solve that struggles: the constraints furthest from
 /// holding, and derivatives that disagree with differences of the whole program. Both work on
-/// any NonlinearProgram and name rows and variables by its constraintName()/variableName()
-/// (SpacetimeProblem's say component, time and row: "GeneralizedForceBounds 'torque_limits' at
-/// t = 0.5 s: q1 generalized force").
+/// any NonlinearProgram and name rows and variables by its describeConstraint()/variableName()
+/// (SpacetimeProblem's say component, time on the solution's axis and quantity:
+/// "GeneralizedForceBounds 'torque_limits' at t = 0.5 s: q1 generalized force").
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -15,16 +15,18 @@ namespace spacetime {
 /// One constraint row at a point.
 struct ConstraintViolation {
   int row = 0;
-  std::string name;  ///< constraintName(row)
+  ConstraintRowInfo info;  ///< describeConstraint(row, x)
+  std::string name;        ///< constraintRowText(info)
   double value = 0, lower = 0, upper = 0;
   double violation = 0;  ///< how far value is outside [lower, upper] (> 0)
 };
 
-/// The `count` rows furthest outside their bounds at x, worst first (rows inside their bounds
-/// are left out, so there may be fewer). Bounds of magnitude >= 1e19 are no bounds (Ipopt's
-/// convention).
+/// The `count` rows furthest outside their bounds at x, worst first. A row within `tolerance`
+/// times max(1, |bound|) of its bounds is left out (the solver accepted it: Ipopt relaxes each
+/// bound by its tolerance relative to the bound), so there may be fewer. Bounds of magnitude
+/// >= 1e19 are no bounds (Ipopt's convention).
 std::vector<ConstraintViolation> worstConstraintViolations(NonlinearProgram& program, const Eigen::VectorXd& x,
-                                                           int count = 10);
+                                                           int count = 10, double tolerance = 0);
 /// One line per violation: "  1.2e-03  NAME = VALUE (bounds LOWER, UPPER)".
 std::string formatViolations(const std::vector<ConstraintViolation>& violations);
 
@@ -32,7 +34,7 @@ std::string formatViolations(const std::vector<ConstraintViolation>& violations)
 struct DerivativeDisagreement {
   int row = -1;  ///< constraint row, or -1 for the objective gradient
   int column = 0;
-  std::string rowName;       ///< "objective" or constraintName(row)
+  std::string rowName;       ///< "objective" or constraintRowText(describeConstraint(row, x))
   std::string variableName;  ///< variableName(column)
   double analytic = 0;       ///< the program's value (0 where its structure has no entry)
   double differenced = 0;    ///< central difference of the whole program in that variable

@@ -22,6 +22,7 @@
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Common/AtomicFile.h"
+#include "Core/Tool/FailureCauses.h"
 #include "Core/Trajectory/StoFile.h"
 
 namespace spacetime {
@@ -280,6 +281,28 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Mod
   return problem;
 }
 
+void SpacetimeTool::explainFailure(SpacetimeProblem& problem, Result& result) const {
+  const Eigen::VectorXd& x = result.solver.x;
+  const double tolerance = result.solver.constraintTolerance;
+  result.likelyCauses = physicalCauses(problem, x, tolerance);
+  for (std::string& cause : numericalCauses(problem, x, tolerance)) result.likelyCauses.push_back(std::move(cause));
+  result.whatToTry = result.solver.whatToTry;
+  const int mesh = parameterization->meshSize();
+  result.whatToTry.push_back("a finer mesh: " + parameterization->typeName() + " '" + parameterization->name() +
+                             "' has " + std::to_string(mesh) + " intervals; try <num_intervals>" +
+                             std::to_string(2 * mesh) + "</num_intervals>");
+  if (mesh_continuation.get().empty() && mesh >= 8)
+    result.whatToTry.push_back("coarse meshes first: <mesh_continuation>" + std::to_string(mesh / 4) + " " +
+                               std::to_string(mesh / 2) + "</mesh_continuation> starts from their solutions");
+  if (final_time_bounds.get().empty())
+    result.whatToTry.push_back("more time: a longer <time_range>, or a free final time with <final_time_bounds>");
+  else
+    result.whatToTry.push_back("a wider <final_time_bounds>, or a guess of the final time (the end of "
+                               "<time_range>) nearer the answer");
+  if (initial_guess.text().empty())
+    result.whatToTry.push_back("another start: <initial_guess> with a motion file (a solution.sto of a related setup)");
+}
+
 std::string SpacetimeTool::summaryJson(const Result& result, const std::string& modelPath) const {
   nlohmann::ordered_json summary;
   summary["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
@@ -320,11 +343,16 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
                                              {"max_kinematic_defect_share", result.refinement.defects}};
   }
   summary["solve_seconds"] = result.solver.seconds;
+  if (!result.solver.notes.empty()) summary["solver_notes"] = result.solver.notes;
   summary["primal_infeasibility"] = result.solver.primalInfeasibility;
   nlohmann::ordered_json violations = nlohmann::ordered_json::array();
   for (const auto& v : result.worstViolations)
     violations.push_back({{"constraint", v.name}, {"row", v.row}, {"violation", v.violation}, {"value", v.value}});
   summary["worst_violations"] = violations;
+  if (!result.solver.success) {
+    summary["likely_causes"] = result.likelyCauses;
+    summary["what_to_try"] = result.whatToTry;
+  }
   summary["num_variables"] = result.numVariables;
   summary["num_constraints"] = result.numConstraints;
   summary["final_time"] = result.finalTime;
@@ -338,7 +366,28 @@ std::string SpacetimeTool::summaryJson(const Result& result, const std::string& 
   return summary.dump(2) + "\n";
 }
 
-SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
+namespace {
+
+/// Throws Error when `folder`'s summary.json names a setup file other than `setup` (both known).
+void refuseAnotherSetupsResults(const std::string& folder, const std::string& setup) {
+  const auto summaryFile = std::filesystem::path(folder) / "summary.json";
+  if (setup.empty() || !std::filesystem::is_regular_file(summaryFile)) return;
+  std::ifstream in(summaryFile);
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.contains("setup") || !summary["setup"].is_string()) return;
+  const std::string other = summary["setup"].get<std::string>();
+  if (other.empty() || other == setup) return;
+  throw Error("the results folder " + folder + " holds the results of another setup, " + other +
+              "; give this one another name or <results_directory>, or --results-dir DIR, or --overwrite to "
+              "replace them");
+}
+
+}  // namespace
+
+SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bool overwriteOtherSetups) {
+  const std::string folder = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
+  if (!overwriteOtherSetups)
+    refuseAnotherSetupsResults(folder, source().file.empty() ? "" : std::filesystem::absolute(source().file).string());
   const std::string modelPath = model_file.resolved();
   std::unique_ptr<Model> model = loadModelOf(model_file);
   Result result;
@@ -358,11 +407,12 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory) {
   result.numConstraints = problem.numConstraints();
   result.finalTime = problem.finalTime(result.solver.x);
   result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
-  result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10);
+  result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10, result.solver.constraintTolerance);
+  if (!result.solver.success) explainFailure(problem, result);
   result.solution = problem.solution(result.solver.x);
   result.solution.metadata["kinematics"] = parameterization->fileKinematics();
   result.warnings = problem.warnings();
-  result.resultsDirectory = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
+  result.resultsDirectory = folder;
 
   std::filesystem::create_directories(result.resultsDirectory);
   const auto dir = std::filesystem::path(result.resultsDirectory);

@@ -112,11 +112,16 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     /// The 10 constraint rows furthest outside their bounds at the solution (worst first; empty
     /// when every row holds), by component, time and row (also in summary.json).
     std::vector<ConstraintViolation> worstViolations;
+    /// After a failed solve: its likely causes, physical first (FailureCauses.h), and what to try,
+    /// the solver's options first (both also in summary.json); empty after a success.
+    std::vector<std::string> likelyCauses, whatToTry;
   };
   /// Loads the model, solves, writes the results (each file atomically). `resultsDirectory`
   /// overrides the property when not empty. Throws Error/InputError on bad input; a failed
-  /// solve is a Result with solver.success == false (results are still written).
-  Result run(const std::string& resultsDirectory = "");
+  /// solve is a Result with solver.success == false (results are still written). Before solving,
+  /// throws Error when the folder holds another setup file's results (its summary.json names
+  /// another setup: two setups of the same name), unless `overwriteOtherSetups`.
+  Result run(const std::string& resultsDirectory = "", bool overwriteOtherSetups = false);
   /// The folder results go to.
   std::string resolvedResultsDirectory() const;
   /// `spacetime-tool verify`: checks a solution file already written, without solving: loads the
@@ -144,6 +149,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// returns the problem of the parameterization's own mesh, its guess the last coarse solution
   /// (or its own guess without continuation), not yet solved.
   std::unique_ptr<SpacetimeProblem> solveMeshContinuation(const Model& model, Result& result);
+  /// Fills result's likelyCauses and whatToTry after a failed solve of `problem`.
+  void explainFailure(SpacetimeProblem& problem, Result& result) const;
   /// summary.json's text: the solve, its objective's terms, violations, soundness and verification.
   std::string summaryJson(const Result& result, const std::string& modelPath) const;
   /// A guess fitted to a .sto file's coordinate columns; errors located in `owner` (a property) or the file.

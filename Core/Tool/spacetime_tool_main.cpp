@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include "Core/Common/AtomicFile.h"
 #include "Core/Common/Error.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/OsimWriter.h"
 #include "Core/Tool/CoreComponents.h"
+#include "Core/Tool/SetupTemplate.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Core/Version.h"
 
@@ -77,6 +79,10 @@ struct CommandLine {
   CLI::App* checkCommand = nullptr;
   std::string reportDir;
   CLI::App* reportCommand = nullptr;
+  bool overwrite = false;
+  std::string newSetup, newModel;
+  bool newForce = false;
+  CLI::App* newCommand = nullptr;
 };
 
 /// The main command's options: the setup to run and what applies to every subcommand.
@@ -86,6 +92,8 @@ void addMainOptions(CLI::App& app, CommandLine& cl) {
   app.add_option("--log-level", cl.logLevel, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--results-dir", cl.resultsDir, "Write results here instead of the setup's results_directory");
+  app.add_flag("--overwrite", cl.overwrite,
+               "Replace results that another setup file (of the same name) wrote in the results folder");
   app.add_option("setup", cl.setup, "Setup file to run");
   app.add_flag("--diagnostics", cl.diagnostics,
                "After the solve, print the 10 worst constraint violations even when the solver succeeded "
@@ -97,6 +105,11 @@ void addSubcommands(CLI::App& app, CommandLine& cl) {
   cl.listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
   cl.printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
   cl.printCommand->add_option("type", cl.printType, "Component type (XML tag)")->required();
+  cl.newCommand = app.add_subcommand("new", "Write a commented, runnable setup for a model: its coordinates, "
+                                             "actuators and markers, a task from its default pose, a solver");
+  cl.newCommand->add_option("setup", cl.newSetup, "Setup file to write (.xml)")->required();
+  cl.newCommand->add_option("--model", cl.newModel, "The model (.osim or .urdf)")->required();
+  cl.newCommand->add_flag("--force", cl.newForce, "Overwrite SETUP if it exists");
   cl.convertCommand = app.add_subcommand("convert", "Convert a model file (.urdf or .osim) to an OpenSim .osim file");
   cl.convertCommand->add_option("in", cl.convertIn, "Model file to read (.urdf, .osim)")->required();
   cl.convertCommand->add_option("out", cl.convertOut, "OpenSim model file to write (.osim; written atomically)")
@@ -139,6 +152,23 @@ int runConvert(const CommandLine& cl) {
             << r.numMarkers << " markers; read back with the same dynamics at " << r.statesCompared
             << " random states (worst relative difference " << r.worstRelativeDifference << ")\n";
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  return 0;
+}
+
+/// `spacetime-tool new SETUP --model M`: exit 2 for an unreadable model or an existing SETUP.
+int runNew(const CommandLine& cl) {
+  namespace fs = std::filesystem;
+  const fs::path setup = fs::absolute(cl.newSetup);
+  if (setup.extension() != ".xml") throw spacetime::Error("the setup to write, '" + cl.newSetup + "', is not a .xml file");
+  if (fs::exists(setup) && !cl.newForce)
+    throw spacetime::Error("'" + cl.newSetup + "' exists; give --force to overwrite it");
+  const auto model = spacetime::Model::load(cl.newModel);
+  const std::string modelFile = fs::absolute(cl.newModel).lexically_relative(setup.parent_path()).generic_string();
+  fs::create_directories(setup.parent_path());
+  spacetime::writeFileAtomically(setup.string(), spacetime::newSetupXml(*model, modelFile, setup.stem().string()));
+  std::cout << "wrote " << cl.newSetup << " for model '" << model->name() << "' (" << model->numCoordinates()
+            << " coordinates, " << model->markers().size() << " markers); run it with: spacetime-tool "
+            << cl.newSetup << "\n";
   return 0;
 }
 
@@ -190,6 +220,7 @@ void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::Spac
               << rounds.back().intervals << " intervals in " << rounds.size() << " solves, " << iterations
               << " iterations, " << seconds << " s in all\n";
   }
+  for (const std::string& note : result.solver.notes) std::cout << "  note: " << note << "\n";
   for (const auto& [component, value] : result.objectiveBreakdown)
     std::cout << "  " << component << ": " << spacetime::formatDouble(value) << "\n";
   if (result.verified)
@@ -205,8 +236,17 @@ void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::Spac
   std::cout << "\n";
   if (diagnostics || !result.solver.success) {
     std::cout << "worst constraint violations (of " << result.numConstraints << " rows):\n";
-    std::cout << (result.worstViolations.empty() ? std::string("  none: every row is within its bounds\n")
+    std::cout << (result.worstViolations.empty() ? std::string("  none: every row is within its tolerance\n")
                                                  : spacetime::formatViolations(result.worstViolations));
+  }
+  if (!result.likelyCauses.empty()) {
+    std::cout << "likely causes, physical first:\n";
+    for (size_t k = 0; k < result.likelyCauses.size(); ++k)
+      std::cout << "  " << k + 1 << ". " << result.likelyCauses[k] << "\n";
+  }
+  if (!result.whatToTry.empty()) {
+    std::cout << "what to try:\n";
+    for (const std::string& option : result.whatToTry) std::cout << "  - " << option << "\n";
   }
   std::cout << "results: " << result.resultsDirectory << "\n";
 }
@@ -219,7 +259,7 @@ int runSetup(const CLI::App& app, const CommandLine& cl, spacetime::Registry& re
     return 2;
   }
   auto tool = spacetime::readSetup(cl.setup, registry);
-  const auto result = tool->run(cl.resultsDir);
+  const auto result = tool->run(cl.resultsDir, cl.overwrite);
   printRunSummary(*tool, result, cl.diagnostics);
   if (!result.solver.success) {
     std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "
@@ -267,11 +307,14 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (*cl.printCommand) {
-    const auto component = registry.create(cl.printType);
+    // SpacetimeTool's template names every required element, with the usual component for each.
+    const std::unique_ptr<spacetime::Component> component =
+        cl.printType == "SpacetimeTool" ? spacetime::spacetimeToolTemplate(registry) : registry.create(cl.printType);
     std::cout << spacetime::toXmlString(*component, true);
     return 0;
   }
   if (*cl.convertCommand) return runConvert(cl);
+  if (*cl.newCommand) return runNew(cl);
   if (*cl.verifyCommand) return runVerify(cl, registry);
   if (*cl.checkCommand) return runCheckDerivatives(cl, registry);
   return runSetup(app, cl, registry);

@@ -33,6 +33,7 @@ void PoseAtTime::initialize(const ProblemInfo& info) {
                        formatDouble(info.initialTime) + ", " + formatDouble(info.finalTime) + "]");
   }
   indices_ = resolveCoordinates(info.model, coordinates);
+  checkWithinRanges(info.model, indices_, values, "value");
   names_ = coordinates.get();
 }
 

@@ -153,14 +153,15 @@ void HermiteSimpsonCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd
   upper = Eigen::VectorXd::Zero(rows);
 }
 
-std::string HermiteSimpsonCollocation::linearConstraintName(int row) const {
-  const int i = row % n_, intervals = mesh_.numIntervals();
-  if (row >= 4 * intervals * n_) return linkageRowName(mesh_, row - 4 * intervals * n_, n_);
+TrajectoryParameterization::LinearRowDescription HermiteSimpsonCollocation::describeLinearConstraint(int row) const {
+  const int intervals = mesh_.numIntervals();
+  if (row >= 4 * intervals * n_) return describeLinkageRow(mesh_, row - 4 * intervals * n_, n_);
   const int kind = (row / n_) % 4, k = row / n_ / 4;
   static const char* what[4] = {"Simpson defect of q (from dq/ds)", "Hermite midpoint of q (from dq/ds)",
                                 "Simpson defect of dq/ds (from d2q/ds2)",
                                 "Hermite midpoint of dq/ds (from d2q/ds2)"};
-  return std::string(what[kind]) + " of coordinate " + std::to_string(i) + " on interval " + std::to_string(k);
+  const auto [begin, end] = mesh_.intervalSpan(k);
+  return {what[kind], row % n_, begin, end};
 }
 
 Eigen::VectorXd HermiteSimpsonCollocation::fit(const std::function<Eigen::VectorXd(double s)>& q) const {

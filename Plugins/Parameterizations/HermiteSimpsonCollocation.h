@@ -59,7 +59,7 @@ class HermiteSimpsonCollocation : public TrajectoryParameterization {
   /// Per interval: its nodes and the quadratic's middle Bernstein point, 2 f_m - (f_k + f_k+1) / 2.
   std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints() const override;
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
-  std::string linearConstraintName(int row) const override;
+  LinearRowDescription describeLinearConstraint(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   /// Each point's q, dq/ds and d2q/ds2 as the motion gives them.
   Eigen::VectorXd fitMotion(const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq,

@@ -75,6 +75,13 @@ int PhaseMesh::phaseAt(double s, Side side) const {
   return G - 1;
 }
 
+std::pair<double, double> PhaseMesh::intervalSpan(int k) const {
+  int g = 0;
+  while (g + 1 < numPhases() && k >= firstInterval(g + 1)) ++g;
+  const int local = k - firstInterval(g);
+  return {node(g, local), node(g, local + 1)};
+}
+
 std::vector<double> PhaseMesh::knots() const {
   std::vector<double> out;
   for (int g = 0; g < numPhases(); ++g)
@@ -121,10 +128,10 @@ void appendLinkageRows(int firstRow, int n, const std::vector<std::pair<int, int
       }
 }
 
-std::string linkageRowName(const PhaseMesh& mesh, int row, int n) {
+TrajectoryParameterization::LinearRowDescription describeLinkageRow(const PhaseMesh& mesh, int row, int n) {
   const int b = row / n / 2, c = (row / n) % 2;
-  return std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " of coordinate " + std::to_string(row % n) +
-         " across the phase boundary at s = " + std::to_string(mesh.end(b));
+  return {std::string("continuity of ") + (c == 0 ? "q" : "dq/ds") + " across a phase boundary", row % n, mesh.end(b),
+          mesh.end(b)};
 }
 
 std::string sideSuffix(Side side) {

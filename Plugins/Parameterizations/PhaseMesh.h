@@ -8,6 +8,7 @@
 #include <Eigen/Sparse>
 
 #include "Core/Common/Error.h"
+#include "Core/Problem/TrajectoryParameterization.h"
 #include "Core/Trajectory/Side.h"
 
 namespace spacetime {
@@ -67,6 +68,8 @@ class PhaseMesh {
   /// The phase holding s in [0, 1]: at a boundary the one before it on Side::Before, the one
   /// after it otherwise.
   int phaseAt(double s, Side side) const;
+  /// The normalized times at which interval `k` (a global index, knots() order) starts and ends.
+  std::pair<double, double> intervalSpan(int k) const;
   /// Every interval's ends, each once: 0, ..., 1.
   std::vector<double> knots() const;
   /// This mesh with the given intervals (global indices, in knots() order) halved at their
@@ -91,8 +94,8 @@ class PhaseMesh {
 /// after), equal; d2q/ds2 stays free to jump.
 void appendLinkageRows(int firstRow, int n, const std::vector<std::pair<int, int>>& boundaryPoints,
                        std::vector<Eigen::Triplet<double>>& triplets);
-/// The name of linkage row `row` (counted from the first linkage row) of `mesh`'s boundaries.
-std::string linkageRowName(const PhaseMesh& mesh, int row, int n);
+/// Linkage row `row` (counted from the first linkage row) of `mesh`'s boundaries, for diagnostics.
+TrajectoryParameterization::LinearRowDescription describeLinkageRow(const PhaseMesh& mesh, int row, int n);
 /// What a point's side says in a variable's name: which phase a boundary's point belongs to.
 std::string sideSuffix(Side side);
 

@@ -116,12 +116,13 @@ void TrapezoidalCollocation::linearConstraints(SparseRows& A, Eigen::VectorXd& l
   upper = Eigen::VectorXd::Zero(rows);
 }
 
-std::string TrapezoidalCollocation::linearConstraintName(int row) const {
-  const int i = row % n_, intervals = mesh_.numIntervals();
-  if (row >= 2 * intervals * n_) return linkageRowName(mesh_, row - 2 * intervals * n_, n_);
+TrajectoryParameterization::LinearRowDescription TrapezoidalCollocation::describeLinearConstraint(int row) const {
+  const int intervals = mesh_.numIntervals();
+  if (row >= 2 * intervals * n_) return describeLinkageRow(mesh_, row - 2 * intervals * n_, n_);
   const int c = (row / n_) % 2, k = row / n_ / 2;
-  return std::string("trapezoidal defect of ") + (c == 0 ? "q (from dq/ds)" : "dq/ds (from d2q/ds2)") +
-         " of coordinate " + std::to_string(i) + " on interval " + std::to_string(k);
+  const auto [begin, end] = mesh_.intervalSpan(k);
+  return {std::string("trapezoidal defect of ") + (c == 0 ? "q (from dq/ds)" : "dq/ds (from d2q/ds2)"), row % n_,
+          begin, end};
 }
 
 Eigen::VectorXd TrapezoidalCollocation::fit(const std::function<Eigen::VectorXd(double s)>& q) const {

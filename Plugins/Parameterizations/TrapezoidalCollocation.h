@@ -49,7 +49,7 @@ class TrapezoidalCollocation : public TrajectoryParameterization {
   KinematicMaps mapsAt(double s, Side side) const override;
   std::vector<std::pair<int, double>> pointInterpolation(double s, Side side) const override;
   void linearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
-  std::string linearConstraintName(int row) const override;
+  LinearRowDescription describeLinearConstraint(int row) const override;
   Eigen::VectorXd fit(const std::function<Eigen::VectorXd(double s)>& q) const override;
   /// Each node's q, dq/ds and d2q/ds2 as the motion gives them.
   Eigen::VectorXd fitMotion(const std::function<void(double s, Side side, Eigen::VectorXd& q, Eigen::VectorXd& dq,

@@ -218,14 +218,71 @@ void IpoptSolver::validate() const {
   options.validateAgainstIpopt(kTypedOptions);
 }
 
+std::vector<std::string> IpoptSolver::optionsWorthTrying(int status, const std::string& linearSolver) const {
+  std::vector<std::string> options;
+  const std::string self = "IpoptSolver '" + name() + "'";
+  if (hessian_approximation.get() != "exact")
+    options.push_back("the exact Hessian: " + self + " uses " + hessian_approximation.get() +
+                      "; try <hessian_approximation>exact</hessian_approximation>");
+  if (linearSolver == "ldlt")
+    options.push_back("a pivoting linear solver: " + self +
+                      " uses ldlt, which does not pivot; try <linear_solver>mumps</linear_solver>");
+  if (status == Ipopt::Maximum_Iterations_Exceeded)
+    options.push_back("more iterations: " + self + " stopped at <max_iterations>" +
+                      std::to_string(max_iterations.get()) + "</max_iterations>");
+  return options;
+}
+
+namespace {
+
+/// Whether an Ipopt failure may be the linear solver's: a stall, a step it could not compute, an
+/// infeasibility or restoration failure that inaccurate steps can cause. Not a bad problem
+/// definition, a NaN from the model, too few degrees of freedom or a time limit.
+bool mayBeTheLinearSolvers(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Infeasible_Problem_Detected:
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+    case Ipopt::Diverging_Iterates:
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Restoration_Failed:
+    case Ipopt::Error_In_Step_Computation: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
 SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   validate();
+  const bool ldlt = linear_solver.get() == "ldlt" && !(ldltFailedBefore_ && retry_with_mumps);
+  int status = 0;
+  SolverResult result = solveWith(program, ldlt ? "ldlt" : "mumps", status);
+  if (linear_solver.get() == "ldlt" && !ldlt)
+    result.notes.push_back("solved with mumps: ldlt did not succeed on an earlier solve of this setup");
+  if (!ldlt || result.success || !retry_with_mumps ||
+      !mayBeTheLinearSolvers(static_cast<Ipopt::ApplicationReturnStatus>(status)))
+    return result;
+  // ldlt does not pivot: on an ill-conditioned KKT system its steps lose accuracy and Ipopt
+  // stalls, where MUMPS's pivoting solves the same problem (Tests/Benchmarks/RESULTS.md).
+  const std::string note = "ldlt ended " + result.status + " after " + std::to_string(result.iterations) +
+                           " iterations; solved again from the same start with mumps, which pivots (and so "
+                           "are this solver's later solves)";
+  spdlog::warn("IpoptSolver '{}': {}", name(), note);
+  ldltFailedBefore_ = true;
+  SolverResult again = solveWith(program, "mumps", status);
+  again.seconds += result.seconds;
+  again.notes.insert(again.notes.begin(), note);
+  return again;
+}
+
+SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string& linearSolver, int& statusOut) {
   const bool useHessian = hessian_approximation.get() != "limited-memory" && program.hasHessian();
   program.setHessianKind(hessian_approximation.get() == "exact" ? NonlinearProgram::HessianKind::Exact
                                                                 : NonlinearProgram::HessianKind::GaussNewton);
   // Before the application: Ipopt's linear solver objects may call it until they are destroyed.
   std::optional<IpoptSparseLdltScope> ldlt;
-  if (linear_solver.get() == "ldlt") ldlt.emplace(program.numConstraints(), program.threads());
+  if (linearSolver == "ldlt") ldlt.emplace(program.numConstraints(), program.threads());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
   bool ok = o.SetIntegerValue("max_iter", max_iterations) && o.SetNumericValue("tol", tolerance) &&
@@ -233,7 +290,7 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
             o.SetStringValue("hessian_approximation", useHessian ? "exact" : "limited-memory") &&
             // ldlt: Ipopt's MA27 entry points, which the scope has pointed at SparseLdlt; no MC19
             // scaling (HSL's, not installed; SparseLdlt needs none).
-            o.SetStringValue("linear_solver", ldlt ? "ma27" : linear_solver.get()) &&
+            o.SetStringValue("linear_solver", ldlt ? "ma27" : linearSolver) &&
             (!ldlt || o.SetStringValue("linear_system_scaling", "none")) &&
             // ldlt: SparseLdlt refines every solve against the matrix Ipopt gave it (to 1e-14
             // relative), so Ipopt's own check of each step's residual and its forced refinement
@@ -291,6 +348,9 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   program.constraintBounds(gl, gu);
   for (int i = 0; i < g.size(); ++i)
     result.primalInfeasibility = std::max({result.primalInfeasibility, gl[i] - g[i], g[i] - gu[i]});
+  result.constraintTolerance = constraint_tolerance;
+  if (!result.success) result.whatToTry = optionsWorthTrying(status, linearSolver);
+  statusOut = status;
   return result;
 }
 

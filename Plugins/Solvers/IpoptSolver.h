@@ -13,12 +13,14 @@ namespace spacetime {
 /// (stack.md), so that is an InputError here. Any other Ipopt option goes in `options`, checked
 /// against Ipopt's own registry (name, type, bounds, listed values).
 ///
-/// Linear solver: `ldlt` (the default), spacetime's SparseLdlt (AMD ordering, LDL^T without
-/// pivoting on the quasi-definite regularized KKT matrix, iterative refinement; see SparseLdlt.h),
-/// which Ipopt calls through its MA27 entry points (IpoptSparseLdlt.h), or `mumps`, Ipopt's MUMPS.
-/// ldlt is the default because on every shipped setup it reaches the optimum MUMPS reaches, in
-/// less time and mostly in fewer iterations (Tests/Benchmarks/RESULTS.md); MUMPS pivots, so it
-/// is the choice for an ill-conditioned problem on which ldlt's steps lose accuracy. With ldlt,
+/// Linear solver: `mumps` (the default), Ipopt's MUMPS, or `ldlt`, spacetime's SparseLdlt (AMD
+/// ordering, LDL^T without pivoting on the quasi-definite regularized KKT matrix, iterative
+/// refinement; see SparseLdlt.h), which Ipopt calls through its MA27 entry points
+/// (IpoptSparseLdlt.h). Measured over the shipped setups, mumps with the exact Hessian is the one
+/// combination that succeeds on all of them; ldlt is two to three times faster where it succeeds,
+/// but on the contact setups its steps lose accuracy without pivoting and Ipopt stalls at an
+/// acceptable level (Tests/Benchmarks/RESULTS.md). So ldlt is opt-in, and `retry_with_mumps`
+/// solves again with mumps after such a stall. With ldlt,
 /// Ipopt's fast_step_computation is on: SparseLdlt refines every solve against the matrix it was
 /// given (to 1e-14 relative), so Ipopt's own residual of each step and its forced refinement step
 /// would repeat that work; `<options>` may turn it off.
@@ -51,14 +53,19 @@ class IpoptSolver : public Solver {
   Property<double> constraint_tolerance{this, "constraint_tolerance", 1e-8,
                                         "Ipopt's constr_viol_tol: largest constraint violation accepted."};
   Property<std::string> hessian_approximation{
-      this, "hessian_approximation", "gauss-newton",
+      this, "hessian_approximation", "exact",
       "exact (the problem's Hessian of the Lagrangian, with inverse dynamics' curvature), gauss-newton "
       "(without it) or limited-memory (Ipopt's L-BFGS)."};
   Property<std::string> linear_solver{
-      this, "linear_solver", "ldlt",
-      "The KKT systems' solver: ldlt (SparseLdlt: AMD-ordered LDL^T without pivoting, faster on the shipped "
-      "setups) or mumps (Ipopt's MUMPS, with pivoting: more robust on ill-conditioned problems). See the "
-      "class notes."};
+      this, "linear_solver", "mumps",
+      "The KKT systems' solver: mumps (Ipopt's MUMPS, with pivoting: succeeds on every shipped setup) or "
+      "ldlt (SparseLdlt: AMD-ordered LDL^T without pivoting, two to three times faster where it succeeds; "
+      "see retry_with_mumps and the class notes)."};
+  Property<bool> retry_with_mumps{
+      this, "retry_with_mumps", true,
+      "With ldlt: after a solve that stalls or fails in a way inaccurate steps can cause, solve again from "
+      "the same start with mumps, and use mumps for this solver's later solves (mesh continuation, "
+      "refinement rounds); the result's notes say so."};
   Property<std::string> inertia_correction{
       this, "inertia_correction", "from_last",
       "How each iteration's first factorization is regularized: from_last (the last iteration's Hessian "
@@ -83,6 +90,15 @@ class IpoptSolver : public Solver {
 
   void validate() const override;
   SolverResult solve(NonlinearProgram& program) override;
+
+ private:
+  /// One Ipopt solve with `linearSolver` (ldlt or mumps); `status` gets Ipopt's
+  /// ApplicationReturnStatus.
+  SolverResult solveWith(NonlinearProgram& program, const std::string& linearSolver, int& status);
+  /// After a solve with `linearSolver` that ended with ApplicationReturnStatus `status`: this
+  /// solver's options worth changing, one sentence each.
+  std::vector<std::string> optionsWorthTrying(int status, const std::string& linearSolver) const;
+  bool ldltFailedBefore_ = false;  // ldlt did not succeed on an earlier solve: use mumps
 };
 
 }  // namespace spacetime

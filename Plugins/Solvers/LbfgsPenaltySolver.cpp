@@ -212,6 +212,10 @@ SolverResult LbfgsPenaltySolver::solve(NonlinearProgram& program) {
   result.seconds = elapsed();
   result.objective = program.objective(result.x);
   result.primalInfeasibility = penalty.maxViolation(result.x);
+  result.constraintTolerance = constraint_tolerance;
+  if (!result.success)
+    result.whatToTry = {"an interior-point solver: <IpoptSolver> holds the constraints as constraints, not as "
+                        "penalties"};
   return result;
 }
 

@@ -220,7 +220,9 @@ class TimedProgram : public NonlinearProgram {
                      Eigen::VectorXd& values) override {
     timed([&] { inner_.hessianValues(x, factor, multipliers, values); });
   }
-  std::string constraintName(int row) const override { return inner_.constraintName(row); }
+  ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd& x) const override {
+    return inner_.describeConstraint(row, x);
+  }
   std::string variableName(int i) const override { return inner_.variableName(i); }
 
  private:

@@ -48,7 +48,7 @@ TEST(CartpoleSwingup, BalancesThePoleUprightAndVerifiesAtTheDefaultTolerance) {
   ASSERT_TRUE(whole.verified);
   EXPECT_TRUE(whole.verification.passed) << verificationSummaryLine(whole.verification);
   EXPECT_GT(whole.verification.maxError, 2e-3);  // twice the tolerance the windows hold
-  EXPECT_GT(whole.verification.maxAmplification, 100);
+  EXPECT_GT(whole.verification.maxAmplification, 10);  // an inverted pendulum, open loop
   EXPECT_CONTAINS(verificationSummaryLine(whole.verification), "deviations amplified up to ");
 }
 

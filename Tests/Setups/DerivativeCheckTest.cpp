@@ -258,7 +258,7 @@ TEST(DerivativeCheck, GradientAndJacobianEqualCentralDifferencesFarFromTheGuessI
     }
     EXPECT_LT(worstGradient, 1e-6) << "gradient entry " << worstVariable << " (" << p.variableName(worstVariable) << ")";
     EXPECT_LT(worstJacobian, 1e-6) << "Jacobian entry (" << worstRow << ", " << worstColumn << "): "
-                                   << p.constraintName(worstRow) << " / " << p.variableName(worstColumn);
+                                   << constraintRowText(p.describeConstraint(worstRow, x)) << " / " << p.variableName(worstColumn);
     std::printf("%-26s worst relative error: gradient %.1e, Jacobian %.1e\n", name.c_str(), worstGradient,
                 worstJacobian);
   }

@@ -92,7 +92,8 @@ TEST(UnactuatedDynamics, EveryPathRowTouchesOnlyItsPointInAProblem) {
     EXPECT_GE(node, rows[k]);
     EXPECT_LE(node, rows[k] + 2);
   }
-  EXPECT_NE(problem.constraintName(0).find("q2 generalized force"), std::string::npos) << problem.constraintName(0);
+  const std::string name = constraintRowText(problem.describeConstraint(0, problem.initialGuess()));
+  EXPECT_NE(name.find("q2 generalized force"), std::string::npos) << name;
 }
 
 TEST(UnactuatedDynamics, APendubotMovesItsPassiveElbowByDynamicsAlone) {

@@ -290,6 +290,43 @@ TEST(SpacetimeProblem, HessianIncludesTheFreeFinalTimeRowAndColumn) {
   }
 }
 
+TEST(SpacetimeProblem, RowsAreDescribedByNameAndByTimesOnTheFinalTimeOfX) {
+  // A free final time guessed at 1 s and solved at 3 s: the rows' times are x's, not the guess's.
+  auto model = Model::load(modelPath("sliding_mass.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.setName("mesh");
+  mesh.num_intervals = 4;
+  FinalTime time;
+  PoseAtTime end;
+  end.setName("end");
+  end.time = std::string("end");
+  end.coordinates = std::vector<std::string>{"x"};
+  end.values = std::vector<double>{1};
+  SpacetimeProblem::TimeSettings times;
+  times.freeFinalTime = true;
+  times.finalTimeLower = 0.1;
+  times.finalTimeUpper = 5;
+  SpacetimeProblem problem(*model, mesh, {&time}, {&end}, times);
+  Eigen::VectorXd x = problem.initialGuess();
+  Eigen::VectorXd lower, upper;
+  problem.variableBounds(lower, upper);
+  const int tf = static_cast<int>(x.size()) - 1;
+  ASSERT_EQ(problem.variableName(tf), "final time");
+  x[tf] = 3;
+  const ConstraintRowInfo pose = problem.describeConstraint(0, x);
+  EXPECT_EQ(pose.component, "PoseAtTime 'end'");
+  EXPECT_EQ(pose.quantity, "x value");
+  ASSERT_EQ(pose.times.size(), 1u);
+  EXPECT_DOUBLE_EQ(pose.times[0], 3.0);
+  EXPECT_FALSE(pose.ofParameterization);
+  EXPECT_EQ(constraintRowText(pose), "PoseAtTime 'end' at t = 3 s: x value");
+  // The first defect row: the first interval, a quarter of the way, by the coordinate's name.
+  const ConstraintRowInfo defect = problem.describeConstraint(1, x);
+  EXPECT_TRUE(defect.ofParameterization);
+  EXPECT_EQ(constraintRowText(defect), "HermiteSimpsonCollocation 'mesh' on t = 0 to 0.75 s: Simpson defect of q "
+                                       "(from dq/ds) of x");
+}
+
 /// A pose whose guess hook lifts every coordinate by 0.5 after the hints placed it.
 class LiftingPose : public PoseAtTime {
  public:

@@ -63,7 +63,9 @@ class ThreeRows : public NonlinearProgram {
     v[3] = (wrongJacobianEntry ? 2 : 1) * x[1];
     if (!missingStructure) v[4] = 3 * x[2] * x[2];
   }
-  std::string constraintName(int row) const override { return "row r" + std::to_string(row); }
+  ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd&) const override {
+    return {"row r" + std::to_string(row), "", {}, false};
+  }
   std::string variableName(int i) const override { return "x" + std::to_string(i); }
 };
 

@@ -117,7 +117,7 @@ TEST(ToolCli, PrintXmlOfIpoptSolverReadsBackToTheSameXml) {
   const ToolRun run = runTool("print-xml IpoptSolver");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_CONTAINS(run.out, "<IpoptSolver");
-  EXPECT_CONTAINS(run.out, "<linear_solver>ldlt</linear_solver>");
+  EXPECT_CONTAINS(run.out, "<linear_solver>mumps</linear_solver>");
   const fs::path file = freshFolder() / "ipopt.xml";
   std::ofstream(file) << run.out;
 
@@ -293,6 +293,34 @@ TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
   EXPECT_CONTAINS(run.err, "typo.xml:");
   EXPECT_CONTAINS(run.err, "did you mean 'Effort'");
   EXPECT_FALSE(fs::exists(dir / "results"));
+}
+
+TEST(ToolCli, AnotherSetupOfTheSameNameDoesNotOverwriteTheResultsUnlessTold) {
+  // Two copies of particle_A (the same name) in two folders, both writing to one results folder.
+  const fs::path dir = freshFolder("overwrite");
+  std::string setup = readText(kSource + "/Setups/particle_A.xml");
+  const std::string model = "../Models/particle.osim";
+  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
+  for (const char* copy : {"first", "second"}) {
+    fs::create_directories(dir / copy);
+    std::ofstream(dir / copy / "particle_A.xml") << setup;
+  }
+  const std::string results = " --results-dir " + quoted((dir / "results").string());
+  ASSERT_EQ(runTool(quoted((dir / "first" / "particle_A.xml").string()) + results).exitCode, 0);
+  // The same setup again replaces its own results.
+  EXPECT_EQ(runTool(quoted((dir / "first" / "particle_A.xml").string()) + results).exitCode, 0);
+  const std::string firstSummary = readText(dir / "results" / "summary.json");
+
+  const ToolRun refused = runTool(quoted((dir / "second" / "particle_A.xml").string()) + results);
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(refused.errorLines().size(), 1u) << refused.err;
+  EXPECT_CONTAINS(refused.err, "holds the results of another setup, " + (dir / "first" / "particle_A.xml").string());
+  EXPECT_CONTAINS(refused.err, "--overwrite");
+  EXPECT_EQ(readText(dir / "results" / "summary.json"), firstSummary);
+
+  EXPECT_EQ(runTool(quoted((dir / "second" / "particle_A.xml").string()) + results + " --overwrite").exitCode, 0);
+  EXPECT_CONTAINS(readText(dir / "results" / "summary.json"), (dir / "second" / "particle_A.xml").string());
+  fs::remove_all(dir);
 }
 
 TEST(ToolCli, LibraryOptionLoadsAPlugin) {

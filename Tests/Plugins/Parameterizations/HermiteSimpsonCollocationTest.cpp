@@ -45,9 +45,15 @@ TEST(HermiteSimpsonCollocation, FitOfACubicSatisfiesTheDefectsAndOfAQuarticDoesN
   EXPECT_EQ(A.cols(), p->numVariables());
   for (int d = 0; d <= 3; ++d) EXPECT_LT(test::linearViolation(*p, p->fit(test::polynomial(d).q)), 1e-9) << d;
   EXPECT_GT(test::linearViolation(*p, p->fit(test::polynomial(4).q)), 1e-6);
-  EXPECT_EQ(p->linearConstraintName(0), "Simpson defect of q (from dq/ds) of coordinate 0 on interval 0");
-  EXPECT_EQ(p->linearConstraintName((4 * 2 + 3) * 2 + 1),
-            "Hermite midpoint of dq/ds (from d2q/ds2) of coordinate 1 on interval 2");
+  const auto first = p->describeLinearConstraint(0), later = p->describeLinearConstraint((4 * 2 + 3) * 2 + 1);
+  EXPECT_EQ(first.what, "Simpson defect of q (from dq/ds)");
+  EXPECT_EQ(first.coordinate, 0);
+  EXPECT_EQ(first.begin, 0.0);
+  EXPECT_EQ(first.end, 0.2);
+  EXPECT_EQ(later.what, "Hermite midpoint of dq/ds (from d2q/ds2)");
+  EXPECT_EQ(later.coordinate, 1);
+  EXPECT_EQ(later.begin, 0.4);  // interval 2 of 5
+  EXPECT_EQ(later.end, 0.6);
   EXPECT_NE(p->variableName(3 * 2 + 2).find("dq/ds of coordinate 0 at midpoint of interval 0"), std::string::npos);
 }
 
@@ -182,7 +188,10 @@ TEST(HermiteSimpsonCollocation, APhaseBoundaryIsAKnotWithTwoNodesWhoseAccelerati
   Eigen::VectorXd lower, upper;
   p.linearConstraints(A, lower, upper);
   EXPECT_EQ(A.rows(), 4 * 4 + 2);
-  EXPECT_NE(p.linearConstraintName(4 * 4).find("continuity of q"), std::string::npos);
+  const auto linkage = p.describeLinearConstraint(4 * 4);
+  EXPECT_NE(linkage.what.find("continuity of q"), std::string::npos);
+  EXPECT_EQ(linkage.begin, 0.3);  // the boundary
+  EXPECT_EQ(linkage.end, 0.3);
   x[3 * 2] += 1e-3;  // q at the boundary's first node: the linkage sees it
   EXPECT_GT(test::linearViolation(p, x), 1e-4);
   // The maps pick a side at the boundary: the acceleration rows of the two nodes.

@@ -40,9 +40,15 @@ TEST(TrapezoidalCollocation, FitOfAQuadraticSatisfiesTheDefectsAndOfACubicDoesNo
   EXPECT_EQ(A.cols(), p->numVariables());
   for (int d = 0; d <= 2; ++d) EXPECT_LT(test::linearViolation(*p, p->fit(test::polynomial(d).q)), 1e-9) << d;
   EXPECT_GT(test::linearViolation(*p, p->fit(test::polynomial(3).q)), 1e-4);
-  EXPECT_EQ(p->linearConstraintName(0), "trapezoidal defect of q (from dq/ds) of coordinate 0 on interval 0");
-  EXPECT_EQ(p->linearConstraintName(2 * 2 * 2 + 3),
-            "trapezoidal defect of dq/ds (from d2q/ds2) of coordinate 1 on interval 2");
+  const auto first = p->describeLinearConstraint(0), later = p->describeLinearConstraint(2 * 2 * 2 + 3);
+  EXPECT_EQ(first.what, "trapezoidal defect of q (from dq/ds)");
+  EXPECT_EQ(first.coordinate, 0);
+  EXPECT_EQ(first.begin, 0.0);
+  EXPECT_EQ(first.end, 0.2);
+  EXPECT_EQ(later.what, "trapezoidal defect of dq/ds (from d2q/ds2)");
+  EXPECT_EQ(later.coordinate, 1);
+  EXPECT_EQ(later.begin, 0.4);  // interval 2 of 5
+  EXPECT_EQ(later.end, 0.6);
   EXPECT_NE(p->variableName(5).find("d2q/ds2 of coordinate 1 at node 0"), std::string::npos);
 }
 

@@ -156,9 +156,52 @@ TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimi
   std::filesystem::remove_all(folder);
 }
 
-TEST(IpoptSolver, TheDefaultLinearSolverIsSparseLdlt) {
+TEST(IpoptSolver, TheDefaultsAreTheExactHessianAndMumps) {
   const IpoptSolver solver;
-  EXPECT_EQ(solver.linear_solver.get(), "ldlt");
+  EXPECT_EQ(solver.hessian_approximation.get(), "exact");
+  EXPECT_EQ(solver.linear_solver.get(), "mumps");
+  EXPECT_TRUE(solver.retry_with_mumps.get());
+}
+
+TEST(IpoptSolver, AnLdltSolveThatStopsShortIsSolvedAgainWithMumpsAndSaysSo) {
+  // One iteration stops any solve short (Maximum_Iterations_Exceeded); Ipopt's report names the
+  // linear solver of the last solve (ma27 is the entry point ldlt answers through).
+  const auto folder = freshFolder();
+  auto linearSolverLine = [](const std::string& text) {
+    const auto at = text.find("linear_solver");
+    return at == std::string::npos ? std::string("(not set)") : text.substr(at, text.find('\n', at) - at);
+  };
+  for (const bool retry : {true, false}) {
+    SCOPED_TRACE(retry);
+    IpoptSolver solver;
+    solver.setName("ipopt");
+    solver.linear_solver = std::string("ldlt");
+    solver.retry_with_mumps = retry;
+    solver.max_iterations = 1;
+    solver.options.set("print_user_options", "yes");
+    const auto file = folder / "report.txt";
+    solver.output_file.set(file.string());
+    DoubleWellProgram program;
+    const SolverResult first = solver.solve(program);
+    EXPECT_EQ(first.status, "Maximum_Iterations_Exceeded");
+    if (!retry) {
+      EXPECT_TRUE(first.notes.empty());
+      EXPECT_NE(linearSolverLine(readAll(file)).find("ma27"), std::string::npos) << linearSolverLine(readAll(file));
+      continue;
+    }
+    ASSERT_EQ(first.notes.size(), 1u);
+    EXPECT_NE(first.notes[0].find("ldlt ended Maximum_Iterations_Exceeded after 1 iterations; solved again from "
+                                  "the same start with mumps"),
+              std::string::npos)
+        << first.notes[0];
+    EXPECT_NE(linearSolverLine(readAll(file)).find("mumps"), std::string::npos) << linearSolverLine(readAll(file));
+    // The same solver's next solve goes to mumps at once.
+    const SolverResult second = solver.solve(program);
+    ASSERT_EQ(second.notes.size(), 1u);
+    EXPECT_NE(second.notes[0].find("solved with mumps: ldlt did not succeed on an earlier solve"), std::string::npos);
+    EXPECT_NE(linearSolverLine(readAll(file)).find("mumps"), std::string::npos);
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(IpoptSolver, TheLdltLinearSolverReachesTheMinimizersMumpsReaches) {
