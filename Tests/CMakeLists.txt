@@ -31,3 +31,4 @@ add_subdirectory(Install)
 # their Python venv exists; see Tests/CrossCheck/CMakeLists.txt).
 add_subdirectory(CrossCheck)
 add_subdirectory(Benchmarks)
+add_subdirectory(Docs)

@@ -132,7 +132,8 @@ std::vector<std::string> numericalCauses(NonlinearProgram& program, const Eigen:
     if (miss > worst) worst = miss, worstRow = i;
   }
   if (worstRow < 0) return {};
-  return {"the kinematics between the points do not hold at " + std::to_string(missed) + " rows, worst " +
+  return {"the kinematics between the points do not hold at " + std::to_string(missed) +
+          (missed == 1 ? " row: " : " rows, worst ") +
           constraintRowText(program.describeConstraint(worstRow, x)) + " misses by " + shortNumber(worst) +
           ": the solver stopped before it found a motion"};
 }

@@ -286,6 +286,13 @@ void SpacetimeTool::explainFailure(SpacetimeProblem& problem, Result& result) co
   const double tolerance = result.solver.constraintTolerance;
   result.likelyCauses = physicalCauses(problem, x, tolerance);
   for (std::string& cause : numericalCauses(problem, x, tolerance)) result.likelyCauses.push_back(std::move(cause));
+  // Ipopt declares a problem infeasible when its restoration phase converges to a point that
+  // minimizes the constraints' violation locally: the violations there are the smallest
+  // relaxation it found, which is worth saying in those words.
+  if (result.solver.status == "Infeasible_Problem_Detected")
+    result.likelyCauses.push_back("Ipopt's restoration phase found no feasible point near its path: it ended where the "
+                                  "constraints' violation is locally smallest, so the violations listed are the "
+                                  "smallest relaxation it found (locally: another start may find a feasible one)");
   result.whatToTry = result.solver.whatToTry;
   const int mesh = parameterization->meshSize();
   result.whatToTry.push_back("a finer mesh: " + parameterization->typeName() + " '" + parameterization->name() +

@@ -88,7 +88,11 @@ struct CommandLine {
 /// The main command's options: the setup to run and what applies to every subcommand.
 void addMainOptions(CLI::App& app, CommandLine& cl) {
   app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
-  app.add_option("--library", cl.libraries, "Plugin library to load (repeatable)");
+  // One library per --library, so that the setup after it is not read as a second library.
+  app.add_option("--library", cl.libraries, "Plugin library to load (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--log-level", cl.logLevel, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--results-dir", cl.resultsDir, "Write results here instead of the setup's results_directory");

@@ -330,6 +330,17 @@ TEST(ToolCli, LibraryOptionLoadsAPlugin) {
   const ToolRun missing = runTool("--library /no/such/libplugin.so list-types");
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_CONTAINS(missing.err, "error: plugin library '/no/such/libplugin.so' does not exist");
+  // One library per --library: the setup written after it is the setup, as the README shows.
+  const fs::path dir = freshFolder("library");
+  std::string setup = readText(kSource + "/Setups/particle_A.xml");
+  const std::string model = "../Models/particle.osim";
+  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
+  std::ofstream(dir / "particle_A.xml") << setup;
+  const ToolRun solved = runTool("--library " + quoted(SPACETIME_EXAMPLE_PLUGIN_PATH) + " " +
+                                 quoted((dir / "particle_A.xml").string()) + " --results-dir " +
+                                 quoted((dir / "results").string()));
+  EXPECT_EQ(solved.exitCode, 0) << solved.err;
+  fs::remove_all(dir);
 }
 
 }  // namespace
