@@ -170,3 +170,23 @@ def test_the_luxo_report_shows_the_jump(luxo_report):
     dom, log = chromium("--virtual-time-budget=900", "--dump-dom", "file://" + path)
     assert [line for line in log.splitlines() if "CONSOLE" in line] == []
     assert re.search(r'<body[^>]* data-plots-loaded="7"', dom)
+
+
+def test_a_body_whose_points_coincide_is_drawn_as_a_block():
+    # The cart-pole's cart: its slider and the pole's hinge both at its origin, so no segment.
+    class HeldAtDefaults:
+        times = np.array([0.0, 1.0])
+        labels = []
+
+        def has_column(self, label):
+            return False
+
+    model = spacetime.Model(str(SOURCE_DIR / "Models" / "cartpole.osim"))
+    data = spacetime.report.stick_figure(model, HeldAtDefaults())
+    assert len(data["blocks"]) == 1
+    cart = data["blocks"][0]
+    assert np.array(data["points"])[0, cart] == pytest.approx([0, 0], abs=1e-9)  # the cart at x = 0
+    assert len(data["segments"]) >= 1  # the pole, from the hinge at the cart
+    links = spacetime.report.stick_figure(spacetime.Model(str(SOURCE_DIR / "Models" / "double_pendulum.osim")),
+                                          HeldAtDefaults())
+    assert links["blocks"] == []  # bodies drawn as segments need no block

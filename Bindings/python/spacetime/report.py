@@ -204,9 +204,11 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
     """Frames of the model drawn as a stick figure, projected on the vertical plane of the motion.
 
     Each body is drawn as segments from the point where it hangs on its parent (the joint frame)
-    to its other points of interest: its origin, the joints of its children, its markers. Returns
-    a dict for the page's script: times, points per frame (2D), segments (point index pairs),
-    marker and pivot point indices, contact force arrows per frame, the drawing bounds.
+    to its other points of interest: its origin, the joints of its children, its markers; a body
+    whose points all coincide (a cart on a slider, its pole hinged at its origin) is drawn as a
+    block there. Returns a dict for the page's script: times, points per frame (2D), segments
+    (point index pairs), block, marker and pivot point indices, contact force arrows per frame, the
+    drawing bounds.
     """
     t = solution.times
     num_frames = int(min(MAX_FRAMES, max(2, round((t[-1] - t[0]) * fps) + 1)))
@@ -222,7 +224,7 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
     bodies = model.body_names
     joints = model.joints()
     # Points of interest: (body or "ground", location in its frame); segment pairs between them.
-    points, segments, pivots = [], [], []
+    points, segments, pivots, blocks = [], [], [], []
 
     def point(body, location):
         location = tuple(float(v) for v in location)
@@ -241,6 +243,8 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
         for other in others:
             if other != attach and (attach, other) not in segments:
                 segments.append((attach, other))
+        if all(other == attach for other in others):
+            blocks.append(attach)
     for j in joints:  # fixed pivots (a floating base's planar or free joint has none)
         if j["parent_body"] == "ground" and j["type"] in ("pin", "slider", "weld"):
             pivots.append(point("ground", j["parent_location"]))
@@ -294,6 +298,7 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
         "times": np.round(frame_times, 9).tolist(),
         "points": np.round(plane, 6).tolist(),
         "segments": segments,
+        "blocks": blocks,
         "markers": marker_points,
         "marker_names": marker_names,
         "pivots": pivots,
@@ -403,6 +408,11 @@ SCRIPT = r"""
     for (k = 0; k < data.segments.length; k++) {
       var a = p[data.segments[k][0]], c = p[data.segments[k][1]];
       ctx.beginPath(); ctx.moveTo(X(a[0]), Y(a[1])); ctx.lineTo(X(c[0]), Y(c[1])); ctx.stroke();
+    }
+    ctx.fillStyle = "#37474f";
+    for (k = 0; k < data.blocks.length; k++) {
+      var b = p[data.blocks[k]];
+      ctx.fillRect(X(b[0]) - 12, Y(b[1]) - 7, 24, 14);
     }
     function dot(q, r, color) { ctx.fillStyle = color; ctx.beginPath(); ctx.arc(X(q[0]), Y(q[1]), r, 0, 2 * Math.PI); ctx.fill(); }
     for (k = 0; k < data.pivots.length; k++) dot(p[data.pivots[k]], 6, "#90a4ae");
