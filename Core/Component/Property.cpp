@@ -187,6 +187,20 @@ void PathProperty::set(const std::string& text, const std::string& baseFolder) {
   markSet();
 }
 
+std::string PathProperty::textFrom(const std::string& folder) const {
+  const std::string base = baseFolder_.empty() ? std::filesystem::current_path().string() : baseFolder_;
+  return rebasePath(text_, base, folder);
+}
+
+std::string rebasePath(const std::string& text, const std::string& fromFolder, const std::string& toFolder) {
+  const std::filesystem::path path(text);
+  if (text.empty() || path.is_absolute()) return text;
+  const std::filesystem::path target = (std::filesystem::path(fromFolder) / path).lexically_normal();
+  const std::filesystem::path relative = target.lexically_relative(std::filesystem::path(toFolder).lexically_normal());
+  // No relative path between different roots: the absolute one names the file from anywhere.
+  return relative.empty() ? target.string() : relative.string();
+}
+
 void PathProperty::read(const tinyxml2::XMLElement& element, XmlContext& context) {
   recordSource(element, context);
   const std::string t = trim(detail::readValueText(element, context));

@@ -170,6 +170,9 @@ class PathProperty : public PropertyBase {
   std::string resolved() const;
   /// Sets the path; relative paths then resolve against `baseFolder` (default: working dir).
   void set(const std::string& text, const std::string& baseFolder = "");
+  /// The text to write in a file in `folder` so that it names the same file: a relative path
+  /// rewritten relative to `folder`, an absolute one as it is.
+  std::string textFrom(const std::string& folder) const;
   std::string typeDescription() const override { return "file path"; }
   void read(const tinyxml2::XMLElement& element, XmlContext& context) override;
   void write(tinyxml2::XMLElement& parent, tinyxml2::XMLDocument& document) const override;
@@ -178,6 +181,10 @@ class PathProperty : public PropertyBase {
   std::string text_;
   std::string baseFolder_;
 };
+
+/// A path `text` that is relative to `fromFolder`, rewritten relative to `toFolder` (both absolute)
+/// so that it names the same file; an absolute or empty text is returned as it is.
+std::string rebasePath(const std::string& text, const std::string& fromFolder, const std::string& toFolder);
 
 /// Common part of properties holding components.
 class ComponentPropertyBase : public PropertyBase {
@@ -209,6 +216,8 @@ class ComponentProperty : public ComponentPropertyBase {
     value_ = std::move(value);
     markSet();
   }
+  /// Hands the component to the caller, leaving none (a required one must be set again).
+  std::unique_ptr<T> take() { return std::move(value_); }
   std::string kind() const override { return T::kKind; }
   std::vector<Component*> components() const override;
   bool isList() const override { return false; }
@@ -235,6 +244,12 @@ class ComponentListProperty : public ComponentPropertyBase {
   void add(std::unique_ptr<T> item) {
     items_.push_back(std::move(item));
     markSet();
+  }
+  /// Removes the item at `i` and hands it to the caller.
+  std::unique_ptr<T> take(int i) {
+    std::unique_ptr<T> item = std::move(items_.at(i));
+    items_.erase(items_.begin() + i);
+    return item;
   }
   std::string kind() const override { return T::kKind; }
   std::vector<Component*> components() const override;

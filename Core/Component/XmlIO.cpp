@@ -160,8 +160,10 @@ std::unique_ptr<Component> readComponentString(const std::string& xml, const std
 }
 
 namespace {
-void writeWithDocs(const Component& component, tinyxml2::XMLElement& parent,
-                   tinyxml2::XMLDocument& document, bool withDocs) {
+/// Appends the component's element to `parent`. With a `pathsFolder`, file paths are written
+/// relative to it (see writeComponentDocument); empty: as they are.
+void writeElement(const Component& component, tinyxml2::XMLElement& parent, tinyxml2::XMLDocument& document,
+                  bool withDocs, const std::string& pathsFolder) {
   auto* e = document.NewElement(component.typeName().c_str());
   e->SetAttribute("name", component.name().c_str());
   for (const auto* p : component.properties()) {
@@ -172,38 +174,58 @@ void writeWithDocs(const Component& component, tinyxml2::XMLElement& parent,
       std::string comment = " " + p->doc() + " [" + p->typeDescription() + (p->required() ? ", required" : "") + "] ";
       e->InsertEndChild(document.NewComment(comment.c_str()));
     }
-    if (withDocs && nested) {
+    const auto* path = dynamic_cast<const PathProperty*>(p);
+    if ((withDocs || !pathsFolder.empty()) && nested) {
+      // The children written here rather than by the property, to pass the options on.
       auto* holder = document.NewElement(p->name().c_str());
-      for (const Component* c : nested->components()) writeWithDocs(*c, *holder, document, true);
+      for (const Component* c : nested->components()) writeElement(*c, *holder, document, withDocs, pathsFolder);
       e->InsertEndChild(holder);
+    } else if (path && !pathsFolder.empty()) {
+      detail::writeValueText(p->name(), path->textFrom(pathsFolder), *e, document);
     } else {
       p->write(*e, document);
     }
   }
   parent.InsertEndChild(e);
 }
+
+/// Fills an empty `document` with the declaration and the component as its root element.
+void fillDocument(const Component& component, tinyxml2::XMLDocument& document, bool withDocs,
+                  const std::string& pathsFolder) {
+  document.InsertEndChild(document.NewDeclaration());
+  // A temporary holder, since writeElement appends to a parent element.
+  auto* holder = document.NewElement("holder");
+  writeElement(component, *holder, document, withDocs, pathsFolder);
+  document.InsertEndChild(holder->FirstChild()->DeepClone(&document));
+  document.DeleteNode(holder);
+}
 }  // namespace
 
 void writeComponent(const Component& component, tinyxml2::XMLElement& parent,
                     tinyxml2::XMLDocument& document) {
-  writeWithDocs(component, parent, document, false);
+  writeElement(component, parent, document, false, "");
 }
 
-std::string toXmlString(const Component& component, bool withDocs) {
-  tinyxml2::XMLDocument document;
-  document.InsertEndChild(document.NewDeclaration());
-  // A temporary holder, since writeComponent appends to a parent element.
-  auto* holder = document.NewElement("holder");
-  writeWithDocs(component, *holder, document, withDocs);
-  document.InsertEndChild(holder->FirstChild()->DeepClone(&document));
-  document.DeleteNode(holder);
+std::string printDocument(const tinyxml2::XMLDocument& document) {
   tinyxml2::XMLPrinter printer;
   document.Print(&printer);
   return printer.CStr();
 }
 
+std::string toXmlString(const Component& component, bool withDocs) {
+  tinyxml2::XMLDocument document;
+  fillDocument(component, document, withDocs, "");
+  return printDocument(document);
+}
+
+void writeComponentDocument(const Component& component, tinyxml2::XMLDocument& document, const std::string& folder) {
+  fillDocument(component, document, false, std::filesystem::absolute(folder).lexically_normal().string());
+}
+
 void writeComponentFile(const Component& component, const std::string& path) {
-  writeFileAtomically(path, toXmlString(component));
+  tinyxml2::XMLDocument document;
+  writeComponentDocument(component, document, std::filesystem::absolute(path).parent_path().string());
+  writeFileAtomically(path, printDocument(document));
 }
 
 }  // namespace spacetime

@@ -64,7 +64,14 @@ void writeComponent(const Component& component, tinyxml2::XMLElement& parent,
 /// The component as an XML document. With `withDocs`, each property is preceded by a comment
 /// giving its doc, type and default (what `print-xml` shows).
 std::string toXmlString(const Component& component, bool withDocs = false);
-/// Writes toXmlString(component) to a file atomically.
+/// Fills an empty `document` with the component as toXmlString does, but for a file in `folder`:
+/// each relative file path (PathProperty) rewritten relative to `folder`, so that the file names
+/// the same files as the component does.
+void writeComponentDocument(const Component& component, tinyxml2::XMLDocument& document, const std::string& folder);
+/// The document as XML text.
+std::string printDocument(const tinyxml2::XMLDocument& document);
+/// Writes the component to a file atomically, its relative file paths rewritten against the
+/// file's folder (writeComponentDocument): the file reads back from anywhere as the component.
 void writeComponentFile(const Component& component, const std::string& path);
 
 }  // namespace spacetime

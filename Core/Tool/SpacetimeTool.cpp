@@ -90,12 +90,18 @@ const ForwardDynamicsVerifier& SpacetimeTool::activeVerifier() const {
   return verifier.has() ? verifier.get() : defaults;
 }
 
+namespace {
+/// The folder the setup's own relative paths (its default results folder, its <plugins>) resolve
+/// against: its file's, else the working directory.
+std::string setupFolder(const SpacetimeTool& tool) {
+  return tool.source().file.empty() ? std::filesystem::current_path().string()
+                                    : std::filesystem::absolute(tool.source().file).parent_path().string();
+}
+}  // namespace
+
 std::string SpacetimeTool::resolvedResultsDirectory() const {
   if (!results_directory.text().empty()) return results_directory.resolved();
-  const std::string base = source().file.empty()
-                               ? std::filesystem::current_path().string()
-                               : std::filesystem::absolute(source().file).parent_path().string();
-  return (std::filesystem::path(base) / "results" / name()).lexically_normal().string();
+  return (std::filesystem::path(setupFolder(*this)) / "results" / name()).lexically_normal().string();
 }
 
 namespace {
@@ -524,6 +530,21 @@ std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& regi
   XmlContext context(path, registry);
   auto component = readComponent(*root, context, SpacetimeTool::kKind);
   return std::unique_ptr<SpacetimeTool>(static_cast<SpacetimeTool*>(component.release()));
+}
+
+void writeSetup(const SpacetimeTool& tool, const std::string& path) {
+  const std::string folder = std::filesystem::absolute(path).parent_path().lexically_normal().string();
+  tinyxml2::XMLDocument document;
+  writeComponentDocument(tool, document, folder);
+  // <plugins> is a list of strings, not of PathProperty, because readSetup loads them before
+  // reading the rest: rewritten here as writeComponentDocument rewrites the file paths.
+  if (!tool.plugins.get().empty()) {
+    std::vector<std::string> plugins;
+    for (const std::string& library : tool.plugins.get())
+      plugins.push_back(rebasePath(library, setupFolder(tool), folder));
+    document.RootElement()->FirstChildElement("plugins")->SetText(joinNames(plugins, " ").c_str());
+  }
+  writeFileAtomically(path, printDocument(document));
 }
 
 }  // namespace spacetime

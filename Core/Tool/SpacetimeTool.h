@@ -171,5 +171,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
 /// Reads a setup file: loads its <plugins> first (resolved against the file's folder), then
 /// reads the whole file strictly. Throws Error/InputError.
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry);
+/// Writes a setup file (atomically) that readSetup reads back as `tool` from wherever it is
+/// written: relative file paths, <plugins> among them, rewritten against the file's folder.
+void writeSetup(const SpacetimeTool& tool, const std::string& path);
 
 }  // namespace spacetime

@@ -75,6 +75,16 @@ class Plugin : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(folder_); }
   std::string path(const std::string& name) const { return (folder_ / name).string(); }
+  /// The example plugin's path relative to this test's folder.
+  std::string pluginFromFolder() const {
+    return fs::relative(fs::weakly_canonical(kExamplePlugin), fs::weakly_canonical(folder_)).string();
+  }
+  /// readSetup into a registry like the tool's: the core's components and the built-in plugins.
+  static std::unique_ptr<SpacetimeTool> readWithBuiltins(const std::string& setup, Registry& registry) {
+    registerCoreComponents(registry);
+    registry.loadBuiltins();
+    return readSetup(setup, registry);
+  }
   static void write(const std::string& file, const std::string& text) {
     std::ofstream out(file);
     out << text;
@@ -270,8 +280,7 @@ std::string particleSetupWithPlugin(const std::string& plugins) {
 
 TEST_F(Plugin, ASetupUsesAPluginObjectiveEndToEnd) {
   // <plugins> relative to the setup file's folder (not to the working directory).
-  const std::string relative =
-      fs::relative(fs::weakly_canonical(kExamplePlugin), fs::weakly_canonical(folder_)).string();
+  const std::string relative = pluginFromFolder();
   ASSERT_FALSE(relative.empty());
   ASSERT_TRUE(fs::path(relative).is_relative());
   ASSERT_FALSE(fs::exists(relative)) << "the relative path must not resolve from the working directory";
@@ -279,9 +288,7 @@ TEST_F(Plugin, ASetupUsesAPluginObjectiveEndToEnd) {
   write(setup, particleSetupWithPlugin(relative));
 
   Registry registry;
-  registerCoreComponents(registry);
-  registry.loadBuiltins();
-  auto tool = readSetup(setup, registry);
+  auto tool = readWithBuiltins(setup, registry);
   EXPECT_TRUE(contains(registry.libraries(), canonical(kExamplePlugin)));
   ASSERT_EQ(tool->objectives.size(), 2u);
 
@@ -298,6 +305,26 @@ TEST_F(Plugin, ASetupUsesAPluginObjectiveEndToEnd) {
   const std::string summary = read(path("results/summary.json"));
   EXPECT_CONTAINS(summary, "\"smooth\"");
   EXPECT_CONTAINS(summary, "\"fuel\"");
+}
+
+TEST_F(Plugin, AWrittenSetupLoadsItsPluginFromAnotherFolder) {
+  const std::string relative = pluginFromFolder();
+  const std::string setup = path("particle_plugin.xml");
+  write(setup, particleSetupWithPlugin(relative));
+  Registry registry;
+  auto tool = readWithBuiltins(setup, registry);
+
+  fs::create_directories(folder_ / "elsewhere" / "deeper");
+  const std::string moved = path("elsewhere/deeper/setup.xml");
+  writeSetup(*tool, moved);
+  Registry fresh;  // loads the library again, from the path as written
+  auto again = readWithBuiltins(moved, fresh);
+  ASSERT_EQ(again->plugins.get().size(), 1u);
+  EXPECT_NE(again->plugins.get()[0], relative);
+  EXPECT_EQ(fs::weakly_canonical(fs::path(moved).parent_path() / again->plugins.get()[0]),
+            fs::weakly_canonical(kExamplePlugin));
+  EXPECT_EQ(again->objectives.size(), 2);
+  EXPECT_TRUE(contains(fresh.libraries(), canonical(kExamplePlugin)));
 }
 
 TEST_F(Plugin, ASetupWithoutItsPluginSaysWhatIsUnknown) {

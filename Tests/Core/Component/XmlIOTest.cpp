@@ -166,6 +166,29 @@ TEST(XmlIO, PathsResolveAgainstTheFileThatNamesThem) {
   EXPECT_EQ(w.file.resolved(), (dir.parent_path() / "models" / "m.osim").string());
 }
 
+TEST(XmlIO, AWrittenFileNamesTheSameFilesFromItsOwnFolder) {
+  const auto root = std::filesystem::temp_directory_path() / "spacetime_xmlio_rebase";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "a");
+  std::ofstream(root / "a" / "w.xml") << "<Widget><needed>1</needed><file>../models/m.osim</file>"
+                                         "<children><Widget name=\"c\"><needed>1</needed><file>data/c.sto</file>"
+                                         "</Widget></children></Widget>";
+  auto w = readComponentFile((root / "a" / "w.xml").string(), "Widget", widgets());
+  static_cast<Widget&>(*w).label = "/absolute/stays.txt";  // not a path property: as it is
+  const auto written = root / "b" / "c" / "w.xml";
+  std::filesystem::create_directories(written.parent_path());
+  writeComponentFile(*w, written.string());
+  auto again = readComponentFile(written.string(), "Widget", widgets());
+  const auto& parent = static_cast<Widget&>(*again);
+  EXPECT_EQ(parent.file.text(), "../../models/m.osim");
+  EXPECT_EQ(parent.file.resolved(), (root / "models" / "m.osim").string());
+  EXPECT_EQ(parent.children[0].file.resolved(), (root / "a" / "data" / "c.sto").string());
+  EXPECT_EQ(parent.label.get(), "/absolute/stays.txt");
+  // In memory nothing changed, and to_xml still shows the paths as read.
+  EXPECT_EQ(static_cast<Widget&>(*w).file.text(), "../models/m.osim");
+  std::filesystem::remove_all(root);
+}
+
 TEST(XmlIO, MissingFileIsAnError) {
   EXPECT_THROW(readComponentFile("/no/such/file.xml", "Widget", widgets()), Error);
 }
