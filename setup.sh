@@ -11,11 +11,12 @@ cd "$(dirname "$0")"
 # solver) uses in place of the reference BLAS: about 15 % less time per factorization of the
 # Luxo setups' KKT systems (Tests/Benchmarks/RESULTS.md).
 # libsuitesparse-dev: AMD and LDL, under SparseLdlt (IpoptSolver's linear_solver ldlt).
+# python3-pandas: Result.dataframe() in the Python module (optional there; its test needs it).
 PACKAGES=(cmake ninja-build g++ pkg-config
   libsimbody-dev coinor-libipopt-dev libsundials-dev liburdfdom-dev libeigen3-dev libtinyxml2-dev
   libopenblas0-serial libsuitesparse-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
-  pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest
+  pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pandas python3-pytest
   chromium chromium-driver)
 FLAGSHIP=Setups/luxo_jump.xml
 BUILD_DIR=${SPACETIME_BUILD_DIR:-build}

@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -163,7 +164,7 @@ def test_model_dynamics_match_the_double_pendulum_formulas():
         force = np.array([3.0, -1.0, 0.0])
         J = model.marker_jacobian(q, "tip")
         assert model.inverse_dynamics(q, qd, qdd, {"tip": force}) == pytest.approx(tau - J.T @ force, abs=1e-10)
-    joints = model.joints()
+    joints = model.joints
     assert [(j["name"], j["parent_body"], j["child_body"]) for j in joints] == [
         ("shoulder", "ground", "link1"), ("elbow", "link1", "link2")]
     p, R = model.body_pose(np.array([0.0, 0.0]), "link2")
@@ -197,3 +198,155 @@ def test_marker_force_columns_are_taken_apart_by_the_core_definition():
     assert spacetime.marker_force_column("/jointset/pin/q/value") is None
     with pytest.raises(spacetime.Error):
         spacetime.marker_force_column("/contactset/takeoff/heel/force_w")
+
+
+PENDULUM = SOURCE_DIR / "Setups" / "pendulum_swingup.xml"
+
+
+def test_assigning_a_list_to_a_component_list_replaces_its_items():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    upright = tool["constraints"][1]
+    tool["constraints"] = [upright, spacetime.create("PoseAtTime", "middle", time="0.5", coordinates=["q1"],
+                                                     values=[0.3])]
+    assert [c.name for c in tool["constraints"]] == ["upright_at_rest", "middle"]
+    assert tool["constraints"][0] is upright  # kept, the same object
+    assert "hanging_at_rest" not in tool.to_xml()
+    tool["objectives"] = []
+    assert tool["objectives"] == ()
+    # A refused list leaves the property as it was.
+    with pytest.raises(spacetime.Error, match="holds kind Constraint"):
+        tool["constraints"] = [spacetime.create("PoseAtTime", "other"), spacetime.create("Effort")]
+    with pytest.raises(spacetime.Error, match="two components named 'a'"):
+        tool["constraints"] = [spacetime.create("PoseAtTime", "a"), spacetime.create("PoseAtTime", "a")]
+    with pytest.raises(spacetime.Error, match="assign a list"):
+        tool["constraints"] = spacetime.create("PoseAtTime", "alone")
+    assert [c.name for c in tool["constraints"]] == ["upright_at_rest", "middle"]
+
+
+def test_remove_takes_a_component_out_of_a_list_and_gives_it_back():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    limits = tool["constraints"][2]
+    removed = tool.remove("constraints", "torque_limits")
+    assert removed is limits and removed["upper"] == [200.0, 200.0]
+    assert [c.name for c in tool["constraints"]] == ["hanging_at_rest", "upright_at_rest"]
+    # It is its own again: it can go into another setup.
+    other = spacetime.SpacetimeTool()
+    assert other.add("constraints", removed) is removed and other["constraints"] == (removed,)
+    with pytest.raises(KeyError, match="did you mean 'hanging_at_rest'"):
+        tool.remove("constraints", "hangin_at_rest")
+    with pytest.raises(spacetime.Error, match="holds one component: assign another"):
+        tool.remove("solver", "ipopt")
+
+
+def test_a_component_list_reads_as_a_tuple_so_changing_a_copy_raises():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    objectives = tool["objectives"]
+    assert isinstance(objectives, tuple)
+    with pytest.raises(AttributeError):
+        objectives.clear()
+    with pytest.raises(AttributeError):
+        objectives.append(spacetime.create("Effort", "more"))
+    with pytest.raises(TypeError):
+        del objectives[0]
+
+
+def test_assigning_a_single_component_replaces_it_and_none_removes_an_optional_one():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    old = tool["solver"]
+    tool["solver"] = spacetime.create("IpoptSolver", "new_ipopt")
+    assert tool["solver"].name == "new_ipopt"
+    assert old.name == "ipopt"  # the replaced one is its Python variable's, not freed memory
+    tool["verifier"] = spacetime.create("ForwardDynamicsVerifier", "replay")
+    tool["verifier"] = None
+    assert tool["verifier"] is None and "<verifier>" not in tool.to_xml()
+    with pytest.raises(spacetime.Error, match="'solver' is required"):
+        tool["solver"] = None
+
+
+def test_component_finds_a_component_by_its_path_or_suggests_one():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    assert tool.component("constraints/upright_at_rest") is tool["constraints"][1]
+    assert tool.component("solver").type_name == "IpoptSolver"
+    assert tool.component("objectives/effort").type_name == "Effort"
+    with pytest.raises(KeyError, match="did you mean 'constraints/torque_limits'"):
+        tool.component("constraints/torque_limit")
+    with pytest.raises(KeyError, match="did you mean 'objectives/effort'"):
+        tool.component("effort")
+    with pytest.raises(KeyError, match="its components: parameterization, objectives/effort, "):
+        tool.component("nothing/like/it")
+
+
+def test_a_written_setup_loads_from_anywhere_with_its_paths_naming_the_same_files(tmp_path, monkeypatch):
+    original = spacetime.load_setup(str(PENDULUM))
+    original["results_directory"] = "results/here"  # relative to the setup's folder, Setups/
+    written = tmp_path / "written" / "deeper" / "setup.xml"
+    written.parent.mkdir(parents=True)
+    original.write(str(written))
+    assert original["model_file"] == "../Models/pendulum.osim"  # the setup in memory is unchanged
+
+    third = tmp_path / "third"
+    third.mkdir()
+    monkeypatch.chdir(third)
+    again = spacetime.load_setup(os.path.relpath(written, third))
+    model = os.path.normpath(os.path.join(written.parent, again["model_file"]))
+    assert again["model_file"] != original["model_file"]
+    assert model == os.path.normpath(SOURCE_DIR / "Models" / "pendulum.osim")
+    assert again.resolved_results_directory == original.resolved_results_directory
+    result = again.run(str(tmp_path / "results"))  # the model loads, from the third folder
+    assert result.success and result.objective == pytest.approx(148.123323, rel=1e-6)
+
+
+def test_result_arrays_are_labelled_by_coordinate_names(double_pendulum_result):
+    r = double_pendulum_result
+    assert r.coordinate_names == ["q1", "q2"] == spacetime.Model(str(SOURCE_DIR / "Models" /
+                                                                     "double_pendulum.osim")).coordinate_names
+    assert r.q.shape[1] == r.qd.shape[1] == r.qdd.shape[1] == r.tau.shape[1] == len(r.coordinate_names)
+    q2 = r.coordinate_names.index("q2")
+    assert np.array_equal(r.q[:, q2], r.solution.column("/jointset/elbow/q2/value"))
+
+
+def test_result_dataframe_has_a_time_index_and_quantity_coordinate_columns(double_pendulum_result):
+    pandas = pytest.importorskip("pandas")
+    r = double_pendulum_result
+    frame = r.dataframe()
+    assert isinstance(frame, pandas.DataFrame) and frame.index.name == "time"
+    assert np.array_equal(frame.index.to_numpy(), r.times)
+    assert list(frame["q"].columns) == r.coordinate_names
+    assert np.array_equal(frame["tau"]["q1"].to_numpy(), r.tau[:, 0])
+    assert list(frame.columns.get_level_values(0).unique()) == ["q", "qd", "qdd", "tau"]  # no contact
+
+
+def test_result_dataframe_without_pandas_raises_an_import_error_saying_so(double_pendulum_result, monkeypatch):
+    monkeypatch.setitem(sys.modules, "pandas", None)  # what an interpreter without pandas does on import
+    with pytest.raises(ImportError, match="needs pandas"):
+        double_pendulum_result.dataframe()
+
+
+# The methods called with nothing: each does something or builds something new. What only reads
+# is a property; a method that reads takes what to read (text(name), columns(contains)).
+ACTIONS = {"validate", "dataframe"}
+
+
+def takes_nothing(method):
+    """Whether a method has no parameter but self: a Python function by its code, a pybind11 one
+    by the signatures its doc starts with (overloads numbered)."""
+    if hasattr(method, "__code__"):
+        return method.__code__.co_argcount == 1
+    only_self = re.compile(rf"^(\d+\. )?{method.__name__}\(self: [\w.]+\) ->")
+    return any(only_self.match(line) for line in (method.__doc__ or "").splitlines())
+
+
+def test_read_only_data_are_properties_and_actions_are_methods():
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    assert {p["name"] for p in tool.property_info} == set(tool.property_names)
+    model = spacetime.Model(str(SOURCE_DIR / "Models" / "double_pendulum.osim"))
+    assert [j["name"] for j in model.joints] == ["shoulder", "elbow"] and model.coordinate_names == ["q1", "q2"]
+    assert takes_nothing(spacetime.Component.validate) and not takes_nothing(spacetime.Component.to_xml)
+    readers = []
+    for cls in (spacetime.Component, spacetime.SpacetimeTool, spacetime.Model, spacetime.Trajectory, spacetime.Result,
+                spacetime.Coordinate, spacetime.Marker, spacetime.Point, spacetime.ProblemInfo):
+        for name in dir(cls):
+            attr = getattr(cls, name)
+            if not name.startswith("_") and callable(attr) and takes_nothing(attr) and name not in ACTIONS:
+                readers.append(f"{cls.__name__}.{name}()")
+    assert readers == []

@@ -157,11 +157,11 @@ def test_a_python_effort_in_a_setup_file_gets_the_cpp_answer(double_pendulum_res
 
 def test_a_python_effort_built_in_python_gets_the_cpp_answer(double_pendulum_result, tmp_path):
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
-    tool["objectives"][0]["weight"] = 0.0  # the C++ Effort stays in the list but counts nothing
+    tool.remove("objectives", "effort")
     tool.add("objectives", PythonEffort("python_effort"))
     result = tool.run(str(tmp_path))
-    assert result.objective_breakdown["effort"] == 0.0
-    assert result.objective_breakdown["python_effort"] == pytest.approx(double_pendulum_result.objective, rel=1e-6)
+    assert list(result.objective_breakdown) == ["python_effort"]
+    assert result.objective == pytest.approx(double_pendulum_result.objective, rel=1e-6)
 
 
 def test_a_python_path_constraint_gets_the_cpp_answer(tmp_path):
@@ -218,8 +218,7 @@ def test_a_python_multi_point_constraint_gets_the_cpp_answer(tmp_path):
 
 def test_an_exact_python_gradient_gives_the_same_optimum(double_pendulum_result, tmp_path):
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
-    tool["objectives"][0]["weight"] = 0.0
-    tool.add("objectives", ExactPythonEffort("exact"))
+    tool["objectives"] = [ExactPythonEffort("exact")]
     result = tool.run(str(tmp_path))
     assert result.success
     assert result.objective == pytest.approx(double_pendulum_result.objective, rel=1e-9)
@@ -239,8 +238,7 @@ def test_a_python_endpoint_objective_gets_the_cpp_minimum_time(tmp_path):
     setup = SOURCE_DIR / "Setups" / "sliding_mass_mintime.xml"
     expected = spacetime.load_setup(str(setup)).run(str(tmp_path / "cpp"))
     tool = spacetime.load_setup(str(setup))
-    tool["objectives"][0]["weight"] = 0.0
-    tool.add("objectives", PythonFinalTime("python_time"))  # its derivative: a central difference in tf
+    tool["objectives"] = [PythonFinalTime("python_time")]  # its derivative: a central difference in tf
     result = tool.run(str(tmp_path / "python"))
     assert result.success
     assert result.objective == pytest.approx(expected.objective, rel=1e-6)

@@ -182,6 +182,31 @@ def register(cls, doc=None):
     return cls
 
 
+def _result_dataframe(self):
+    """The solution as a pandas DataFrame: one row per time (the index, named "time"), columns
+    labelled (quantity, name): ("q", coordinate), likewise "qd", "qdd" and "tau", and
+    ("contact_forces", column label) for each marker force. ``frame["q"]`` is q with its
+    coordinates' names. Raises ImportError when pandas is not installed."""
+    try:
+        import pandas
+    except ImportError as e:
+        raise ImportError("Result.dataframe() needs pandas, which is not installed (Debian: apt install "
+                          "python3-pandas; else pip install pandas); the arrays q, qd, qdd and tau, with "
+                          "coordinate_names, need nothing more") from e
+    columns = {}
+    for quantity in ("q", "qd", "qdd", "tau"):
+        values = getattr(self, quantity)
+        for j, name in enumerate(self.coordinate_names):
+            columns[(quantity, name)] = values[:, j]
+    for label, values in self.contact_forces.items():
+        columns[("contact_forces", label)] = values
+    return pandas.DataFrame(columns, index=pandas.Index(self.times, name="time"))
+
+
+# A method of the C++ Result written here: pandas is optional, and easier used from Python.
+Result.dataframe = _result_dataframe
+
+
 def create(type, name=None, **values):
     """A new component of a registered type (C++ or Python), with ``name`` and properties set:
     ``create("Effort", "fuel", weight=2)``."""

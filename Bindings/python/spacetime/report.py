@@ -220,7 +220,7 @@ def stick_figure(model, solution, fps=FRAMES_PER_SECOND):
     Q = np.array(q_columns).T  # frames x coordinates
 
     bodies = model.body_names
-    joints = model.joints()
+    joints = model.joints
     # Points of interest: (body or "ground", location in its frame); segment pairs between them.
     points, segments, pivots = [], [], []
 

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "Bindings.h"
@@ -49,7 +50,8 @@ bool getTyped(PropertyBase& p, py::object& out) {
 }
 
 /// A property's value as a Python value: float, int, bool, str, list of those, a path's text,
-/// a component or a list of components (references into this component).
+/// a component or a tuple of components (references into this component; a tuple, not a list,
+/// since changing it would not change the property: assignment, add and remove do).
 py::object getProperty(Component& c, const std::string& name, py::handle self) {
   if (name == "name") return py::cast(c.name());
   PropertyBase& p = propertyOf(c, name);
@@ -62,9 +64,9 @@ py::object getProperty(Component& c, const std::string& name, py::handle self) {
   if (auto* held = dynamic_cast<ComponentPropertyBase*>(&p)) {
     const std::vector<Component*> components = held->components();
     if (held->isList()) {
-      py::list list;
-      for (Component* child : components) list.append(componentToPython(child, self));
-      return list;
+      py::tuple items(components.size());
+      for (size_t i = 0; i < components.size(); ++i) items[i] = componentToPython(components[i], self);
+      return items;
     }
     return components.empty() ? py::none() : componentToPython(components[0], self);
   }
@@ -105,42 +107,133 @@ std::string baseFolderOf(const Component& c) {
   return std::filesystem::current_path().string();
 }
 
-/// Puts a component (taken from its Python object) into a ComponentProperty<T> or appends it
-/// to a ComponentListProperty<T>; false if `p` holds another kind of component property.
+// ---- Components held by components ------------------------------------------------------------
+
+/// A property that holds components (one, or a list), whatever their kind: what placing,
+/// removing and replacing them needs.
+class HeldComponents {
+ public:
+  virtual ~HeldComponents() = default;
+  virtual const ComponentPropertyBase& property() const = 0;
+  virtual bool accepts(const Component& c) const = 0;
+  /// Appends to the list, or sets the one component.
+  virtual void put(std::unique_ptr<Component> c) = 0;
+  /// Takes out item `i` of the list, or the one component (i = 0).
+  virtual std::unique_ptr<Component> take(int i) = 0;
+};
+
 template <class T>
-bool placeTyped(Component& owner, PropertyBase& p, py::handle value, py::handle self) {
+class HeldOf : public HeldComponents {
+ public:
+  HeldOf(ComponentProperty<T>* single, ComponentListProperty<T>* list) : single_(single), list_(list) {}
+  const ComponentPropertyBase& property() const override {
+    return single_ ? static_cast<const ComponentPropertyBase&>(*single_) : *list_;
+  }
+  bool accepts(const Component& c) const override { return dynamic_cast<const T*>(&c) != nullptr; }
+  void put(std::unique_ptr<Component> c) override {
+    std::unique_ptr<T> typed(dynamic_cast<T*>(c.release()));
+    if (single_) single_->set(std::move(typed));
+    else list_->add(std::move(typed));
+  }
+  std::unique_ptr<Component> take(int i) override { return single_ ? single_->take() : list_->take(i); }
+
+ private:
+  ComponentProperty<T>* single_;
+  ComponentListProperty<T>* list_;
+};
+
+template <class T>
+std::unique_ptr<HeldComponents> heldTyped(PropertyBase& p) {
   auto* single = dynamic_cast<ComponentProperty<T>*>(&p);
   auto* list = dynamic_cast<ComponentListProperty<T>*>(&p);
-  if (!single && !list) return false;
-  Component* c = value.cast<Component*>();
-  if (!c) throw Error("property '" + p.name() + "' needs a " + std::string(T::kKind) + ", got None");
-  if (!dynamic_cast<T*>(c))
-    throw Error("property '" + p.name() + "' of '" + owner.typeName() + "' holds kind " + T::kKind + "; '" +
-                c->name() + "' (" + c->typeName() + ") is of kind " + c->kind());
-  if (list)
-    for (const auto& item : list->items())
-      if (item->name() == c->name())
-        throw Error("'" + p.name() + "' already has a component named '" + c->name() + "' (names must be unique)");
-  std::unique_ptr<Component> owned = takeOwnership(value);
-  // A C++ component's Python object is now a reference: it keeps its new owner alive. (A
-  // Python-defined one is kept by the tree instead and detached when the tree deletes it.)
-  if (!dynamic_cast<PythonComponent*>(c)) py::detail::keep_alive_impl(value, self);
-  std::unique_ptr<T> typed(dynamic_cast<T*>(owned.release()));
-  if (single) single->set(std::move(typed));
-  else list->add(std::move(typed));
-  return true;
+  if (!single && !list) return nullptr;
+  return std::make_unique<HeldOf<T>>(single, list);
 }
 
-void placeComponent(Component& owner, PropertyBase& p, py::handle value, py::handle self) {
-  if (placeTyped<TrajectoryParameterization>(owner, p, value, self) || placeTyped<Objective>(owner, p, value, self) ||
-      placeTyped<Constraint>(owner, p, value, self) || placeTyped<Solver>(owner, p, value, self) ||
-      placeTyped<ForwardDynamicsVerifier>(owner, p, value, self))
-    return;
+/// The components `p` holds, or nullptr for a value property.
+std::unique_ptr<HeldComponents> heldOf(PropertyBase& p) {
+  if (!dynamic_cast<ComponentPropertyBase*>(&p)) return nullptr;
+  std::unique_ptr<HeldComponents> held;
+  if ((held = heldTyped<TrajectoryParameterization>(p)) || (held = heldTyped<Objective>(p)) ||
+      (held = heldTyped<Constraint>(p)) || (held = heldTyped<Solver>(p)) || (held = heldTyped<MeshRefinement>(p)) ||
+      (held = heldTyped<ForwardDynamicsVerifier>(p)))
+    return held;
   throw Error("property '" + p.name() + "' holds components of a kind the bindings do not know");
 }
 
-/// Sets a property: a typed value, XML text (str), a path, or component(s) (their ownership moves
-/// into this component; a list property takes a list only while it is empty).
+/// The component of a Python object that `held` can take: not None, of its kind.
+Component& checkedComponent(const Component& owner, const HeldComponents& held, py::handle value) {
+  const ComponentPropertyBase& p = held.property();
+  Component* c = value.cast<Component*>();
+  if (!c) throw Error("property '" + p.name() + "' needs a " + p.kind() + ", got None");
+  if (!held.accepts(*c))
+    throw Error("property '" + p.name() + "' of '" + owner.typeName() + "' holds kind " + p.kind() + "; '" +
+                c->name() + "' (" + c->typeName() + ") is of kind " + c->kind());
+  return *c;
+}
+
+/// Moves a component (taken from its Python object) into `held`.
+void placeComponent(const Component& owner, HeldComponents& held, py::handle value, py::handle self) {
+  Component& c = checkedComponent(owner, held, value);
+  if (held.property().isList())
+    for (const Component* item : held.property().components())
+      if (item->name() == c.name())
+        throw Error("'" + held.property().name() + "' already has a component named '" + c.name() +
+                    "' (names must be unique)");
+  std::unique_ptr<Component> owned = takeOwnership(value);
+  // A C++ component's Python object is now a reference: it keeps its new owner alive. (A
+  // Python-defined one is kept by the tree instead and detached when the tree deletes it.)
+  if (!dynamic_cast<PythonComponent*>(&c)) py::detail::keep_alive_impl(value, self);
+  held.put(std::move(owned));
+}
+
+/// The index of the list's component named `name`; KeyError naming the others if none is.
+int indexOfNamed(const Component& owner, const HeldComponents& held, const std::string& name) {
+  const std::vector<Component*> items = held.property().components();
+  std::vector<std::string> names;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (items[i]->name() == name) return static_cast<int>(i);
+    names.push_back(items[i]->name());
+  }
+  std::string hint = didYouMean(name, names);
+  if (hint.empty()) hint = names.empty() ? "; it is empty" : "; it has " + joinNames(names);
+  throw py::key_error("'" + held.property().name() + "' of '" + owner.name() + "' has no component named '" + name +
+                      "'" + hint);
+}
+
+/// Assigning to a component property: the new component(s) take the place of the old, which
+/// go back to their Python objects (deleted with the last reference). A list property takes a
+/// list; an optional single one also None. Checked before anything changes.
+void replaceComponents(Component& owner, HeldComponents& held, py::handle value, py::handle self) {
+  const ComponentPropertyBase& p = held.property();
+  const std::vector<Component*> current = p.components();
+  std::vector<py::handle> incoming;
+  if (p.isList()) {
+    if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value))
+      throw Error("'" + p.name() + "' is a list of " + p.kind() + ": assign a list (it replaces the items), or use add('" +
+                  p.name() + "', component)");
+    for (py::handle item : value) incoming.push_back(item);
+  } else if (value.is_none()) {
+    if (p.required()) throw Error("'" + p.name() + "' is required: assign another " + p.kind() + " in its place");
+  } else {
+    incoming.push_back(value);
+  }
+  std::vector<std::string> names;
+  for (py::handle item : incoming) {
+    Component& c = checkedComponent(owner, held, item);
+    if (std::find(names.begin(), names.end(), c.name()) != names.end())
+      throw Error("'" + p.name() + "' would have two components named '" + c.name() + "' (names must be unique)");
+    names.push_back(c.name());
+    // One of the current components may stay: it is free by the time it is placed again.
+    if (std::find(current.begin(), current.end(), &c) == current.end()) checkOwnedByPython(item);
+  }
+  py::list old;  // alive until the new ones are in, since some may be among them
+  for (size_t i = 0; i < current.size(); ++i) old.append(returnOwnership(held.take(0)));
+  for (py::handle item : incoming) placeComponent(owner, held, item, self);
+}
+
+/// Sets a property: a typed value, XML text (str), a path, or component(s) in place of the
+/// old ones (their ownership moves into this component).
 void setProperty(Component& c, const std::string& name, py::handle value, py::handle self) {
   if (name == "name") {
     c.setName(value.cast<std::string>());
@@ -156,17 +249,71 @@ void setProperty(Component& c, const std::string& name, py::handle value, py::ha
     path->set(py::str(value).cast<std::string>(), baseFolderOf(c));
     return;
   }
-  if (auto* held = dynamic_cast<ComponentPropertyBase*>(&p)) {
-    if (held->isList() && (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value))) {
-      if (!held->components().empty())
-        throw Error("'" + name + "' is not empty: add components one by one with add('" + name + "', component)");
-      for (py::handle item : value) placeComponent(c, p, item, self);
-      return;
-    }
-    placeComponent(c, p, value, self);
+  if (std::unique_ptr<HeldComponents> held = heldOf(p)) {
+    replaceComponents(c, *held, value, self);
     return;
   }
   throw Error("property '" + name + "' of '" + c.typeName() + "' has a type the bindings do not know");
+}
+
+/// The list property `name` of `c`; Error for any other property.
+std::unique_ptr<HeldComponents> listOf(Component& c, const std::string& name) {
+  std::unique_ptr<HeldComponents> held = heldOf(propertyOf(c, name));
+  if (!held || !held->property().isList()) {
+    if (held)
+      throw Error("'" + name + "' holds one component: assign another in its place" +
+                  std::string(held->property().required() ? "" : ", or None"));
+    throw Error("'" + name + "' is not a list of components");
+  }
+  return held;
+}
+
+/// "objectives/effort", "solver", ...: the path of every component below `c`, as component()
+/// takes it.
+void componentPaths(const Component& c, const std::string& prefix, std::vector<std::string>& out) {
+  for (const PropertyBase* p : c.properties()) {
+    const auto* held = dynamic_cast<const ComponentPropertyBase*>(p);
+    if (!held) continue;
+    for (const Component* child : held->components()) {
+      const std::string path = prefix + p->name() + (held->isList() ? "/" + child->name() : "");
+      out.push_back(path);
+      componentPaths(*child, path + "/", out);
+    }
+  }
+}
+
+/// The component at `path` below `c` (see componentPaths), or nullptr.
+Component* componentAt(const Component& c, const std::string& path) {
+  const size_t slash = path.find('/');
+  const PropertyBase* p = c.findProperty(path.substr(0, slash));
+  const auto* held = dynamic_cast<const ComponentPropertyBase*>(p);
+  if (!held) return nullptr;
+  std::string rest = slash == std::string::npos ? "" : path.substr(slash + 1);
+  Component* child = nullptr;
+  if (held->isList()) {
+    const size_t next = rest.find('/');
+    const std::string name = rest.substr(0, next);
+    for (Component* item : held->components())
+      if (item->name() == name) child = item;
+    rest = next == std::string::npos ? "" : rest.substr(next + 1);
+  } else if (!held->components().empty()) {
+    child = held->components()[0];
+  }
+  if (!child || rest.empty()) return child;
+  return componentAt(*child, rest);
+}
+
+Component& componentAtOrRaise(const Component& c, const std::string& path) {
+  if (Component* found = componentAt(c, path)) return *found;
+  std::vector<std::string> paths;
+  componentPaths(c, "", paths);
+  std::string hint = didYouMean(path, paths);
+  for (const std::string& candidate : paths)  // a bare name, as in "effort" for "objectives/effort"
+    if (hint.empty() && candidate.size() > path.size() &&
+        candidate.compare(candidate.size() - path.size() - 1, std::string::npos, "/" + path) == 0)
+      hint = " (did you mean '" + candidate + "'?)";
+  if (hint.empty()) hint = paths.empty() ? "; it holds none" : "; its components: " + joinNames(paths);
+  throw py::key_error("'" + c.name() + "' has no component '" + path + "'" + hint);
 }
 
 template <class T>
@@ -253,14 +400,20 @@ struct PythonResult {
   Trajectory verificationTrajectory;
 };
 
-/// The columns of `t` whose labels end with `suffix`, side by side (rows x matches).
-Eigen::MatrixXd columnsEndingWith(const Trajectory& t, const std::string& suffix) {
+/// The indices of the columns of `t` whose labels end with `suffix`.
+std::vector<int> columnIndicesEndingWith(const Trajectory& t, const std::string& suffix) {
   std::vector<int> columns;
   for (int j = 0; j < t.numColumns(); ++j) {
     const std::string& label = t.labels()[j];
     if (label.size() >= suffix.size() && label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
       columns.push_back(j);
   }
+  return columns;
+}
+
+/// The columns of `t` whose labels end with `suffix`, side by side (rows x matches).
+Eigen::MatrixXd columnsEndingWith(const Trajectory& t, const std::string& suffix) {
+  const std::vector<int> columns = columnIndicesEndingWith(t, suffix);
   Eigen::MatrixXd out(t.numRows(), columns.size());
   for (size_t k = 0; k < columns.size(); ++k) out.col(static_cast<int>(k)) = t.column(columns[k]);
   return out;
@@ -331,8 +484,22 @@ void bindResult(py::module_& m) {
         const auto& t = r.result.solution.times();
         return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(t.data(), static_cast<int>(t.size())));
       })
+      .def_property_readonly(
+          "coordinate_names",
+          [](const PythonResult& r) {
+            // A coordinate's columns are <its path>/value, /speed, /accel, /generalized_force, its
+            // path ending in its name: the same order in all four.
+            std::vector<std::string> names;
+            for (int j : columnIndicesEndingWith(r.result.solution, "/value")) {
+              const std::string& label = r.result.solution.labels()[j];
+              const std::string path = label.substr(0, label.size() - std::string("/value").size());
+              names.push_back(path.substr(path.rfind('/') + 1));
+            }
+            return names;
+          },
+          "The coordinates' names, in the order of the columns of q, qd, qdd and tau.")
       .def_property_readonly("q", [](const PythonResult& r) { return columnsEndingWith(r.result.solution, "/value"); },
-                             "Coordinate values, rows = times, columns = coordinates.")
+                             "Coordinate values, rows = times, columns = coordinates (coordinate_names).")
       .def_property_readonly("qd", [](const PythonResult& r) { return columnsEndingWith(r.result.solution, "/speed"); })
       .def_property_readonly("qdd", [](const PythonResult& r) { return columnsEndingWith(r.result.solution, "/accel"); })
       .def_property_readonly(
@@ -432,7 +599,8 @@ void bindPointViews(py::module_& m) {
 void bindComponentClass(py::module_& m) {
   py::class_<Component>(m, "Component",
                         "A piece of a setup. Properties by name: c['weight'], c['weight'] = 2 (a typed value "
-                        "or its XML text), c.add('objectives', other).")
+                        "or its XML text); components: c.add('objectives', other), c.remove('objectives', "
+                        "'effort'), c['objectives'] = [...], c.component('objectives/effort').")
       .def_property(
           "name", [](py::handle self) { return componentRef(self).name(); },
           [](py::handle self, const std::string& name) { componentRef(self).setName(name); })
@@ -445,7 +613,7 @@ void bindComponentClass(py::module_& m) {
                                for (const PropertyBase* p : componentRef(self).properties()) names.push_back(p->name());
                                return names;
                              })
-      .def(
+      .def_property_readonly(
           "property_info", [](py::handle self) { return propertyInfo(componentRef(self)); },
           "Per property: name, type, required, doc, is_set.")
       .def(
@@ -474,14 +642,29 @@ void bindComponentClass(py::module_& m) {
           "add",
           [](py::handle self, const std::string& name, py::object component) {
             Component& c = componentRef(self);
-            PropertyBase& p = propertyOf(c, name);
-            const auto* held = dynamic_cast<ComponentPropertyBase*>(&p);
-            if (!held || !held->isList()) throw Error("'" + name + "' is not a list of components");
-            placeComponent(c, p, component, self);
+            placeComponent(c, *listOf(c, name), component, self);
             return component;
           },
           py::arg("property"), py::arg("component"),
           "Appends a component to a list property (its ownership moves here); returns it.")
+      .def(
+          "remove",
+          [](py::handle self, const std::string& name, const std::string& componentName) {
+            Component& c = componentRef(self);
+            std::unique_ptr<HeldComponents> held = listOf(c, name);
+            return returnOwnership(held->take(indexOfNamed(c, *held, componentName)));
+          },
+          py::arg("property"), py::arg("name"),
+          "Takes the component of that name out of a list property and returns it, its own again (to add "
+          "elsewhere; deleted with its last reference). KeyError if there is none.")
+      .def(
+          "component",
+          [](py::handle self, const std::string& path) {
+            return componentToPython(&componentAtOrRaise(componentRef(self), path), self);
+          },
+          py::arg("path"),
+          "The component at a path of property names and, in lists, component names: "
+          "'objectives/effort', 'solver'. KeyError if there is none.")
       .def(
           "validate", [](py::handle self) { callCore([&] { checkTree(componentRef(self)); }); },
           "Checks required properties and each component's consistency (as reading a file does).")
@@ -489,8 +672,15 @@ void bindComponentClass(py::module_& m) {
           "to_xml", [](py::handle self, bool docs) { return toXmlString(componentRef(self), docs); },
           py::arg("docs") = false)
       .def(
-          "write", [](py::handle self, const std::string& path) { writeComponentFile(componentRef(self), path); },
-          py::arg("path"), "Writes the component as an XML file (atomically); relative paths in it stay as written.")
+          "write",
+          [](py::handle self, const std::string& path) {
+            const Component& c = componentRef(self);
+            if (const auto* tool = dynamic_cast<const SpacetimeTool*>(&c)) writeSetup(*tool, path);
+            else writeComponentFile(c, path);
+          },
+          py::arg("path"),
+          "Writes the component as an XML file (atomically), its relative file paths rewritten against the "
+          "file's folder: the file names the same files wherever it is written and from wherever it is read.")
       .def_property_readonly("source_file", [](py::handle self) { return componentRef(self).source().file; })
       .def("__repr__", [](py::handle self) {
         const Component* c = self.cast<Component*>();

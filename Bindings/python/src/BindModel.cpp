@@ -229,7 +229,7 @@ void bindModelDynamics(py::class_<ModelHandle>& model) {
             return py::make_tuple(p, R);
           },
           py::arg("q"), py::arg("body"), "(origin position, rotation) of a body frame in ground.")
-      .def("joints", [](const ModelHandle& h) { return jointsOf(modelOf(h)); },
+      .def_property_readonly("joints", [](const ModelHandle& h) { return jointsOf(modelOf(h)); },
            "The joints as dicts: name, type, parent_body, parent_location, parent_rotation, child_body, "
            "child_location, child_rotation (joint frame in each body), coordinates.")
       .def("__repr__", [](const ModelHandle& h) {

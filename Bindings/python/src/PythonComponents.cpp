@@ -80,19 +80,44 @@ void PythonComponent::release(void* deadValue) {
   self_.reset();
 }
 
-std::unique_ptr<Component> takeOwnership(py::handle object) {
+void checkOwnedByPython(py::handle object) {
   Component* component = object.cast<Component*>();
   if (!component) throw Error("expected a component, got None");
-  auto* inst = reinterpret_cast<py::detail::instance*>(object.ptr());
   py::detail::value_and_holder vh = valueAndHolder(object);
   // Every bound component class uses a std::unique_ptr holder: one pointer, whatever its T.
   if (!vh.holder_constructed() || !vh.holder<std::unique_ptr<Component>>())
     throw Error("the component '" + component->name() +
-                "' already belongs to a setup (or is a reference into one): create a new one");
+                "' already belongs to a setup (or is a reference into one): remove it from there first, or "
+                "create a new one");
+}
+
+std::unique_ptr<Component> takeOwnership(py::handle object) {
+  checkOwnedByPython(object);
+  Component* component = object.cast<Component*>();
+  auto* inst = reinterpret_cast<py::detail::instance*>(object.ptr());
+  py::detail::value_and_holder vh = valueAndHolder(object);
   (void)vh.holder<std::unique_ptr<Component>>().release();
   inst->owned = false;
   if (auto* python = dynamic_cast<PythonComponent*>(component)) python->adopt(object);
   return std::unique_ptr<Component>(component);
+}
+
+py::object returnOwnership(std::unique_ptr<Component> component) {
+  auto* python = dynamic_cast<PythonComponent*>(component.get());
+  // A reference cast finds the Python object already registered for this component, if any.
+  py::object object = python && python->instance() ? py::reinterpret_borrow<py::object>(python->instance())
+                                                   : py::cast(component.get(), py::return_value_policy::reference);
+  auto* inst = reinterpret_cast<py::detail::instance*>(object.ptr());
+  py::detail::value_and_holder vh = valueAndHolder(object);
+  if (vh.holder_constructed()) {
+    vh.holder<std::unique_ptr<Component>>().reset(component.release());  // the one takeOwnership emptied
+  } else {
+    new (std::addressof(vh.holder<std::unique_ptr<Component>>())) std::unique_ptr<Component>(component.release());
+    vh.set_holder_constructed();
+  }
+  inst->owned = true;
+  if (python) python->disown();  // after `object` took its own reference
+  return object;
 }
 
 py::object componentToPython(Component* component, py::handle parent) {

@@ -6,7 +6,8 @@
 /// Ownership. A component made in Python (`spacetime.create(...)`, or a Python subclass) is owned
 /// by its Python object until it is added to another component (`tool.add("objectives", c)`,
 /// `tool["solver"] = s`); then the tree owns it (takeOwnership) and the Python object becomes a
-/// reference. A Python-defined component owned by C++ keeps its Python object alive (the
+/// reference. Taken out again (`tool.remove(...)`, or replaced), it is its Python object's once
+/// more (returnOwnership). A Python-defined component owned by C++ keeps its Python object alive (the
 /// overrides live there) and, when C++ deletes it, turns that object into a dead reference (using
 /// it raises instead of crashing).
 ///
@@ -61,6 +62,8 @@ class SPACETIME_PYTHON_HIDDEN PythonComponent {
   std::vector<std::unique_ptr<PropertyBase>> dynamicProperties;
   /// Called when C++ takes ownership: keep the Python object (and its overrides) alive.
   void adopt(py::handle instance);
+  /// Called when C++ gives the component back to its Python object: the reference is dropped.
+  void disown() { self_.reset(); }
   /// The Python object, when C++ owns this component (else none).
   py::handle instance() const { return self_ ? self_->get() : py::handle(); }
 
@@ -90,6 +93,14 @@ void addDynamicProperty(Component& owner, PythonComponent& python, const std::st
 /// Python object stays usable as a reference. Throws Error when it owns nothing (already in a
 /// tree, or a reference).
 std::unique_ptr<Component> takeOwnership(py::handle object);
+
+/// Raises Error unless the Python object owns its component (a new one, not yet in a tree).
+void checkOwnedByPython(py::handle object);
+
+/// The inverse of takeOwnership, for a component taken out of a tree: its Python object (the one
+/// Python already has, else a new one) owns it again, as a new component does. Returned so that
+/// the component lives on while Python refers to it and is deleted with its last reference.
+py::object returnOwnership(std::unique_ptr<Component> component);
 
 /// The Python object for a component of the tree: the Python object of a Python-defined one,
 /// else a new reference that keeps `parent` alive.
