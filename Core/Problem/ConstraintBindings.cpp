@@ -123,15 +123,15 @@ void ConstraintBindings::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
   }
 }
 
-ConstraintRowInfo ConstraintBindings::describeRow(int row, const std::vector<double>& pointTimes) const {
+ConstraintRowInfo ConstraintBindings::describeRow(int row, const std::function<double(int point)>& pointTime) const {
   auto component = [](const Constraint& c) { return c.typeName() + " '" + c.name() + "'"; };
   for (const Binding& b : bindings_)
     if (row >= b.firstRow && row < b.firstRow + b.rows)
-      return {component(*b.constraint), b.constraint->rowName(row - b.firstRow), {pointTimes[b.point]}, false};
+      return {component(*b.constraint), b.constraint->rowName(row - b.firstRow), {pointTime(b.point)}, false};
   for (const MultiPointBinding& b : multiPointBindings_)
     if (row >= b.firstRow && row < b.firstRow + b.rows) {
       ConstraintRowInfo info{component(*b.constraint), b.constraint->rowName(row - b.firstRow), {}, false};
-      for (int pi : b.points) info.times.push_back(pointTimes[pi]);
+      for (int pi : b.points) info.times.push_back(pointTime(pi));
       return info;
     }
   return {"constraint " + std::to_string(row), "", {}, false};

@@ -1,6 +1,7 @@
 #pragma once
 /// @file Constraints bound to the points they apply at: their rows and their Jacobian's
 /// structural nonzeros.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,8 +62,8 @@ class ConstraintBindings {
   int numEntries() const { return numEntries_; }
 
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// The constraint, quantity and time(s) of `row` (< numRows()), given the point times.
-  ConstraintRowInfo describeRow(int row, const std::vector<double>& pointTimes) const;
+  /// The constraint, quantity and time(s) of `row` (< numRows()), given each point's time.
+  ConstraintRowInfo describeRow(int row, const std::function<double(int point)>& pointTime) const;
 
  private:
   std::vector<Binding> bindings_;

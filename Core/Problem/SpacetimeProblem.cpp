@@ -87,11 +87,8 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 ConstraintRowInfo SpacetimeProblem::describeConstraint(int row, const Eigen::VectorXd& x) const {
   const Transcription& t = transcription_;
   const double duration = t.duration(x);
-  if (row >= 0 && row < t.bindings.numRows()) {
-    std::vector<double> pointTimes;
-    for (size_t p = 0; p < t.points.all.size(); ++p) pointTimes.push_back(t.pointTime(static_cast<int>(p), duration));
-    return t.bindings.describeRow(row, pointTimes);
-  }
+  if (row >= 0 && row < t.bindings.numRows())
+    return t.bindings.describeRow(row, [&](int point) { return t.pointTime(point, duration); });
   if (row >= t.linear.firstRow() && row < t.numConstraints()) {
     int ownRow = 0;
     if (const Constraint* c = t.linear.owner(row - t.linear.firstRow(), ownRow))

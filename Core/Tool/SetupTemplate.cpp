@@ -22,11 +22,7 @@ std::unique_ptr<T> created(const Registry& registry, const std::string& type, co
   return out;
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
-  return out;
-}
+std::string joined(const std::vector<std::string>& words) { return joinNames(words, " "); }
 
 std::string numbers(const std::vector<double>& values) {
   std::vector<std::string> words;

@@ -99,6 +99,10 @@ std::string setupFolder(const SpacetimeTool& tool) {
 }
 }  // namespace
 
+std::string SpacetimeTool::setupFile() const {
+  return source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
+}
+
 std::string SpacetimeTool::resolvedResultsDirectory() const {
   if (!results_directory.text().empty()) return results_directory.resolved();
   return (std::filesystem::path(setupFolder(*this)) / "results" / name()).lexically_normal().string();
@@ -318,7 +322,7 @@ void SpacetimeTool::explainFailure(SpacetimeProblem& problem, Result& result) co
 
 std::string SpacetimeTool::summaryJson(const Result& result, const std::string& modelPath) const {
   nlohmann::ordered_json summary;
-  summary["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
+  summary["setup"] = setupFile();
   summary["name"] = name();
   summary["status"] = result.solver.status;
   summary["success"] = result.solver.success;
@@ -400,7 +404,7 @@ void refuseAnotherSetupsResults(const std::string& folder, const std::string& se
 SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bool overwriteOtherSetups) {
   const std::string folder = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
   if (!overwriteOtherSetups)
-    refuseAnotherSetupsResults(folder, source().file.empty() ? "" : std::filesystem::absolute(source().file).string());
+    refuseAnotherSetupsResults(folder, setupFile());
   const std::string modelPath = model_file.resolved();
   std::unique_ptr<Model> model = loadModelOf(model_file);
   Result result;
@@ -493,7 +497,7 @@ VerificationReport SpacetimeTool::verifySolution(const std::string& solutionFile
   std::filesystem::create_directories(dir);
   writeSto(verificationTrajectory(report), (dir / "verification.sto").string());
   nlohmann::ordered_json out;
-  out["setup"] = source().file.empty() ? "" : std::filesystem::absolute(source().file).string();
+  out["setup"] = setupFile();
   out["solution"] = path;
   out["model"] = model_file.resolved();
   out["verification"] = nlohmann::ordered_json::parse(verificationJson(report));

@@ -124,6 +124,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   Result run(const std::string& resultsDirectory = "", bool overwriteOtherSetups = false);
   /// The folder results go to.
   std::string resolvedResultsDirectory() const;
+  /// The absolute path of the setup file this tool was read from ("" when built in memory).
+  std::string setupFile() const;
   /// `spacetime-tool verify`: checks a solution file already written, without solving: loads the
   /// model, interpolates the file's samples (interpolateSolution) and runs the verifier (even when
   /// it is not enabled), and checks the file's time range against time_range / final_time_bounds

@@ -44,6 +44,14 @@ fs::path freshFolder(const std::string& what = "scratch") { return test::freshTe
 /// Runs the tool with `args` (already quoted as needed), capturing stdout and stderr.
 ToolRun runTool(const std::string& args) { return test::runTool(kTool, args); }
 
+/// particle_A's setup text with its model path made absolute, to write anywhere.
+std::string particleASetup() {
+  std::string setup = readText(kSource + "/Setups/particle_A.xml");
+  const std::string model = "../Models/particle.osim";
+  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
+  return setup;
+}
+
 /// A registry like the tool's: the core's components and the built-in plugins.
 Registry& builtins() { return test::builtinRegistry(); }
 
@@ -281,11 +289,9 @@ TEST(ToolCli, CheckDerivativesAtASolutionFile) {
 
 TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
   const fs::path dir = freshFolder();
-  std::string setup = readText(kSource + "/Setups/particle_A.xml");
+  std::string setup = particleASetup();
   const std::string effort = "<Effort name=\"fuel\"/>";
   setup.replace(setup.find(effort), effort.size(), "<Efort name=\"fuel\"/>");
-  const std::string model = "../Models/particle.osim";
-  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
   std::ofstream(dir / "typo.xml") << setup;
   const ToolRun run = runTool(quoted((dir / "typo.xml").string()));
   EXPECT_EQ(run.exitCode, 2);
@@ -298,9 +304,7 @@ TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
 TEST(ToolCli, AnotherSetupOfTheSameNameDoesNotOverwriteTheResultsUnlessTold) {
   // Two copies of particle_A (the same name) in two folders, both writing to one results folder.
   const fs::path dir = freshFolder("overwrite");
-  std::string setup = readText(kSource + "/Setups/particle_A.xml");
-  const std::string model = "../Models/particle.osim";
-  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
+  const std::string setup = particleASetup();
   for (const char* copy : {"first", "second"}) {
     fs::create_directories(dir / copy);
     std::ofstream(dir / copy / "particle_A.xml") << setup;
@@ -332,10 +336,7 @@ TEST(ToolCli, LibraryOptionLoadsAPlugin) {
   EXPECT_CONTAINS(missing.err, "error: plugin library '/no/such/libplugin.so' does not exist");
   // One library per --library: the setup written after it is the setup, as the README shows.
   const fs::path dir = freshFolder("library");
-  std::string setup = readText(kSource + "/Setups/particle_A.xml");
-  const std::string model = "../Models/particle.osim";
-  setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
-  std::ofstream(dir / "particle_A.xml") << setup;
+  std::ofstream(dir / "particle_A.xml") << particleASetup();
   const ToolRun solved = runTool("--library " + quoted(SPACETIME_EXAMPLE_PLUGIN_PATH) + " " +
                                  quoted((dir / "particle_A.xml").string()) + " --results-dir " +
                                  quoted((dir / "results").string()));
