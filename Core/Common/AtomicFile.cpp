@@ -8,8 +8,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/Interruption.h"
 
 namespace spacetime {
 namespace {
@@ -28,9 +30,9 @@ std::string folderOf(const std::string& path) {
   ::unlink(temporary.c_str());
   throw Error("cannot write '" + path + "': " + what + ": " + reason(error));
 }
-}  // namespace
 
-void writeFileAtomically(const std::string& path, const std::string& contents) {
+/// Writes contents to a fresh temporary file next to path, flushed to disk; returns its name.
+std::string stage(const std::string& path, const std::string& contents) {
   if (path.empty()) throw Error("cannot write a file with an empty name");
   const std::string folder = folderOf(path);
   struct stat info {};
@@ -65,7 +67,46 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   }
   if (::fsync(fd) != 0) fail(fd, temporary, path, "flush to disk failed", errno);
   if (::close(fd) != 0) fail(-1, temporary, path, "close failed", errno);
+  return temporary;
+}
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& contents) {
+  const std::string temporary = stage(path, contents);
   if (::rename(temporary.c_str(), path.c_str()) != 0) fail(-1, temporary, path, "rename failed", errno);
+}
+
+void checkWritableFolder(const std::string& folder) {
+  // The folder, or the nearest ancestor that exists (where the folder would be created).
+  std::filesystem::path existing = std::filesystem::absolute(folder);
+  std::error_code ec;
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, ec))
+    throw Error("cannot write into '" + folder + "': '" + existing.string() + "' is not a folder");
+  try {
+    ::unlink(stage((existing / ".spacetime-write-probe").string(), "").c_str());
+  } catch (const Error& e) {
+    throw Error("cannot write into '" + folder + "': " + e.what());
+  }
+}
+
+void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> staged;
+  try {
+    for (const auto& [path, contents] : files) staged.push_back(stage(path, contents));
+  } catch (const Error&) {
+    for (const std::string& temporary : staged) ::unlink(temporary.c_str());
+    throw;
+  }
+  // Renames within one folder do not fail for want of space; a second Ctrl-C waits for the last.
+  const SignalsHeldBack held;
+  for (size_t k = 0; k < files.size(); ++k)
+    if (::rename(staged[k].c_str(), files[k].first.c_str()) != 0) {
+      const int error = errno;
+      for (size_t j = k; j < staged.size(); ++j) ::unlink(staged[j].c_str());
+      throw Error("cannot write '" + files[k].first + "': rename failed: " + reason(error));
+    }
 }
 
 }  // namespace spacetime

@@ -2,10 +2,12 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "Core/Common/InputLimits.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/Component.h"
 #include "Core/Component/Registry.h"
@@ -70,8 +72,29 @@ std::string scalarFromText(const std::string& text, T& out) {
   return "";
 }
 
+/// The number of white-space separated words in text, counted without copying them.
+size_t countWords(const std::string& text) {
+  size_t count = 0;
+  bool inWord = false;
+  for (const char c : text) {
+    const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
+    if (!space && !inWord) ++count;
+    inWord = !space;
+  }
+  return count;
+}
+
+/// "" when text's list fits inputLimits().listLength, else the error saying so.
+std::string listLengthError(const std::string& text) {
+  const size_t count = countWords(text);
+  const int limit = inputLimits().listLength;
+  if (count <= static_cast<size_t>(limit)) return "";
+  return "a list of " + std::to_string(count) + " values, " + limitText(limit, "values", "list-length");
+}
+
 template <class T>
 std::string listFromText(const std::string& text, std::vector<T>& out, int size) {
+  if (std::string tooLong = listLengthError(text); !tooLong.empty()) return tooLong;
   const auto words = splitWhitespace(text);
   if (size >= 0 && static_cast<int>(words.size()) != size)
     return "expected " + std::to_string(size) + " values, got " + std::to_string(words.size()) +
@@ -115,6 +138,7 @@ std::string fromText(const std::string& t, std::vector<double>& out, int size) {
 std::string fromText(const std::string& t, std::vector<int>& out, int size) { return listFromText(t, out, size); }
 std::string fromText(const std::string& t, std::vector<bool>& out, int size) { return listFromText(t, out, size); }
 std::string fromText(const std::string& t, std::vector<std::string>& out, int size) {
+  if (std::string tooLong = listLengthError(t); !tooLong.empty()) return tooLong;
   auto words = splitWhitespace(t);
   if (size >= 0 && static_cast<int>(words.size()) != size)
     return "expected " + std::to_string(size) + " names, got " + std::to_string(words.size());

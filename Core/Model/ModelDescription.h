@@ -13,7 +13,7 @@
 namespace spacetime {
 
 /// Where a piece of the description came from, for error messages.
-struct SourceLocation {
+struct ModelFileLocation {
   int line = 0;             ///< 1-based line in the model file; 0 = unknown
   std::string elementPath;  ///< e.g. `OpenSimDocument/Model/BodySet/objects/Body[name=link1]`
 };
@@ -28,7 +28,7 @@ struct BodyDescription {
   Eigen::Vector3d massCenter = Eigen::Vector3d::Zero();
   /// Ixx Iyy Izz Ixy Ixz Iyz about the mass center (OpenSim's order).
   Eigen::Matrix<double, 6, 1> inertia = Eigen::Matrix<double, 6, 1>::Zero();
-  SourceLocation where;
+  ModelFileLocation where;
 };
 
 /// A frame fixed on a body (or on ground): its pose in the body frame.
@@ -91,13 +91,13 @@ struct JointDescription {
   BodyFrame parent;
   BodyFrame child;
   std::vector<CoordinateInfo> coordinates;
-  SourceLocation where;
+  ModelFileLocation where;
 };
 
 /// A marker: a point fixed on a body, with the file location it came from.
 struct MarkerDescription {
   MarkerInfo info;
-  SourceLocation where;
+  ModelFileLocation where;
 };
 
 /// Everything a model file says that spacetime uses.

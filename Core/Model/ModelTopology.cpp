@@ -20,7 +20,7 @@ struct Checker {
   std::map<std::string, int> bodyIndex;
   std::vector<std::string> frameOwners;  ///< body names and ground, for "did you mean"
 
-  [[noreturn]] void fail(const SourceLocation& where, const std::string& message) const {
+  [[noreturn]] void fail(const ModelFileLocation& where, const std::string& message) const {
     throw InputError(d.file, where.line, where.elementPath, message);
   }
   bool knownBody(const std::string& name) const { return name == kGroundName || bodyIndex.count(name); }

@@ -11,6 +11,7 @@
 #include <tinyxml2.h>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/InputLimits.h"
 #include "Core/Common/Text.h"
 #include "Core/Common/XmlError.h"
 
@@ -124,7 +125,7 @@ class Reader {
 
   static std::string pathOf(const XMLElement* e) { return xmlElementPath(e); }
 
-  static SourceLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
+  static ModelFileLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
 
   // ---------- values ----------
   static std::string textOf(const XMLElement* e) {
@@ -257,7 +258,16 @@ class Reader {
     }
     // Bodies first, then joints (their frames name bodies), then actuators (they name
     // coordinates), then markers (they name frames).
-    if (bodySet) forEachObject(bodySet, [&](const XMLElement* o) { readBody(o); });
+    if (bodySet) {
+      // Counted first: a model of 10^5 bodies is refused before any is built.
+      int count = 0;
+      forEachObject(bodySet, [&](const XMLElement* o) {
+        if (++count > inputLimits().bodies)
+          fail(o, "body " + std::to_string(count) + " is " +
+                      limitText(inputLimits().bodies, "bodies", "bodies"));
+      });
+      forEachObject(bodySet, [&](const XMLElement* o) { readBody(o); });
+    }
     std::vector<PendingJoint> joints;
     if (jointSet) forEachObject(jointSet, [&](const XMLElement* o) { joints.push_back(readJoint(o)); });
     for (auto& j : joints) {

@@ -25,7 +25,7 @@
 
 namespace spacetime {
 
-struct ModelDescription;  // ModelDescription.h (not included: its SourceLocation is not Property.h's)
+struct ModelDescription;  // ModelDescription.h
 
 /// The text of an OpenSim 4 model file (OpenSimDocument Version 40000) for a description.
 /// `comment` (may be empty) becomes an XML comment at the top.

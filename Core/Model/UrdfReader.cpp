@@ -19,6 +19,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/InputLimits.h"
 #include "Core/Common/Text.h"
 #include "Core/Common/XmlError.h"
 
@@ -130,7 +131,7 @@ class Reader {
 
   static std::string pathOf(const XMLElement* e) { return xmlElementPath(e); }
 
-  static SourceLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
+  static ModelFileLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
 
   void noteSkipped(const std::string& what) {
     if (skippedCounts_[what]++ == 0) skippedOrder_.push_back(what);
@@ -189,6 +190,10 @@ class Reader {
     d_.file = file_;
     d_.gravity = kUrdfGravity;
     std::vector<std::string> linkOrJoint = {"link", "joint", "material"};
+    int links = 0;  // counted first: a robot of 10^5 links is refused before any is built
+    for (const XMLElement* c = robot->FirstChildElement("link"); c; c = c->NextSiblingElement("link"))
+      if (++links > inputLimits().bodies)
+        fail(c, "link " + std::to_string(links) + " is " + limitText(inputLimits().bodies, "bodies", "bodies"));
     for (const XMLElement* c = robot->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string tag = c->Value();
       if (tag == "link") {

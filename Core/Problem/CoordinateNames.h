@@ -8,6 +8,7 @@
 namespace spacetime {
 
 class Model;
+class Trajectory;
 
 /// Indices of the named coordinates (by name or path). Throws the property's InputError, with a
 /// "did you mean", for a name the model does not have, or for a name given twice.
@@ -20,5 +21,11 @@ std::vector<int> resolveCoordinatesOrActuated(const Model& model, const Property
 /// "did you mean radians?" and gives the value in radians.
 void checkWithinRanges(const Model& model, const std::vector<int>& indices, const Property<std::vector<double>>& values,
                        const std::string& what);
+
+/// Throws InputError at the file's row (`path`, Trajectory::rowLines) for the first value of a
+/// clamped coordinate's column ("<coordinate path>/value") outside the model's range: a motion
+/// the solve would have to leave at once, most often degrees where radians were meant (the
+/// message says so when the value in radians lies within the range).
+void checkTrajectoryWithinRanges(const Model& model, const Trajectory& trajectory, const std::string& path);
 
 }  // namespace spacetime

@@ -1,6 +1,34 @@
 #include "Core/Problem/ObjectiveAssembly.h"
 
+#include <cmath>
+
+#include "Core/Common/Text.h"
+
 namespace spacetime {
+
+namespace {
+
+/// Whether a point's inputs to `o` are finite: a NaN made from them is then the term's own.
+bool inputsFinite(const Objective& o, const PointState& point) {
+  return point.q.allFinite() && point.qd.allFinite() && point.qdd.allFinite() &&
+         (!o.integrandUsesTau() || point.tau.allFinite());
+}
+
+/// The first entry of a term's local gradient that is NaN or infinite; 0 when all are finite.
+double nonFiniteEntry(const PointJacobian& g) {
+  for (const Eigen::MatrixXd* block : {&g.q, &g.qd, &g.qdd, &g.tau})
+    for (Eigen::Index i = 0; i < block->size(); ++i)
+      if (!std::isfinite(block->data()[i])) return block->data()[i];
+  return 0;
+}
+
+}  // namespace
+
+void ObjectiveAssembly::noteNonFinite(const Objective& o, double value, const PointState& point, const char* what) {
+  if (!firstNonFinite_.empty() || std::isfinite(value) || !inputsFinite(o, point)) return;
+  firstNonFinite_ = "objective '" + o.name() + "' (" + o.typeName() + ") returned " + what + formatDouble(value) +
+                    " at t = " + formatDouble(point.time) + " s, from a finite motion there";
+}
 
 std::vector<double> ObjectiveAssembly::terms(const Eigen::VectorXd& x) {
   evaluator_.evaluate(x, false);
@@ -10,12 +38,21 @@ std::vector<double> ObjectiveAssembly::terms(const Eigen::VectorXd& x) {
   for (const Objective* o : t_.objectives) {
     double integral = 0;
     if (o->hasIntegral()) {
-      for (int k = 0; k < points.numEvaluation; ++k) integral += points.all[k].weight * o->integrand(evaluator_.state(k, D));
+      for (int k = 0; k < points.numEvaluation; ++k) {
+        const PointState point = evaluator_.state(k, D);
+        const double value = o->integrand(point);
+        noteNonFinite(*o, value, point);
+        integral += points.all[k].weight * value;
+      }
     }
     double pairs = 0;
     if (o->hasPairs()) {
-      for (const AdjacentPair& pair : points.pairs)
-        pairs += o->pairCost(evaluator_.state(pair.a, D), evaluator_.state(pair.b, D), pair.ds * D);
+      for (const AdjacentPair& pair : points.pairs) {
+        const PointState a = evaluator_.state(pair.a, D), b = evaluator_.state(pair.b, D);
+        const double value = o->pairCost(a, b, pair.ds * D);
+        if (inputsFinite(*o, b)) noteNonFinite(*o, value, a);
+        pairs += value;
+      }
     }
     out.push_back(o->weight * (D * integral + pairs + o->endpoint(t_.times.initialTime(), tf)));
   }
@@ -45,6 +82,8 @@ void ObjectiveAssembly::addIntegralGradient(const Objective& o, double D, Eigen:
     if (freeFinalTime) w.integrand = o.integrand(state);
   });
   for (int k = 0; k < t_.points.numEvaluation; ++k) {
+    if (const double bad = nonFiniteEntry(pointGradients_[k].gradient); !std::isfinite(bad))
+      noteNonFinite(o, bad, evaluator_.state(k, D), "a gradient entry ");
     const EvaluationPoint& p = t_.points.all[k];
     const Chained& chained = pointGradients_[k].chained;
     const double c = o.weight * D * p.weight;
@@ -61,6 +100,9 @@ void ObjectiveAssembly::addPairGradient(const Objective& o, double D, Eigen::Vec
   double gdt = 0;
   for (const AdjacentPair& pair : t_.points.pairs) {
     o.pairGradient(evaluator_.state(pair.a, D), evaluator_.state(pair.b, D), pair.ds * D, ga, gb, gdt);
+    for (const PointJacobian* g : {&ga, &gb})
+      if (const double bad = nonFiniteEntry(*g); !std::isfinite(bad) && inputsFinite(o, evaluator_.state(pair.b, D)))
+        noteNonFinite(o, bad, evaluator_.state(pair.a, D), "a gradient entry ");
     double dT = o.weight * gdt * pair.ds;
     for (int side = 0; side < 2; ++side) {
       const int pi = side == 0 ? pair.a : pair.b;

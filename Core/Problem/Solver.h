@@ -21,7 +21,13 @@ struct IterationRecord {
 /// What a solve produced.
 struct SolverResult {
   bool success = false;
-  std::string status;  ///< the solver's own word, e.g. "Solve_Succeeded"
+  std::string status;  ///< the solver's own word, e.g. "Solve_Succeeded"; "Interrupted" when interrupted
+  /// Stopped at the end of an iteration because interruptionRequested() (Ctrl-C): x is that
+  /// iteration's point.
+  bool interrupted = false;
+  /// Stopped because an objective term evaluated to NaN or infinity: which, and where
+  /// (NonlinearProgram::nonFiniteEvaluation); empty otherwise.
+  std::string evaluationError;
   int iterations = 0;
   Eigen::VectorXd x;
   double objective = 0;
@@ -37,7 +43,9 @@ struct SolverResult {
 };
 
 /// Solves a NonlinearProgram. Never aborts the process: bad options are InputErrors raised
-/// before the solve, failures are a result with success = false.
+/// before the solve, failures are a result with success = false. A solver stops at the end of
+/// the iteration in which interruptionRequested() (Core/Common/Interruption.h) became true, and
+/// at the end of the one in which the program's nonFiniteEvaluation() became non-empty.
 class Solver : public ComponentOfKind<Solver> {
  public:
   static constexpr const char* kKind = "Solver";

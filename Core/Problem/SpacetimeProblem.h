@@ -73,6 +73,7 @@ class SpacetimeProblem : public NonlinearProgram {
                      Eigen::VectorXd& values) override;
   ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd& x) const override;
   std::string variableName(int i) const override;
+  std::string nonFiniteEvaluation() const override { return objective_.firstNonFinite(); }
 
   /// Replaces the initial guess. Throws Error when x has another size than numVariables().
   void setInitialGuess(const Eigen::VectorXd& x);

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/InputLimits.h"
 #include "Core/Common/Text.h"
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Problem/TrajectoryParameterization.h"
@@ -20,6 +21,9 @@ void MeshRefinement::validate() const {
   if (!(defect_tolerance > 0) || !std::isfinite(defect_tolerance.get()))
     throw defect_tolerance.error("expected a positive share of the weight, got " + formatDouble(defect_tolerance));
   if (max_intervals < 1) throw max_intervals.error("expected at least 1, got " + std::to_string(max_intervals));
+  if (max_intervals > inputLimits().intervals)
+    throw max_intervals.error(std::to_string(max_intervals) + " intervals, " +
+                              limitText(inputLimits().intervals, "intervals", "intervals"));
   if (max_rounds < 0) throw max_rounds.error("expected 0 or more, got " + std::to_string(max_rounds));
 }
 
@@ -124,9 +128,14 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
            result.objective});  // not measured
       spdlog::warn("{}: mesh refinement: the solve on {} intervals ended {}; keeping the solution on {} intervals",
                    label, next, result.status, intervals);
-      outcome.status = "solve_failed";
-      restore(parameterization, ownMesh, applied);  // the kept solution's problem is valid again
-      return problem;
+      outcome.status = result.interrupted ? "interrupted" : "solve_failed";
+      // The kept solution's problem, built again on its mesh: building the refined one re-bound
+      // the components (and the tool's own law) to that mesh, so the old one's bindings are gone.
+      restore(parameterization, ownMesh, applied);
+      problem.reset();
+      std::unique_ptr<SpacetimeProblem> kept = steps.build();
+      kept->setInitialGuess(solved.x);
+      return kept;
     }
     applied.push_back(split);
     problem = std::move(refined);

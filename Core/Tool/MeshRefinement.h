@@ -28,8 +28,8 @@ struct RefinementRound {
 };
 
 /// A refinement's rounds (the first is the solve on the given mesh) and why it stopped:
-/// "converged", "max_rounds", "max_intervals", "solve_failed" (the last round's re-solve; its
-/// solution is not the one kept).
+/// "converged", "max_rounds", "max_intervals", "solve_failed" or "interrupted" (the last
+/// round's re-solve failed or was interrupted by Ctrl-C; its solution is not the one kept).
 struct RefinementOutcome {
   std::vector<RefinementRound> rounds;
   std::string status;

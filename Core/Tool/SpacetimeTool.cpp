@@ -20,9 +20,11 @@
 #include "Core/Constraints/CoordinateBounds.h"
 #include "Core/Constraints/UnactuatedDynamics.h"
 #include "Core/Model/Model.h"
+#include "Core/Problem/CoordinateNames.h"
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Common/AtomicFile.h"
 #include "Core/Tool/FailureCauses.h"
+#include "Core/Tool/ResultsFiles.h"
 #include "Core/Trajectory/StoFile.h"
 
 namespace spacetime {
@@ -196,22 +198,14 @@ Trajectory readMotionSto(const std::string& path, const Model& model) {
   });
 }
 
-std::string historyCsv(const std::vector<IterationRecord>& history) {
-  std::ostringstream out;
-  out << "iteration,objective,primal_infeasibility,dual_infeasibility,elapsed_seconds\n";
-  out << std::setprecision(17);
-  for (const auto& h : history)
-    out << h.iteration << ',' << h.objective << ',' << h.primalInfeasibility << ','
-        << h.dualInfeasibility << ',' << h.elapsedSeconds << '\n';
-  return out.str();
-}
-
 }  // namespace
 
 Eigen::VectorXd SpacetimeTool::guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
                                              const PropertyBase* owner) const {
   try {
-    return problem.guessFromTrajectory(readMotionSto(file, model));
+    const Trajectory motion = readMotionSto(file, model);
+    if (coordinate_ranges) checkTrajectoryWithinRanges(model, motion, file);
+    return problem.guessFromTrajectory(motion);
   } catch (const InputError&) {
     throw;  // located in the .sto file
   } catch (const Error& e) {
@@ -283,7 +277,14 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Mod
     spdlog::info("{}: mesh continuation, {} intervals: {} variables, {} constraints", name(), mesh,
                  coarse->numVariables(), coarse->numConstraints());
     result.continuation.push_back({mesh, solver->solve(*coarse)});
-    previous = coarse->solution(result.continuation.back().solver.x);
+    const SolverResult& solved = result.continuation.back().solver;
+    if (!solved.evaluationError.empty()) throw Error(setupFile() + ": error: " + solved.evaluationError);
+    previous = coarse->solution(solved.x);
+    if (solved.interrupted) {
+      result.interruptedDuring = "mesh continuation on " + std::to_string(mesh) + " intervals";
+      result.interruptedAtIteration = solved.iterations;
+      break;
+    }
   }
   parameterization->setMeshSize(ownMesh);
   std::unique_ptr<SpacetimeProblem> problem = buildProblem(model);
@@ -320,91 +321,11 @@ void SpacetimeTool::explainFailure(SpacetimeProblem& problem, Result& result) co
     result.whatToTry.push_back("another start: <initial_guess> with a motion file (a solution.sto of a related setup)");
 }
 
-std::string SpacetimeTool::summaryJson(const Result& result, const std::string& modelPath) const {
-  nlohmann::ordered_json summary;
-  summary["setup"] = setupFile();
-  summary["name"] = name();
-  summary["status"] = result.solver.status;
-  summary["success"] = result.solver.success;
-  summary["objective"] = result.solver.objective;
-  nlohmann::ordered_json breakdown = nlohmann::ordered_json::object();
-  for (const auto& [component, value] : result.objectiveBreakdown) breakdown[component] = value;
-  summary["objective_breakdown"] = breakdown;
-  summary["iterations"] = result.solver.iterations;
-  if (!result.continuation.empty()) {
-    nlohmann::ordered_json stages = nlohmann::ordered_json::array();
-    for (const Result::Stage& stage : result.continuation)
-      stages.push_back({{"mesh", stage.meshSize},
-                        {"status", stage.solver.status},
-                        {"objective", stage.solver.objective},
-                        {"iterations", stage.solver.iterations},
-                        {"solve_seconds", stage.solver.seconds}});
-    summary["mesh_continuation"] = stages;
-  }
-  if (!result.refinement.rounds.empty()) {
-    nlohmann::ordered_json rounds = nlohmann::ordered_json::array();
-    for (const RefinementRound& r : result.refinement.rounds)
-      rounds.push_back({{"intervals", r.intervals},
-                        {"max_residual_share", r.maxResidual},
-                        {"max_kinematic_defect_share", r.maxDefect},
-                        {"status", r.status},
-                        {"objective", r.objective},
-                        {"iterations", r.iterations},
-                        {"solve_seconds", r.seconds}});
-    summary["mesh_refinement"] = rounds;
-    summary["mesh_refinement_status"] = result.refinement.status;
-    summary["mesh_refinement_tolerances"] = {{"residual", mesh_refinement->residual_tolerance.get()},
-                                             {"kinematic_defect", mesh_refinement->defect_tolerance.get()}};
-    summary["mesh_refinement_final_mesh"] = {{"knots", result.refinement.knots},
-                                             {"max_residual_share", result.refinement.residuals},
-                                             {"max_kinematic_defect_share", result.refinement.defects}};
-  }
-  summary["solve_seconds"] = result.solver.seconds;
-  if (!result.solver.notes.empty()) summary["solver_notes"] = result.solver.notes;
-  summary["primal_infeasibility"] = result.solver.primalInfeasibility;
-  nlohmann::ordered_json violations = nlohmann::ordered_json::array();
-  for (const auto& v : result.worstViolations)
-    violations.push_back({{"constraint", v.name}, {"row", v.row}, {"violation", v.violation}, {"value", v.value}});
-  summary["worst_violations"] = violations;
-  if (!result.solver.success) {
-    summary["likely_causes"] = result.likelyCauses;
-    summary["what_to_try"] = result.whatToTry;
-  }
-  summary["num_variables"] = result.numVariables;
-  summary["num_constraints"] = result.numConstraints;
-  summary["final_time"] = result.finalTime;
-  summary["warnings"] = result.warnings;
-  summary["model"] = modelPath;
-  summary["files"] = {{"solution", "solution.sto"}, {"history", "history.csv"}};
-  if (result.verified) summary["files"]["verification"] = "verification.sto";
-  summary["physical_soundness"] = nlohmann::ordered_json::parse(physicalSoundnessJson(result.soundness));
-  summary["verification"] = result.verified ? nlohmann::ordered_json::parse(verificationJson(result.verification))
-                                            : nlohmann::ordered_json{{"enabled", false}};
-  return summary.dump(2) + "\n";
-}
-
-namespace {
-
-/// Throws Error when `folder`'s summary.json names a setup file other than `setup` (both known).
-void refuseAnotherSetupsResults(const std::string& folder, const std::string& setup) {
-  const auto summaryFile = std::filesystem::path(folder) / "summary.json";
-  if (setup.empty() || !std::filesystem::is_regular_file(summaryFile)) return;
-  std::ifstream in(summaryFile);
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded() || !summary.contains("setup") || !summary["setup"].is_string()) return;
-  const std::string other = summary["setup"].get<std::string>();
-  if (other.empty() || other == setup) return;
-  throw Error("the results folder " + folder + " holds the results of another setup, " + other +
-              "; give this one another name or <results_directory>, or --results-dir DIR, or --overwrite to "
-              "replace them");
-}
-
-}  // namespace
-
 SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bool overwriteOtherSetups) {
   const std::string folder = resultsDirectory.empty() ? resolvedResultsDirectory() : resultsDirectory;
   if (!overwriteOtherSetups)
     refuseAnotherSetupsResults(folder, setupFile());
+  checkWritableFolder(folder);  // before the solve, not after it
   const std::string modelPath = model_file.resolved();
   std::unique_ptr<Model> model = loadModelOf(model_file);
   Result result;
@@ -412,12 +333,36 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bo
   spdlog::info("{}: {} variables, {} constraints, {} evaluation points", name(), built->numVariables(),
                built->numConstraints(), built->numEvaluationPoints());
 
-  result.solver = solver->solve(*built);
+  if (result.interrupted()) {
+    // The coarse solve's point, on the final mesh: what the next solve would have started from.
+    result.solver.status = "Interrupted";
+    result.solver.interrupted = true;
+    result.solver.x = built->initialGuess();
+    result.solver.objective = built->objective(result.solver.x);
+    result.solver.history = result.continuation.back().solver.history;
+    result.solver.iterations = result.continuation.back().solver.iterations;
+  } else {
+    result.solver = solver->solve(*built);
+    if (!result.solver.evaluationError.empty()) throw Error(setupFile() + ": error: " + result.solver.evaluationError);
+    if (result.solver.interrupted) {
+      result.interruptedDuring = "the solve";
+      result.interruptedAtIteration = result.solver.iterations;
+    }
+  }
   if (mesh_refinement.has() && result.solver.success) {  // refining a failed solve refines nothing sound
-    RefinementSteps steps{[&] { return buildProblem(*model); }, [&](SpacetimeProblem& p) { return solver->solve(p); },
-                          parameterizedMotion};
+    const auto solve = [&](SpacetimeProblem& p) {
+      SolverResult solved = solver->solve(p);
+      if (!solved.evaluationError.empty()) throw Error(setupFile() + ": error: " + solved.evaluationError);
+      return solved;
+    };
+    RefinementSteps steps{[&] { return buildProblem(*model); }, solve, parameterizedMotion};
     built = mesh_refinement->refine(*model, parameterization.get(), std::move(built), result.solver, steps,
                                     result.refinement, name());
+    if (result.refinement.status == "interrupted") {
+      result.interruptedDuring = "mesh refinement on " + std::to_string(result.refinement.rounds.back().intervals) +
+                                 " intervals";
+      result.interruptedAtIteration = result.refinement.rounds.back().iterations;
+    }
   }
   SpacetimeProblem& problem = *built;
   result.numVariables = problem.numVariables();
@@ -425,24 +370,26 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bo
   result.finalTime = problem.finalTime(result.solver.x);
   result.objectiveBreakdown = problem.objectiveBreakdown(result.solver.x);
   result.worstViolations = worstConstraintViolations(problem, result.solver.x, 10, result.solver.constraintTolerance);
-  if (!result.solver.success) explainFailure(problem, result);
+  if (!result.solver.success && !result.interrupted()) explainFailure(problem, result);
   result.solution = problem.solution(result.solver.x);
   result.solution.metadata["kinematics"] = parameterization->fileKinematics();
   result.warnings = problem.warnings();
   result.resultsDirectory = folder;
 
-  std::filesystem::create_directories(result.resultsDirectory);
   const auto dir = std::filesystem::path(result.resultsDirectory);
-  writeSto(result.solution, (dir / "solution.sto").string());
-  writeFileAtomically((dir / "history.csv").string(), historyCsv(result.solver.history));
-  // The forward-dynamics replay of the solution, with the parameterization's exact forces.
+  std::vector<std::pair<std::string, std::string>> files{
+      {(dir / "solution.sto").string(), stoText(result.solution, (dir / "solution.sto").string())},
+      {(dir / "history.csv").string(), historyCsv(result.solver.history)}};
+  // The forward-dynamics replay of the solution, with the parameterization's exact forces; after
+  // an interruption only when asked for (spacetime-tool verify), since the point is not a solution.
   const std::vector<const Constraint*> bound(problem.boundConstraints().begin(), problem.boundConstraints().end());
   const ForwardDynamicsVerifier& check = activeVerifier();
-  if (check.enabled) {
+  if (check.enabled && !result.interrupted()) {
     result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
                                        discontinuityTimes(bound));
     result.verified = true;
-    writeSto(verificationTrajectory(result.verification), (dir / "verification.sto").string());
+    const std::string path = (dir / "verification.sto").string();
+    files.emplace_back(path, stoText(verificationTrajectory(result.verification), path));
   }
 
   // The law and the contact conditions between the evaluation points, where the transcription
@@ -450,7 +397,15 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bo
   result.soundness = assessPhysicalSoundness(*model, parameterizedMotion(problem, result.solver.x, result.solution),
                                              groundMarkers(bound), frictionCoefficients(bound));
   if (result.verified) check.checkContactConditions(result.soundness, result.verification);
-  writeFileAtomically((dir / "summary.json").string(), summaryJson(result, modelPath));
+  files.emplace_back((dir / "summary.json").string(), summaryJson(*this, result, modelPath));
+  try {
+    std::filesystem::create_directories(dir);
+    writeFilesAtomically(files);
+    // A replay of an earlier run's solution would sit beside this one's as if it were its own.
+    if (!result.verified) std::filesystem::remove(dir / "verification.sto");
+  } catch (const std::exception& e) {
+    result.writeError = e.what();
+  }
   return result;
 }
 

@@ -115,12 +115,29 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     /// After a failed solve: its likely causes, physical first (FailureCauses.h), and what to try,
     /// the solver's options first (both also in summary.json); empty after a success.
     std::vector<std::string> likelyCauses, whatToTry;
+    /// After Ctrl-C (interruptionRequested()): the solve it stopped ("the solve", "mesh
+    /// continuation on 20 intervals", "mesh refinement on 84 intervals") and the iteration it
+    /// reached; empty when the run went to its end. The results are then `solver`'s point: that
+    /// iteration's, or, in a refinement round, the last round's that finished.
+    std::string interruptedDuring;
+    int interruptedAtIteration = 0;
+    bool interrupted() const { return !interruptedDuring.empty(); }
+    /// Why the results could not be written (a full disk, a folder made read-only during the
+    /// solve), naming the file; empty when they were. The Result itself is complete.
+    std::string writeError;
   };
-  /// Loads the model, solves, writes the results (each file atomically). `resultsDirectory`
-  /// overrides the property when not empty. Throws Error/InputError on bad input; a failed
-  /// solve is a Result with solver.success == false (results are still written). Before solving,
-  /// throws Error when the folder holds another setup file's results (its summary.json names
-  /// another setup: two setups of the same name), unless `overwriteOtherSetups`.
+  /// Loads the model, solves, writes the results (all files as one, writeFilesAtomically: an
+  /// interruption leaves the old set or the new). `resultsDirectory` overrides the property when
+  /// not empty. Throws Error/InputError on bad input; a failed solve is a Result with
+  /// solver.success == false (results are still written). Before solving, throws Error when the
+  /// folder cannot be created or written, or holds another setup file's results (its
+  /// summary.json names another setup: two setups of the same name), unless
+  /// `overwriteOtherSetups`; and after it, when an objective returned NaN or infinity from a
+  /// finite motion (naming it and the time; nothing is written). An interruption
+  /// (interruptionRequested(), the caller's InterruptionHandler) ends the solve at the end of its
+  /// iteration, skips the verifier (`spacetime-tool verify` runs it on the files), and writes
+  /// the results with status Interrupted. A failure to write them after the solve is
+  /// Result::writeError, not an exception.
   Result run(const std::string& resultsDirectory = "", bool overwriteOtherSetups = false);
   /// The folder results go to.
   std::string resolvedResultsDirectory() const;
@@ -153,8 +170,6 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   std::unique_ptr<SpacetimeProblem> solveMeshContinuation(const Model& model, Result& result);
   /// Fills result's likelyCauses and whatToTry after a failed solve of `problem`.
   void explainFailure(SpacetimeProblem& problem, Result& result) const;
-  /// summary.json's text: the solve, its objective's terms, violations, soundness and verification.
-  std::string summaryJson(const Result& result, const std::string& modelPath) const;
   /// A guess fitted to a .sto file's coordinate columns; errors located in `owner` (a property) or the file.
   Eigen::VectorXd guessFromFile(SpacetimeProblem& problem, const Model& model, const std::string& file,
                                 const PropertyBase* owner) const;

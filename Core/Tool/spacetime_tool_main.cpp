@@ -14,6 +14,8 @@
 
 #include "Core/Common/AtomicFile.h"
 #include "Core/Common/Error.h"
+#include "Core/Common/InputLimits.h"
+#include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
@@ -63,6 +65,7 @@ int runReport(const std::string& resultsDir) {
 /// the subcommands themselves (each true once parsed).
 struct CommandLine {
   std::vector<std::string> libraries;
+  std::vector<std::string> limits;
   std::string logLevel = "info";
   std::string resultsDir;
   std::string setup;
@@ -90,6 +93,14 @@ void addMainOptions(CLI::App& app, CommandLine& cl) {
   app.set_version_flag("--version", std::string("spacetime ") + SPACETIME_VERSION_STRING);
   // One library per --library, so that the setup after it is not read as a second library.
   app.add_option("--library", cl.libraries, "Plugin library to load (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  const spacetime::InputLimits defaults;
+  app.add_option("--limit", cl.limits,
+                 "Raise a size limit that refuses hostile input before allocating for it (repeatable): intervals=N "
+                 "(a mesh; default " + std::to_string(defaults.intervals) + "), list-length=N (a list property's values; " +
+                     std::to_string(defaults.listLength) + "), bodies=N (a model's; " + std::to_string(defaults.bodies) + ")")
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -255,7 +266,8 @@ void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::Spac
   std::cout << "results: " << result.resultsDirectory << "\n";
 }
 
-/// `spacetime-tool SETUP`: solve, verify, write; exit 1 when the solver failed, 4 when the replay did.
+/// `spacetime-tool SETUP`: solve, verify, write; exit 1 when the solver failed, 4 when the replay
+/// did, 6 when the results could not be written, 130 when Ctrl-C (or SIGTERM) interrupted it.
 int runSetup(const CLI::App& app, const CommandLine& cl, spacetime::Registry& registry) {
   if (cl.setup.empty()) {
     std::cerr << app.help();
@@ -263,8 +275,20 @@ int runSetup(const CLI::App& app, const CommandLine& cl, spacetime::Registry& re
     return 2;
   }
   auto tool = spacetime::readSetup(cl.setup, registry);
+  const spacetime::InterruptionHandler interruption;
   const auto result = tool->run(cl.resultsDir, cl.overwrite);
   printRunSummary(*tool, result, cl.diagnostics);
+  if (!result.writeError.empty()) {
+    std::cerr << "error: the results could not be written: " << result.writeError
+              << " (an earlier run's files there are as they were)\n";
+    return 6;
+  }
+  if (result.interrupted()) {
+    std::cerr << "interrupted during " << result.interruptedDuring << " at iteration " << result.interruptedAtIteration
+              << ": results written to " << result.resultsDirectory << " with status Interrupted; check them with: "
+              << "spacetime-tool verify " << cl.setup << "\n";
+    return 130;
+  }
   if (!result.solver.success) {
     std::cerr << "error: the solver did not succeed (" << result.solver.status << "); results written to "
               << result.resultsDirectory << "\n";
@@ -283,7 +307,9 @@ int run(int argc, char** argv) {
   CLI::App app{"spacetime: predictive simulation of motion by spacetime trajectory optimization.\n"
                "Runs SETUP.xml and writes its results (solution.sto, summary.json, history.csv, verification.sto).\n"
                "Exit code: 0 success, 1 the solver did not succeed, 2 bad input, 4 the forward-dynamics\n"
-               "verification failed, 5 check-derivatives found derivatives that disagree."};
+               "verification failed, 5 check-derivatives found derivatives that disagree, 6 the results\n"
+               "could not be written, 130 interrupted (Ctrl-C or SIGTERM: the solve stops at the end of its\n"
+               "iteration and its results are written with status Interrupted; a second Ctrl-C quits at once)."};
   CommandLine cl;
   addMainOptions(app, cl);
   addSubcommands(app, cl);
@@ -301,6 +327,7 @@ int run(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(cl.logLevel));
 
   if (*cl.reportCommand) return runReport(cl.reportDir);
+  for (const std::string& limit : cl.limits) spacetime::setInputLimit(limit);
   spacetime::Registry& registry = spacetime::Registry::global();
   spacetime::registerCoreComponents(registry);
   registry.loadBuiltins();

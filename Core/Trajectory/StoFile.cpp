@@ -189,6 +189,7 @@ void readRows(const std::string& path, LineReader& reader, const std::vector<int
     }
     for (int j : rotational) values[j] *= degree;
     trajectory.appendRow(*time, values);
+    trajectory.rowLines.push_back(number);
     previousTime = *time;
   }
 }
@@ -220,7 +221,7 @@ Trajectory readSto(const std::string& path, const std::function<bool(const std::
   return trajectory;
 }
 
-void writeSto(const Trajectory& trajectory, const std::string& path) {
+std::string stoText(const Trajectory& trajectory, const std::string& path) {
   const std::string where = "cannot write trajectory '" + path + "': ";
   if (trajectory.numRows() == 0) throw Error(where + "the trajectory has no rows");
   const std::string& name = trajectory.name;
@@ -256,7 +257,9 @@ void writeSto(const Trajectory& trajectory, const std::string& path) {
     }
     text += '\n';
   }
-  writeFileAtomically(path, text);
+  return text;
 }
+
+void writeSto(const Trajectory& trajectory, const std::string& path) { writeFileAtomically(path, stoText(trajectory, path)); }
 
 }  // namespace spacetime

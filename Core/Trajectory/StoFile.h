@@ -63,5 +63,8 @@ Trajectory readSto(const std::string& path, const std::function<bool(const std::
 ///   or if the file cannot be written (folder missing or unwritable, disk full, path is a
 ///   folder).
 void writeSto(const Trajectory& trajectory, const std::string& path);
+/// The text writeSto writes, for a file written together with others (writeFilesAtomically);
+/// `path` is only named in its errors, which are writeSto's but for the file's own.
+std::string stoText(const Trajectory& trajectory, const std::string& path);
 
 }  // namespace spacetime

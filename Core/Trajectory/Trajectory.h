@@ -64,6 +64,9 @@ class Trajectory {
   /// when the values are in SI units/radians (the normal case). writeSto writes it back as
   /// inDegrees=yes/no so a file's meaning survives a read and write.
   bool inDegrees = false;
+  /// The file line of each row, for errors that name it (readSto fills it; empty when the
+  /// table was built in memory).
+  std::vector<int> rowLines;
 
  private:
   void checkColumn(int j) const;

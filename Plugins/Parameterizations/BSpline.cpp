@@ -10,6 +10,7 @@ namespace spacetime {
 using namespace parameterization_tools;
 
 void BSpline::validate() const {
+  parameterization_tools::checkMeshLimit(num_control_points, "control points");
   if (degree < 3 || degree > 5) throw degree.error("expected a degree from 3 to 5, got " + std::to_string(degree));
   if (points_per_span < 1 || points_per_span > 6)
     throw points_per_span.error("expected 1 to 6 points per span, got " + std::to_string(points_per_span));

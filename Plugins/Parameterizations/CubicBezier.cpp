@@ -10,6 +10,7 @@ namespace spacetime {
 using namespace parameterization_tools;
 
 void CubicBezier::validate() const {
+  parameterization_tools::checkMeshLimit(num_segments, "segments");
   if (num_segments < 1) throw num_segments.error("expected at least 1 segment, got " + std::to_string(num_segments));
   if (points_per_segment < 1 || points_per_segment > 5)
     throw points_per_segment.error("expected 1 to 5 points per segment, got " + std::to_string(points_per_segment));

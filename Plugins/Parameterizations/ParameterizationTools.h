@@ -8,9 +8,17 @@
 #include <utility>
 #include <vector>
 
+#include "Core/Common/InputLimits.h"
 #include "Core/Problem/TrajectoryParameterization.h"
 
 namespace spacetime::parameterization_tools {
+
+/// Throws at `size`'s line when the mesh it sets (of `unit`: intervals, segments, control points)
+/// is above inputLimits().intervals: refused before its variables are allocated.
+inline void checkMeshLimit(const Property<int>& size, const char* unit) {
+  const int limit = inputLimits().intervals;
+  if (size > limit) throw size.error(std::to_string(size.get()) + " " + unit + ", " + limitText(limit, unit, "intervals"));
+}
 
 /// Gauss-Legendre rule with `count` points on [0, 1] (weights sum to 1; exact for degree
 /// 2 count - 1). Newton iteration on the Legendre polynomial (Golub and Welsch give the same).

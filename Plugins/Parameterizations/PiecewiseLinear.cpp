@@ -1,10 +1,13 @@
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 
+#include "Plugins/Parameterizations/ParameterizationTools.h"
+
 #include <cmath>
 
 namespace spacetime {
 
 void PiecewiseLinear::validate() const {
+  parameterization_tools::checkMeshLimit(num_intervals, "intervals");
   if (num_intervals < 2) throw num_intervals.error("expected at least 2 intervals, got " + std::to_string(num_intervals));
 }
 

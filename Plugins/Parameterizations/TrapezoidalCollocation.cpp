@@ -12,6 +12,7 @@ namespace spacetime {
 using namespace parameterization_tools;
 
 void TrapezoidalCollocation::validate() const {
+  parameterization_tools::checkMeshLimit(num_intervals, "intervals");
   if (num_intervals < 1) throw num_intervals.error("expected at least 1 interval, got " + std::to_string(num_intervals));
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
 #include "Plugins/Solvers/IpoptSparseLdlt.h"
 
@@ -120,7 +121,8 @@ class ProgramAdapter : public Ipopt::TNLP {
     history.push_back(r);
     spdlog::info("iter {:4d}  objective {:14.8e}  infeasibility {:9.2e}  dual {:9.2e}  {:8.3f} s", iter, obj_value,
                  inf_pr, inf_du, r.elapsedSeconds);
-    return true;
+    // false stops Ipopt with User_Requested_Stop, its current iterate in finalize_solution.
+    return !interruptionRequested() && program_.nonFiniteEvaluation().empty();
   }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
@@ -339,6 +341,14 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.status = statusName(status);
   result.success = status == Ipopt::Solve_Succeeded;
+  result.evaluationError = program.nonFiniteEvaluation();
+  if (!result.evaluationError.empty()) {
+    result.status = "Invalid_Number_Detected";
+    result.success = false;
+  } else if (status == Ipopt::User_Requested_Stop && interruptionRequested()) {
+    result.status = "Interrupted";
+    result.interrupted = true;
+  }
   result.x = adapter->solution().size() == program.numVariables() ? adapter->solution() : program.initialGuess();
   result.history = adapter->history;
   result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
@@ -349,7 +359,7 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
   for (int i = 0; i < g.size(); ++i)
     result.primalInfeasibility = std::max({result.primalInfeasibility, gl[i] - g[i], g[i] - gu[i]});
   result.constraintTolerance = constraint_tolerance;
-  if (!result.success) result.whatToTry = optionsWorthTrying(status, linearSolver);
+  if (!result.success && !result.interrupted) result.whatToTry = optionsWorthTrying(status, linearSolver);
   statusOut = status;
   return result;
 }

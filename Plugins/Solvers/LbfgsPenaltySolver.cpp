@@ -8,6 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "Core/Common/Interruption.h"
+
 namespace spacetime {
 
 namespace {
@@ -48,6 +50,8 @@ class PenaltyFunction {
   double rho = 1;
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) {
+    // LBFGSpp has no callback to stop it: an exception ends its minimize, and the round with it.
+    if (interruptionRequested()) throw std::runtime_error("interrupted");
     const double f = program_.objective(x);
     program_.objectiveGradient(x, gradient);
     program_.constraints(x, g_);
@@ -126,7 +130,9 @@ std::string minimizeRound(Lbfgsb& lbfgs, LBFGSpp::LBFGSBParam<double>& param, Pe
                   tLineSearches, penalty.bestValue, stop.empty() ? "" : " (" + stop + ")");
     const bool progressed = std::isinf(before) ? std::isfinite(penalty.bestValue)
                                                : penalty.bestValue < before - 1e-12 * std::abs(before);
-    if (stop.empty() || !progressed || total >= maxIterations || !std::isfinite(penalty.bestValue)) return stop;
+    if (stop.empty() || !progressed || total >= maxIterations || !std::isfinite(penalty.bestValue) ||
+        interruptionRequested())
+      return stop;
     x = penalty.best;
   }
 }
@@ -175,6 +181,12 @@ SolverResult LbfgsPenaltySolver::solve(NonlinearProgram& program) {
     penalty.rho = rho;
     penalty.resetBest();
     const std::string stop = minimizeRound(lbfgs, param, penalty, lb, ub, max_iterations, x, total);
+    if (interruptionRequested()) {
+      result.status = "Interrupted";
+      result.interrupted = true;
+      if (std::isfinite(penalty.bestValue)) x = penalty.best;
+      break;
+    }
     if (!std::isfinite(penalty.bestValue)) {
       result.status = "Invalid_Number_Detected";
       break;

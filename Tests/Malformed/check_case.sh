@@ -6,6 +6,8 @@
 # CASE is a setup file whose first line is its expectation,
 #     <!-- expect: [FILE ]line N: SUBSTRING -->
 # or, for a setup that cannot carry it (an empty or missing file), CASE.expect holds that line.
+# A second line "<!-- args: ARGS -->" gives command-line options put before the setup (a lowered
+# --limit, so that a case of "too many" stays small).
 # FILE (default: CASE itself) is the file the error must name, relative to CASE's folder (a
 # model the setup points to); N is the line it must name (0: the file as a whole, no line).
 #
@@ -31,6 +33,12 @@ else
   [ -f "$case_file" ] || { echo "FAIL: neither $case_file nor $case_file.expect exists" >&2; exit 1; }
   expect_line=$(head -n 1 "$case_file")
 fi
+extra_args=()
+if [ -f "$case_file" ]; then
+  args_re='^<!-- args: (.*) -->[[:space:]]*$'
+  args_line=$(sed -n 2p "$case_file")
+  [[ $args_line =~ $args_re ]] && read -r -a extra_args <<<"${BASH_REMATCH[1]}"
+fi
 re='^<!-- expect: (([^ ]+) )?line ([0-9]+): (.*) -->[[:space:]]*$'
 [[ $expect_line =~ $re ]] || fail "first line is not '<!-- expect: [FILE ]line N: SUBSTRING -->': $expect_line"
 named_file=${BASH_REMATCH[2]:-$(basename "$case_file")}
@@ -42,7 +50,7 @@ rm -rf "$results"
 stdout_file=$(mktemp)
 stderr_file=$(mktemp)
 trap 'rm -f "$stdout_file" "$stderr_file"' EXIT
-timeout 120 "$tool" --results-dir "$results" "$case_file" >"$stdout_file" 2>"$stderr_file"
+timeout 120 "$tool" "${extra_args[@]}" --results-dir "$results" "$case_file" >"$stdout_file" 2>"$stderr_file"
 rc=$?
 stderr_text=$(cat "$stderr_file")
 

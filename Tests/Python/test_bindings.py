@@ -350,3 +350,49 @@ def test_read_only_data_are_properties_and_actions_are_methods():
             if not name.startswith("_") and callable(attr) and takes_nothing(attr) and name not in ACTIONS:
                 readers.append(f"{cls.__name__}.{name}()")
     assert readers == []
+
+
+_INTERRUPTED_RUN = """
+import json, sys
+import spacetime
+tool = spacetime.load_setup(sys.argv[1])
+try:
+    tool.run(sys.argv[2])
+    print(json.dumps({"raised": None}))
+except spacetime.Interrupted as e:
+    r = e.result
+    print(json.dumps({"raised": "Interrupted", "keyboard_interrupt": isinstance(e, KeyboardInterrupt),
+                      "status": r.status, "during": r.interrupted_during, "iterations": r.iterations,
+                      "message": str(e)}))
+"""
+
+
+def test_ctrl_c_stops_run_and_raises_interrupted_with_the_written_result(source_dir, tmp_path):
+    """SIGINT to a Python process in tool.run(): the solve stops at the end of its iteration, the
+    results are written with status Interrupted, and run() raises spacetime.Interrupted (a
+    KeyboardInterrupt) carrying that Result."""
+    import json
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "run.py"
+    script.write_text(_INTERRUPTED_RUN)
+    err = tmp_path / "err"
+    with open(err, "w") as err_file:
+        child = subprocess.Popen([sys.executable, str(script), str(source_dir / "Setups" / "luxo_jump.xml"),
+                                  str(tmp_path / "results")], stdout=subprocess.PIPE, stderr=err_file, text=True)
+        deadline = time.time() + 60
+        while "iter    5" not in err.read_text() and time.time() < deadline and child.poll() is None:
+            time.sleep(0.02)
+        child.send_signal(signal.SIGINT)
+        out, _ = child.communicate(timeout=120)
+    assert child.returncode == 0, err.read_text()
+    report = json.loads(out.strip().splitlines()[-1])
+    assert report["raised"] == "Interrupted" and report["keyboard_interrupt"]
+    assert report["status"] == "Interrupted" and report["during"] == "the solve"
+    assert report["iterations"] >= 5
+    summary = json.loads((tmp_path / "results" / "summary.json").read_text())
+    assert summary["status"] == "Interrupted" and summary["iterations"] == report["iterations"]
+    assert f"at iteration {report['iterations']}" in report["message"]

@@ -270,6 +270,18 @@ def test_a_python_exception_inside_the_solve_is_raised_by_run(tmp_path):
         tool.run(str(tmp_path))
 
 
+def test_a_nan_from_a_python_objective_stops_the_solve_naming_it_and_the_time(tmp_path):
+    class NanAfterHalfASecond(spacetime.Objective):
+        def integrand(self, point):
+            return float("nan") if point.time > 0.5 else 0.0
+
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    tool.add("objectives", NanAfterHalfASecond("nan_late"))
+    with pytest.raises(spacetime.Error, match=r"objective 'nan_late' \(NanAfterHalfASecond\) returned (a gradient entry )?nan at t = 0\.5\d* s"):
+        tool.run(str(tmp_path / "results"))
+    assert not (tmp_path / "results" / "summary.json").exists()  # nothing half-true written
+
+
 def test_a_python_component_outliving_its_setup_is_a_dead_reference():
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
     effort = tool.add("objectives", PythonEffort("python_effort"))

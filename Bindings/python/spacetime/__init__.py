@@ -47,11 +47,23 @@ from ._spacetime import (  # noqa: F401  (re-exported)
 from . import _spacetime
 
 __all__ = [
-    "Component", "Coordinate", "Error", "InputError", "Marker", "Model", "MultiPointConstraint", "Objective",
+    "Component", "Coordinate", "Error", "InputError", "Interrupted", "Marker", "Model", "MultiPointConstraint", "Objective",
     "PathConstraint", "Point", "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory",
     "create", "list_types", "load_library", "load_setup", "read_sto", "register", "set_log_level", "type_names",
     "write_sto",
 ]
+
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C (or SIGTERM) stopped :meth:`SpacetimeTool.run` at the end of a solver iteration.
+
+    The results were written as they stood, with status ``Interrupted``; ``result`` is that
+    :class:`Result` (its ``status`` is ``"Interrupted"``, ``interrupted_during`` says which solve).
+    A ``KeyboardInterrupt``, so code that does not look for it stops as on any other Ctrl-C."""
+
+    result = None
+
 
 # Property types a Python component may declare, as the C++ Property<T> they become.
 PROPERTY_TYPES = ("number", "int", "bool", "string", "numbers", "ints", "bools", "strings")

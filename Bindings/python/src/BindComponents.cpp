@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "Bindings.h"
 #include "Core/Common/Error.h"
+#include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
@@ -438,27 +440,58 @@ py::dict historyDict(const std::vector<IterationRecord>& history) {
   return d;
 }
 
+/// Raises spacetime.`typeName` with `message`, carrying the run's Result as `.result`.
+[[noreturn]] void raiseWithResult(const char* typeName, const std::string& message, PythonResult&& out) {
+  const py::object type = py::module_::import("spacetime").attr(typeName);
+  const py::object error = type(message);
+  error.attr("result") = py::cast(std::move(out));
+  PyErr_SetObject(type.ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
 PythonResult runTool(SpacetimeTool& tool, const std::string& resultsDirectory) {
-  return callCore([&] {
+  PythonResult out = callCore([&] {
     checkTree(tool);
-    PythonResult out;
+    PythonResult solved;
+    // Ctrl-C stops the solve as it does the command line's (Python sees no signal while the solve
+    // holds the thread); only the main thread may own the process's signal handlers.
+    const bool mainThread = py::module_::import("threading").attr("current_thread")().is(
+        py::module_::import("threading").attr("main_thread")());
+    std::optional<InterruptionHandler> interruption;
+    clearInterruption();
+    if (mainThread) interruption.emplace();
     {
       // The solve runs without the GIL; Python components take it for each call.
       py::gil_scoped_release release;
-      out.result = tool.run(resultsDirectory);
-      if (out.result.verified) {
-        out.verificationJson = verificationJson(out.result.verification);
-        out.verificationTrajectory = verificationTrajectory(out.result.verification);
+      solved.result = tool.run(resultsDirectory);
+      if (solved.result.verified) {
+        solved.verificationJson = verificationJson(solved.result.verification);
+        solved.verificationTrajectory = verificationTrajectory(solved.result.verification);
       }
     }
-    return out;
+    return solved;
   });
+  if (!out.result.writeError.empty())
+    raiseWithResult("Error", "the results could not be written: " + out.result.writeError, std::move(out));
+  if (out.result.interrupted())  // a KeyboardInterrupt, as Ctrl-C is anywhere else in Python
+    raiseWithResult("Interrupted",
+                    "interrupted during " + out.result.interruptedDuring + " at iteration " +
+                        std::to_string(out.result.interruptedAtIteration) + "; results written to " +
+                        out.result.resultsDirectory + " with status Interrupted",
+                    std::move(out));
+  return out;
 }
 
 void bindResult(py::module_& m) {
   py::class_<PythonResult>(m, "Result", "What SpacetimeTool.run produced (the files are in results_directory).")
       .def_property_readonly("success", [](const PythonResult& r) { return r.result.solver.success; })
-      .def_property_readonly("status", [](const PythonResult& r) { return r.result.solver.status; })
+      .def_property_readonly(
+          "status",
+          [](const PythonResult& r) { return r.result.interrupted() ? std::string("Interrupted") : r.result.solver.status; },
+          "summary.json's status: the solver's word, or Interrupted after Ctrl-C.")
+      .def_property_readonly(
+          "interrupted_during", [](const PythonResult& r) { return r.result.interruptedDuring; },
+          "After Ctrl-C: the solve it stopped ('the solve', 'mesh refinement on 84 intervals'); '' otherwise.")
       .def_property_readonly("objective", [](const PythonResult& r) { return r.result.solver.objective; })
       .def_property_readonly("iterations", [](const PythonResult& r) { return r.result.solver.iterations; })
       .def_property_readonly("solve_seconds", [](const PythonResult& r) { return r.result.solver.seconds; })

@@ -1,6 +1,5 @@
 /// @file Python bindings of the model (spacetime.Model) and of trajectories (spacetime.Trajectory,
-/// read_sto, write_sto). Kept apart from the component bindings: ModelDescription.h and
-/// Property.h both define a spacetime::SourceLocation.
+/// read_sto, write_sto), apart from the component bindings.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

@@ -117,5 +117,41 @@ TEST_F(AtomicFile, FailureInTheMiddleOfWritingKeepsTheOldFile) {
   EXPECT_EQ(entries(), std::vector<std::string>{"a.sto"});  // the temporary file is removed
 }
 
+TEST_F(AtomicFile, FilesWrittenTogetherAllHaveTheirNewContents) {
+  writeFileAtomically(path("a.sto"), "old a");
+  writeFilesAtomically({{path("a.sto"), "new a"}, {path("b.json"), "new b"}});
+  EXPECT_EQ(read(path("a.sto")), "new a");
+  EXPECT_EQ(read(path("b.json")), "new b");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"a.sto", "b.json"}));
+}
+
+TEST_F(AtomicFile, AFailureBeforeTheRenamesLeavesEveryFileAsItWas) {
+  writeFileAtomically(path("a.sto"), "old a");
+  EXPECT_THROW(writeFilesAtomically({{path("a.sto"), "new a"}, {path("missing/b.json"), "new b"}}), Error);
+  EXPECT_EQ(read(path("a.sto")), "old a");
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.sto"});  // no temporary file of a.sto's left
+}
+
+TEST_F(AtomicFile, AWritableFolderIsCheckedWithoutLeavingAnything) {
+  checkWritableFolder(path("results/run"));  // not there yet: checked where it would be made
+  EXPECT_TRUE(entries().empty());
+  fs::create_directories(path("results"));
+  checkWritableFolder(path("results"));
+  EXPECT_TRUE(fs::is_empty(path("results")));
+}
+
+TEST_F(AtomicFile, AFolderThatCannotBeMadeIsNamedInTheError) {
+  writeFileAtomically(path("file"), "x");
+  try {
+    checkWritableFolder(path("file/results"));
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write into '" + path("file/results") + "': '" + path("file") +
+                                         "' is not a folder"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace spacetime

@@ -168,6 +168,18 @@ TEST(ToolCli, AMissingOrExtraArgumentIsBadInputExitTwo) {
   EXPECT_EQ(unknownOption.exitCode, 2) << unknownOption.err;
 }
 
+TEST(ToolCli, ALimitIsRaisedOrLoweredByNameAndAnUnknownOneIsBadInput) {
+  const std::string setup = quoted(kSource + "/Setups/pendulum_swingup.xml");
+  const ToolRun lowered = runTool("--limit intervals=5 " + setup);
+  EXPECT_EQ(lowered.exitCode, 2) << lowered.err;
+  EXPECT_EQ(lowered.errorLines().size(), 1u) << lowered.err;
+  EXPECT_CONTAINS(lowered.err, "pendulum_swingup.xml:14: error: ");
+  EXPECT_CONTAINS(lowered.err, "50 intervals, above the limit of 5 intervals (raise it with --limit intervals=N)");
+  const ToolRun unknown = runTool("--limit interval=5 " + setup);
+  EXPECT_EQ(unknown.exitCode, 2) << unknown.err;
+  EXPECT_CONTAINS(unknown.err, "unknown limit 'interval'; expected intervals, list-length or bodies (did you mean 'intervals'?)");
+}
+
 TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
   const fs::path results = freshFolder() / "results";
   const ToolRun run = runTool("--log-level warn --results-dir " + quoted(results.string()) + " " +

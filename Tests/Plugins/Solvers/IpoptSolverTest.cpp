@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "Core/Common/Interruption.h"
+
 namespace spacetime {
 namespace {
 
@@ -154,6 +156,24 @@ TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimi
   solver.inertia_correction = std::string("from_first");
   EXPECT_THROW(solver.validate(), InputError);
   std::filesystem::remove_all(folder);
+}
+
+TEST(IpoptSolver, AnInterruptionStopsTheSolveAtTheEndOfItsIterationWithThatPoint) {
+  IpoptSolver solver;
+  solver.setName("ipopt");
+  DoubleWellProgram program;
+  requestInterruption();  // as Ctrl-C under the tool's InterruptionHandler
+  const SolverResult r = solver.solve(program);
+  clearInterruption();
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.status, "Interrupted");
+  EXPECT_EQ(r.iterations, 0);  // the first iteration's end: the starting point
+  ASSERT_EQ(r.x.size(), 2);
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_TRUE(r.whatToTry.empty());  // nothing failed
+  const SolverResult again = solver.solve(program);  // cleared: the next solve runs to its end
+  EXPECT_TRUE(again.success) << again.status;
 }
 
 TEST(IpoptSolver, TheDefaultsAreTheExactHessianAndMumps) {

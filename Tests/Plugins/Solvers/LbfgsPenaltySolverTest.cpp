@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "Core/Common/Interruption.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
 
@@ -103,6 +104,20 @@ TEST(LbfgsPenaltySolver, StopsAtItsIterationAndPenaltyLimits) {
   EXPECT_EQ(b.status, "Maximum_Penalty_Exceeded");
   EXPECT_EQ(b.history.size(), 3u);  // rho = 1, 10, 100
   EXPECT_GT(b.primalInfeasibility, 1e-3);
+}
+
+TEST(LbfgsPenaltySolver, AnInterruptionStopsTheSolveWithStatusInterrupted) {
+  LbfgsPenaltySolver solver;
+  solver.setName("penalty");
+  BoundedProgram program;
+  requestInterruption();
+  const SolverResult r = solver.solve(program);
+  clearInterruption();
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.status, "Interrupted");
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_TRUE(solver.solve(program).success);
 }
 
 TEST(LbfgsPenaltySolver, BadPropertiesAreInputErrors) {

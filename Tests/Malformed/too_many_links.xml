@@ -1,0 +1,30 @@
+<!-- expect: models/mimic_gripper.urdf line 6: link 3 is above the limit of 2 bodies (raise it with --limit bodies=N) -->
+<!-- args: --limit bodies=2 -->
+<SpacetimeTool name="too_many_links">
+    <model_file>models/mimic_gripper.urdf</model_file>
+    <time_range>0 1</time_range>
+    <parameterization>
+        <PiecewiseLinear name="mesh">
+            <num_intervals>10</num_intervals>
+        </PiecewiseLinear>
+    </parameterization>
+    <objectives>
+        <Effort name="fuel"/>
+    </objectives>
+    <constraints>
+        <PoseAtTime name="start_at_a_at_rest">
+            <time>start</time>
+            <coordinates>tx ty</coordinates>
+            <values>0 0</values>
+            <speeds>0 0</speeds>
+        </PoseAtTime>
+        <PoseAtTime name="end_at_b">
+            <time>end</time>
+            <coordinates>tx ty</coordinates>
+            <values>1 0</values>
+        </PoseAtTime>
+    </constraints>
+    <solver>
+        <IpoptSolver name="ipopt"/>
+    </solver>
+</SpacetimeTool>
