@@ -214,6 +214,31 @@ Eigen::VectorXd SpacetimeTool::guessFromFile(SpacetimeProblem& problem, const Mo
   }
 }
 
+namespace {
+
+/// Without the law, throws `lawProperty`'s error for an unactuated coordinate that no bound
+/// constraint's rows depend on (sparsity()): nothing but the objective would decide its motion.
+void refuseAFreeUnactuatedCoordinate(const Model& model, const std::vector<Constraint*>& bound,
+                                     const Property<bool>& lawProperty) {
+  const int n = model.numCoordinates();
+  for (int i = 0; i < n; ++i) {
+    if (model.coordinates()[i].actuated) continue;
+    bool constrained = false;
+    for (const Constraint* c : bound) {
+      PointSparsity s;
+      c->sparsity(n, s);
+      constrained = constrained || s.q.col(i).any() || s.qd.col(i).any() || s.qdd.col(i).any() || s.tau.col(i).any();
+    }
+    if (!constrained)
+      throw lawProperty.error("false, and coordinate '" + model.coordinates()[i].name +
+                              "' is unactuated with no constraint on it: nothing physical would decide its motion; "
+                              "remove <unactuated_dynamics>false</unactuated_dynamics> (the law is on by default) or "
+                              "constrain the coordinate");
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model) {
   SpacetimeProblem::TimeSettings times;
   times.initialTime = time_range.get()[0];
@@ -228,6 +253,7 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
   auto problem =
       std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, boundConstraints(model), times);
   problem->setNumThreads(num_threads);
+  if (!unactuated_dynamics) refuseAFreeUnactuatedCoordinate(model, problem->boundConstraints(), unactuated_dynamics);
   if (!initial_guess.text().empty())
     problem->setInitialGuess(guessFromFile(*problem, model, initial_guess.resolved(), &initial_guess));
   return problem;

@@ -66,7 +66,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       this, "unactuated_dynamics", true,
       "The physical law: no generalized force on a coordinate that no actuator drives (a floating base, a "
       "passive joint), at every evaluation point, before the listed constraints. On by default; false "
-      "drops it, and nothing then makes the motion physically possible."};
+      "drops it, and nothing then makes the motion physically possible (an error when an unactuated coordinate then "
+      "has no constraint on it)."};
   Property<bool> coordinate_ranges{
       this, "coordinate_ranges", true,
       "The model's joint limits bound the motion: every clamped coordinate (an .osim Coordinate with <clamped>true) "
@@ -84,7 +85,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   ~SpacetimeTool() override;
 
   /// Also throws InputError when `unactuated_dynamics` is false while a listed UnactuatedDynamics
-  /// imposes the law.
+  /// imposes the law (and, when the problem is built, when it is false while an unactuated
+  /// coordinate has no constraint on it).
   void validate() const override;
 
   /// What a run produced.
