@@ -13,6 +13,7 @@ With --require=N it exits 1 when fewer than N variants solve and verify (the cte
 --jobs=J solves J variants at a time (default: the machine's cores; each solve is single-threaded,
 so a variant's seconds are much the same either way).
 """
+import argparse
 import json
 import os
 import re
@@ -22,10 +23,28 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
-REQUIRED = next((int(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--require=")), 0)
-JOBS = next((int(a.split("=", 1)[1]) for a in sys.argv[1:] if a.startswith("--jobs=")), os.cpu_count() or 1)
-BUILD = os.path.abspath(ARGS[0]) if ARGS else os.path.join(ROOT, "build")
+
+
+def count(minimum):
+    """An argparse type: an integer of at least `minimum` (a bad one is a usage error, exit 2)."""
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}")
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"expected at least {minimum}, got {value}")
+        return value
+    return parse
+
+
+PARSER = argparse.ArgumentParser(description="Solves luxo_jump's variants and prints their table.")
+PARSER.add_argument("build_dir", nargs="?", default=os.path.join(ROOT, "build"))
+PARSER.add_argument("--require", type=count(0), default=0, help="exit 1 when fewer variants solve and verify")
+PARSER.add_argument("--jobs", type=count(1), default=os.cpu_count() or 1, help="variants solved at a time")
+OPTIONS = PARSER.parse_args()
+REQUIRED, JOBS = OPTIONS.require, OPTIONS.jobs
+BUILD = os.path.abspath(OPTIONS.build_dir)
 TOOL = os.path.join(BUILD, "bin", "spacetime-tool")
 STANCE = 0.4
 
