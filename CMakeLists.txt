@@ -37,6 +37,25 @@ find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
 
 option(SPACETIME_BUILD_TESTS "Build the test suite" ON)
 
+# AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on every target: a memory
+# error or undefined behaviour then fails the test that reaches it instead of passing by luck.
+# The preset "sanitize" (CMakePresets.json) turns it on with clang-14, as ./setup.sh test does.
+option(SPACETIME_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SPACETIME_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer harnesses of the readers (Tests/Fuzz). They need clang and the sanitizers, which turn a
+# silent memory error into a crash the fuzzer sees; every target gets libFuzzer's coverage
+# instrumentation, so it is guided by the readers' branches, not only the harness's.
+option(SPACETIME_FUZZ "Build the libFuzzer harnesses (Tests/Fuzz; clang with SPACETIME_SANITIZE)" OFF)
+if(SPACETIME_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT SPACETIME_SANITIZE)
+    message(FATAL_ERROR "SPACETIME_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++-14) and SPACETIME_SANITIZE=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Python bindings (Bindings/python): ON when pybind11 and Python's headers are found. Debian's
 # /usr/bin/python3 unless Python_EXECUTABLE says otherwise (not a pyenv shim on PATH: stack.md, 4).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -3,7 +3,9 @@
 #   ./setup.sh run    runs the flagship setup and prints where its results went
 #   ./setup.sh test   runs the whole test suite (ctest), first creating the Python venv of the
 #                     OpenSim/Pinocchio cross-checks (Tests/CrossCheck/setup_venv.sh, pip from PyPI;
-#                     SPACETIME_NO_CROSSCHECK=1 leaves it out, and with it the crosscheck ctests)
+#                     SPACETIME_NO_CROSSCHECK=1 leaves it out, and with it the crosscheck ctests);
+#                     its sanitizer stage builds build-sanitize/ (the preset "sanitize": clang-14,
+#                     ASan and UBSan) and runs there the unit, malformed-input and fuzz ctests
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -12,12 +14,15 @@ cd "$(dirname "$0")"
 # Luxo setups' KKT systems (Tests/Benchmarks/RESULTS.md).
 # libsuitesparse-dev: AMD and LDL, under SparseLdlt (IpoptSolver's linear_solver ldlt).
 # python3-pandas: Result.dataframe() in the Python module (optional there; its test needs it).
+# clang-14, libclang-rt-14-dev: the sanitizer stage (ASan, UBSan and libFuzzer runtimes);
+# libomp-14-dev: SUNDIALS's CMake package asks for OpenMP of the compiler, clang's too.
 PACKAGES=(cmake ninja-build g++ pkg-config
   libsimbody-dev coinor-libipopt-dev libsundials-dev liburdfdom-dev libeigen3-dev libtinyxml2-dev
   libopenblas0-serial libsuitesparse-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pandas python3-pytest
-  chromium chromium-driver)
+  chromium chromium-driver
+  clang-14 libclang-rt-14-dev libomp-14-dev)
 FLAGSHIP=Setups/luxo_jump.xml
 BUILD_DIR=${SPACETIME_BUILD_DIR:-build}
 
@@ -49,6 +54,14 @@ build() {
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }
 
+# The sanitizer stage: the unit, malformed-input and fuzz ctests, each once, in a build with
+# AddressSanitizer and UndefinedBehaviorSanitizer, where a report fails the test.
+sanitizer_stage() {
+  cmake --preset sanitize > build-sanitize.configure.log 2>&1 || { cat build-sanitize.configure.log; exit 1; }
+  cmake --build --preset sanitize -j "$(nproc)"
+  ctest --preset sanitize -j "$(nproc)"
+}
+
 case "${1:-}" in
   run)
     install_missing
@@ -59,7 +72,9 @@ case "${1:-}" in
     install_missing
     crosscheck_venv
     build
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)"
+    sanitizer_stage
+    # The rest of the suite; the sanitizer stage ran the unit and malformed-input tests.
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -LE '^(unit|malformed)$'
     ;;
   *)
     echo "usage: ./setup.sh run|test" >&2

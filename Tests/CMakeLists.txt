@@ -21,9 +21,26 @@ target_compile_definitions(spacetime_tests PRIVATE
   SPACETIME_EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:spacetime_example_plugin>"
   SPACETIME_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(spacetime_tests spacetime-tool spacetime_plugins spacetime_example_plugin)
-gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+# Label unit, but label solve the tests that solve setups end to end and take over 10 s with the
+# sanitizers (a second without): ./setup.sh test runs the unit tests in its sanitizer stage and
+# leaves these to the optimized build.
+set(SPACETIME_SOLVE_TESTS
+  LuxoJump.*:LuxoJumpMesh.*:LuxoHurdle.*:DoublePendulumConvergence.*:DerivativeCheck.*:UrdfSetups.*
+  MeshRefinement.LuxoJump*:MeshRefinement.Limits*:SpacetimeTool.TheLawHoldsByDefault*
+  SpacetimeTool.AContactBoundaryInsideAMeshInterval*:SpacetimeTool.TheModelsClampedRanges*
+  SpacetimeTool.UnactuatedDynamicsFalseDrops*:FailureCauses.ACartForceTooWeak*:FailureCauses.AMinimumTimeSwingUp*
+  SetupTemplate.NewOn*WritesA*:LbfgsPenaltySolver.SolvesParticleA*:ParticleSetups.A_Approaches*
+  ForwardDynamicsVerifier.RestartsMakeAnUnstableBalance*)
+list(JOIN SPACETIME_SOLVE_TESTS ":" SPACETIME_SOLVE_TESTS)
+gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "-${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS unit)
+gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER "${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS solve)
 
 add_subdirectory(Malformed)
+if(SPACETIME_FUZZ)
+  add_subdirectory(Fuzz)  # libFuzzer harnesses of the readers (label fuzz)
+endif()
 add_subdirectory(Core/Verification)
 add_subdirectory(Install)
 
