@@ -90,7 +90,15 @@ int editDistance(const std::string& a, const std::string& b) {
   return previous[b.size()];
 }
 
+namespace {
+/// The longest name didYouMean looks for a near miss of.
+constexpr size_t kLongestHintedName = 256;
+}  // namespace
+
 std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates) {
+  // No one mistypes a name this long, and the edit distance costs the product of the lengths: a
+  // file's long link or frame names would make one hint take seconds.
+  if (name.size() > kLongestHintedName) return "";
   // The name in another case is the likeliest meaning (poseattime for PoseAtTime), however far
   // the letters' cases put it.
   auto lower = [](std::string text) {
@@ -99,17 +107,19 @@ std::string didYouMean(const std::string& name, const std::vector<std::string>& 
   };
   for (const auto& candidate : candidates)
     if (candidate != name && lower(candidate) == lower(name)) return " (did you mean '" + candidate + "'?)";
+  // A near miss: a few edits, relative to the length of the name.
+  const int allowed = std::max<int>(2, static_cast<int>(name.size()) / 3);
   const std::string* best = nullptr;
   int bestDistance = std::numeric_limits<int>::max();
   for (const auto& candidate : candidates) {
+    // Lengths further apart than `allowed` are more edits apart than that (and not a near miss).
+    if (std::abs(static_cast<long>(candidate.size()) - static_cast<long>(name.size())) > allowed) continue;
     const int d = editDistance(name, candidate);
     if (d < bestDistance) {
       bestDistance = d;
       best = &candidate;
     }
   }
-  // A near miss: a few edits, relative to the length of the name.
-  const int allowed = std::max<int>(2, static_cast<int>(name.size()) / 3);
   if (best && bestDistance > 0 && bestDistance <= allowed) return " (did you mean '" + *best + "'?)";
   return "";
 }

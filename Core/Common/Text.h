@@ -24,7 +24,8 @@ std::string trim(const std::string& text);
 
 /// Levenshtein edit distance.
 int editDistance(const std::string& a, const std::string& b);
-/// ` (did you mean 'X'?)` for the closest candidate within a small distance, or "".
+/// ` (did you mean 'X'?)` for the closest candidate within a small distance, or "" (always for a
+/// name longer than 256 characters).
 std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates);
 /// "a, b, c" of the candidates, for "expected one of ...".
 std::string joinNames(const std::vector<std::string>& names, const std::string& sep = ", ");

@@ -22,5 +22,13 @@ TEST(DidYouMean, NothingNearAndAnExactNameGiveNoHint) {
   EXPECT_EQ(didYouMean("PoseAtTime", kTypes), "");
 }
 
+// The edit distance of two names costs the product of their lengths: 4e8 steps here.
+TEST(DidYouMean, ANameLongerThanAnyTypoGivesNoHintAndTakesNoTime) {
+  const std::string longName(20000, 'a');
+  EXPECT_EQ(didYouMean(longName, {longName + "b"}), "");
+  const std::string longest(256, 'a');  // the longest name with a hint
+  EXPECT_EQ(didYouMean(longest, {longest + "b"}), " (did you mean '" + longest + "b'?)");
+}
+
 }  // namespace
 }  // namespace spacetime
