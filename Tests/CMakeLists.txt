@@ -30,7 +30,7 @@ set(SPACETIME_SOLVE_TESTS
   SpacetimeTool.AContactBoundaryInsideAMeshInterval*:SpacetimeTool.TheModelsClampedRanges*
   SpacetimeTool.UnactuatedDynamicsFalseDrops*:FailureCauses.ACartForceTooWeak*:FailureCauses.AMinimumTimeSwingUp*
   SetupTemplate.NewOn*WritesA*:LbfgsPenaltySolver.SolvesParticleA*:ParticleSetups.A_Approaches*
-  ForwardDynamicsVerifier.RestartsMakeAnUnstableBalance*)
+  ForwardDynamicsVerifier.RestartsMakeAnUnstableBalance*:ToolInterruption.*)
 list(JOIN SPACETIME_SOLVE_TESTS ":" SPACETIME_SOLVE_TESTS)
 gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER "-${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS unit)
