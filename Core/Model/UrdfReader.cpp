@@ -380,6 +380,22 @@ class Reader {
       fail(links_.at(roots[1]), "a URDF tree has one root link; links " + joinNames(roots) +
                                     " are no joint's child (is a joint missing?)");
     root_ = roots.front();
+    // With one parent joint per link and one root, a joint the root does not reach hangs in a
+    // loop of joints (urdfdom would link that loop's links by shared pointers and leak them).
+    std::map<std::string, std::vector<std::string>> childLinks;
+    for (const auto& name : jointOrder_) childLinks[joints_.at(name).parent].push_back(joints_.at(name).child);
+    std::set<std::string> reached;
+    std::vector<std::string> toVisit = {root_};
+    while (!toVisit.empty()) {
+      const std::string link = toVisit.back();
+      toVisit.pop_back();
+      if (reached.insert(link).second)
+        for (const auto& child : childLinks[link]) toVisit.push_back(child);
+    }
+    for (const auto& name : jointOrder_)
+      if (!reached.count(joints_.at(name).child))
+        fail(joints_.at(name).element, "joint '" + name + "' is not connected to the root link '" + root_ +
+                                           "': the joints above it form a loop (kinematic loops are not supported)");
   }
 
   // ---------- values (urdfdom) ----------
