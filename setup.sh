@@ -48,8 +48,10 @@ crosscheck_venv() {
   Tests/CrossCheck/setup_venv.sh "$BUILD_DIR/crosscheck-venv"
 }
 
+# Its arguments go to CMake (test: -DSPACETIME_UNIT_TESTS=OFF, the unit tests being the sanitizer
+# stage's).
 build() {
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release > "$BUILD_DIR.configure.log" 2>&1 \
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" > "$BUILD_DIR.configure.log" 2>&1 \
     || { cat "$BUILD_DIR.configure.log"; exit 1; }
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }
@@ -71,7 +73,7 @@ case "${1:-}" in
   test)
     install_missing
     crosscheck_venv
-    build
+    build -DSPACETIME_UNIT_TESTS=OFF  # they are built and run in the sanitizer stage
     sanitizer_stage
     # The rest of the suite; the sanitizer stage ran the unit and malformed-input tests.
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -LE '^(unit|malformed)$'

@@ -10,6 +10,19 @@ file(GLOB_RECURSE SPACETIME_TEST_SOURCES CONFIGURE_DEPENDS
 # The corrupted-solution tests solve setups end to end: their own executable, labelled
 # verification (Core/Verification/CMakeLists.txt).
 list(FILTER SPACETIME_TEST_SOURCES EXCLUDE REGEX ".*/Core/Verification/CorruptedSolutionTest\\.cpp$")
+# ./setup.sh test runs the unit tests in its sanitizer build; its optimized build then needs only
+# the files that hold the tests labelled solve below (too slow under the sanitizers), and OFF
+# saves compiling the rest twice. ON (the default) builds every test.
+option(SPACETIME_UNIT_TESTS "Build every unit test (OFF: only the test files holding the solve tests)" ON)
+set(SPACETIME_SOLVE_TEST_FILES
+  Setups/LuxoJumpTest Setups/LuxoJumpMeshTest Setups/LuxoHurdleTest Setups/DoublePendulumConvergenceTest
+  Setups/DerivativeCheckTest Setups/UrdfSetupsTest Setups/ParticleSetupsTest Core/Tool/MeshRefinementTest
+  Core/Tool/SpacetimeToolTest Core/Tool/FailureCausesTest Core/Tool/SetupTemplateTest Core/Tool/ToolInterruptionTest
+  Plugins/Solvers/LbfgsPenaltySolverTest Core/Verification/ForwardDynamicsVerifierTest)
+if(NOT SPACETIME_UNIT_TESTS)
+  list(JOIN SPACETIME_SOLVE_TEST_FILES "|" _solve_files)
+  list(FILTER SPACETIME_TEST_SOURCES INCLUDE REGEX ".*/(${_solve_files}|Support/[A-Za-z]+)\\.cpp$")
+endif()
 add_executable(spacetime_tests ${SPACETIME_TEST_SOURCES})
 # Tests use the built-in components directly too (the same library the tool dlopens).
 target_link_libraries(spacetime_tests PRIVATE spacetime spacetime_plugins nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -32,8 +45,10 @@ set(SPACETIME_SOLVE_TESTS
   SetupTemplate.NewOn*WritesA*:LbfgsPenaltySolver.SolvesParticleA*:ParticleSetups.A_Approaches*
   ForwardDynamicsVerifier.RestartsMakeAnUnstableBalance*:ToolInterruption.*)
 list(JOIN SPACETIME_SOLVE_TESTS ":" SPACETIME_SOLVE_TESTS)
-gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                     TEST_FILTER "-${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS unit)
+if(SPACETIME_UNIT_TESTS)
+  gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS unit)
+endif()
 gtest_discover_tests(spacetime_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER "${SPACETIME_SOLVE_TESTS}" PROPERTIES LABELS solve)
 
