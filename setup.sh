@@ -76,7 +76,9 @@ case "${1:-}" in
     build -DSPACETIME_UNIT_TESTS=OFF  # they are built and run in the sanitizer stage
     sanitizer_stage
     # The rest of the suite; the sanitizer stage ran the unit and malformed-input tests.
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -LE '^(unit|malformed)$'
+    # The variant grid (label variants, 17 Luxo solves: about 5 minutes on 2 cores) is left to
+    # `ctest --test-dir build -L variants`, to keep this command within CI's 30 minutes.
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -LE '^(unit|malformed|variants)$'
     ;;
   *)
     echo "usage: ./setup.sh run|test" >&2
