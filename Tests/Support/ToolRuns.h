@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -58,6 +59,13 @@ struct ToolRun {
     return out;
   }
 };
+
+/// Every file in `dir` with its contents (to see that a folder is as it was).
+inline std::map<std::string, std::string> filesIn(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = readText(e.path());
+  return files;
+}
 
 /// A shipped setup's text (Setups/<name>.xml), its model path made absolute, with each pair's
 /// first text replaced by its second (a test fails for one that is not there).

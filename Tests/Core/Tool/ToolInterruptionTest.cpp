@@ -20,6 +20,7 @@
 namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
+using test::filesIn;
 using test::readText;
 
 const std::string kTool = SPACETIME_TOOL_PATH;
@@ -79,13 +80,6 @@ fs::path writeLuxoSetup(const fs::path& dir, bool meshRefinement) {
 }
 
 nlohmann::json summaryIn(const fs::path& results) { return nlohmann::json::parse(readText(results / "summary.json")); }
-
-/// Every file in `dir` with its contents.
-std::map<std::string, std::string> filesIn(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = readText(e.path());
-  return files;
-}
 
 TEST(ToolInterruption, ASigintDuringTheSolveWritesThatIterationWithStatusInterruptedAndExits130) {
   const fs::path dir = test::freshTestFolder("spacetime_interrupt", "run");

@@ -16,6 +16,7 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 using test::quoted;
+using test::filesIn;
 using test::readText;
 using test::ToolRun;
 
@@ -26,13 +27,6 @@ fs::path writeParticleSetup(const fs::path& dir) {
   const fs::path setup = dir / "particle_A.xml";
   std::ofstream(setup) << test::editedSetup("particle_A", {});
   return setup;
-}
-
-/// Every file in `dir` with its contents.
-std::map<std::string, std::string> filesIn(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = readText(e.path());
-  return files;
 }
 
 TEST(ToolResultsFolder, AFolderThatCannotBeWrittenIsRefusedBeforeTheSolve) {
