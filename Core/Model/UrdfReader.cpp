@@ -89,9 +89,9 @@ struct Unsupported {
   int line = 0;
 };
 
-class Reader {
+class UrdfFileReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit UrdfFileReader(std::string file) : file_(std::move(file)) {}
 
   ModelDescription read() {
     if (!std::filesystem::exists(file_)) throw Error("model file not found: " + file_);
@@ -587,6 +587,6 @@ class Reader {
 
 }  // namespace
 
-ModelDescription readUrdf(const std::string& path) { return Reader(path).read(); }
+ModelDescription readUrdf(const std::string& path) { return UrdfFileReader(path).read(); }
 
 }  // namespace spacetime

@@ -11,13 +11,13 @@ namespace spacetime {
 
 namespace {
 
-std::string shortNumber(double v) { return formatShort(v, 4); }
+std::string fourDigits(double v) { return formatShort(v, 4); }
 
 /// "at t = 0.5 s" or "on t = 0.2 to 0.9 s" over the times seen.
 std::string timeSpan(double first, double last) {
   if (std::isnan(first)) return "";
-  return first == last ? " at t = " + shortNumber(first) + " s"
-                       : " on t = " + shortNumber(first) + " to " + shortNumber(last) + " s";
+  return first == last ? " at t = " + fourDigits(first) + " s"
+                       : " on t = " + fourDigits(first) + " to " + fourDigits(last) + " s";
 }
 
 /// The rows of one component's quantity (a force limit's "x generalized force"), gathered.
@@ -48,7 +48,7 @@ std::vector<std::string> physicalCauses(NonlinearProgram& program, const Eigen::
     for (double b : {xl[i], xu[i]})
       if (isFiniteBound(b) && xl[i] < xu[i] && std::abs(x[i] - b) <= activeTolerance * std::max(1.0, std::abs(b)))
         ranked.emplace_back(1e300, "the " + program.variableName(i) + " is at its " +
-                                       (b == xu[i] ? "upper" : "lower") + " bound " + shortNumber(b) +
+                                       (b == xu[i] ? "upper" : "lower") + " bound " + fourDigits(b) +
                                        ": the task may need it beyond that bound");
 
   Eigen::VectorXd g, lower, upper;
@@ -95,9 +95,9 @@ std::vector<std::string> physicalCauses(NonlinearProgram& program, const Eigen::
     if (auto it = inequalities.find(key); it != inequalities.end() && it->second.atLower + it->second.atUpper > 0) {
       const RowGroup& r = it->second;
       std::string where;
-      if (r.atLower > 0) where = "its lower bound " + shortNumber(r.lower) + " at " + std::to_string(r.atLower);
+      if (r.atLower > 0) where = "its lower bound " + fourDigits(r.lower) + " at " + std::to_string(r.atLower);
       if (r.atLower > 0 && r.atUpper > 0) where += " and ";
-      if (r.atUpper > 0) where += "its upper bound " + shortNumber(r.upper) + " at " + std::to_string(r.atUpper);
+      if (r.atUpper > 0) where += "its upper bound " + fourDigits(r.upper) + " at " + std::to_string(r.atUpper);
       ranked.emplace_back(r.atLower + r.atUpper, r.what() + " is held at " + where + " of its " +
                                                      std::to_string(r.rows) + " points" +
                                                      timeSpan(r.firstTime, r.lastTime) +
@@ -107,7 +107,7 @@ std::vector<std::string> physicalCauses(NonlinearProgram& program, const Eigen::
       const RowGroup& r = it->second;
       const double at = r.worstMissTime;
       // Below any bound-holding group: a missed task is where the solver ended, a limit is why.
-      ranked.emplace_back(-1 / (1 + r.worstMiss), r.what() + " is missed by up to " + shortNumber(r.worstMiss) +
+      ranked.emplace_back(-1 / (1 + r.worstMiss), r.what() + " is missed by up to " + fourDigits(r.worstMiss) +
                                                       timeSpan(at, at));
     }
   }
@@ -134,7 +134,7 @@ std::vector<std::string> numericalCauses(NonlinearProgram& program, const Eigen:
   if (worstRow < 0) return {};
   return {"the kinematics between the points do not hold at " + std::to_string(missed) +
           (missed == 1 ? " row: " : " rows, worst ") +
-          constraintRowText(program.describeConstraint(worstRow, x)) + " misses by " + shortNumber(worst) +
+          constraintRowText(program.describeConstraint(worstRow, x)) + " misses by " + fourDigits(worst) +
           ": the solver stopped before it found a motion"};
 }
 
