@@ -3,16 +3,16 @@
      actuator F) from x = 0 to x = 1 m, at rest at both ends, with |F| <= 50 N, in the least time.
      The final time is free in [0.1, 2] s (the 1 s of time_range is the guess).
      Continuous optimum: bang-bang, a = F / m = 25 m/s^2 for half the way and -25 for the other
-     half, tf = 2 sqrt(1 m / 25 m/s^2) = 0.4 s, which Hermite-Simpson collocation reaches on 20
-     intervals (its piecewise-quadratic accelerations hold the switch exactly when it falls on a
-     node). -->
+     half, tf = 2 sqrt(1 m / 25 m/s^2) = 0.4 s. On 15 intervals the switch falls inside an
+     interval, which the solve rounds off (tf 0.40030 s); the mesh refinement finds that interval
+     by the force bound's activity changing inside it and halves it until tf stops moving. -->
 <SpacetimeTool name="sliding_mass_mintime">
     <model_file>../Models/sliding_mass.osim</model_file>
     <time_range>0 1</time_range>
     <final_time_bounds>0.1 2</final_time_bounds>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
-            <num_intervals>20</num_intervals>
+            <num_intervals>15</num_intervals>
         </HermiteSimpsonCollocation>
     </parameterization>
     <objectives>
@@ -37,6 +37,9 @@
             <upper>50</upper>
         </GeneralizedForceBounds>
     </constraints>
+    <mesh_refinement>
+        <MeshRefinement name="error_control"/>
+    </mesh_refinement>
     <solver>
         <IpoptSolver name="ipopt">
         </IpoptSolver>

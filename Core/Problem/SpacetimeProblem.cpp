@@ -1,5 +1,6 @@
 #include "Core/Problem/SpacetimeProblem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "Core/Common/Error.h"
@@ -107,6 +108,32 @@ ConstraintRowInfo SpacetimeProblem::describeConstraint(int row, const Eigen::Vec
     return info;
   }
   return {"constraint " + std::to_string(row), "", {}, false};
+}
+
+std::vector<ControlBoundRow> SpacetimeProblem::controlBoundRows(const Eigen::VectorXd& x, double tolerance) {
+  Eigen::VectorXd values, lower, upper;
+  constraints(x, values);
+  constraintBounds(lower, upper);
+  const Transcription& t = transcription_;
+  const int n = t.model.numCoordinates();
+  const double duration = t.duration(x);
+  std::vector<ControlBoundRow> out;
+  PointSparsity sparsity;
+  for (const Binding& b : t.bindings.bindings()) {
+    if (!b.usesTau) continue;
+    b.constraint->sparsity(n, sparsity);
+    for (int r = 0; r < b.rows; ++r) {
+      const int row = b.firstRow + r;
+      if (lower[row] == upper[row] || !sparsity.tau.row(r).any() || sparsity.q.row(r).any() ||
+          sparsity.qd.row(r).any() || sparsity.qdd.row(r).any())
+        continue;
+      auto at = [&](double bound) {
+        return std::isfinite(bound) && std::abs(values[row] - bound) <= tolerance * std::max(1.0, std::abs(bound));
+      };
+      out.push_back({b.constraint, r, t.pointTime(b.point, duration), at(lower[row]) ? -1 : at(upper[row]) ? 1 : 0});
+    }
+  }
+  return out;
 }
 
 std::string SpacetimeProblem::variableName(int i) const {

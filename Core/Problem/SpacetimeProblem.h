@@ -23,6 +23,15 @@
 
 namespace spacetime {
 
+/// A row of a bound on the controls, and where it stands at a solution: an inequality row of a
+/// constraint bound to one point that depends on the generalized forces alone (GeneralizedForceBounds).
+struct ControlBoundRow {
+  const Constraint* constraint = nullptr;
+  int row = 0;       ///< the constraint's own row
+  double time = 0;   ///< its point's time, s
+  int activity = 0;  ///< -1 at its lower bound, +1 at its upper, 0 between them
+};
+
 /// Spacetime constraints (Witkin & Kass 1988, "Spacetime Constraints", SIGGRAPH): the motion
 /// q(t) on [t0, tf] is the unknown, represented by a TrajectoryParameterization; the
 /// generalized forces it needs come from inverse dynamics, tau = M(q) q'' + C(q, q') - G(q);
@@ -112,6 +121,10 @@ class SpacetimeProblem : public NonlinearProgram {
 
   /// Each objective's weighted value at x, by component name.
   std::vector<std::pair<std::string, double>> objectiveBreakdown(const Eigen::VectorXd& x);
+
+  /// Every row of a bound on the controls at x (ControlBoundRow), in row order; a row is at its
+  /// bound within `tolerance` of it, relative to the bound's size (at least 1).
+  std::vector<ControlBoundRow> controlBoundRows(const Eigen::VectorXd& x, double tolerance);
 
   int numEvaluationPoints() const { return transcription_.points.numEvaluation; }
   /// Every constraint the problem binds, companions included, in binding order.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <spdlog/spdlog.h>
 
@@ -25,6 +26,8 @@ void MeshRefinement::validate() const {
     throw max_intervals.error(std::to_string(max_intervals) + " intervals, " +
                               limitText(inputLimits().intervals, "intervals", "intervals"));
   if (max_rounds < 0) throw max_rounds.error("expected 0 or more, got " + std::to_string(max_rounds));
+  if (!(objective_tolerance > 0) || !std::isfinite(objective_tolerance.get()))
+    throw objective_tolerance.error("expected a positive relative change, got " + formatDouble(objective_tolerance));
 }
 
 namespace {
@@ -61,6 +64,20 @@ TimedMotion sampledMotion(const Trajectory& samples, const Model& model) {
   };
 }
 
+/// The intervals of `knots` (s) inside which a bound on the controls changes its activity at x. A
+/// bound counts as active within 0.1% of itself: the barrier keeps the points next to a switch,
+/// whose multipliers are small, further from it than the rest of the arc.
+std::vector<int> switchesInside(SpacetimeProblem& problem, const Eigen::VectorXd& x, const std::vector<double>& knots) {
+  return switchingIntervals(problem.controlBoundRows(x, 1e-3), knots);
+}
+
+/// Whether the objective changed by at most `tolerance` of itself between the last two rounds.
+bool objectiveSettled(const std::vector<RefinementRound>& rounds, double tolerance) {
+  if (rounds.size() < 2) return false;
+  const double now = rounds.back().objective, before = rounds[rounds.size() - 2].objective;
+  return std::abs(now - before) <= tolerance * std::max(std::abs(now), std::abs(before));
+}
+
 /// The mesh of `intervals` and the split passes `applied`, as it was when they were applied.
 void restore(TrajectoryParameterization& parameterization, int intervals, const std::vector<std::vector<int>>& applied) {
   parameterization.setMeshSize(intervals);
@@ -80,11 +97,14 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
   for (int round = 0;; ++round) {
     const Trajectory solution = problem->solution(solved.x);
     std::vector<double> knots;
-    const IntervalErrors errors =
-        shareErrors(model, parameterization, steps.motion(*problem, solved.x, solution), knots);
+    IntervalErrors errors = shareErrors(model, parameterization, steps.motion(*problem, solved.x, solution), knots);
     outcome.knots = knots;  // the kept solution's, whatever comes next
     outcome.residuals = errors.residual;
     outcome.defects = errors.defect;
+    const std::vector<int> switches = refine_switches ? switchesInside(*problem, solved.x, knots) : std::vector<int>{};
+    // A bang-bang control jumps at its switch, which the defect measures there whatever the
+    // interval's size: the objective's settling judges those intervals instead.
+    for (int k : switches) errors.defect[k] = 0;
     const double residual = largest(errors.residual), defect = largest(errors.defect);
     const int intervals = static_cast<int>(errors.residual.size());
     outcome.rounds.push_back(
@@ -93,7 +113,11 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
                  "(tolerances {:.3g}%, {:.3g}%), objective {:.10g}, {} iterations, {:.2f} s",
                  label, round, intervals, 100 * residual, 100 * defect, 100 * residual_tolerance.get(),
                  100 * defect_tolerance.get(), solved.objective, solved.iterations, solved.seconds);
-    if (residual <= residual_tolerance && defect <= defect_tolerance) {
+    const bool switchesResolved = switches.empty() || objectiveSettled(outcome.rounds, objective_tolerance);
+    if (!switchesResolved)
+      spdlog::info("{}: mesh refinement: {} intervals hold a switch of a bound on the controls", label,
+                   switches.size());
+    if (residual <= residual_tolerance && defect <= defect_tolerance && switchesResolved) {
       outcome.status = "converged";
       return problem;
     }
@@ -103,8 +127,10 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     }
     // Halved once per round: the residual of a smooth motion falls 4 to 8 times with each halving,
     // and a smaller change keeps the re-solve near the previous solution.
-    const std::vector<int> split =
-        intervalsAbove(errors.residual, residual_tolerance, errors.defect, defect_tolerance);
+    std::vector<int> split = intervalsAbove(errors.residual, residual_tolerance, errors.defect, defect_tolerance);
+    if (!switchesResolved) split.insert(split.end(), switches.begin(), switches.end());
+    std::sort(split.begin(), split.end());
+    split.erase(std::unique(split.begin(), split.end()), split.end());
     const int next = intervals + static_cast<int>(split.size());
     if (next > max_intervals) {
       spdlog::info("{}: mesh refinement stops: the next mesh would have {} intervals, above max_intervals {}", label,
@@ -176,6 +202,24 @@ IntervalErrors intervalErrors(const Model& model, const SolutionMotion& motion, 
 double refinementScale(const Model& model, const IntervalErrors& errors) {
   if (model.gravity().norm() > 0) return residualScale(model);
   return errors.largestActuatedForce > 0 ? errors.largestActuatedForce : 1.0;
+}
+
+std::vector<int> switchingIntervals(const std::vector<ControlBoundRow>& rows, const std::vector<double>& knotTimes) {
+  std::vector<int> out;
+  // A point on a knot belongs to both its intervals, whichever way its time was rounded.
+  const double slack = knotTimes.empty() ? 0 : 1e-9 * std::max(1.0, std::abs(knotTimes.back()));
+  for (int k = 0; k + 1 < static_cast<int>(knotTimes.size()); ++k) {
+    // Per bound row (constraint, row), the activity at its first point inside the interval.
+    std::map<std::pair<const Constraint*, int>, int> first;
+    bool switches = false;
+    for (const ControlBoundRow& r : rows) {
+      if (r.time < knotTimes[k] - slack || r.time > knotTimes[k + 1] + slack) continue;
+      const auto [it, inserted] = first.emplace(std::make_pair(r.constraint, r.row), r.activity);
+      if (!inserted && it->second != r.activity) switches = true;
+    }
+    if (switches) out.push_back(k);
+  }
+  return out;
 }
 
 std::vector<int> intervalsAbove(const std::vector<double>& residuals, double residualTolerance,

@@ -8,11 +8,11 @@
 #include "Core/Component/Component.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/Solver.h"
+#include "Core/Problem/SpacetimeProblem.h"
 #include "Core/Verification/SolutionMotion.h"
 
 namespace spacetime {
 
-class SpacetimeProblem;
 class TrajectoryParameterization;
 
 /// One solve of a refinement: the mesh it ran on and the error it left.
@@ -63,7 +63,10 @@ struct RefinementSteps {
 /// the problem on the refined mesh, starts it from the previous solution (its motion, speeds,
 /// accelerations and forces) and solves again, until every interval meets both tolerances, the
 /// next mesh would exceed max_intervals, max_rounds re-solves have run, or a re-solve fails
-/// (then the last successful solution is kept). A failed first solve is not refined. The phase
+/// (then the last successful solution is kept). With refine_switches, an interval inside which a
+/// bound on the controls turns on or off (switchingIntervals()) is split too, until the objective
+/// changes between two rounds by at most objective_tolerance of itself: the switch time of a
+/// bang-bang control is then resolved to the mesh's size. A failed first solve is not refined. The phase
 /// boundaries stay knots. Needs a parameterization whose mesh can be refined
 /// (HermiteSimpsonCollocation, TrapezoidalCollocation).
 class MeshRefinement : public ComponentOfKind<MeshRefinement> {
@@ -83,6 +86,17 @@ class MeshRefinement : public ComponentOfKind<MeshRefinement> {
       this, "defect_tolerance", 1e-2,
       "Largest kinematic defect allowed between the points, the generalized force M(q) (q'' - d q'/dt), as a share "
       "of the same scale as residual_tolerance."};
+  /// A bang-bang control switches inside an interval with no error between the points (a linear
+  /// ramp between the bounds is a consistent motion), so its interval is found by the bounds'
+  /// activity instead, and split until the optimum stops moving.
+  Property<bool> refine_switches{
+      this, "refine_switches", true,
+      "Also split each interval inside which a bound on the generalized forces (GeneralizedForceBounds) changes "
+      "between active and inactive (a bang-bang switch), until the objective changes by at most objective_tolerance "
+      "between two rounds."};
+  Property<double> objective_tolerance{
+      this, "objective_tolerance", 1e-7,
+      "Relative change of the objective between two rounds below which switch intervals are no longer split."};
   Property<int> max_intervals{this, "max_intervals", 1000, "Refinement stops before a mesh with more intervals."};
   Property<int> max_rounds{this, "max_rounds", 6, "Re-solves on refined meshes at most (0: only measure the error)."};
 
@@ -117,6 +131,11 @@ IntervalErrors intervalErrors(const Model& model, const SolutionMotion& motion, 
 /// The force the errors are shares of: the model's weight M |g| (residualScale()), or without
 /// gravity the largest actuated generalized force (1 N if that is zero too).
 double refinementScale(const Model& model, const IntervalErrors& errors);
+
+/// The intervals [knotTimes[k], knotTimes[k + 1]] (s) inside which some bound on the controls
+/// changes its activity: its rows there (ControlBoundRow, the knots included) are not all at the
+/// same bound, or not all off it. In order.
+std::vector<int> switchingIntervals(const std::vector<ControlBoundRow>& rows, const std::vector<double>& knotTimes);
 
 /// The intervals whose residual or defect exceeds its tolerance, in order.
 std::vector<int> intervalsAbove(const std::vector<double>& residuals, double residualTolerance,

@@ -45,6 +45,26 @@ TEST(MeshRefinement, OnlyTheIntervalsAboveTheToleranceAreSplit) {
   EXPECT_TRUE(intervalsAbove({}, 1e-3, {}, 1e-3).empty());
 }
 
+TEST(MeshRefinement, AnIntervalHoldsASwitchWhereABoundsActivityChangesInsideIt) {
+  // Two bound rows (constraint pointers stand for two components) on knots 0, 1, 2, 3 with midpoints.
+  const Constraint* force = nullptr;
+  const Constraint* other = reinterpret_cast<const Constraint*>(&force);
+  const std::vector<double> knots{0, 1, 2, 3};
+  std::vector<ControlBoundRow> rows;
+  const int activity[7] = {1, 1, 1, 0, -1, -1, -1};  // at its upper bound, a ramp across 1.5, at its lower
+  for (int j = 0; j < 7; ++j) rows.push_back({force, 0, 0.5 * j, activity[j]});
+  EXPECT_EQ(switchingIntervals(rows, knots), (std::vector<int>{1}));
+  // The same row's switch exactly at a knot belongs to both its intervals.
+  rows[3].activity = 1;
+  rows[4].activity = 0;
+  EXPECT_EQ(switchingIntervals(rows, knots), (std::vector<int>{1, 2}));
+  // Another row, or another component's row, is judged apart: constant activity is no switch.
+  for (int j = 0; j < 7; ++j) rows.push_back({other, 0, 0.5 * j, 0});
+  for (int j = 0; j < 7; ++j) rows.push_back({force, 1, 0.5 * j, -1});
+  EXPECT_EQ(switchingIntervals(rows, knots), (std::vector<int>{1, 2}));
+  EXPECT_TRUE(switchingIntervals({}, knots).empty());
+}
+
 TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
   MeshRefinement r;
   r.residual_tolerance = 0;
@@ -57,6 +77,9 @@ TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
   EXPECT_THROW(r.validate(), InputError);
   r.max_rounds = 2;
   r.max_intervals = 0;
+  EXPECT_THROW(r.validate(), InputError);
+  r.max_intervals = 100;
+  r.objective_tolerance = 0;
   EXPECT_THROW(r.validate(), InputError);
 }
 
