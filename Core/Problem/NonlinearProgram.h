@@ -54,6 +54,9 @@ class NonlinearProgram {
   /// by component and time, e.g. "objective 'effort' (PythonObjective) returned nan at t = 0.35 s";
   /// empty while every value was finite. A solver stops when it becomes non-empty.
   virtual std::string nonFiniteEvaluation() const { return {}; }
+  /// Whether the initial guess is a solution of a nearby program (the previous solution on a
+  /// refined mesh), so that a solver may start as close to the end of its path as that allows.
+  virtual bool startsNearSolution() const { return false; }
 };
 
 }  // namespace spacetime

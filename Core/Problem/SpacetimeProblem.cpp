@@ -140,11 +140,12 @@ std::string SpacetimeProblem::variableName(int i) const {
   return transcription_.layout.name(i, transcription_.parameterization);
 }
 
-void SpacetimeProblem::setInitialGuess(const Eigen::VectorXd& x) {
+void SpacetimeProblem::setInitialGuess(const Eigen::VectorXd& x, bool nearSolution) {
   if (x.size() != numVariables())
     throw Error("initial guess has " + std::to_string(x.size()) + " variables, the problem " +
                 std::to_string(numVariables()));
   initialGuess_ = x;
+  guessNearSolution_ = nearSolution;
 }
 
 Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const { return spacetime::generateInitialGuess(transcription_); }

@@ -84,8 +84,10 @@ class SpacetimeProblem : public NonlinearProgram {
   std::string variableName(int i) const override;
   std::string nonFiniteEvaluation() const override { return objective_.firstNonFinite(); }
 
-  /// Replaces the initial guess. Throws Error when x has another size than numVariables().
-  void setInitialGuess(const Eigen::VectorXd& x);
+  /// Replaces the initial guess; `nearSolution`: it is a solution of a nearby problem
+  /// (startsNearSolution()). Throws Error when x has another size than numVariables().
+  void setInitialGuess(const Eigen::VectorXd& x, bool nearSolution = false);
+  bool startsNearSolution() const override { return guessNearSolution_; }
   /// The guess the tool makes by itself (InitialGuess.h): each coordinate interpolated linearly
   /// in time between the values the constraints' guess hints give it (its default value where
   /// none do), reshaped by the constraints' guess hooks (a contact schedule's flight arcs), then
@@ -149,6 +151,7 @@ class SpacetimeProblem : public NonlinearProgram {
   ConstraintAssembly constraints_;
   HessianAssembly hessian_;
   Eigen::VectorXd initialGuess_;
+  bool guessNearSolution_ = false;
   // With a free final time: the Jacobian's structure, which its Hessian row differences through.
   std::vector<int> jacobianRows_, jacobianCols_;
   MotionInstant motion_;  // motionAt()'s workspace

@@ -115,7 +115,7 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
                  100 * defect_tolerance.get(), solved.objective, solved.iterations, solved.seconds);
     const bool switchesResolved = switches.empty() || objectiveSettled(outcome.rounds, objective_tolerance);
     if (!switchesResolved)
-      spdlog::info("{}: mesh refinement: {} intervals hold a switch of a bound on the controls", label,
+      spdlog::info("{}: mesh refinement: a bound on the controls switches inside {} of the intervals", label,
                    switches.size());
     if (residual <= residual_tolerance && defect <= defect_tolerance && switchesResolved) {
       outcome.status = "converged";
@@ -146,7 +146,7 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     const Trajectory samples = problem->solutionAt(solved.x, points);
     parameterization.splitIntervals(split);
     std::unique_ptr<SpacetimeProblem> refined = steps.build();
-    refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples));
+    refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples), true);
     SolverResult result = steps.solve(*refined);
     if (!result.success) {
       outcome.rounds.push_back(

@@ -95,7 +95,7 @@ class MeshRefinement : public ComponentOfKind<MeshRefinement> {
       "between active and inactive (a bang-bang switch), until the objective changes by at most objective_tolerance "
       "between two rounds."};
   Property<double> objective_tolerance{
-      this, "objective_tolerance", 1e-7,
+      this, "objective_tolerance", 1e-6,
       "Relative change of the objective between two rounds below which switch intervals are no longer split."};
   Property<int> max_intervals{this, "max_intervals", 1000, "Refinement stops before a mesh with more intervals."};
   Property<int> max_rounds{this, "max_rounds", 6, "Re-solves on refined meshes at most (0: only measure the error)."};

@@ -301,6 +301,14 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
             o.SetIntegerValue("print_level", print_level) &&
             o.SetStringValue("derivative_test", derivative_test.get()) &&
             o.SetStringValue("sb", "yes");  // no banner
+  // A guess that solves a nearby program (the previous solution on a refined mesh) is near the
+  // end of the barrier's path already: started at mu 1e-4 with the variables 1e-6 off their
+  // bounds (Ipopt's defaults 0.1 and 1e-2), the Luxo setups' re-solves reach the same optima in
+  // about two thirds of the iterations; 1e-6 saves more where the previous mesh was close and
+  // costs more where it was not (Tests/Benchmarks/RESULTS.md). `<options>` may set these otherwise.
+  if (program.startsNearSolution())
+    ok = ok && o.SetNumericValue("mu_init", 1e-4) && o.SetNumericValue("bound_push", 1e-6) &&
+         o.SetNumericValue("bound_frac", 1e-6);
   if (derivative_test.get() != "none") {
     // Ipopt's checker compares with forward differences, whose error is about
     // 2 eps |f| / h + h |f''| / 2 (h = perturbation * max(1, |x_i|)). At its default point (the

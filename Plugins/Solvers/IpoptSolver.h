@@ -39,6 +39,11 @@ namespace spacetime {
 /// it is dropped from the solution. Not with the limited-memory Hessian (never singular) nor
 /// under Ipopt's derivative checker (which sees the program's variables).
 ///
+/// Warm starts: when the program startsNearSolution() (a mesh refinement's re-solve from the
+/// previous solution), Ipopt starts its barrier at mu_init 1e-4 with bound_push and bound_frac
+/// 1e-6, since the guess is already near the end of the barrier's path; `options` may override
+/// each. The multipliers are not carried over (Ipopt estimates them again).
+///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
 /// info, from Ipopt's intermediate callback; print_level > 0 brings Ipopt's own output back.

@@ -18,6 +18,7 @@
 
 #include "Core/Common/Error.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Plugins/Solvers/IpoptSolver.h"
 #include "Tests/Support/BuiltinRegistry.h"
 #include "Tests/Support/Expectations.h"
 #include "Tests/Support/ToolRuns.h"
@@ -63,6 +64,24 @@ TEST(MeshRefinement, AnIntervalHoldsASwitchWhereABoundsActivityChangesInsideIt) 
   for (int j = 0; j < 7; ++j) rows.push_back({force, 1, 0.5 * j, -1});
   EXPECT_EQ(switchingIntervals(rows, knots), (std::vector<int>{1, 2}));
   EXPECT_TRUE(switchingIntervals({}, knots).empty());
+}
+
+TEST(MeshRefinement, AReSolveStartsTheBarrierNearTheEndOfItsPath) {
+  // The sliding mass as shipped, and with Ipopt's own starting options set back through <options>.
+  auto warm = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", test::builtinRegistry());
+  auto cold = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", test::builtinRegistry());
+  auto& options = dynamic_cast<IpoptSolver&>(cold->solver.get()).options;
+  options.set("mu_init", "0.1");
+  options.set("bound_push", "0.01");
+  options.set("bound_frac", "0.01");
+  const SpacetimeTool::Result fromWarm = warm->run(), fromCold = cold->run();
+  ASSERT_GE(fromWarm.refinement.rounds.size(), 2u);
+  ASSERT_GE(fromCold.refinement.rounds.size(), 2u);
+  // The same first solve, then the first re-solve from the same point in fewer iterations.
+  EXPECT_EQ(fromWarm.refinement.rounds[0].iterations, fromCold.refinement.rounds[0].iterations);
+  EXPECT_LT(fromWarm.refinement.rounds[1].iterations, fromCold.refinement.rounds[1].iterations);
+  EXPECT_NEAR(fromWarm.finalTime, 0.4, 0.4e-6);
+  EXPECT_NEAR(fromCold.finalTime, 0.4, 0.4e-6);
 }
 
 TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
