@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -19,6 +20,9 @@
 #include "Core/Problem/PointDifferences.h"
 
 namespace spacetime::test {
+
+/// An infinite bound.
+inline const double kInf = std::numeric_limits<double>::infinity();
 
 inline std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
 

@@ -27,8 +27,6 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 std::vector<std::filesystem::path> allSetups() {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(SPACETIME_SOURCE_DIR) / "Setups"))
@@ -37,7 +35,7 @@ std::vector<std::filesystem::path> allSetups() {
   return files;
 }
 
-std::filesystem::path freshFolder(const std::string& name) {
+std::filesystem::path checkerFolder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("spacetime_derivative_check_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
@@ -82,7 +80,7 @@ CheckerReport parseReport(const std::filesystem::path& file) {
 CheckerReport checkWithIpopt(std::unique_ptr<SpacetimeTool> tool, const std::string& name) {
   auto* ipopt = dynamic_cast<IpoptSolver*>(&tool->solver.get());
   if (!ipopt) throw std::runtime_error(name + ": the derivative check needs an IpoptSolver");
-  const auto folder = freshFolder(name);
+  const auto folder = checkerFolder(name);
   const auto report = folder / "ipopt.txt";
   ipopt->derivative_test = std::string("first-order");
   ipopt->max_iterations = 0;
@@ -101,7 +99,7 @@ struct BuiltProblem {
   std::unique_ptr<SpacetimeTool> tool;
   std::unique_ptr<Model> model;
   std::unique_ptr<SpacetimeProblem> problem;
-  explicit BuiltProblem(const std::string& file) : tool(readSetup(file, builtins())) {
+  explicit BuiltProblem(const std::string& file) : tool(readSetup(file, test::builtinRegistry())) {
     model = Model::load(tool->model_file.resolved());
     SpacetimeProblem::TimeSettings times;
     times.initialTime = tool->time_range.get()[0];
@@ -132,7 +130,7 @@ TEST(DerivativeCheck, IpoptsCheckerFindsNoErrorInAnySetup) {
                   kIpoptCheckerMaxVariables);
       continue;
     }
-    const CheckerReport r = checkWithIpopt(readSetup(file.string(), builtins()), name);
+    const CheckerReport r = checkWithIpopt(readSetup(file.string(), test::builtinRegistry()), name);
     ASSERT_TRUE(r.started) << "the checker did not run";
     ASSERT_GT(r.variables, 0);
     ASSERT_GE(r.equalityEntries, 0);
@@ -184,7 +182,7 @@ class WrongGradient : public NonlinearProgram {
 };
 
 TEST(DerivativeCheck, TheCheckerAndTheParseSeeAWrongGradientEntry) {
-  const auto folder = freshFolder("canary");
+  const auto folder = checkerFolder("canary");
   IpoptSolver solver;
   solver.setName("ipopt");
   solver.hessian_approximation = std::string("limited-memory");

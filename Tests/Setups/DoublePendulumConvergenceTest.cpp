@@ -32,11 +32,11 @@
 namespace spacetime {
 namespace {
 
-constexpr double kOptimum = 542.50;  // the setup's converged continuous optimum (542.4972 here)
+constexpr double kSwingupOptimum = 542.50;  // the setup's converged continuous optimum (542.4972 here)
 
-Registry& builtins() { return test::builtinRegistry(); }
-
-std::string setupPath() { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/double_pendulum_swingup.xml"; }
+std::string doublePendulumSwingupSetup() {
+  return std::string(SPACETIME_SOURCE_DIR) + "/Setups/double_pendulum_swingup.xml";
+}
 
 std::filesystem::path folderFor(const std::string& name) {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
@@ -46,7 +46,7 @@ std::filesystem::path folderFor(const std::string& name) {
 
 using MakeParameterization = std::function<std::unique_ptr<TrajectoryParameterization>(int mesh)>;
 
-struct Solved {
+struct MeshSolve {
   bool success = false;
   std::string status;
   double objective = 0;
@@ -54,9 +54,9 @@ struct Solved {
 };
 
 /// The setup with its parameterization replaced, from `guess` (a .sto) when not empty.
-Solved solve(std::unique_ptr<TrajectoryParameterization> parameterization, const std::string& guess,
-             const std::string& name) {
-  auto tool = readSetup(setupPath(), builtins());
+MeshSolve solve(std::unique_ptr<TrajectoryParameterization> parameterization, const std::string& guess,
+                const std::string& name) {
+  auto tool = readSetup(doublePendulumSwingupSetup(), test::builtinRegistry());
   parameterization->setName("mesh");
   tool->parameterization.set(std::move(parameterization));
   // On 10^4 intervals the dual infeasibility stalls near 1e-8 (the floor of the per-point
@@ -74,7 +74,7 @@ Solved solve(std::unique_ptr<TrajectoryParameterization> parameterization, const
 /// Solved with the Gauss-Newton Hessian, which from the generated guess reaches the 542.50
 /// optimum (the exact Hessian reaches the other one, 589.1, from there).
 std::string warmStart() {
-  auto tool = readSetup(setupPath(), builtins());
+  auto tool = readSetup(doublePendulumSwingupSetup(), test::builtinRegistry());
   auto coarse = std::make_unique<HermiteSimpsonCollocation>();
   coarse->num_intervals = 20;
   coarse->setName("mesh");
@@ -93,7 +93,7 @@ void expectOrder(const std::string& scheme, const MakeParameterization& make, in
   const std::string guess = warmStart();
   std::vector<double> J;
   for (int mesh = coarsest; mesh <= 4 * coarsest; mesh *= 2) {
-    const Solved s = solve(make(mesh), guess, std::to_string(mesh));
+    const MeshSolve s = solve(make(mesh), guess, std::to_string(mesh));
     ASSERT_TRUE(s.success) << scheme << " on mesh " << mesh << ": " << s.status;
     J.push_back(s.objective);
     ::testing::Test::RecordProperty("objective_" + std::to_string(mesh), std::to_string(s.objective));
@@ -108,8 +108,8 @@ void expectOrder(const std::string& scheme, const MakeParameterization& make, in
               scheme.c_str(), coarsest, 2 * coarsest, 4 * coarsest, J[0], J[1], J[2], order, documentedOrder,
               extrapolated);
   EXPECT_GT(order, documentedOrder - margin) << scheme << ": J = " << J[0] << " " << J[1] << " " << J[2];
-  EXPECT_NEAR(J[2], kOptimum, finestTolerance * kOptimum) << scheme;
-  EXPECT_NEAR(extrapolated, kOptimum, 0.0005 * kOptimum) << scheme;
+  EXPECT_NEAR(J[2], kSwingupOptimum, finestTolerance * kSwingupOptimum) << scheme;
+  EXPECT_NEAR(extrapolated, kSwingupOptimum, 0.0005 * kSwingupOptimum) << scheme;
 }
 
 TEST(DoublePendulumConvergence, HermiteSimpsonCollocationIsFourthOrder) {

@@ -20,10 +20,8 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 TEST(LuxoJump, JumpsPointFourMetresAndLandsWithSoundContactForces) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/luxo_jump.xml", builtins());
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/luxo_jump.xml", test::builtinRegistry());
   const auto folder = std::filesystem::temp_directory_path() / ("spacetime_luxo_jump_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   const SpacetimeTool::Result r = tool->run(folder.string());

@@ -17,11 +17,9 @@
 namespace spacetime {
 namespace {
 
-std::string setupPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name; }
+std::string shippedSetupPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name; }
 
-Registry& builtins() { return test::builtinRegistry(); }
-
-std::string freshFolder(const std::string& name) {
+std::string particleRunFolder(const std::string& name) {
   // Unique per test and process: ctest runs tests in parallel processes.
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const auto dir = std::filesystem::temp_directory_path() /
@@ -30,15 +28,15 @@ std::string freshFolder(const std::string& name) {
   return dir.string();
 }
 
-struct Solved {
+struct SolvedParticle {
   SpacetimeTool::Result result;
   std::string folder;
 };
 
-Solved solveSetup(const std::string& file, int numIntervals = 0) {
-  auto tool = readSetup(setupPath(file), builtins());
+SolvedParticle solveSetup(const std::string& file, int numIntervals = 0) {
+  auto tool = readSetup(shippedSetupPath(file), test::builtinRegistry());
   if (numIntervals > 0) dynamic_cast<PiecewiseLinear&>(tool->parameterization.get()).num_intervals = numIntervals;
-  const std::string folder = freshFolder(file + std::to_string(numIntervals));
+  const std::string folder = particleRunFolder(file + std::to_string(numIntervals));
   return {tool->run(folder), folder};
 }
 
@@ -50,7 +48,7 @@ Eigen::MatrixXd nodes(const Trajectory& solution) {
   return out;
 }
 
-void expectMatchesReference(const Solved& s, const test::ParticleReferenceResult& reference) {
+void expectMatchesReference(const SolvedParticle& s, const test::ParticleReferenceResult& reference) {
   ASSERT_TRUE(s.result.solver.success) << s.result.solver.status;
   EXPECT_NEAR(s.result.solver.objective, reference.objective, 1e-6 * reference.objective);
   const Eigen::MatrixXd q = nodes(s.result.solution);
@@ -66,12 +64,12 @@ void expectMatchesReference(const Solved& s, const test::ParticleReferenceResult
 }
 
 TEST(ParticleSetups, A_MatchesTheDenseKktSolutionOfTheSameDiscreteProblem) {
-  const Solved s = solveSetup("particle_A.xml");
+  const SolvedParticle s = solveSetup("particle_A.xml");
   expectMatchesReference(s, test::solveParticleByKkt(test::ParticleProblem{}));
 }
 
 TEST(ParticleSetups, B_MatchesAnIndependentBarrierSolutionWithTheThrustLimit) {
-  const Solved s = solveSetup("particle_B.xml");
+  const SolvedParticle s = solveSetup("particle_B.xml");
   expectMatchesReference(s, test::solveParticleByBarrier(test::particleProblemB()));
   // The limit is active somewhere and never exceeded.
   const Eigen::VectorXd fx = s.result.solution.column("/jointset/tx_joint/tx/generalized_force");
@@ -83,7 +81,7 @@ TEST(ParticleSetups, B_MatchesAnIndependentBarrierSolutionWithTheThrustLimit) {
 }
 
 TEST(ParticleSetups, C_MatchesTheKktSolutionWithTheViaPoint) {
-  const Solved s = solveSetup("particle_C.xml");
+  const SolvedParticle s = solveSetup("particle_C.xml");
   expectMatchesReference(s, test::solveParticleByKkt(test::particleProblemC()));
   const Eigen::MatrixXd q = nodes(s.result.solution);
   EXPECT_NEAR(q(10, 0), 0.5, 1e-9);
@@ -91,7 +89,7 @@ TEST(ParticleSetups, C_MatchesTheKktSolutionWithTheViaPoint) {
 }
 
 TEST(ParticleSetups, SummarySaysSuccessWithTheObjectiveBreakdown) {
-  const Solved s = solveSetup("particle_A.xml");
+  const SolvedParticle s = solveSetup("particle_A.xml");
   std::ifstream in(std::filesystem::path(s.folder) / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   EXPECT_EQ(summary["status"], "Solve_Succeeded");
@@ -107,7 +105,7 @@ TEST(ParticleSetups, A_ApproachesTheContinuousOptimumAsTheMeshRefines) {
   const double optimum = test::particleContinuousOptimum(continuous);  // 75.177...
   double previousError = std::numeric_limits<double>::infinity();
   for (int n : {20, 40, 80, 160}) {
-    const Solved s = solveSetup("particle_A.xml", n);
+    const SolvedParticle s = solveSetup("particle_A.xml", n);
     ASSERT_TRUE(s.result.solver.success) << "n = " << n;
     const double error = std::abs(s.result.solver.objective - optimum);
     // First order: the error halves when the mesh does.

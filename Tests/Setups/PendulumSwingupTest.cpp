@@ -22,9 +22,7 @@ namespace {
 constexpr double m = 1, l = 1, g = 9.81;
 constexpr double kFrom = -M_PI / 2, kTo = M_PI / 2, kDuration = 1;
 
-Registry& builtins() { return test::builtinRegistry(); }
-
-std::string freshFolder(const std::string& name) {
+std::string pendulumRunFolder(const std::string& name) {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const auto dir = std::filesystem::temp_directory_path() /
                    ("spacetime_pendulum_" + test + "_" + name + "_" + std::to_string(::getpid()));
@@ -32,7 +30,7 @@ std::string freshFolder(const std::string& name) {
   return dir.string();
 }
 
-std::string setupPath() { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/pendulum_swingup.xml"; }
+std::string pendulumSwingupSetup() { return std::string(SPACETIME_SOURCE_DIR) + "/Setups/pendulum_swingup.xml"; }
 
 /// The continuous optimum by the calculus of variations. With tau = m l^2 q'' + m g l cos q and
 /// the Lagrangian tau^2, the Euler-Lagrange equation d^2/dt^2 (dL/dq'') + dL/dq = 0 is
@@ -96,8 +94,8 @@ ShootingSolution solveByShooting(int steps, int sampleEvery) {
 }
 
 TEST(PendulumSwingupSetup, SolvesAndMatchesTheEulerLagrangeShootingSolutionAndAFineBSplineSolve) {
-  auto tool = readSetup(setupPath(), builtins());
-  const std::string folder = freshFolder("hs50");
+  auto tool = readSetup(pendulumSwingupSetup(), test::builtinRegistry());
+  const std::string folder = pendulumRunFolder("hs50");
   const SpacetimeTool::Result r = tool->run(folder);
   ASSERT_TRUE(r.solver.success) << r.solver.status;
   const Trajectory& s = r.solution;
@@ -153,13 +151,13 @@ TEST(PendulumSwingupSetup, SolvesAndMatchesTheEulerLagrangeShootingSolutionAndAF
 
   // An independent discretization of the same setup: a degree-4 B-spline on 40 knot spans
   // (objective error O(h^6)), through the same tool.
-  auto fine = readSetup(setupPath(), builtins());
+  auto fine = readSetup(pendulumSwingupSetup(), test::builtinRegistry());
   auto spline = std::make_unique<BSpline>();
   spline->setName("mesh");
   spline->degree = 4;
   spline->num_control_points = 40 + 4;
   fine->parameterization.set(std::move(spline));
-  const SpacetimeTool::Result f = fine->run(freshFolder("bspline40"));
+  const SpacetimeTool::Result f = fine->run(pendulumRunFolder("bspline40"));
   ASSERT_TRUE(f.solver.success) << f.solver.status;
   RecordProperty("bspline_degree4_40_objective", std::to_string(f.solver.objective));
   EXPECT_NEAR(f.solver.objective, exact.objective, 1e-7 * exact.objective);

@@ -15,10 +15,8 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 SpacetimeTool::Result solve(std::unique_ptr<TrajectoryParameterization> replacement, const std::string& name) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", builtins());
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", test::builtinRegistry());
   if (replacement) tool->parameterization.set(std::move(replacement));
   const auto folder = std::filesystem::temp_directory_path() /
                       ("spacetime_sliding_mass_mintime_" + name + "_" + std::to_string(::getpid()));

@@ -15,10 +15,8 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 SpacetimeTool::Result runSetup(const std::string& name) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name + ".xml", builtins());
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/" + name + ".xml", test::builtinRegistry());
   const auto folder = std::filesystem::temp_directory_path() / ("spacetime_urdf_setup_" + name + "_" + std::to_string(::getpid()));
   auto result = tool->run(folder.string());
   std::filesystem::remove_all(folder);

@@ -16,6 +16,10 @@
 
 namespace spacetime::test {
 
+/// The build's spacetime-tool, and the source tree.
+inline const std::string kTool = SPACETIME_TOOL_PATH;
+inline const std::string kSource = SPACETIME_SOURCE_DIR;
+
 /// A file's whole text ("" when it cannot be read).
 inline std::string readText(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -105,5 +109,8 @@ inline ToolRun runTool(const std::string& tool, const std::string& args) {
   run.err = readText(dir / "err");
   return run;
 }
+
+/// Runs the build's tool with `args`.
+inline ToolRun runTool(const std::string& args) { return runTool(kTool, args); }
 
 }  // namespace spacetime::test

@@ -13,30 +13,22 @@
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/OsimReader.h"
 #include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/Expectations.h"
 
 namespace spacetime {
 namespace {
 
-/// The error `f` throws ("" when it throws none).
-template <class F>
-std::string errorOf(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorMessage;
 
 TEST(InputLimits, AnUnknownLimitIsRefusedNamingTheOnesThereAre) {
-  const std::string error = errorOf([] { setInputLimit("interval=5"); });
+  const std::string error = errorMessage([] { setInputLimit("interval=5"); });
   EXPECT_NE(error.find("unknown limit 'interval'; expected intervals, list-length or bodies"), std::string::npos) << error;
   EXPECT_NE(error.find("did you mean 'intervals'"), std::string::npos) << error;
 }
 
 TEST(InputLimits, ALimitTakesAPositiveInteger) {
   for (const char* bad : {"bodies=0", "bodies=x", "bodies", "bodies=-3"})
-    EXPECT_NE(errorOf([&] { setInputLimit(bad); }).find("expected bodies=N with N a positive integer"),
+    EXPECT_NE(errorMessage([&] { setInputLimit(bad); }).find("expected bodies=N with N a positive integer"),
               std::string::npos)
         << bad;
 }
@@ -54,7 +46,7 @@ TEST(InputLimits, AMillionValueListIsRefusedAtItsLineByDefault) {
   const std::string xml = "<PoseAtTime name=\"pose\">\n<time>start</time>\n<coordinates>" + names +
                           "</coordinates>\n</PoseAtTime>";
   const std::string error =
-      errorOf([&] { readComponentString(xml, "big.xml", "Constraint", test::builtinRegistry()); });
+      errorMessage([&] { readComponentString(xml, "big.xml", "Constraint", test::builtinRegistry()); });
   EXPECT_NE(error.find("big.xml:3: error:"), std::string::npos) << error.substr(0, 300);
   EXPECT_NE(error.find("a list of 1000000 values, above the limit of 100000 values (raise it with --limit "
                        "list-length=N)"),
@@ -70,7 +62,7 @@ TEST(InputLimits, AModelOfAHundredThousandBodiesIsRefusedAtTheFirstBodyAboveTheL
     for (int i = 0; i < 100000; ++i) out << "<Body name=\"b" << i << "\"><mass>1</mass></Body>\n";
     out << "</objects>\n</BodySet>\n</Model>\n</OpenSimDocument>\n";
   }
-  const std::string error = errorOf([&] { readOsim(file.string()); });
+  const std::string error = errorMessage([&] { readOsim(file.string()); });
   std::filesystem::remove(file);
   // Line 5 holds the first body: the 2001st is on line 2005.
   EXPECT_NE(error.find(".osim:2005: error:"), std::string::npos) << error;

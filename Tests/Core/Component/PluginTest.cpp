@@ -39,24 +39,8 @@ const std::string kCoreLibrary = SPACETIME_CORE_LIBRARY_PATH;
 
 std::string canonical(const std::string& path) { return fs::weakly_canonical(path).string(); }
 
-bool contains(const std::vector<std::string>& list, const std::string& item) {
-  return std::find(list.begin(), list.end(), item) != list.end();
-}
-
-/// The message of the Error `f` throws ("" and a test failure if it throws none).
-template <class F>
-std::string errorMessage(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected a spacetime::Error, got: " << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a spacetime::Error, nothing was thrown";
-  return "";
-}
+using test::contains;
+using test::errorMessage;
 
 class PluginTestObjective : public Objective {
  public:

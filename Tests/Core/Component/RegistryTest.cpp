@@ -19,22 +19,8 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
-/// Expects `text` to contain `part`, printing the whole text if not.
-bool contains(const std::vector<std::string>& list, const std::string& item) {
-  return std::find(list.begin(), list.end(), item) != list.end();
-}
-
-/// The message of the Error `f` throws ("" and a test failure if it throws none).
-template <class F>
-std::string errorMessage(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a spacetime::Error";
-  return "";
-}
+using test::contains;
+using test::errorMessage;
 
 class RegistryTestObjective : public Objective {
  public:

@@ -42,7 +42,8 @@ std::unique_ptr<Widget> read(const std::string& xml) {
   return std::unique_ptr<Widget>(static_cast<Widget*>(c.release()));
 }
 
-std::string errorOf(const std::string& xml) {
+/// The error reading `xml` as a Widget ("no error" when it reads).
+std::string readingError(const std::string& xml) {
   try {
     read(xml);
   } catch (const InputError& e) {
@@ -97,57 +98,57 @@ TEST(XmlIO, TemplatesWithDocsReadBack) {
 }
 
 TEST(XmlIO, UnknownPropertySuggestsTheNearMiss) {
-  const std::string e = errorOf("<Widget>\n<needed>1</needed>\n<mas>2</mas>\n</Widget>");
+  const std::string e = readingError("<Widget>\n<needed>1</needed>\n<mas>2</mas>\n</Widget>");
   EXPECT_NE(e.find("widget.xml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown element <mas>"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'mass'"), std::string::npos) << e;
 }
 
 TEST(XmlIO, UnknownComponentTypeSuggestsTheNearMiss) {
-  const std::string e = errorOf("<Widget><needed>1</needed><children>\n<Widgit/></children></Widget>");
+  const std::string e = readingError("<Widget><needed>1</needed><children>\n<Widgit/></children></Widget>");
   EXPECT_NE(e.find(":2:"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'Widget'"), std::string::npos) << e;
 }
 
 TEST(XmlIO, BadValuesNameWhatWasExpected) {
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><mass>1.2.3</mass></Widget>").find("expected a number, got '1.2.3'"),
+  EXPECT_NE(readingError("<Widget><needed>1</needed><mass>1.2.3</mass></Widget>").find("expected a number, got '1.2.3'"),
             std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><count>2.5</count></Widget>").find("expected an integer"),
+  EXPECT_NE(readingError("<Widget><needed>1</needed><count>2.5</count></Widget>").find("expected an integer"),
             std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><enabled>yes</enabled></Widget>").find("true or false"),
+  EXPECT_NE(readingError("<Widget><needed>1</needed><enabled>yes</enabled></Widget>").find("true or false"),
             std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><gravity>0 1</gravity></Widget>").find("expected 3 values, got 2"),
+  EXPECT_NE(readingError("<Widget><needed>1</needed><gravity>0 1</gravity></Widget>").find("expected 3 values, got 2"),
             std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><gravity>0 x 1</gravity></Widget>").find("value 2"),
+  EXPECT_NE(readingError("<Widget><needed>1</needed><gravity>0 x 1</gravity></Widget>").find("value 2"),
             std::string::npos);
 }
 
 TEST(XmlIO, MissingRequiredPropertyNamesIt) {
-  const std::string e = errorOf("<Widget name=\"w\">\n</Widget>");
+  const std::string e = readingError("<Widget name=\"w\">\n</Widget>");
   EXPECT_NE(e.find("missing required property <needed>"), std::string::npos) << e;
   EXPECT_NE(e.find("widget.xml:1:"), std::string::npos) << e;
 }
 
 TEST(XmlIO, StrayAttributesTextAndDuplicatesAreErrors) {
-  EXPECT_NE(errorOf("<Widget nme=\"w\"><needed>1</needed></Widget>").find("unknown attribute 'nme'"), std::string::npos);
-  EXPECT_NE(errorOf("<Widget>junk<needed>1</needed></Widget>").find("unexpected text 'junk'"), std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><needed>2</needed></Widget>").find("given twice"), std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1</needed><children><Widget name=\"a\"><needed>1</needed></Widget>"
-                    "<Widget name=\"a\"><needed>1</needed></Widget></children></Widget>")
+  EXPECT_NE(readingError("<Widget nme=\"w\"><needed>1</needed></Widget>").find("unknown attribute 'nme'"), std::string::npos);
+  EXPECT_NE(readingError("<Widget>junk<needed>1</needed></Widget>").find("unexpected text 'junk'"), std::string::npos);
+  EXPECT_NE(readingError("<Widget><needed>1</needed><needed>2</needed></Widget>").find("given twice"), std::string::npos);
+  EXPECT_NE(readingError("<Widget><needed>1</needed><children><Widget name=\"a\"><needed>1</needed></Widget>"
+                         "<Widget name=\"a\"><needed>1</needed></Widget></children></Widget>")
                 .find("names in a list must be unique"),
             std::string::npos);
-  EXPECT_NE(errorOf("<Widget><needed>1<x/></needed></Widget>").find("expected text"), std::string::npos);
+  EXPECT_NE(readingError("<Widget><needed>1<x/></needed></Widget>").find("expected text"), std::string::npos);
 }
 
 TEST(XmlIO, ErrorsCarryTheElementPath) {
-  const std::string e = errorOf(
+  const std::string e = readingError(
       "<Widget name=\"top\"><needed>1</needed><children><Widget name=\"kid\"><needed>oops</needed></Widget>"
       "</children></Widget>");
   EXPECT_NE(e.find("Widget[name=top]/children/Widget[name=kid]/needed"), std::string::npos) << e;
 }
 
 TEST(XmlIO, MalformedXmlGivesTheParserLine) {
-  const std::string e = errorOf("<Widget>\n<needed>1</needed>\n<mass>1</mas>\n</Widget>");
+  const std::string e = readingError("<Widget>\n<needed>1</needed>\n<mass>1</mas>\n</Widget>");
   EXPECT_NE(e.find("widget.xml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
 }

@@ -10,7 +10,7 @@ namespace spacetime {
 namespace {
 
 using test::LocalPoint;
-const double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 TEST(CoordinateBounds, DefaultsToTheModelsRanges) {
   auto model = Model::load(test::modelPath("double_pendulum.osim"));

@@ -15,8 +15,9 @@
 namespace spacetime {
 namespace {
 
-constexpr double kG = 9.81;
-constexpr double kTol = 1e-10;
+using test::kG;
+using test::kTol;
+using test::randomVector;
 
 // The lamp as the model file documents it.
 constexpr double kBaseMass = 1.0, kArmMass = 0.2, kHeadMass = 0.3;
@@ -57,13 +58,6 @@ struct Chain {
 };
 
 Eigen::Vector3d in3d(const Eigen::Vector2d& p) { return {p[0], p[1], 0}; }
-
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
 
 class Luxo : public ::testing::Test {
  protected:

@@ -17,17 +17,10 @@
 namespace spacetime {
 namespace {
 
+using test::kG;
+using test::kTol;
+using test::randomVector;
 using test::shippedModel;
-
-constexpr double kG = 9.81;
-constexpr double kTol = 1e-10;
-
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
 
 // ---------- closed forms: the point-mass two-link arm, m1 = m2 = 1, L1 = L2 = 1 ----------
 // Angles from +x, q2 relative to link 1, gravity -g y.

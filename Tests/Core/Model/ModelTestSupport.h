@@ -1,9 +1,14 @@
 #pragma once
 /// @file Helpers for the model tests: paths of the shipped models, small .osim documents
-/// written to a temporary folder, and the line of a piece of text (for error-location checks).
+/// written to a temporary folder, the line of a piece of text (for error-location checks), and
+/// random states and the difference to compare dynamics with.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
+
+#include <Eigen/Dense>
 
 #include <unistd.h>
 
@@ -12,6 +17,10 @@
 #endif
 
 namespace spacetime::test {
+
+/// The shipped models' gravity (m/s^2), and the tolerance of a comparison with a closed form.
+constexpr double kG = 9.81;
+constexpr double kTol = 1e-10;
 
 /// Path of a model shipped in Models/.
 inline std::string shippedModel(const std::string& file) {
@@ -82,6 +91,20 @@ inline std::string osimDocument(const std::string& bodies, const std::string& jo
          "</objects>\n</JointSet>\n<ForceSet name=\"forceset\">\n<objects>\n" + forces +
          "</objects>\n</ForceSet>\n<MarkerSet name=\"markerset\">\n<objects>\n" + markers +
          "</objects>\n</MarkerSet>\n</Model>\n</OpenSimDocument>\n";
+}
+
+/// `n` numbers drawn uniformly from [-scale, scale].
+inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
+
+/// max |a - b| / max(1, max |b|): absolute below 1, relative above; 0 for empty matrices.
+inline double mixedDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.size() == 0) return 0;
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
 
 }  // namespace spacetime::test

@@ -21,8 +21,10 @@ namespace spacetime {
 namespace {
 
 namespace fs = std::filesystem;
+using test::randomVector;
+using test::mixedDifference;
 
-fs::path freshFolder() {
+fs::path writtenModelsFolder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir =
       fs::temp_directory_path() / ("spacetime_osimwriter_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
@@ -41,20 +43,8 @@ std::vector<std::string> everyModel() {
   return files;
 }
 
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
-
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  if (a.size() == 0) return 0;
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
-
 TEST(OsimWriter, EveryModelConvertedToOsimReadsBackWithTheSameModelAndDynamics) {
-  const fs::path folder = freshFolder();
+  const fs::path folder = writtenModelsFolder();
   std::mt19937 rng(3);
   for (const auto& file : everyModel()) {
     SCOPED_TRACE(file);
@@ -101,7 +91,7 @@ TEST(OsimWriter, EveryModelConvertedToOsimReadsBackWithTheSameModelAndDynamics) 
       converted->inverseDynamics(*b, q, qd, qdd, {}, tauB);
       original->massMatrix(*a, q, MA);
       converted->massMatrix(*b, q, MB);
-      worst = std::max({worst, relative(tauB, tauA), relative(MB, MA)});
+      worst = std::max({worst, mixedDifference(tauB, tauA), mixedDifference(MB, MA)});
       for (size_t k = 0; k < original->markers().size(); ++k)
         worst = std::max(worst, (converted->markerPosition(*b, q, static_cast<int>(k)) -
                                  original->markerPosition(*a, q, static_cast<int>(k)))
@@ -138,7 +128,7 @@ TEST(OsimWriter, FloatingAndBallJointsBecomeFreeAndBallJoints) {
 }
 
 TEST(OsimWriter, ConvertWritesAtomicallyAndLeavesNothingBehindOnError) {
-  const fs::path folder = freshFolder();
+  const fs::path folder = writtenModelsFolder();
   const fs::path out = folder / "model.osim";
   std::ofstream(out) << "old contents";
   // A URDF spacetime rejects: OUT is untouched, no temporary file is left.
@@ -160,7 +150,7 @@ TEST(OsimWriter, ConvertWritesAtomicallyAndLeavesNothingBehindOnError) {
 }
 
 TEST(OsimWriter, NamesOpenSimCannotTakeAreRenamedAndReported) {
-  const fs::path folder = freshFolder();
+  const fs::path folder = writtenModelsFolder();
   const std::string urdf = test::writeTempFile(
       "names.urdf",
       "<robot name=\"r\"><link name=\"base\"/>"

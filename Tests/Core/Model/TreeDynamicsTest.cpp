@@ -24,12 +24,7 @@ namespace {
 
 constexpr double kRelTol = 1e-10;
 
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
+using test::randomVector;
 
 /// A tree with branches and every joint kind off the main line: a platform welded to ground
 /// (rotated), two branches from it (a pin and a planar joint), a slider and a massless body

@@ -20,21 +20,12 @@ namespace spacetime {
 namespace {
 
 using test::lineOf;
+using test::randomVector;
+using test::mixedDifference;
 using test::shippedModel;
 using test::writeTempFile;
 
 const std::string kFeatures = std::string(SPACETIME_SOURCE_DIR) + "/Tests/Core/Model/data/urdf_features.urdf";
-
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
-
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
 
 /// URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d rpy(double r, double p, double y) {
@@ -94,11 +85,11 @@ TEST(UrdfReader, DoublePendulumUrdfHasExactlyTheOsimDynamics) {
     urdf->inverseDynamics(*b, q, qd, qdd, {}, tauB);
     osim->massMatrix(*a, q, MA);
     urdf->massMatrix(*b, q, MB);
-    worstTau = std::max(worstTau, relative(tauB, tauA));
-    worstM = std::max(worstM, relative(MB, MA));
+    worstTau = std::max(worstTau, mixedDifference(tauB, tauA));
+    worstM = std::max(worstM, mixedDifference(MB, MA));
     osim->forwardDynamics(*a, q, qd, tauA, {}, qddA);
     urdf->forwardDynamics(*b, q, qd, tauA, {}, qddB);
-    worstQdd = std::max(worstQdd, relative(qddB, qddA));
+    worstQdd = std::max(worstQdd, mixedDifference(qddB, qddA));
     // The .osim swings in the x-y plane, the URDF in x-z (z up).
     const Eigen::Vector3d tipA = osim->markerPosition(*a, q, osim->markerIndex("tip"));
     const Eigen::Vector3d tipB = urdf->markerPosition(*b, q, urdf->markerIndex("tip"));

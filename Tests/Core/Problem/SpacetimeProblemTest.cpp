@@ -13,11 +13,12 @@
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Tests/Support/HessianChecks.h"
+#include "Tests/Plugins/TermTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
+using test::modelPath;
 
 Eigen::MatrixXd denseJacobian(NonlinearProgram& p, const Eigen::VectorXd& x) {
   std::vector<int> rows, cols;

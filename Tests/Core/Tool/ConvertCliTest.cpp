@@ -23,7 +23,7 @@ struct CliRun {
   std::string out, err;
 };
 
-fs::path freshFolder() {
+fs::path conversionFolder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir =
       fs::temp_directory_path() / ("spacetime_convertcli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
@@ -44,7 +44,7 @@ CliRun convert(const fs::path& folder, const std::string& in, const std::string&
 }
 
 TEST(ConvertCli, WritesTheOsimAndSaysWhatItChecked) {
-  const fs::path folder = freshFolder();
+  const fs::path folder = conversionFolder();
   const std::string out = (folder / "panda.osim").string();
   const CliRun r = convert(folder, std::string(SPACETIME_SOURCE_DIR) + "/Models/panda_arm.urdf", out);
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -58,7 +58,7 @@ TEST(ConvertCli, WritesTheOsimAndSaysWhatItChecked) {
 }
 
 TEST(ConvertCli, BadInputIsOneLocatedErrorAndWritesNothing) {
-  const fs::path folder = freshFolder();
+  const fs::path folder = conversionFolder();
   const fs::path urdf = folder / "gripper.urdf";
   std::ofstream(urdf) << "<robot name=\"g\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n"
                          "<joint name=\"finger\" type=\"prismatic\">\n<parent link=\"a\"/>\n<child link=\"b\"/>\n"

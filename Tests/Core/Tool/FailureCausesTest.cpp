@@ -16,8 +16,8 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kTool = SPACETIME_TOOL_PATH;
-const std::string kSource = SPACETIME_SOURCE_DIR;
+using test::kSource;
+using test::kTool;
 
 /// The shipped setup `name` with each (from, to) replaced, written into a fresh folder (the model
 /// path made absolute), and the tool run on it.

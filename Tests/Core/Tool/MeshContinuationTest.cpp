@@ -16,7 +16,7 @@
 namespace spacetime {
 namespace {
 
-std::filesystem::path folder(const std::string& name) {
+std::filesystem::path continuationFolder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("spacetime_continuation_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
@@ -26,13 +26,13 @@ std::string setup(const std::string& name) { return std::string(SPACETIME_SOURCE
 
 TEST(MeshContinuation, CoarseThenFineReachesTheDirectSolvesOptimumAndReportsEachStage) {
   auto direct = readSetup(setup("pendulum_swingup"), test::builtinRegistry());
-  const SpacetimeTool::Result once = direct->run(folder("direct").string());
+  const SpacetimeTool::Result once = direct->run(continuationFolder("direct").string());
   ASSERT_EQ(once.solver.status, "Solve_Succeeded");
   EXPECT_TRUE(once.continuation.empty());
 
   auto staged = readSetup(setup("pendulum_swingup"), test::builtinRegistry());
   staged->mesh_continuation = std::vector<int>{10, 25};
-  const SpacetimeTool::Result r = staged->run(folder("staged").string());
+  const SpacetimeTool::Result r = staged->run(continuationFolder("staged").string());
   ASSERT_EQ(r.continuation.size(), 2u);
   EXPECT_EQ(r.continuation[0].meshSize, 10);
   EXPECT_EQ(r.continuation[1].meshSize, 25);

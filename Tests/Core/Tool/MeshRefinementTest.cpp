@@ -25,7 +25,7 @@
 namespace spacetime {
 namespace {
 
-std::filesystem::path folder(const std::string& name) {
+std::filesystem::path refinementFolder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("spacetime_refinement_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -34,7 +34,7 @@ std::filesystem::path folder(const std::string& name) {
 
 /// A shipped setup, edited, written into a fresh folder and read.
 std::unique_ptr<SpacetimeTool> editedTool(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
-  const auto path = folder(name + "_setup") / (name + ".xml");
+  const auto path = refinementFolder(name + "_setup") / (name + ".xml");
   std::ofstream(path) << test::editedSetup(name, edits);
   return readSetup(path.string(), test::builtinRegistry());
 }
@@ -74,7 +74,7 @@ TEST(MeshRefinement, AParameterizationWithAUniformMeshIsAnInputErrorAtTheElement
 
 TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheTolerance) {
   auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/luxo_jump.xml", test::builtinRegistry());
-  const auto results = folder("luxo_jump");
+  const auto results = refinementFolder("luxo_jump");
   const SpacetimeTool::Result r = tool->run(results.string());
   ASSERT_EQ(r.solver.status, "Solve_Succeeded");
   EXPECT_EQ(r.refinement.status, "converged");
@@ -121,7 +121,7 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
 TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
   auto measured = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
                                             "<MeshRefinement name=\"error_control\"><max_rounds>0</max_rounds></MeshRefinement>"}});
-  const SpacetimeTool::Result once = measured->run(folder("rounds").string());
+  const SpacetimeTool::Result once = measured->run(refinementFolder("rounds").string());
   EXPECT_EQ(once.refinement.status, "max_rounds");
   ASSERT_EQ(once.refinement.rounds.size(), 1u);
   EXPECT_EQ(once.refinement.rounds[0].intervals, 60);
@@ -130,7 +130,7 @@ TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
 
   auto capped = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
                                           "<MeshRefinement name=\"error_control\"><max_intervals>65</max_intervals></MeshRefinement>"}});
-  const SpacetimeTool::Result r = capped->run(folder("intervals").string());
+  const SpacetimeTool::Result r = capped->run(refinementFolder("intervals").string());
   EXPECT_EQ(r.refinement.status, "max_intervals");
   ASSERT_EQ(r.refinement.rounds.size(), 1u);
   EXPECT_EQ(r.solver.objective, once.solver.objective);  // the same solve, kept

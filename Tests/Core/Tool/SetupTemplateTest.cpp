@@ -16,10 +16,9 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kTool = SPACETIME_TOOL_PATH;
-const std::string kSource = SPACETIME_SOURCE_DIR;
-
-test::ToolRun runTool(const std::string& args) { return test::runTool(kTool, args); }
+using test::kSource;
+using test::kTool;
+using test::runTool;
 
 TEST(SetupTemplate, PrintXmlOfSpacetimeToolNamesEveryRequiredElement) {
   const test::ToolRun run = runTool("print-xml SpacetimeTool");

@@ -18,7 +18,7 @@
 namespace spacetime {
 namespace {
 
-std::filesystem::path folder(const std::string& name) { return test::freshTestFolder("spacetime_tool", name); }
+std::filesystem::path toolFolder(const std::string& name) { return test::freshTestFolder("spacetime_tool", name); }
 
 std::string sourceDir() { return SPACETIME_SOURCE_DIR; }
 
@@ -27,8 +27,8 @@ std::string editedLuxoJump(const std::vector<std::pair<std::string, std::string>
   return test::editedSetup("luxo_jump", edits);
 }
 
-std::unique_ptr<SpacetimeTool> readText(const std::string& text, const std::string& name) {
-  const std::filesystem::path file = folder(name) / "setup.xml";
+std::unique_ptr<SpacetimeTool> setupFromText(const std::string& text, const std::string& name) {
+  const std::filesystem::path file = toolFolder(name) / "setup.xml";
   std::ofstream(file) << text;
   return readSetup(file.string(), test::builtinRegistry());
 }
@@ -41,11 +41,11 @@ TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
   // One solve on the shipped mesh each (refinement rounds would only repeat the comparison).
   const std::pair<std::string, std::string> oneMesh{"<MeshRefinement name=\"error_control\"/>",
                                                     "<MeshRefinement name=\"error_control\"> <max_rounds>0</max_rounds> </MeshRefinement>"};
-  auto listed = readText(editedLuxoJump({kListTheLaw, oneMesh}), "listed");
-  auto unlisted = readText(editedLuxoJump({oneMesh}), "unlisted");
+  auto listed = setupFromText(editedLuxoJump({kListTheLaw, oneMesh}), "listed");
+  auto unlisted = setupFromText(editedLuxoJump({oneMesh}), "unlisted");
   ASSERT_EQ(listed->constraints.items().size(), unlisted->constraints.items().size() + 1);
-  const SpacetimeTool::Result a = listed->run(folder("listed_results").string());
-  const SpacetimeTool::Result b = unlisted->run(folder("unlisted_results").string());
+  const SpacetimeTool::Result a = listed->run(toolFolder("listed_results").string());
+  const SpacetimeTool::Result b = unlisted->run(toolFolder("unlisted_results").string());
   ASSERT_TRUE(a.solver.success) << a.solver.status;
   // The same rows in the same place (the default law comes first): the same solve.
   EXPECT_EQ(b.numConstraints, a.numConstraints);
@@ -59,12 +59,12 @@ TEST(SpacetimeTool, TheLawHoldsByDefaultAsIfTheSetupListedIt) {
 std::pair<SpacetimeTool::Result, SpacetimeTool::Result> oneIterationWithAndWithout(const std::string& property) {
   const std::pair<std::string, std::string> oneIteration{"<max_iterations>500</max_iterations>",
                                                           "<max_iterations>1</max_iterations>"};
-  auto with = readText(editedLuxoJump({oneIteration}), property + "_with");
-  auto without = readText(
+  auto with = setupFromText(editedLuxoJump({oneIteration}), property + "_with");
+  auto without = setupFromText(
       editedLuxoJump({{"<constraints>", "<" + property + ">false</" + property + ">\n    <constraints>"}, oneIteration}),
       property + "_without");
-  return {with->run(folder(property + "_with_results").string()),
-          without->run(folder(property + "_without_results").string())};
+  return {with->run(toolFolder(property + "_with_results").string()),
+          without->run(toolFolder(property + "_without_results").string())};
 }
 
 TEST(SpacetimeTool, UnactuatedDynamicsFalseDropsTheLawsRows) {
@@ -86,7 +86,7 @@ TEST(SpacetimeTool, UnactuatedDynamicsFalseWithTheLawListedIsAnErrorAtThePropert
   const std::string text =
       editedLuxoJump({kListTheLaw, {"<constraints>", "<unactuated_dynamics>false</unactuated_dynamics>\n    <constraints>"}});
   try {
-    readText(text, "contradiction");
+    setupFromText(text, "contradiction");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -105,8 +105,8 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
       "<HermiteSimpsonCollocation name=\"mesh\">\n            <num_intervals>60</num_intervals>\n        "
       "</HermiteSimpsonCollocation>",
       "<CubicBezier name=\"mesh\"><num_segments>40</num_segments></CubicBezier>"};
-  auto coarse = readText(editedLuxoJump({oneIteration, bezier, test::withoutMeshRefinement()}), "coarse");
-  const SpacetimeTool::Result r = coarse->run(folder("coarse_results").string());
+  auto coarse = setupFromText(editedLuxoJump({oneIteration, bezier, test::withoutMeshRefinement()}), "coarse");
+  const SpacetimeTool::Result r = coarse->run(toolFolder("coarse_results").string());
   ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_NE(r.warnings[0].find("'takeoff'"), std::string::npos) << r.warnings[0];
   EXPECT_NE(r.warnings[0].find("[0.39, 0.42] s"), std::string::npos) << r.warnings[0];
@@ -114,11 +114,11 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
   EXPECT_NE(r.warnings[1].find("[0.78, 0.81] s"), std::string::npos) << r.warnings[1];
   EXPECT_NE(test::readText(r.resultsDirectory + "/summary.json").find("inside the mesh interval [0.78, 0.81] s"), std::string::npos);
 
-  auto shipped = readText(editedLuxoJump({oneIteration}), "shipped");
-  EXPECT_TRUE(shipped->run(folder("shipped_results").string()).warnings.empty());
+  auto shipped = setupFromText(editedLuxoJump({oneIteration}), "shipped");
+  EXPECT_TRUE(shipped->run(toolFolder("shipped_results").string()).warnings.empty());
   // Hermite-Simpson on the same 40 intervals makes the boundaries knots of its phases: no warning.
-  auto phases = readText(editedLuxoJump({oneIteration, {"<num_intervals>60<", "<num_intervals>40<"}}), "phases");
-  EXPECT_TRUE(phases->run(folder("phases_results").string()).warnings.empty());
+  auto phases = setupFromText(editedLuxoJump({oneIteration, {"<num_intervals>60<", "<num_intervals>40<"}}), "phases");
+  EXPECT_TRUE(phases->run(toolFolder("phases_results").string()).warnings.empty());
 }
 
 }  // namespace

@@ -30,19 +30,15 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kTool = SPACETIME_TOOL_PATH;
-const std::string kSource = SPACETIME_SOURCE_DIR;
-
+using test::kSource;
 using test::lines;
 using test::quoted;
 using test::readText;
+using test::runTool;
 using test::ToolRun;
 
 /// A fresh folder for one test (tests may run in parallel processes), e.g. "scratch" or "capture".
-fs::path freshFolder(const std::string& what = "scratch") { return test::freshTestFolder("spacetime_toolcli", what); }
-
-/// Runs the tool with `args` (already quoted as needed), capturing stdout and stderr.
-ToolRun runTool(const std::string& args) { return test::runTool(kTool, args); }
+fs::path scratchFolder(const std::string& what = "scratch") { return test::freshTestFolder("spacetime_toolcli", what); }
 
 /// particle_A's setup text with its model path made absolute, to write anywhere.
 std::string particleASetup() {
@@ -51,9 +47,6 @@ std::string particleASetup() {
   setup.replace(setup.find(model), model.size(), kSource + "/Models/particle.osim");
   return setup;
 }
-
-/// A registry like the tool's: the core's components and the built-in plugins.
-Registry& builtins() { return test::builtinRegistry(); }
 
 TEST(ToolCli, VersionPrintsTheVersion) {
   const ToolRun run = runTool("--version");
@@ -107,10 +100,10 @@ TEST(ToolCli, ListTypesGroupsEveryBuiltInTypeByKindWithItsProperties) {
     EXPECT_EQ(kindOf[t], k) << t;
   }
   // Every property of every registered type, with its type and doc, in declaration order.
-  for (const std::string& t : builtins().typeNames()) {
+  for (const std::string& t : test::builtinRegistry().typeNames()) {
     ASSERT_TRUE(kindOf.count(t)) << t << " is not listed";
-    EXPECT_EQ(kindOf[t], builtins().find(t)->kind) << t;
-    const auto& properties = builtins().find(t)->prototype->properties();
+    EXPECT_EQ(kindOf[t], test::builtinRegistry().find(t)->kind) << t;
+    const auto& properties = test::builtinRegistry().find(t)->prototype->properties();
     ASSERT_EQ(propertiesOf[t].size(), properties.size()) << t;
     for (size_t i = 0; i < properties.size(); ++i) {
       const auto* p = properties[i];
@@ -126,7 +119,7 @@ TEST(ToolCli, PrintXmlOfIpoptSolverReadsBackToTheSameXml) {
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_CONTAINS(run.out, "<IpoptSolver");
   EXPECT_CONTAINS(run.out, "<linear_solver>mumps</linear_solver>");
-  const fs::path file = freshFolder() / "ipopt.xml";
+  const fs::path file = scratchFolder() / "ipopt.xml";
   std::ofstream(file) << run.out;
 
   Registry registry;
@@ -181,7 +174,7 @@ TEST(ToolCli, ALimitIsRaisedOrLoweredByNameAndAnUnknownOneIsBadInput) {
 }
 
 TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
-  const fs::path results = freshFolder() / "results";
+  const fs::path results = scratchFolder() / "results";
   const ToolRun run = runTool("--log-level warn --results-dir " + quoted(results.string()) + " " +
                           quoted(kSource + "/Setups/particle_A.xml"));
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
@@ -216,7 +209,7 @@ TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
 
 TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
   // particle_B with one Ipopt iteration: its thrust limit is not met yet.
-  const fs::path dir = freshFolder();
+  const fs::path dir = scratchFolder();
   std::string setup = readText(kSource + "/Setups/particle_B.xml");
   const std::string model = "<model_file>../Models/particle.osim</model_file>";
   const std::string solver = "<IpoptSolver name=\"ipopt\">";
@@ -254,7 +247,7 @@ TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
 }
 
 TEST(ToolCli, DiagnosticsFlagPrintsTheViolationsAfterASuccessfulSolveToo) {
-  const fs::path results = freshFolder() / "results";
+  const fs::path results = scratchFolder() / "results";
   const std::string setup = quoted(kSource + "/Setups/particle_A.xml");
   const ToolRun plain = runTool("--log-level warn --results-dir " + quoted(results.string()) + " " + setup);
   ASSERT_EQ(plain.exitCode, 0) << plain.err;
@@ -287,7 +280,7 @@ TEST(ToolCli, CheckDerivativesExitsFiveAboveItsToleranceNamingTheWorstEntry) {
 }
 
 TEST(ToolCli, CheckDerivativesAtASolutionFile) {
-  const fs::path results = freshFolder() / "results";
+  const fs::path results = scratchFolder() / "results";
   const std::string setup = quoted(kSource + "/Setups/particle_A.xml");
   ASSERT_EQ(runTool("--log-level warn --results-dir " + quoted(results.string()) + " " + setup).exitCode, 0);
   const ToolRun run =
@@ -300,7 +293,7 @@ TEST(ToolCli, CheckDerivativesAtASolutionFile) {
 }
 
 TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
-  const fs::path dir = freshFolder();
+  const fs::path dir = scratchFolder();
   std::string setup = particleASetup();
   const std::string effort = "<Effort name=\"fuel\"/>";
   setup.replace(setup.find(effort), effort.size(), "<Efort name=\"fuel\"/>");
@@ -315,7 +308,7 @@ TEST(ToolCli, AnInputErrorExitsTwoWithOneLineAndNoResults) {
 
 TEST(ToolCli, AnotherSetupOfTheSameNameDoesNotOverwriteTheResultsUnlessTold) {
   // Two copies of particle_A (the same name) in two folders, both writing to one results folder.
-  const fs::path dir = freshFolder("overwrite");
+  const fs::path dir = scratchFolder("overwrite");
   const std::string setup = particleASetup();
   for (const char* copy : {"first", "second"}) {
     fs::create_directories(dir / copy);
@@ -347,7 +340,7 @@ TEST(ToolCli, LibraryOptionLoadsAPlugin) {
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_CONTAINS(missing.err, "error: plugin library '/no/such/libplugin.so' does not exist");
   // One library per --library: the setup written after it is the setup, as the README shows.
-  const fs::path dir = freshFolder("library");
+  const fs::path dir = scratchFolder("library");
   std::ofstream(dir / "particle_A.xml") << particleASetup();
   const ToolRun solved = runTool("--library " + quoted(SPACETIME_EXAMPLE_PLUGIN_PATH) + " " +
                                  quoted((dir / "particle_A.xml").string()) + " --results-dir " +

@@ -21,9 +21,8 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 using test::filesIn;
+using test::kTool;
 using test::readText;
-
-const std::string kTool = SPACETIME_TOOL_PATH;
 
 /// The tool running as a child process, its standard output and error in files.
 struct Child {

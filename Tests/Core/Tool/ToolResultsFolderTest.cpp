@@ -19,8 +19,7 @@ using test::quoted;
 using test::filesIn;
 using test::readText;
 using test::ToolRun;
-
-const std::string kTool = SPACETIME_TOOL_PATH;
+using test::kTool;
 
 /// particle_A's setup, its model path made absolute, written into `dir`.
 fs::path writeParticleSetup(const fs::path& dir) {

@@ -7,16 +7,14 @@
 #include <limits>
 
 #include "Core/Common/Error.h"
+#include "Tests/Support/Expectations.h"
+#include "Tests/Support/TrajectoryTestHelpers.h"
 
 namespace spacetime {
 namespace {
 
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using test::errorMessage;
+using test::vec;
 
 /// Three rows of /x and /y: /x = 2 t, /y = 10 - t.
 Trajectory sample() {
@@ -26,16 +24,6 @@ Trajectory sample() {
   t.appendRow(0.5, vec({1.0, 9.5}));
   t.appendRow(2.0, vec({4.0, 8.0}));
   return t;
-}
-
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(Trajectory, StartsEmptyWithItsColumns) {
@@ -57,7 +45,7 @@ TEST(Trajectory, RejectsLabelsThatCannotBeWrittenToAStoFile) {
   EXPECT_THROW(Trajectory({"/a\tb"}), Error);
   EXPECT_THROW(Trajectory({"time"}), Error);
   EXPECT_THROW(Trajectory({"Time"}), Error);
-  EXPECT_NE(errorOf([] { Trajectory({"/a", "/b", "/a"}); }).find("'/a' appears twice"), std::string::npos);
+  EXPECT_NE(errorMessage([] { Trajectory({"/a", "/b", "/a"}); }).find("'/a' appears twice"), std::string::npos);
 }
 
 TEST(Trajectory, AccessorsGiveRowsColumnsAndValues) {
@@ -75,7 +63,7 @@ TEST(Trajectory, AccessorsGiveRowsColumnsAndValues) {
 
 TEST(Trajectory, UnknownColumnSuggestsTheClosestLabel) {
   const Trajectory t = sample();
-  const std::string message = errorOf([&] { t.columnIndex("/yy"); });
+  const std::string message = errorMessage([&] { t.columnIndex("/yy"); });
   EXPECT_NE(message.find("trajectory 'solution' has no column '/yy'"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean '/y'?"), std::string::npos) << message;
   EXPECT_THROW(t.column("/nothing"), Error);
@@ -94,7 +82,7 @@ TEST(Trajectory, AppendRowNeedsOneValuePerColumnAndIncreasingTimes) {
   Trajectory t = sample();
   EXPECT_THROW(t.appendRow(3.0, vec({1.0})), Error);
   EXPECT_THROW(t.appendRow(3.0, vec({1.0, 2.0, 3.0})), Error);
-  EXPECT_NE(errorOf([&] { t.appendRow(2.0, vec({1.0, 2.0})); }).find("does not increase"), std::string::npos);
+  EXPECT_NE(errorMessage([&] { t.appendRow(2.0, vec({1.0, 2.0})); }).find("does not increase"), std::string::npos);
   EXPECT_THROW(t.appendRow(1.0, vec({1.0, 2.0})), Error);
   EXPECT_THROW(t.appendRow(std::numeric_limits<double>::quiet_NaN(), vec({1.0, 2.0})), Error);
   EXPECT_THROW(t.appendRow(std::numeric_limits<double>::infinity(), vec({1.0, 2.0})), Error);

@@ -6,14 +6,15 @@
 
 #include "Core/Model/Model.h"
 #include "Core/Verification/DeviationAccumulator.h"
+#include "Tests/Core/Model/ModelTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-const std::string kModels = std::string(SPACETIME_SOURCE_DIR) + "/Models/";
+using test::shippedModel;
 
 TEST(DeviationAccumulator, AnErrorBeyondTheToleranceAndTheExplainedDriftIsTheFirstExceedance) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const std::vector<double> times{0, 0.1, 0.2, 0.3};
   VerificationReport report;
   BackwardErrorScales scales{Eigen::VectorXd::Ones(1), {"1 N"}};
@@ -40,7 +41,7 @@ TEST(DeviationAccumulator, AnErrorBeyondTheToleranceAndTheExplainedDriftIsTheFir
 TEST(DeviationAccumulator, ABackwardErrorIsAShareOfItsCoordinatesScale) {
   // The particle's two coordinates with scales given by hand (5 N and 9.81 N): the largest share
   // wins, not the largest force.
-  const auto model = Model::load(kModels + "particle.osim");
+  const auto model = Model::load(shippedModel("particle.osim"));
   BackwardErrorScales scales{Eigen::Vector2d(5, 9.81), {"the largest actuated force", "the weight M g"}};
   VerificationReport report;
   Eigen::VectorXd lacking;

@@ -8,11 +8,12 @@
 #include "Core/Model/Model.h"
 #include "Core/Verification/ExplainedDrift.h"
 #include "Core/Verification/SolutionMotion.h"
+#include "Tests/Core/Model/ModelTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-const std::string kModels = std::string(SPACETIME_SOURCE_DIR) + "/Models/";
+using test::shippedModel;
 
 /// The block move with tau = forceScale x''; its speed column scaled by speedScale (1: the
 /// derivative of its values) and its breakpoints at `breaks`.
@@ -39,7 +40,7 @@ ExplainedDrift driftOver(const Model& model, const SolutionMotion& m, double unt
 }
 
 TEST(ExplainedDrift, AConsistentMotionWithItsExactForceExplainsNoDrift) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const SolutionMotion m = blockMove(1.0, 1.0, {0.3, 0.7});
   const ExplainedDrift drift = driftOver(*model, m);
   EXPECT_LT(drift.fromForces()[0], 1e-12);
@@ -49,7 +50,7 @@ TEST(ExplainedDrift, AConsistentMotionWithItsExactForceExplainsNoDrift) {
 TEST(ExplainedDrift, AForceInExcessExplainsItsDoubleIntegralAsOnAFreeBody) {
   // 5 % too much force: 0.05 |x''| integrated twice, int_0^1 (1 - s) 0.05 |6 - 12 s| ds = 0.075 m
   // (the replay's own drift, 0.05 x(1) = 0.05 m, is no more).
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const ExplainedDrift drift = driftOver(*model, blockMove(1.05, 1.0));
   EXPECT_NEAR(drift.fromForces()[0], 0.075, 1e-6);
   EXPECT_LT(drift.fromKinematics()[0], 1e-9);
@@ -58,14 +59,14 @@ TEST(ExplainedDrift, AForceInExcessExplainsItsDoubleIntegralAsOnAFreeBody) {
 TEST(ExplainedDrift, SpeedsThatAreNotTheValuesDerivativeExplainTheirDifference) {
   // Speeds 10 % too large: q - q_0 - int q' = -0.1 x, |0.1 x(1)| = 0.1 m; and q' - int q''
   // = 0.1 x', whose integral is 0.1 m again.
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const ExplainedDrift drift = driftOver(*model, blockMove(1.0, 1.1));
   EXPECT_NEAR(drift.fromKinematics()[0], 0.2, 1e-6);
   EXPECT_LT(drift.fromForces()[0], 1e-12);
 }
 
 TEST(ExplainedDrift, ARestartStartsTheDriftAgainFromZero) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const SolutionMotion m = blockMove(1.05, 1.0);
   ExplainedDrift drift(*model, m, 0, 0);
   for (int k = 1; k <= 500; ++k) drift.advanceTo(k * 1e-3);
@@ -77,7 +78,7 @@ TEST(ExplainedDrift, ARestartStartsTheDriftAgainFromZero) {
 }
 
 TEST(ExplainedDrift, TheIntegratorsToleranceAddsUpOverTheOutputSteps) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const SolutionMotion m = blockMove(1.0, 1.0);
   ExplainedDrift drift(*model, m, 1e-8, 1e-10);
   for (int k = 1; k <= 1000; ++k) drift.advanceTo(k * 1e-3);

@@ -15,6 +15,7 @@
 #include "Core/Model/Model.h"
 #include "Core/Verification/ForwardDynamicsVerifier.h"
 #include "Core/Verification/SolutionMotion.h"
+#include "Tests/Core/Model/ModelTestSupport.h"
 #include "Tests/Support/HeldMotions.h"
 #include "Tests/Support/TrajectoryTestHelpers.h"
 #include "Tests/Support/Expectations.h"
@@ -23,9 +24,9 @@ namespace spacetime {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kModels = std::string(SPACETIME_SOURCE_DIR) + "/Models/";
+using test::shippedModel;
 
-fs::path freshFolder() {
+fs::path modelCopyFolder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir = fs::temp_directory_path() /
                        ("spacetime_verifier_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
@@ -36,8 +37,8 @@ fs::path freshFolder() {
 
 /// A model with every actuator removed (its coordinates free), loaded from a temporary copy.
 std::unique_ptr<Model> unactuated(const std::string& file) {
-  const fs::path copy = freshFolder() / file;
-  test::writeUnactuatedCopy(kModels + file, copy.string());
+  const fs::path copy = modelCopyFolder() / file;
+  test::writeUnactuatedCopy(shippedModel(file), copy.string());
   return Model::load(copy.string());
 }
 
@@ -111,7 +112,7 @@ TEST(SolutionInterpolation, AccelerationsConsistentWithSpeedsAreExactForLinearAn
 }
 
 TEST(SolutionInterpolation, MissingColumnsAndBadContactColumnsAreNamed) {
-  const auto model = Model::load(kModels + "pendulum.osim");
+  const auto model = Model::load(shippedModel("pendulum.osim"));
   Trajectory noForce({"/jointset/pin/q/value", "/jointset/pin/q/speed"});
   noForce.appendRow(0, test::vec({0, 0}));
   noForce.appendRow(1, test::vec({0, 0}));
@@ -154,7 +155,7 @@ SolutionMotion blockMove(double forceScale) {
 }
 
 TEST(ForwardDynamicsVerifier, TheBlockMoveWithItsAnalyticForceReplaysToTheIntegratorsTolerance) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   for (const char* method : {"bdf", "adams"}) {
     ForwardDynamicsVerifier v;
     v.integrator = method;
@@ -178,7 +179,7 @@ TEST(ForwardDynamicsVerifier, ABumpInTheForceBetweenTwoSampleTimesWhereItIsEqual
   // of constant force an adaptive integrator's step is long; one step from 0.5 to 0.6 would see
   // 10 N at both ends and miss the bump (2.5 N s: 1.1 m behind by t = 1, measured). (The sliding mass's
   // replay once did that between a node and a midpoint, depending on rounding in the solution.)
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const double w = 20 * M_PI;
   test::GivenMotion given{[w](double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
     if (t <= 0.5) {
@@ -211,7 +212,7 @@ TEST(ForwardDynamicsVerifier, ABumpInTheForceBetweenTwoSampleTimesWhereItIsEqual
 }
 
 TEST(ForwardDynamicsVerifier, AForceFivePercentTooLargeFailsOnItsBackwardErrorAndTheReplaysDriftIsTheOneItExplains) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   ForwardDynamicsVerifier v;
   const VerificationReport r = v.verify(*model, blockMove(1.05));
   EXPECT_FALSE(r.passed);
@@ -240,7 +241,7 @@ Trajectory blockMoveFile(const std::function<double(double)>& bump) {
 TEST(ForwardDynamicsVerifier, AFilesValuesEditedSmoothlyApartFromItsSpeedsFailOnTheirSumOverTheEdit) {
   // A bump of 5 % of the span, sin^2 over [0.4, 0.6]: at most 0.8 % of the span in any one sample
   // interval, 5 % over the run of them.
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   const ForwardDynamicsVerifier v;
   const VerificationReport clean = v.verify(*model, interpolateSolution(blockMoveFile([](double) { return 0.0; }), *model));
   EXPECT_TRUE(clean.passed) << verificationSummaryLine(clean);
@@ -261,7 +262,7 @@ TEST(ForwardDynamicsVerifier, AFilesValuesEditedSmoothlyApartFromItsSpeedsFailOn
 
 TEST(ForwardDynamicsVerifier, TheBackwardErrorOfAnActuatedCoordinateIsAShareOfTheLargestActuatedForce) {
   // The block's slider is actuated: its 5 % excess is 5 % of its force, whatever the block weighs.
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   ForwardDynamicsVerifier v;
   v.max_coordinate_error = 1.0;  // the replay would let it pass
   const VerificationReport exact = v.verify(*model, blockMove(1.0));
@@ -285,7 +286,7 @@ TEST(ForwardDynamicsVerifier, TheBackwardErrorOfAnActuatedCoordinateIsAShareOfTh
 TEST(ForwardDynamicsVerifier, WithoutGravityTheBackwardErrorIsAShareOfTheLargestActuatedForce) {
   // The 2 kg sliding mass (no gravity) on the block's move with 5 % too much force: it lacks
   // 0.05 * 2 * 6 = 0.6 N at t = 0, of a largest force of 1.05 * 12 = 12.6 N: 4.8 %.
-  const auto model = Model::load(kModels + "sliding_mass.osim");
+  const auto model = Model::load(shippedModel("sliding_mass.osim"));
   ASSERT_EQ(model->gravity().norm(), 0.0);
   const VerificationReport r = ForwardDynamicsVerifier().verify(*model, blockMove(1.05 * 2));
   EXPECT_FALSE(r.passed);
@@ -315,7 +316,7 @@ TEST(ForwardDynamicsVerifier, OnlyActuatedCoordinatesGetTheirGeneralizedForce) {
   EXPECT_GT(r.coordinates[0].maxResidual, 1.0);
 
   // The same torque on the actuated pendulum replays.
-  const auto driven = Model::load(kModels + "pendulum.osim");
+  const auto driven = Model::load(shippedModel("pendulum.osim"));
   auto drivenData = driven->createData();
   const SolutionMotion d = functionMotion(
       0, 1, test::pendulumSwing(),
@@ -414,7 +415,7 @@ TEST(ForwardDynamicsVerifier, RestartsMakeAnUnstableBalanceVerifiableSegmentBySe
   // The pendulum swaying about upright for 6 s, q = pi/2 + 0.1 sin t, driven by exactly the
   // torque that motion needs: unstable (rate sqrt(g / l) = 3.1 / s), so the integrator's own
   // errors grow by e^19 over the whole replay.
-  const auto model = Model::load(kModels + "pendulum.osim");
+  const auto model = Model::load(shippedModel("pendulum.osim"));
   auto data = model->createData();
   const SolutionMotion m = uprightBalance(*model, *data, 1.0);
   ForwardDynamicsVerifier v;
@@ -455,7 +456,7 @@ TEST(ForwardDynamicsVerifier, TheWindowsOfAnUnstableMotionFollowItsInstability) 
   // The same balance about upright (rate 3.1 / s: a deviation doubles in about 0.22 s), with the
   // default automatic restarts and no restart_times: it passes, each window at most about one
   // doubling time long; a torque 20 % short fails all the same, on its backward error.
-  const auto model = Model::load(kModels + "pendulum.osim");
+  const auto model = Model::load(shippedModel("pendulum.osim"));
   auto data = model->createData();
   ForwardDynamicsVerifier v;
   const VerificationReport exact = v.verify(*model, uprightBalance(*model, *data, 1.0));
@@ -480,7 +481,7 @@ TEST(ForwardDynamicsVerifier, ANegativeOrInfiniteAmplificationIsAnErrorAtTheProp
 }
 
 TEST(ForwardDynamicsVerifier, AnIntegratorFailureIsAFailedReportWithItsTime) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   SolutionMotion m = blockMove(1.0);
   const auto inner = m.evaluate;
   m.evaluate = [inner](double t, Side side, MotionSample& out) {
@@ -496,7 +497,7 @@ TEST(ForwardDynamicsVerifier, AnIntegratorFailureIsAFailedReportWithItsTime) {
 }
 
 TEST(ForwardDynamicsVerifier, TheReportsFilesHoldTheGridTheJsonTheTolerancesAndStatistics) {
-  const auto model = Model::load(kModels + "block.osim");
+  const auto model = Model::load(shippedModel("block.osim"));
   ForwardDynamicsVerifier v;
   v.output_step = 0.01;
   const VerificationReport r = v.verify(*model, blockMove(1.05));

@@ -10,7 +10,7 @@ namespace spacetime {
 namespace {
 
 using test::LocalPoint;
-const double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 TEST(GeneralizedForceBounds, DefaultsToTheActuatorsControlLimitsTimesOptimalForce) {
   auto model = Model::load(test::editedModel("pendulum.osim", "<optimal_force>1</optimal_force>",

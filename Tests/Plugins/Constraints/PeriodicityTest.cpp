@@ -10,22 +10,23 @@
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Tests/Plugins/TermTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
+using test::modelPath;
 
 /// The double pendulum: both coordinates periodic in value (q1 with `offset`) and speed, a pose at
 /// the start and one half way.
-struct Fixture {
+struct PeriodicDoublePendulum {
   std::unique_ptr<Model> model = Model::load(modelPath("double_pendulum.osim"));
   HermiteSimpsonCollocation mesh;
   Effort effort;
   PoseAtTime start, half;
   Periodicity cycle;
   std::unique_ptr<SpacetimeProblem> problem;
-  explicit Fixture(bool freeFinalTime = false, double offset = 2 * M_PI) {
+  explicit PeriodicDoublePendulum(bool freeFinalTime = false, double offset = 2 * M_PI) {
     mesh.num_intervals = 20;
     start.coordinates = std::vector<std::string>{"q1", "q2"};
     start.values = std::vector<double>{-M_PI / 2, 0};
@@ -59,7 +60,7 @@ Eigen::MatrixXd dense(NonlinearProgram& p, const Eigen::VectorXd& x) {
 
 TEST(Periodicity, JacobianEqualsDifferencesOfTheWholeVectorWithFixedAndFreeFinalTime) {
   for (bool freeFinalTime : {false, true}) {
-    Fixture f(freeFinalTime);
+    PeriodicDoublePendulum f(freeFinalTime);
     NonlinearProgram& p = *f.problem;
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -82,7 +83,7 @@ TEST(Periodicity, JacobianEqualsDifferencesOfTheWholeVectorWithFixedAndFreeFinal
 }
 
 TEST(Periodicity, AnalyticJacobianEqualsItsDefaultDifferences) {
-  Fixture f;
+  PeriodicDoublePendulum f;
   Eigen::VectorXd a(2), ad(2), add(2), tau = Eigen::VectorXd::Zero(2), b(2), bd(2), bdd(2);
   a << 0.1, 0.2;
   ad << -0.3, 0.4;
@@ -112,7 +113,7 @@ TEST(Periodicity, AnalyticJacobianEqualsItsDefaultDifferences) {
 
 TEST(Periodicity, ASolvedSwingEndsAsItStarts) {
   // The elbow must reach 0.5 rad half way and come back, ending with the speeds it started with.
-  Fixture f(false, 0.0);
+  PeriodicDoublePendulum f(false, 0.0);
   IpoptSolver solver;
   const SolverResult r = solver.solve(*f.problem);
   ASSERT_TRUE(r.success) << r.status;

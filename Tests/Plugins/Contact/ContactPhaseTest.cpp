@@ -17,14 +17,15 @@
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 #include "Tests/Support/HessianChecks.h"
+#include "Tests/Plugins/TermTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
+using test::modelPath;
 
 /// Heel and toe held at x = heelX and heelX + 0.2 during [start, end].
-void stance(ContactPhase& c, double start, double end, double heelX) {
+void stanceWithFourForceIntervals(ContactPhase& c, double start, double end, double heelX) {
   c.markers = std::vector<std::string>{"heel", "toe"};
   c.time_interval = std::vector<double>{start, end};
   c.ground_points = std::vector<double>{heelX, 0, heelX + 0.2, 0};
@@ -36,7 +37,7 @@ void stance(ContactPhase& c, double start, double end, double heelX) {
 struct LampStance {
   LampStance(int intervals, int forceIntervals) {
     mesh.num_intervals = intervals;
-    stance(ground, 0, 0.5, -0.1);
+    stanceWithFourForceIntervals(ground, 0, 0.5, -0.1);
     ground.num_force_intervals = forceIntervals;
     problem = std::make_unique<SpacetimeProblem>(*model, mesh, std::vector<Objective*>{&effort},
                                                  std::vector<Constraint*>{&physics, &ground},
@@ -53,7 +54,7 @@ struct LampStance {
 TEST(ContactPhase, ForcesArePiecewiseLinearInTheIntervalAndAbsentOutside) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0.2, 0.6, -0.1);
+  stanceWithFourForceIntervals(c, 0.2, 0.6, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
   ASSERT_EQ(c.numOwnVariables(), 2 * 5 * 3);
   std::vector<MarkerForceMap> maps;
@@ -70,7 +71,7 @@ TEST(ContactPhase, ForcesArePiecewiseLinearInTheIntervalAndAbsentOutside) {
 TEST(ContactPhase, ConeAndUnilateralityAreLinearRowsAndBounds) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0, 1, -0.1);
+  stanceWithFourForceIntervals(c, 0, 1, -0.1);
   c.friction_coefficient = 0.5;
   c.initialize(ProblemInfo{*model, 0, 1, false});
   SparseRows A;
@@ -98,7 +99,7 @@ TEST(ContactPhase, AccelerationRowsAtEveryPointAndTouchdownRowsAtTheStart) {
   // point of the phase; the same rows as positions and velocities at its first instant.
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0.2, 1, -0.1);
+  stanceWithFourForceIntervals(c, 0.2, 1, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
   ASSERT_EQ(c.numRows(), 3);
   EXPECT_EQ(c.rowName(0), "heel acceleration along y");
@@ -140,7 +141,7 @@ TEST(ContactPhase, AccelerationRowsAtEveryPointAndTouchdownRowsAtTheStart) {
 TEST(ContactPhase, JacobianAndHessianAreTheDerivativesOfItsRows) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0, 1, -0.1);
+  stanceWithFourForceIntervals(c, 0, 1, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
   auto data = model->createData();
   Eigen::VectorXd x(18), tau = Eigen::VectorXd::Zero(6);  // (q, qd, qdd)
@@ -191,7 +192,7 @@ TEST(ContactPhase, TheTouchdownRowsJacobianAndHessianAreTheirDerivatives) {
   // differences of the Jacobian's w^T J.
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0.2, 1, -0.1);
+  stanceWithFourForceIntervals(c, 0.2, 1, -0.1);
   c.initialize(ProblemInfo{*model, 0, 1, false});
   const auto& touchdown = dynamic_cast<const PointConstraint&>(*c.companions().at(0));
   ASSERT_EQ(touchdown.numRows(), 6);
@@ -240,7 +241,7 @@ TEST(ContactPhase, TheTouchdownRowsJacobianAndHessianAreTheirDerivatives) {
 TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0, 0.4, -0.1);  // starts with the problem, ends inside it (a takeoff)
+  stanceWithFourForceIntervals(c, 0, 0.4, -0.1);  // starts with the problem, ends inside it (a takeoff)
   c.zero_force_at_transitions = true;
   c.initialize(ProblemInfo{*model, 0, 1, false});
   Eigen::VectorXd lower, upper;
@@ -258,7 +259,7 @@ TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
 TEST(ContactPhase, TheGuessPlacesTheFloatingBaseOnTheGroundPoints) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
-  stance(c, 0.8, 1.2, 0.3);  // heel at 0.3, toe at 0.5: the base at x = 0.4
+  stanceWithFourForceIntervals(c, 0.8, 1.2, 0.3);  // heel at 0.3, toe at 0.5: the base at x = 0.4
   c.initialize(ProblemInfo{*model, 0, 1.2, false});
   std::vector<GuessHint> hints;
   c.guessHints(hints);
@@ -309,7 +310,7 @@ TEST(ContactPhase, TheLampStandingStillIsHeldByItsWeightWithoutFriction) {
   Effort effort;
   UnactuatedDynamics physics;
   ContactPhase ground;
-  stance(ground, 0, 1, -0.1);
+  stanceWithFourForceIntervals(ground, 0, 1, -0.1);
   ground.num_force_intervals = 0;  // a force node at every evaluation point
   // The ends are not evaluation points of PiecewiseLinear: pin the whole pose there.
   PoseAtTime start;

@@ -15,11 +15,11 @@ namespace {
 
 using test::LocalPoint;
 
-struct Fixture {
+struct SprungDoublePendulum {
   std::unique_ptr<Model> model = Model::load(test::modelPath("double_pendulum.osim"));
   JointSpringEffort springs;
   ProblemInfo info{*model, 0, 1, false};
-  Fixture() {
+  SprungDoublePendulum() {
     springs.coordinates = std::vector<std::string>{"q1", "q2"};
     springs.stiffness = std::vector<double>{2, 3};
     springs.rest_values = std::vector<double>{0.1, -0.2};
@@ -27,7 +27,7 @@ struct Fixture {
 };
 
 TEST(JointSpringEffort, IsTheSquaredTorqueTheSpringsDoNotSupply) {
-  Fixture f;
+  SprungDoublePendulum f;
   f.springs.initialize(f.info);
   LocalPoint p(*f.model, Eigen::Vector2d(0.5, 0.3), Eigen::Vector2d(0.1, -0.4), Eigen::Vector2d(0.2, 0.7));
   p.tau = Eigen::Vector2d(1, -2);
@@ -36,7 +36,7 @@ TEST(JointSpringEffort, IsTheSquaredTorqueTheSpringsDoNotSupply) {
 }
 
 TEST(JointSpringEffort, WithoutStiffnessIsEffort) {
-  Fixture f;
+  SprungDoublePendulum f;
   f.springs.stiffness = std::vector<double>{0, 0};
   f.springs.initialize(f.info);
   LocalPoint p(*f.model, Eigen::Vector2d(0.5, 0.3), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
@@ -44,14 +44,14 @@ TEST(JointSpringEffort, WithoutStiffnessIsEffort) {
 }
 
 TEST(JointSpringEffort, AnalyticDerivativesEqualCentralDifferences) {
-  Fixture f;
+  SprungDoublePendulum f;
   f.springs.initialize(f.info);
   LocalPoint p(*f.model, Eigen::Vector2d(0.5, -1.1), Eigen::Vector2d(0.3, -0.4), Eigen::Vector2d(1.2, 0.7));
   test::expectObjectiveDerivativesMatch(f.springs, p);
 }
 
 TEST(JointSpringEffort, OnlyTheNamedCoordinatesCount) {
-  Fixture f;
+  SprungDoublePendulum f;
   f.springs.coordinates = std::vector<std::string>{"q2"};
   f.springs.stiffness = std::vector<double>{3};
   f.springs.rest_values = std::vector<double>{-0.2};
@@ -64,27 +64,27 @@ TEST(JointSpringEffort, OnlyTheNamedCoordinatesCount) {
 
 TEST(JointSpringEffort, BadPropertiesAreInputErrors) {
   {
-    Fixture f;
+    SprungDoublePendulum f;
     f.springs.coordinates = std::vector<std::string>{"q1", "q3"};
     test::expectInputError([&] { f.springs.initialize(f.info); }, {"q3", "did you mean"});
   }
   {
-    Fixture f;
+    SprungDoublePendulum f;
     f.springs.stiffness = std::vector<double>{2};
     test::expectInputError([&] { f.springs.initialize(f.info); }, {"stiffness", "expected 2"});
   }
   {
-    Fixture f;
+    SprungDoublePendulum f;
     f.springs.rest_values = std::vector<double>{0, 1, 2};
     test::expectInputError([&] { f.springs.initialize(f.info); }, {"rest_values", "expected 2"});
   }
   {
-    Fixture f;
+    SprungDoublePendulum f;
     f.springs.stiffness = std::vector<double>{2, -1};
     test::expectInputError([&] { f.springs.initialize(f.info); }, {">= 0"});
   }
   {
-    Fixture f;
+    SprungDoublePendulum f;
     f.springs.coordinates = std::vector<std::string>{};
     f.springs.stiffness = std::vector<double>{};
     f.springs.rest_values = std::vector<double>{};

@@ -10,11 +10,12 @@
 #include "Plugins/Objectives/SmoothnessRegularizer.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
+#include "Tests/Plugins/TermTestSupport.h"
 
 namespace spacetime {
 namespace {
 
-std::string modelPath(const std::string& name) { return std::string(SPACETIME_SOURCE_DIR) + "/Models/" + name; }
+using test::modelPath;
 
 /// The block move (1 kg, x 0 -> 1 in 1 s at rest at both ends) with effort plus a force-rate term.
 struct BlockMove {

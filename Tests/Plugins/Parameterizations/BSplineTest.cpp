@@ -12,7 +12,7 @@
 namespace spacetime {
 namespace {
 
-std::unique_ptr<BSpline> make(int degree, int spans, int coordinates = 2) {
+std::unique_ptr<BSpline> makeBSpline(int degree, int spans, int coordinates = 2) {
   auto p = std::make_unique<BSpline>();
   p->degree = degree;
   p->num_control_points = spans + degree;
@@ -22,7 +22,7 @@ std::unique_ptr<BSpline> make(int degree, int spans, int coordinates = 2) {
 
 TEST(BSpline, BasisIsAPartitionOfUnityAndClampedAtTheEnds) {
   for (int degree : {3, 4, 5}) {
-    const auto p = make(degree, 5, 1);
+    const auto p = makeBSpline(degree, 5, 1);
     std::vector<std::vector<double>> basis;
     for (double s : {0.0, 0.1, 0.2, 0.5, 0.77, 1.0}) {
       const int first = p->basisAt(s, basis);
@@ -46,7 +46,7 @@ TEST(BSpline, BasisIsAPartitionOfUnityAndClampedAtTheEnds) {
 TEST(BSpline, MapsReproducePolynomialsUpToTheDegreeAtEvaluationPointsAndAnywhere) {
   for (int degree : {3, 4, 5})
     for (int spans : {1, 3, 6}) {
-      const auto p = make(degree, spans);
+      const auto p = makeBSpline(degree, spans);
       for (int d = 0; d <= degree; ++d) {
         const auto f = test::polynomial(d);
         const auto e = test::mapErrors(*p, p->fit(f.q), f);
@@ -71,14 +71,14 @@ TEST(BSpline, GaussWeightsSumToOneAndIntegrateDegreeTwoGMinusOneExactly) {
           EXPECT_GT(test::quadratureError(p, 2 * g), 1e-9) << g << " points";
         }
       }
-  EXPECT_EQ(make(3, 5)->evaluationTimes().size(), 4u * 5);  // default: 4 per span
+  EXPECT_EQ(makeBSpline(3, 5)->evaluationTimes().size(), 4u * 5);  // default: 4 per span
 }
 
 TEST(BSpline, FitOfASmoothFunctionConvergesAtOrdersPPlusOnePAndPMinusOne) {
   for (int degree : {3, 4, 5}) {
     test::MapErrors previous;
     for (int spans : {4, 8, 16}) {
-      const auto p = make(degree, spans);
+      const auto p = makeBSpline(degree, spans);
       const auto f = test::smooth();
       const auto e = test::mapErrors(*p, p->fit(f.q), f);
       if (spans > 4) {
@@ -95,7 +95,7 @@ TEST(BSpline, FitOfASmoothFunctionConvergesAtOrdersPPlusOnePAndPMinusOne) {
 }
 
 TEST(BSpline, HasNoLinearConstraintsAndNamesItsVariables) {
-  const auto p = make(3, 2);
+  const auto p = makeBSpline(3, 2);
   EXPECT_EQ(p->numVariables(), 5 * 2);
   EXPECT_EQ(test::linearViolation(*p, Eigen::VectorXd::Ones(p->numVariables())), 0);
   EXPECT_EQ(p->variableName(3), "control point 1 of coordinate 1");

@@ -12,7 +12,7 @@
 namespace spacetime {
 namespace {
 
-std::unique_ptr<CubicBezier> make(int segments, int coordinates = 2) {
+std::unique_ptr<CubicBezier> makeBezier(int segments, int coordinates = 2) {
   auto p = std::make_unique<CubicBezier>();
   p->num_segments = segments;
   p->initialize(coordinates);
@@ -21,7 +21,7 @@ std::unique_ptr<CubicBezier> make(int segments, int coordinates = 2) {
 
 TEST(CubicBezier, MapsReproduceCubicsAtEvaluationPointsAndAnywhere) {
   for (int M : {1, 3, 7}) {
-    const auto owner = make(M);
+    const auto owner = makeBezier(M);
     const auto& p = *owner;
     for (int degree = 0; degree <= 3; ++degree) {
       const auto f = test::polynomial(degree);
@@ -44,13 +44,13 @@ TEST(CubicBezier, GaussWeightsSumToOneAndIntegrateDegreeTwoGMinusOneExactly) {
         EXPECT_GT(test::quadratureError(p, 2 * g), 1e-9) << g << " points";
       }
     }
-  EXPECT_EQ(make(3)->evaluationTimes().size(), 2u * 3);  // default: 2 per segment
+  EXPECT_EQ(makeBezier(3)->evaluationTimes().size(), 2u * 3);  // default: 2 per segment
 }
 
 TEST(CubicBezier, FitOfASmoothFunctionConvergesAtOrdersFourThreeTwo) {
   test::MapErrors previous;
   for (int M : {4, 8, 16, 32}) {
-    const auto owner = make(M);
+    const auto owner = makeBezier(M);
     const auto& p = *owner;
     const auto f = test::smooth();
     const auto e = test::mapErrors(p, p.fit(f.q), f);
@@ -67,7 +67,7 @@ TEST(CubicBezier, FitOfASmoothFunctionConvergesAtOrdersFourThreeTwo) {
 }
 
 TEST(CubicBezier, HasNoLinearConstraintsAndNamesItsVariables) {
-  const auto owner = make(2);
+  const auto owner = makeBezier(2);
     const auto& p = *owner;
   SparseRows A;
   Eigen::VectorXd lower, upper;

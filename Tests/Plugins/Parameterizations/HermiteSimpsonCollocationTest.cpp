@@ -18,7 +18,7 @@
 namespace spacetime {
 namespace {
 
-std::unique_ptr<HermiteSimpsonCollocation> make(int intervals, int coordinates = 2) {
+std::unique_ptr<HermiteSimpsonCollocation> makeHermiteSimpson(int intervals, int coordinates = 2) {
   auto p = std::make_unique<HermiteSimpsonCollocation>();
   p->num_intervals = intervals;
   p->initialize(coordinates);
@@ -27,7 +27,7 @@ std::unique_ptr<HermiteSimpsonCollocation> make(int intervals, int coordinates =
 
 TEST(HermiteSimpsonCollocation, MapsReproduceCubicsAtPointsAndAnywhere) {
   for (int N : {1, 3, 8}) {
-    const auto p = make(N);
+    const auto p = makeHermiteSimpson(N);
     for (int d = 0; d <= 3; ++d) {
       const auto f = test::polynomial(d);
       const auto e = test::mapErrors(*p, p->fit(f.q), f);
@@ -37,7 +37,7 @@ TEST(HermiteSimpsonCollocation, MapsReproduceCubicsAtPointsAndAnywhere) {
 }
 
 TEST(HermiteSimpsonCollocation, FitOfACubicSatisfiesTheDefectsAndOfAQuarticDoesNot) {
-  const auto p = make(5);
+  const auto p = makeHermiteSimpson(5);
   SparseRows A;
   Eigen::VectorXd lower, upper;
   p->linearConstraints(A, lower, upper);
@@ -59,7 +59,7 @@ TEST(HermiteSimpsonCollocation, FitOfACubicSatisfiesTheDefectsAndOfAQuarticDoesN
 
 TEST(HermiteSimpsonCollocation, SimpsonWeightsSumToOneAndIntegrateCubicsExactly) {
   for (int N : {1, 6}) {
-    const auto p = make(N);
+    const auto p = makeHermiteSimpson(N);
     ASSERT_EQ(p->evaluationTimes().size(), static_cast<size_t>(2 * N + 1));
     for (int d = 0; d <= 3; ++d) EXPECT_LT(test::quadratureError(*p, d), 1e-15) << d;
     EXPECT_GT(test::quadratureError(*p, 4), 1e-6);
@@ -69,7 +69,7 @@ TEST(HermiteSimpsonCollocation, SimpsonWeightsSumToOneAndIntegrateCubicsExactly)
 TEST(HermiteSimpsonCollocation, FitOfASmoothFunctionConvergesAtOrdersFourThreeThree) {
   test::MapErrors previous;
   for (int N : {4, 8, 16, 32}) {
-    const auto p = make(N);
+    const auto p = makeHermiteSimpson(N);
     const auto f = test::smooth();
     const auto e = test::mapErrors(*p, p->fit(f.q), f);
     if (N > 4) {
@@ -87,7 +87,7 @@ TEST(HermiteSimpsonCollocation, FitOfASmoothFunctionConvergesAtOrdersFourThreeTh
 TEST(HermiteSimpsonCollocation, OnTheDefectsThePositionMapsSlopeIsTheVelocityMap) {
   // Interpolation consistency: for any x satisfying the defects (here a random x projected onto
   // them, not a polynomial), d/ds (P(s) x) = V(s) x and P passes through the midpoint values.
-  const auto p = make(4, 1);
+  const auto p = makeHermiteSimpson(4, 1);
   SparseRows A;
   Eigen::VectorXd lower, upper;
   p->linearConstraints(A, lower, upper);
@@ -250,7 +250,7 @@ TEST(HermiteSimpsonCollocation, OnARefinedMeshCubicsAreStillExactAndTheDefectsHo
 }
 
 TEST(HermiteSimpsonCollocation, SplittingAnIntervalItDoesNotHaveIsAnErrorAndChangesNothing) {
-  const auto p = make(3);
+  const auto p = makeHermiteSimpson(3);
   EXPECT_THROW(p->splitIntervals({3}), Error);
   EXPECT_EQ(p->meshKnots().size(), 4u);
   p->initialize(2);

@@ -13,7 +13,7 @@
 namespace spacetime {
 namespace {
 
-std::unique_ptr<TrapezoidalCollocation> make(int intervals, int coordinates = 2) {
+std::unique_ptr<TrapezoidalCollocation> makeTrapezoidal(int intervals, int coordinates = 2) {
   auto p = std::make_unique<TrapezoidalCollocation>();
   p->num_intervals = intervals;
   p->initialize(coordinates);
@@ -22,7 +22,7 @@ std::unique_ptr<TrapezoidalCollocation> make(int intervals, int coordinates = 2)
 
 TEST(TrapezoidalCollocation, MapsReproduceQuadraticsAtNodesAndAnywhere) {
   for (int N : {1, 3, 8}) {
-    const auto p = make(N);
+    const auto p = makeTrapezoidal(N);
     for (int d = 0; d <= 2; ++d) {
       const auto f = test::polynomial(d);
       const auto e = test::mapErrors(*p, p->fit(f.q), f);
@@ -32,7 +32,7 @@ TEST(TrapezoidalCollocation, MapsReproduceQuadraticsAtNodesAndAnywhere) {
 }
 
 TEST(TrapezoidalCollocation, FitOfAQuadraticSatisfiesTheDefectsAndOfACubicDoesNot) {
-  const auto p = make(5);
+  const auto p = makeTrapezoidal(5);
   SparseRows A;
   Eigen::VectorXd lower, upper;
   p->linearConstraints(A, lower, upper);
@@ -54,7 +54,7 @@ TEST(TrapezoidalCollocation, FitOfAQuadraticSatisfiesTheDefectsAndOfACubicDoesNo
 
 TEST(TrapezoidalCollocation, TrapezoidWeightsSumToOneAndIntegrateLinearFunctionsExactly) {
   for (int N : {1, 6}) {
-    const auto p = make(N);
+    const auto p = makeTrapezoidal(N);
     ASSERT_EQ(p->evaluationTimes().size(), static_cast<size_t>(N + 1));
     EXPECT_LT(test::quadratureError(*p, 0), 1e-15);
     EXPECT_LT(test::quadratureError(*p, 1), 1e-15);
@@ -65,7 +65,7 @@ TEST(TrapezoidalCollocation, TrapezoidWeightsSumToOneAndIntegrateLinearFunctions
 TEST(TrapezoidalCollocation, FitOfASmoothFunctionConvergesAtLeastAtOrderTwo) {
   test::MapErrors previous;
   for (int N : {8, 16, 32, 64}) {
-    const auto p = make(N);
+    const auto p = makeTrapezoidal(N);
     const auto f = test::smooth();
     const auto e = test::mapErrors(*p, p->fit(f.q), f);
     // At the nodes q is interpolated and q', q'' are quartic differences (O(h^4)).
@@ -83,7 +83,7 @@ TEST(TrapezoidalCollocation, FitOfASmoothFunctionConvergesAtLeastAtOrderTwo) {
 }
 
 TEST(TrapezoidalCollocation, ThePositionMapsSlopeIsTheVelocityMapAndReachesTheNextNodeOnTheDefects) {
-  const auto p = make(4, 1);
+  const auto p = makeTrapezoidal(4, 1);
   SparseRows A;
   Eigen::VectorXd lower, upper;
   p->linearConstraints(A, lower, upper);

@@ -13,13 +13,11 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 /// Reads an IpoptSolver element whose <options> holds `children` (the <options> element is on
 /// line 2, the first child on line 3, one per line).
 std::unique_ptr<IpoptSolver> readSolver(const std::string& children) {
   const std::string xml = "<IpoptSolver name=\"ipopt\">\n<options>\n" + children + "</options>\n</IpoptSolver>\n";
-  auto c = readComponentString(xml, "solver.xml", "Solver", builtins());
+  auto c = readComponentString(xml, "solver.xml", "Solver", test::builtinRegistry());
   return std::unique_ptr<IpoptSolver>(static_cast<IpoptSolver*>(c.release()));
 }
 
@@ -48,7 +46,7 @@ TEST(IpoptOptions, ReadsNamesAndValuesInOrder) {
   // Written back as read.
   const std::string xml = toXmlString(*solver);
   EXPECT_CONTAINS(xml, "<option name=\"mu_strategy\" value=\"adaptive\"/>");
-  auto again = readComponentString(xml, "again.xml", "Solver", builtins());
+  auto again = readComponentString(xml, "again.xml", "Solver", test::builtinRegistry());
   EXPECT_EQ(static_cast<IpoptSolver&>(*again).options.entries().size(), 3u);
 }
 

@@ -82,7 +82,7 @@ std::string readAll(const std::filesystem::path& file) {
   return s.str();
 }
 
-std::filesystem::path freshFolder() {
+std::filesystem::path ipoptOutputFolder() {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const auto dir = std::filesystem::temp_directory_path() / ("spacetime_ipopt_" + test + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
@@ -90,7 +90,7 @@ std::filesystem::path freshFolder() {
 }
 
 TEST(IpoptSolver, OutputFileGetsIpoptsReportInAFolderItCreates) {
-  const auto folder = freshFolder();
+  const auto folder = ipoptOutputFolder();
   IpoptSolver solver;
   solver.setName("ipopt");
   EXPECT_EQ(solver.file_print_level, 5);
@@ -109,7 +109,7 @@ TEST(IpoptSolver, OutputFileGetsIpoptsReportInAFolderItCreates) {
 }
 
 TEST(IpoptSolver, FilePrintLevelZeroWritesNothingAndOutOfRangeIsAnInputError) {
-  const auto folder = freshFolder();
+  const auto folder = ipoptOutputFolder();
   IpoptSolver solver;
   solver.setName("ipopt");
   solver.hessian_approximation = std::string("limited-memory");
@@ -132,7 +132,7 @@ TEST(IpoptSolver, InertiaCorrectionFromTheLastRegularizationReachesTheSameMinimi
   // from_last shows Ipopt one more variable (its structurally zero Hessian row is what turns on
   // Ipopt's start-from-the-last-regularization mode) and hands back the program's own; both
   // modes regularize their way out of the negative curvature to the same minimizer.
-  const auto folder = freshFolder();
+  const auto folder = ipoptOutputFolder();
   for (const std::string mode : {"unregularized", "from_last"}) {
     SCOPED_TRACE(mode);
     IpoptSolver solver;
@@ -186,7 +186,7 @@ TEST(IpoptSolver, TheDefaultsAreTheExactHessianAndMumps) {
 TEST(IpoptSolver, AnLdltSolveThatStopsShortIsSolvedAgainWithMumpsAndSaysSo) {
   // One iteration stops any solve short (Maximum_Iterations_Exceeded); Ipopt's report names the
   // linear solver of the last solve (ma27 is the entry point ldlt answers through).
-  const auto folder = freshFolder();
+  const auto folder = ipoptOutputFolder();
   auto linearSolverLine = [](const std::string& text) {
     const auto at = text.find("linear_solver");
     return at == std::string::npos ? std::string("(not set)") : text.substr(at, text.find('\n', at) - at);
@@ -252,7 +252,7 @@ TEST(IpoptSolver, TheLdltLinearSolverReachesTheMinimizersMumpsReaches) {
 TEST(IpoptSolver, WithLdltIpoptTakesTheStepsAsSolvedUnlessTheOptionsSayNo) {
   // SparseLdlt refines its own solves, so Ipopt's fast_step_computation is on with ldlt (not with
   // MUMPS); <options> may turn it off. Ipopt's report lists the options as they were set.
-  const auto folder = freshFolder();
+  const auto folder = ipoptOutputFolder();
   auto report = [&](const std::string& linear, const std::string& fastStep) {
     IpoptSolver solver;
     solver.setName("ipopt");

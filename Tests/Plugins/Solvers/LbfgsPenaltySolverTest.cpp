@@ -142,16 +142,14 @@ TEST(LbfgsPenaltySolver, BadPropertiesAreInputErrors) {
   EXPECT_NO_THROW(defaults.validate());
 }
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 TEST(LbfgsPenaltySolver, SolvesParticleAToIpoptsObjective) {
   const std::string setup = std::string(SPACETIME_SOURCE_DIR) + "/Setups/particle_A.xml";
   const auto dir = std::filesystem::temp_directory_path() / ("spacetime_lbfgs_" + std::to_string(::getpid()));
-  auto ipoptTool = readSetup(setup, builtins());
+  auto ipoptTool = readSetup(setup, test::builtinRegistry());
   const auto ipopt = ipoptTool->run((dir / "ipopt").string());
   ASSERT_TRUE(ipopt.solver.success) << ipopt.solver.status;
 
-  auto tool = readSetup(setup, builtins());
+  auto tool = readSetup(setup, test::builtinRegistry());
   auto penalty = std::make_unique<LbfgsPenaltySolver>();
   penalty->setName("penalty");
   tool->solver.set(std::move(penalty));
