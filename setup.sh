@@ -5,7 +5,8 @@
 #                     OpenSim/Pinocchio cross-checks (Tests/CrossCheck/setup_venv.sh, pip from PyPI;
 #                     SPACETIME_NO_CROSSCHECK=1 leaves it out, and with it the crosscheck ctests);
 #                     its sanitizer stage builds build-sanitize/ (the preset "sanitize": clang-14,
-#                     ASan and UBSan) and runs there the unit, malformed-input and fuzz ctests
+#                     ASan and UBSan, a unity build) and runs there the unit, malformed-input and
+#                     fuzz ctests
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -49,7 +50,7 @@ crosscheck_venv() {
 }
 
 # Its arguments go to CMake (test: -DSPACETIME_UNIT_TESTS=OFF, the unit tests being the sanitizer
-# stage's).
+# stage's; -DCMAKE_UNITY_BUILD=ON, a unity build).
 build() {
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" > "$BUILD_DIR.configure.log" 2>&1 \
     || { cat "$BUILD_DIR.configure.log"; exit 1; }
@@ -73,7 +74,8 @@ case "${1:-}" in
   test)
     install_missing
     crosscheck_venv
-    build -DSPACETIME_UNIT_TESTS=OFF  # they are built and run in the sanitizer stage
+    # A unity build, since parsing the heavy headers (Eigen, Simbody, gtest) dominates the build time.
+    build -DSPACETIME_UNIT_TESTS=OFF -DCMAKE_UNITY_BUILD=ON  # the unit tests: built and run in the sanitizer stage
     sanitizer_stage
     # The rest of the suite; the sanitizer stage ran the unit and malformed-input tests.
     # The variant grid (label variants, 17 Luxo solves: about 5 minutes on 2 cores) is left to
