@@ -16,13 +16,11 @@
 namespace spacetime {
 namespace {
 
-Registry& builtins() { return test::builtinRegistry(); }
-
 // The shipped setup, its parameterization replaced (without mesh refinement, which a replacement
 // may not support) or its mesh set to `intervals` (0: as shipped).
 SpacetimeTool::Result solve(std::unique_ptr<TrajectoryParameterization> replacement, const std::string& name,
                             int intervals = 0) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", builtins());
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", test::builtinRegistry());
   if (replacement) {
     tool->parameterization.set(std::move(replacement));
     tool->mesh_refinement.set(nullptr);
@@ -74,7 +72,7 @@ TEST(SlidingMassMinTimeSetup, RefinementFindsTheSwitchOnOtherMeshes) {
 }
 
 TEST(SlidingMassMinTimeSetup, WithoutSwitchRefinementTheGivenMeshRoundsTheSwitchOff) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", builtins());
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/sliding_mass_mintime.xml", test::builtinRegistry());
   tool->mesh_refinement->refine_switches = false;
   const SpacetimeTool::Result r = tool->run();
   ASSERT_TRUE(r.solver.success) << r.solver.status;
