@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt), builds, then
 #   ./setup.sh run    runs the flagship setup and prints where its results went
-#   ./setup.sh test   runs the whole test suite (ctest), first creating the Python venv of the
-#                     OpenSim/Pinocchio cross-checks (Tests/CrossCheck/setup_venv.sh, pip from PyPI;
-#                     SPACETIME_NO_CROSSCHECK=1 leaves it out, and with it the crosscheck ctests);
-#                     its sanitizer stage builds build-sanitize/ (the preset "sanitize": clang-14,
-#                     ASan and UBSan, a unity build) and runs there the unit, malformed-input and
-#                     fuzz ctests
+#   ./setup.sh test   runs the whole test suite (ctest): first its sanitizer stage, which builds
+#                     build-sanitize/ (the preset "sanitize": clang-14, ASan and UBSan, a unity
+#                     build) and runs there the unit, malformed-input and fuzz ctests, while the
+#                     Python venv of the OpenSim/Pinocchio cross-checks is made beside it
+#                     (Tests/CrossCheck/setup_venv.sh, pip from PyPI; SPACETIME_NO_CROSSCHECK=1
+#                     leaves it out, and with it the crosscheck ctests); then the optimized build
+#                     and the rest of the ctests
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -73,10 +74,15 @@ case "${1:-}" in
     ;;
   test)
     install_missing
-    crosscheck_venv
+    # The venv downloads from PyPI while the sanitizer stage compiles; only the optimized build's
+    # configuration needs it.
+    crosscheck_venv > "$BUILD_DIR.venv.log" 2>&1 &
+    venv=$!
+    sanitizer_stage
+    wait "$venv" || { cat "$BUILD_DIR.venv.log"; exit 1; }
+    cat "$BUILD_DIR.venv.log"
     # A unity build, since parsing the heavy headers (Eigen, Simbody, gtest) dominates the build time.
     build -DSPACETIME_UNIT_TESTS=OFF -DCMAKE_UNITY_BUILD=ON  # the unit tests: built and run in the sanitizer stage
-    sanitizer_stage
     # The rest of the suite; the sanitizer stage ran the unit and malformed-input tests.
     # The variant grid (label variants, 17 Luxo solves: about 5 minutes on 2 cores) is left to
     # `ctest --test-dir build -L variants`, to keep this command within CI's 30 minutes.
