@@ -71,6 +71,15 @@ std::vector<int> switchesInside(SpacetimeProblem& problem, const Eigen::VectorXd
   return switchingIntervals(problem.controlBoundRows(x, 1e-3), knots);
 }
 
+/// The progress line of a finished round.
+void logRound(const std::string& label, int round, const RefinementRound& r, double residualTolerance,
+              double defectTolerance) {
+  spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% and kinematic defect {:.3g}% "
+               "(tolerances {:.3g}%, {:.3g}%), objective {:.10g}, {} iterations, {:.2f} s",
+               label, round, r.intervals, 100 * r.maxResidual, 100 * r.maxDefect, 100 * residualTolerance,
+               100 * defectTolerance, r.objective, r.iterations, r.seconds);
+}
+
 /// Whether the objective changed by at most `tolerance` of itself between the last two rounds.
 bool objectiveSettled(const std::vector<RefinementRound>& rounds, double tolerance) {
   if (rounds.size() < 2) return false;
@@ -109,10 +118,7 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
     const int intervals = static_cast<int>(errors.residual.size());
     outcome.rounds.push_back(
         {intervals, residual, defect, solved.iterations, solved.seconds, solved.status, solved.objective});
-    spdlog::info("{}: mesh refinement round {}: {} intervals, largest residual {:.3g}% and kinematic defect {:.3g}% "
-                 "(tolerances {:.3g}%, {:.3g}%), objective {:.10g}, {} iterations, {:.2f} s",
-                 label, round, intervals, 100 * residual, 100 * defect, 100 * residual_tolerance.get(),
-                 100 * defect_tolerance.get(), solved.objective, solved.iterations, solved.seconds);
+    logRound(label, round, outcome.rounds.back(), residual_tolerance, defect_tolerance);
     const bool switchesResolved = switches.empty() || objectiveSettled(outcome.rounds, objective_tolerance);
     if (!switchesResolved)
       spdlog::info("{}: mesh refinement: a bound on the controls switches inside {} of the intervals", label,
