@@ -16,6 +16,8 @@ cd "$(dirname "$0")"
 # Luxo setups' KKT systems (Tests/Benchmarks/RESULTS.md).
 # libsuitesparse-dev: AMD and LDL, under SparseLdlt (IpoptSolver's linear_solver ldlt).
 # python3-pandas: Result.dataframe() in the Python module (optional there; its test needs it).
+# python3-distributed, python3-tqdm: `spacetime-tool study` runs its variants on Dask, with a
+# progress bar.
 # clang-14, libclang-rt-14-dev: the sanitizer stage (ASan, UBSan and libFuzzer runtimes);
 # libomp-14-dev: SUNDIALS's CMake package asks for OpenMP of the compiler, clang's too.
 PACKAGES=(cmake ninja-build g++ pkg-config
@@ -23,6 +25,7 @@ PACKAGES=(cmake ninja-build g++ pkg-config
   libopenblas0-serial libsuitesparse-dev
   libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev liblbfgspp-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pandas python3-pytest
+  python3-dask python3-distributed python3-tqdm
   chromium chromium-driver
   clang-14 libclang-rt-14-dev libomp-14-dev)
 FLAGSHIP=Setups/luxo_jump.xml

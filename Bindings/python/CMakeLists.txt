@@ -10,7 +10,7 @@ set(SPACETIME_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages C
 
 # NO_EXTRAS: no link-time optimization (slow to link, nothing to gain here).
 pybind11_add_module(_spacetime MODULE NO_EXTRAS
-  src/Module.cpp src/BindComponents.cpp src/BindModel.cpp src/PythonComponents.cpp)
+  src/Module.cpp src/BindComponents.cpp src/BindModel.cpp src/BindStudy.cpp src/PythonComponents.cpp)
 target_link_libraries(_spacetime PRIVATE spacetime spdlog::spdlog)
 target_include_directories(_spacetime PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_precompile_headers(_spacetime PRIVATE ${PROJECT_SOURCE_DIR}/cmake/CommonHeaders.h <pybind11/pybind11.h>

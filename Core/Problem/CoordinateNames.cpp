@@ -37,11 +37,17 @@ std::vector<int> resolveCoordinatesOrActuated(const Model& model, const Property
 
 namespace {
 
-/// Why `v` lies outside coordinate `c`'s range ("" when it lies inside), with the radians hint.
-std::string outsideRange(const CoordinateInfo& c, double v, const std::string& what) {
+/// A little slack: a value written to the digits shown (pi as 3.14159265) is the range's end.
+constexpr double kWrittenValueSlack = 1e-9;
+/// A solution keeps its bounds only to the solver's tolerance (1e-8 with Ipopt's defaults), so a
+/// solution.sto given as a guess may leave a range by that much.
+constexpr double kSolutionSlack = 1e-6;
+
+/// Why `v` lies outside coordinate `c`'s range by more than `relativeSlack` ("" when it does
+/// not), with the radians hint.
+std::string outsideRange(const CoordinateInfo& c, double v, const std::string& what, double relativeSlack) {
   if (!std::isfinite(v)) return "";  // an infinite bound bounds nothing
-  // A little slack: a value written to the digits shown (pi as 3.14159265) is the range's end.
-  const double slack = 1e-9 * std::max(1.0, std::abs(v));
+  const double slack = relativeSlack * std::max(1.0, std::abs(v));
   if (!(v < c.rangeMin - slack || v > c.rangeMax + slack)) return "";
   const char* unit = c.rotational ? " rad" : " m";
   std::string message = what + " " + formatDouble(v) + " of coordinate '" + c.name + "' is outside its range [" +
@@ -57,7 +63,7 @@ std::string outsideRange(const CoordinateInfo& c, double v, const std::string& w
 void checkWithinRanges(const Model& model, const std::vector<int>& indices, const Property<std::vector<double>>& values,
                        const std::string& what) {
   for (size_t k = 0; k < values.get().size() && k < indices.size(); ++k)
-    if (const std::string message = outsideRange(model.coordinates()[indices[k]], values.get()[k], what);
+    if (const std::string message = outsideRange(model.coordinates()[indices[k]], values.get()[k], what, kWrittenValueSlack);
         !message.empty())
       throw values.error(message);
 }
@@ -68,7 +74,7 @@ void checkTrajectoryWithinRanges(const Model& model, const Trajectory& trajector
     if (!c.clamped || !trajectory.hasColumn(label)) continue;
     const int column = trajectory.columnIndex(label);
     for (int row = 0; row < trajectory.numRows(); ++row)
-      if (const std::string message = outsideRange(c, trajectory.value(row, column), "value");
+      if (const std::string message = outsideRange(c, trajectory.value(row, column), "value", kSolutionSlack);
           !message.empty()) {
         const int line = row < static_cast<int>(trajectory.rowLines.size()) ? trajectory.rowLines[row] : 0;
         throw InputError(path, line, "", "at t = " + formatDouble(trajectory.times()[row]) + " s, " + message +

@@ -23,7 +23,8 @@ void checkWithinRanges(const Model& model, const std::vector<int>& indices, cons
                        const std::string& what);
 
 /// Throws InputError at the file's row (`path`, Trajectory::rowLines) for the first value of a
-/// clamped coordinate's column ("<coordinate path>/value") outside the model's range: a motion
+/// clamped coordinate's column ("<coordinate path>/value") outside the model's range by more than
+/// 1e-6 of max(1, |value|) (a solution.sto keeps its ranges to the solver's tolerance): a motion
 /// the solve would have to leave at once, most often degrees where radians were meant (the
 /// message says so when the value in radians lies within the range).
 void checkTrajectoryWithinRanges(const Model& model, const Trajectory& trajectory, const std::string& path);

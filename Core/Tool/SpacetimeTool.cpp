@@ -255,7 +255,8 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
   problem->setNumThreads(num_threads);
   if (!unactuated_dynamics) refuseAFreeUnactuatedCoordinate(model, problem->boundConstraints(), unactuated_dynamics);
   if (!initial_guess.text().empty())
-    problem->setInitialGuess(guessFromFile(*problem, model, initial_guess.resolved(), &initial_guess));
+    problem->setInitialGuess(guessFromFile(*problem, model, initial_guess.resolved(), &initial_guess),
+                             guessNearSolution_);
   return problem;
 }
 
@@ -497,6 +498,12 @@ DerivativeCheckReport SpacetimeTool::checkDerivatives(const std::string& solutio
     x = guessFromFile(*problem, *model, std::filesystem::absolute(solutionFile).string(), nullptr);
   }
   return spacetime::checkDerivatives(*problem, x, options);
+}
+
+Trajectory SpacetimeTool::initialGuessMotion() {
+  std::unique_ptr<Model> model = loadModelOf(model_file);
+  const std::unique_ptr<SpacetimeProblem> problem = buildProblem(*model);
+  return problem->solution(problem->initialGuess());
 }
 
 std::unique_ptr<SpacetimeTool> readSetup(const std::string& path, Registry& registry) {

@@ -162,6 +162,14 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// Throws Error/InputError on bad input.
   DerivativeCheckReport checkDerivatives(const std::string& solutionFile = "",
                                          const DerivativeCheckOptions& options = {});
+  /// Says that initial_guess is the solution of a nearby problem (a study's continuation along a
+  /// sweep), so the solver starts near the end of its path (NonlinearProgram::startsNearSolution):
+  /// from Ipopt's default barrier, a start at an optimum would first be pushed away from it.
+  void setInitialGuessNearSolution(bool nearSolution) { guessNearSolution_ = nearSolution; }
+  /// The motion the solve would start from (initial_guess fitted, or the generated guess) on the
+  /// parameterization's own mesh, as solution.sto's columns; a multi-start perturbs it. Throws
+  /// Error/InputError on bad input.
+  Trajectory initialGuessMotion();
 
  private:
   /// The problem this setup transcribes, over `model`, with its initial guess.
@@ -181,6 +189,7 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// coordinate is clamped), then the listed ones.
   std::vector<Constraint*> boundConstraints(const Model& model);
 
+  bool guessNearSolution_ = false;
   /// The law the tool adds itself (see unactuated_dynamics).
   std::unique_ptr<UnactuatedDynamics> law_;
   /// The model's ranges, which it adds too (see coordinate_ranges).

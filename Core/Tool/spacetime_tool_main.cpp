@@ -20,6 +20,7 @@
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/OsimWriter.h"
+#include "Core/Study/SpacetimeStudy.h"
 #include "Core/Tool/CoreComponents.h"
 #include "Core/Tool/SetupTemplate.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -40,10 +41,10 @@ void listTypes(const spacetime::Registry& registry) {
   }
 }
 
-/// `spacetime-tool report RESULTS_DIR`: becomes `python3 -m spacetime.report RESULTS_DIR`, with the
-/// interpreter and the package the Python bindings were built for (the definitions come from
-/// Bindings/python/CMakeLists.txt; the installed package next to this tool wins over the build's).
-int runReport(const std::string& resultsDir) {
+/// Becomes `python3 -m spacetime.MODULE ARGUMENTS...`, with the interpreter and the package the
+/// Python bindings were built for (the definitions come from Bindings/python/CMakeLists.txt; the
+/// installed package next to this tool wins over the build's). `what` names the command in errors.
+int execPythonModule(const std::string& module, const std::vector<std::string>& arguments, const std::string& what) {
 #ifdef SPACETIME_PYTHON_EXECUTABLE
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -52,14 +53,23 @@ int runReport(const std::string& resultsDir) {
   const char* previous = std::getenv("PYTHONPATH");
   setenv("PYTHONPATH", (package + (previous && *previous ? std::string(":") + previous : "")).c_str(), 1);
   const char* python = SPACETIME_PYTHON_EXECUTABLE;
-  execl(python, python, "-m", "spacetime.report", resultsDir.c_str(), static_cast<char*>(nullptr));
+  const std::string moduleName = "spacetime." + module;
+  std::vector<char*> argv{const_cast<char*>(python), const_cast<char*>("-m"), const_cast<char*>(moduleName.c_str())};
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(python, argv.data());
   std::cerr << "error: cannot run " << python << ": " << std::strerror(errno) << "\n";
 #else
-  std::cerr << "error: report needs the Python bindings (" << resultsDir
-            << "): configure with -DSPACETIME_PYTHON=ON (Debian: pybind11-dev python3-dev python3-matplotlib)\n";
+  (void)module;
+  (void)arguments;
+  std::cerr << "error: " << what << " needs the Python bindings: configure with -DSPACETIME_PYTHON=ON (Debian: "
+            << "pybind11-dev python3-dev python3-matplotlib)\n";
 #endif
   return 2;
 }
+
+/// `spacetime-tool report RESULTS_DIR`: `python3 -m spacetime.report RESULTS_DIR`.
+int runReport(const std::string& resultsDir) { return execPythonModule("report", {resultsDir}, "report " + resultsDir); }
 
 /// What the command line asked for: the options of the main command and of each subcommand, and
 /// the subcommands themselves (each true once parsed).
@@ -82,6 +92,10 @@ struct CommandLine {
   CLI::App* checkCommand = nullptr;
   std::string reportDir;
   CLI::App* reportCommand = nullptr;
+  std::string studyFile, studyScheduler;
+  int studyWorkers = 0;
+  bool studyResume = false, studyList = false;
+  CLI::App* studyCommand = nullptr;
   bool overwrite = false;
   std::string newSetup, newModel;
   bool newForce = false;
@@ -115,7 +129,7 @@ void addMainOptions(CLI::App& app, CommandLine& cl) {
                "(they are printed after every failed solve)");
 }
 
-/// The subcommands list-types, print-xml, convert, verify, check-derivatives and report.
+/// The subcommands list-types, print-xml, convert, verify, check-derivatives, report and study.
 void addSubcommands(CLI::App& app, CommandLine& cl) {
   cl.listCommand = app.add_subcommand("list-types", "List every registered component type with its properties");
   cl.printCommand = app.add_subcommand("print-xml", "Print a template element of TYPE with defaults and docs");
@@ -156,7 +170,46 @@ void addSubcommands(CLI::App& app, CommandLine& cl) {
       "report", "Write RESULTS_DIR/report.html: plots and an animation of a results folder (python3 -m spacetime.report)");
   cl.reportCommand->add_option("results_dir", cl.reportDir, "A results folder (solution.sto, summary.json, ...)")
       ->required();
+  auto* study = cl.studyCommand = app.add_subcommand(
+      "study", "Run a study file (<SpacetimeStudy>): every variant as a task on Dask, each into its own results folder, "
+               "then study.csv and study.html (python3 -m spacetime.study)");
+  study->add_option("study_file", cl.studyFile, "The study file")->required();
+  study->add_option("--scheduler", cl.studyScheduler,
+                    "A running Dask scheduler's address (tcp://host:8786); default: a LocalCluster of processes here");
+  study->add_option("--workers", cl.studyWorkers, "The LocalCluster's worker processes (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  study->add_flag("--resume", cl.studyResume, "Skip the variants whose results are complete");
+  study->add_flag("--list", cl.studyList, "Print the variants (after checking every one) and run none");
+  study->fallthrough();  // --library, --log-level after the subcommand too
   app.require_subcommand(0, 1);
+}
+
+/// `spacetime-tool study STUDY`: reads the study and checks every variant here, so that bad input
+/// fails with its file and line before a Dask cluster starts, then runs `python3 -m spacetime.study`.
+int runStudy(const CLI::App& app, const CommandLine& cl, spacetime::Registry& registry) {
+  const std::unique_ptr<spacetime::SpacetimeStudy> study = spacetime::readStudy(cl.studyFile, registry);
+  if (cl.studyList) {
+    const std::vector<spacetime::StudyVariant> variants = study->variants();
+    std::cout << study->name() << ": " << variants.size() << " variants of " << study->setup_file.resolved()
+              << ", into " << study->resolvedResultsDirectory() << "\n";
+    for (const spacetime::StudyVariant& v : variants) {
+      std::cout << "  " << v.name;
+      for (const spacetime::StudyAssignment& a : v.assignments) std::cout << "  " << a.sweep->path.get() << " = " << a.text;
+      if (v.start >= 0) std::cout << "  start " << v.start;
+      if (v.previous >= 0) std::cout << "  from " << variants[static_cast<size_t>(v.previous)].name;
+      std::cout << "\n";
+    }
+    return 0;
+  }
+  std::vector<std::string> arguments{cl.studyFile};
+  // The variants' solver logs interleave: warnings only unless asked.
+  if (app.count("--log-level") > 0) arguments.insert(arguments.end(), {"--log-level", cl.logLevel});
+  if (!cl.studyScheduler.empty()) arguments.insert(arguments.end(), {"--scheduler", cl.studyScheduler});
+  if (cl.studyWorkers > 0) arguments.insert(arguments.end(), {"--workers", std::to_string(cl.studyWorkers)});
+  if (cl.studyResume) arguments.push_back("--resume");
+  for (const std::string& library : cl.libraries) arguments.insert(arguments.end(), {"--library", library});
+  std::cout.flush();
+  return execPythonModule("study", arguments, "study " + cl.studyFile);
 }
 
 /// `spacetime-tool convert IN OUT`.
@@ -348,6 +401,7 @@ int run(int argc, char** argv) {
   if (*cl.newCommand) return runNew(cl);
   if (*cl.verifyCommand) return runVerify(cl, registry);
   if (*cl.checkCommand) return runCheckDerivatives(cl, registry);
+  if (*cl.studyCommand) return runStudy(app, cl, registry);
   return runSetup(app, cl, registry);
 }
 

@@ -2,7 +2,8 @@
 """Runs every code block the README shows, so that the README stays true:
 
 - an ```xml block that is a whole setup is solved as written (from a copy of Setups/, where its
-  relative paths lead); one that is a setup's element (<verifier>, <mesh_refinement>) or a
+  relative paths lead); a study is read and its variants checked (`study --list`, from
+  Setups/studies/); one that is a setup's element (<verifier>, <mesh_refinement>) or a
   component (<IpoptSolver>) is put into a shipped setup in place of its own, and that setup must
   read and build (check-derivatives builds the problem without solving);
 - a ```python block runs with the build's module (`import spacetime` put first if it has none),
@@ -45,6 +46,10 @@ FRAGMENT_HOSTS = {
 
 def xml_case(text, scratch, tool, index):
     root = ET.fromstring(text)
+    if root.tag == "SpacetimeStudy":  # read and every variant checked against its setup, none run
+        path = os.path.join(scratch, "Setups", "studies", "readme_block_%d.xml" % index)
+        open(path, "w").write(text)
+        return [tool, "study", path, "--list"]
     if root.tag == "SpacetimeTool":
         path = os.path.join(scratch, "Setups", "readme_block_%d.xml" % index)
         open(path, "w").write(text)

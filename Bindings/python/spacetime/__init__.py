@@ -32,12 +32,14 @@ from ._spacetime import (  # noqa: F401  (re-exported)
     Point,
     ProblemInfo,
     Result,
+    SpacetimeStudy,
     SpacetimeTool,
     Trajectory,
     __version__,
     list_types,
     load_library,
     load_setup,
+    load_study,
     marker_force_column,
     read_sto,
     set_log_level,
@@ -48,9 +50,9 @@ from . import _spacetime
 
 __all__ = [
     "Component", "Coordinate", "Error", "InputError", "Interrupted", "Marker", "Model", "MultiPointConstraint", "Objective",
-    "PathConstraint", "Point", "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeTool", "Trajectory",
-    "create", "list_types", "load_library", "load_setup", "read_sto", "register", "set_log_level", "type_names",
-    "write_sto",
+    "PathConstraint", "Point", "PointConstraint", "ProblemInfo", "Property", "Result", "SpacetimeStudy", "SpacetimeTool",
+    "Trajectory", "create", "list_types", "load_library", "load_setup", "load_study", "read_sto", "register", "run_study",
+    "set_log_level", "type_names", "write_sto",
 ]
 
 
@@ -230,3 +232,10 @@ def create(type, name=None, **values):
     for key, value in values.items():
         component[key] = value
     return component
+
+
+def run_study(study_file, scheduler=None, workers=None, resume=False, libraries=(), progress=True, log_level="warn"):
+    """Runs a study file's variants as tasks on Dask (what ``spacetime-tool study`` does); see
+    spacetime.study.run_study. Imported here on first use, so that Dask is needed only by studies."""
+    from .study import run_study as run
+    return run(study_file, scheduler, workers, resume, libraries, progress, log_level)

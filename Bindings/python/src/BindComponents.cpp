@@ -12,6 +12,7 @@
 #include "Core/Common/Error.h"
 #include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
+#include "Core/Component/ComponentPath.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -270,52 +271,9 @@ std::unique_ptr<HeldComponents> listOf(Component& c, const std::string& name) {
   return held;
 }
 
-/// "objectives/effort", "solver", ...: the path of every component below `c`, as component()
-/// takes it.
-void componentPaths(const Component& c, const std::string& prefix, std::vector<std::string>& out) {
-  for (const PropertyBase* p : c.properties()) {
-    const auto* held = dynamic_cast<const ComponentPropertyBase*>(p);
-    if (!held) continue;
-    for (const Component* child : held->components()) {
-      const std::string path = prefix + p->name() + (held->isList() ? "/" + child->name() : "");
-      out.push_back(path);
-      componentPaths(*child, path + "/", out);
-    }
-  }
-}
-
-/// The component at `path` below `c` (see componentPaths), or nullptr.
-Component* componentAt(const Component& c, const std::string& path) {
-  const size_t slash = path.find('/');
-  const PropertyBase* p = c.findProperty(path.substr(0, slash));
-  const auto* held = dynamic_cast<const ComponentPropertyBase*>(p);
-  if (!held) return nullptr;
-  std::string rest = slash == std::string::npos ? "" : path.substr(slash + 1);
-  Component* child = nullptr;
-  if (held->isList()) {
-    const size_t next = rest.find('/');
-    const std::string name = rest.substr(0, next);
-    for (Component* item : held->components())
-      if (item->name() == name) child = item;
-    rest = next == std::string::npos ? "" : rest.substr(next + 1);
-  } else if (!held->components().empty()) {
-    child = held->components()[0];
-  }
-  if (!child || rest.empty()) return child;
-  return componentAt(*child, rest);
-}
-
 Component& componentAtOrRaise(const Component& c, const std::string& path) {
   if (Component* found = componentAt(c, path)) return *found;
-  std::vector<std::string> paths;
-  componentPaths(c, "", paths);
-  std::string hint = didYouMean(path, paths);
-  for (const std::string& candidate : paths)  // a bare name, as in "effort" for "objectives/effort"
-    if (hint.empty() && candidate.size() > path.size() &&
-        candidate.compare(candidate.size() - path.size() - 1, std::string::npos, "/" + path) == 0)
-      hint = " (did you mean '" + candidate + "'?)";
-  if (hint.empty()) hint = paths.empty() ? "; it holds none" : "; its components: " + joinNames(paths);
-  throw py::key_error("'" + c.name() + "' has no component '" + path + "'" + hint);
+  throw py::key_error("'" + c.name() + "' has no component '" + path + "'" + componentPathHint(c, path));
 }
 
 template <class T>

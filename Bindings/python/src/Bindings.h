@@ -9,5 +9,7 @@ void bindModel(pybind11::module_& m);
 /// spacetime.Component, Objective, Constraint, SpacetimeTool, Result, Point, ProblemInfo, the
 /// registry functions and the exceptions (BindComponents.cpp).
 void bindComponents(pybind11::module_& m);
+/// spacetime.SpacetimeStudy and load_study (BindStudy.cpp), after bindComponents.
+void bindStudy(pybind11::module_& m);
 
 }  // namespace spacetime::python

@@ -23,4 +23,5 @@ PYBIND11_MODULE(_spacetime, m) {
   spacetime::Registry::global().loadBuiltins();
   spacetime::python::bindModel(m);
   spacetime::python::bindComponents(m);
+  spacetime::python::bindStudy(m);
 }
