@@ -57,6 +57,12 @@ class NonlinearProgram {
   /// Whether the initial guess is a solution of a nearby program (the previous solution on a
   /// refined mesh), so that a solver may start as close to the end of its path as that allows.
   virtual bool startsNearSolution() const { return false; }
+  /// Multipliers to start from with the initial guess (SolverResult's convention: one lambda per
+  /// constraint row, zL and zU per variable), or false when the program has none (the solver
+  /// estimates its own). A solver may then start its dual iterate there too.
+  virtual bool initialMultipliers(Eigen::VectorXd& lambda, Eigen::VectorXd& zL, Eigen::VectorXd& zU) const {
+    return false;
+  }
 };
 
 }  // namespace spacetime

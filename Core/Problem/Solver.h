@@ -30,6 +30,12 @@ struct SolverResult {
   std::string evaluationError;
   int iterations = 0;
   Eigen::VectorXd x;
+  /// The multipliers at x, in the sign convention grad f + J^T lambda - zL + zU = 0 at a
+  /// solution: lambda one per constraint row (positive at an upper bound, negative at a lower
+  /// one), zL and zU (non-negative) one per variable for its lower and upper bounds (zero where a
+  /// bound is missing). Empty when the solver has none (LbfgsPenaltySolver). A warm start on a
+  /// refined mesh starts from them (SpacetimeProblem::setInitialMultipliers).
+  Eigen::VectorXd lambda, zL, zU;
   double objective = 0;
   double primalInfeasibility = 0;
   double seconds = 0;

@@ -32,6 +32,12 @@ class ProgramAdapter : public Ipopt::TNLP {
     if (useHessian_) program_.hessianStructure(hesRows_, hesCols_);
     x_.resize(program_.numVariables());
   }
+  /// Ipopt's starting multipliers (warm_start_init_point): the program's, sized as its rows and variables.
+  void startFromMultipliers(Eigen::VectorXd lambda, Eigen::VectorXd zL, Eigen::VectorXd zU) {
+    startLambda_ = std::move(lambda);
+    startZL_ = std::move(zL);
+    startZU_ = std::move(zU);
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = program_.numVariables() + extra_;
@@ -53,16 +59,24 @@ class ProgramAdapter : public Ipopt::TNLP {
     copyBounds(l, u, m, g_l, g_u);
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
-    if (init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if ((init_z || init_lambda) && !hasMultipliers()) return false;
     if (init_x) {
       const Eigen::VectorXd guess = program_.initialGuess();
       std::memcpy(x, guess.data(), sizeof(Number) * (n - extra_));
       if (extra_) x[n - 1] = 0;
     }
+    if (init_z) {
+      std::memcpy(z_L, startZL_.data(), sizeof(Number) * (n - extra_));
+      std::memcpy(z_U, startZU_.data(), sizeof(Number) * (n - extra_));
+      if (extra_) z_L[n - 1] = z_U[n - 1] = 0;
+    }
+    if (init_lambda) std::memcpy(lambda, startLambda_.data(), sizeof(Number) * m);
     return true;
   }
+  /// Whether startFromMultipliers() gave multipliers to start from.
+  bool hasMultipliers() const { return startLambda_.size() > 0; }
   bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
     obj_value = program_.objective(view(x, n));
     return std::isfinite(obj_value);
@@ -124,16 +138,20 @@ class ProgramAdapter : public Ipopt::TNLP {
     // false stops Ipopt with User_Requested_Stop, its current iterate in finalize_solution.
     return !interruptionRequested() && program_.nonFiniteEvaluation().empty();
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U, Index m,
+                         const Number*, const Number* lambda, Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_ = view(x, n);
+    zL = view(z_L, n);
+    zU = view(z_U, n);
+    this->lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
     objective = obj_value;
   }
 
   const Eigen::VectorXd& solution() const { return x_; }
   std::vector<IterationRecord> history;
   double objective = 0;
+  Eigen::VectorXd lambda, zL, zU;  // finalize_solution's multipliers, the program's variables only
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -153,6 +171,7 @@ class ProgramAdapter : public Ipopt::TNLP {
   int extra_;  // 1 with the singular-Hessian variable (always the last one), else 0
   std::vector<int> jacRows_, jacCols_, hesRows_, hesCols_;
   Eigen::VectorXd x_;
+  Eigen::VectorXd startLambda_, startZL_, startZU_;  // the program's initial multipliers; empty: none
   Clock::time_point start_;
 };
 
@@ -309,6 +328,13 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
   if (program.startsNearSolution())
     ok = ok && o.SetNumericValue("mu_init", 1e-4) && o.SetNumericValue("bound_push", 1e-6) &&
          o.SetNumericValue("bound_frac", 1e-6);
+  // Multipliers carried from a nearby program's solution: started from them the Luxo setups'
+  // re-solves take about a quarter fewer iterations than from Ipopt's least-squares estimate;
+  // its warm_start_mult_bound_push 1e-3 measured better than 1e-6 (Tests/Benchmarks/RESULTS.md).
+  Eigen::VectorXd lambda, zL, zU;
+  const bool carried = program.initialMultipliers(lambda, zL, zU) && lambda.size() == program.numConstraints() &&
+                       zL.size() == program.numVariables() && zU.size() == program.numVariables();
+  if (carried) ok = ok && o.SetStringValue("warm_start_init_point", "yes");
   if (derivative_test.get() != "none") {
     // Ipopt's checker compares with forward differences, whose error is about
     // 2 eps |f| / h + h |f''| / 2 (h = perturbation * max(1, |x_i|)). At its default point (the
@@ -343,6 +369,7 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
   const bool singularHessianVariable =
       inertia_correction.get() == "from_last" && useHessian && derivative_test.get() == "none";
   Ipopt::SmartPtr<ProgramAdapter> adapter = new ProgramAdapter(program, useHessian, singularHessianVariable);
+  if (carried) adapter->startFromMultipliers(std::move(lambda), std::move(zL), std::move(zU));
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
   SolverResult result;
@@ -359,6 +386,11 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
   }
   result.x = adapter->solution().size() == program.numVariables() ? adapter->solution() : program.initialGuess();
   result.history = adapter->history;
+  if (adapter->lambda.size() == program.numConstraints()) {
+    result.lambda = adapter->lambda;
+    result.zL = adapter->zL;
+    result.zU = adapter->zU;
+  }
   result.iterations = result.history.empty() ? 0 : result.history.back().iteration;
   result.objective = program.objective(result.x);
   Eigen::VectorXd g, gl, gu;

@@ -42,7 +42,11 @@ namespace spacetime {
 /// Warm starts: when the program startsNearSolution() (a mesh refinement's re-solve from the
 /// previous solution), Ipopt starts its barrier at mu_init 1e-4 with bound_push and bound_frac
 /// 1e-6, since the guess is already near the end of the barrier's path; `options` may override
-/// each. The multipliers are not carried over (Ipopt estimates them again).
+/// each. When the program also gives multipliers to start from (initialMultipliers(): the
+/// previous solution's, carried to the refined mesh), Ipopt starts from them
+/// (warm_start_init_point yes; its bound multipliers at least warm_start_mult_bound_push, Ipopt's
+/// 1e-3, which measured better than 1e-6) instead of estimating them by least squares; the
+/// result carries the final multipliers (SolverResult::lambda, zL, zU).
 ///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
