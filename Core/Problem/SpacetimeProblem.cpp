@@ -72,17 +72,21 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
                                      const Eigen::VectorXd& multipliers, Eigen::VectorXd& values) {
   // A free final time's row differences the whole Lagrangian's gradient, which only the facade
   // assembles (the objective's and the Jacobian's).
-  const std::vector<int>& rows = jacobianRows_;
-  const std::vector<int>& cols = jacobianCols_;
   auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd g, jacobian;
-    objectiveGradient(at, g);
-    g *= objectiveFactor;
-    jacobianValues(at, jacobian);
-    for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += multipliers[rows[k]] * jacobian[k];
-    return g;
+    return weightedLagrangianGradient(at, objectiveFactor, multipliers, jacobianRows_, jacobianCols_);
   };
   hessian_.values(x, objectiveFactor, multipliers, lagrangianGradient, values);
+}
+
+Eigen::VectorXd SpacetimeProblem::weightedLagrangianGradient(const Eigen::VectorXd& x, double objectiveFactor,
+                                                             const Eigen::VectorXd& multipliers,
+                                                             const std::vector<int>& rows, const std::vector<int>& cols) {
+  Eigen::VectorXd g, jacobian;
+  objectiveGradient(x, g);
+  g *= objectiveFactor;
+  jacobianValues(x, jacobian);
+  for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += multipliers[rows[k]] * jacobian[k];
+  return g;
 }
 
 ConstraintRowInfo SpacetimeProblem::describeConstraint(int row, const Eigen::VectorXd& x) const {
@@ -146,6 +150,41 @@ void SpacetimeProblem::setInitialGuess(const Eigen::VectorXd& x, bool nearSoluti
                 std::to_string(numVariables()));
   initialGuess_ = x;
   guessNearSolution_ = nearSolution;
+  initialLambda_.resize(0);
+  initialZL_.resize(0);
+  initialZU_.resize(0);
+}
+
+bool SpacetimeProblem::initialMultipliers(Eigen::VectorXd& lambda, Eigen::VectorXd& zL, Eigen::VectorXd& zU) const {
+  if (initialLambda_.size() == 0) return false;
+  lambda = initialLambda_;
+  zL = initialZL_;
+  zU = initialZU_;
+  return true;
+}
+
+MultiplierSamples SpacetimeProblem::multiplierSamples(const Eigen::VectorXd& lambda, const Eigen::VectorXd& zL,
+                                                      const Eigen::VectorXd& zU) const {
+  return sampleMultipliers(transcription_, lambda, zL, zU);
+}
+
+void SpacetimeProblem::setInitialMultipliers(const MultiplierSamples& previous) {
+  Eigen::VectorXd lambda, zL, zU;
+  carryMultipliers(transcription_, previous, lambda, zL, zU);
+  initialLambda_ = std::move(lambda);
+  initialZL_ = std::move(zL);
+  initialZU_ = std::move(zU);
+}
+
+Eigen::VectorXd SpacetimeProblem::lagrangianGradient(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                                                     const Eigen::VectorXd& zL, const Eigen::VectorXd& zU) {
+  if (x.size() != numVariables() || lambda.size() != numConstraints() || zL.size() != numVariables() ||
+      zU.size() != numVariables())
+    throw Error("the Lagrangian's gradient needs " + std::to_string(numVariables()) + " variables and " +
+                std::to_string(numConstraints()) + " multipliers");
+  std::vector<int> rows, cols;
+  jacobianStructure(rows, cols);
+  return weightedLagrangianGradient(x, 1, lambda, rows, cols) - zL + zU;
 }
 
 Eigen::VectorXd SpacetimeProblem::generateInitialGuess() const { return spacetime::generateInitialGuess(transcription_); }

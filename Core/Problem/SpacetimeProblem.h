@@ -12,6 +12,7 @@
 #include "Core/Problem/ConstraintAssembly.h"
 #include "Core/Problem/HessianAssembly.h"
 #include "Core/Problem/InitialGuess.h"
+#include "Core/Problem/MultiplierTransfer.h"
 #include "Core/Problem/NonlinearProgram.h"
 #include "Core/Problem/Objective.h"
 #include "Core/Problem/ObjectiveAssembly.h"
@@ -84,10 +85,27 @@ class SpacetimeProblem : public NonlinearProgram {
   std::string variableName(int i) const override;
   std::string nonFiniteEvaluation() const override { return objective_.firstNonFinite(); }
 
-  /// Replaces the initial guess; `nearSolution`: it is a solution of a nearby problem
-  /// (startsNearSolution()). Throws Error when x has another size than numVariables().
+  /// Replaces the initial guess, and drops the initial multipliers (setInitialMultipliers());
+  /// `nearSolution`: it is a solution of a nearby problem (startsNearSolution()). Throws Error
+  /// when x has another size than numVariables().
   void setInitialGuess(const Eigen::VectorXd& x, bool nearSolution = false);
   bool startsNearSolution() const override { return guessNearSolution_; }
+  /// The multipliers set by setInitialMultipliers() since the last setInitialGuess(); false if none.
+  bool initialMultipliers(Eigen::VectorXd& lambda, Eigen::VectorXd& zL, Eigen::VectorXd& zU) const override;
+  /// A solution's multipliers (SolverResult's lambda, zL, zU) sampled without this problem's mesh
+  /// (MultiplierTransfer.h), for a problem over the same components on another mesh. Throws
+  /// Error when a size differs from numConstraints() or numVariables().
+  MultiplierSamples multiplierSamples(const Eigen::VectorXd& lambda, const Eigen::VectorXd& zL,
+                                      const Eigen::VectorXd& zU) const;
+  /// Starts the solver's multipliers, with the initial guess (set it first: setInitialGuess()
+  /// drops them), from another mesh's samples: each row's and bound's carried by time
+  /// (carryMultipliers(); the linear rows' at zero). Throws nothing.
+  void setInitialMultipliers(const MultiplierSamples& previous);
+  /// The gradient of the Lagrangian f + lambda^T g - zL^T x + zU^T x at x (SolverResult's
+  /// convention); its largest entry is the dual infeasibility of (x, lambda, zL, zU). Throws
+  /// Error when a size differs.
+  Eigen::VectorXd lagrangianGradient(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                                     const Eigen::VectorXd& zL, const Eigen::VectorXd& zU);
   /// The guess the tool makes by itself (InitialGuess.h): each coordinate interpolated linearly
   /// in time between the values the constraints' guess hints give it (its default value where
   /// none do), reshaped by the constraints' guess hooks (a contact schedule's flight arcs), then
@@ -152,9 +170,14 @@ class SpacetimeProblem : public NonlinearProgram {
   HessianAssembly hessian_;
   Eigen::VectorXd initialGuess_;
   bool guessNearSolution_ = false;
+  Eigen::VectorXd initialLambda_, initialZL_, initialZU_;  // empty: no initial multipliers
   // With a free final time: the Jacobian's structure, which its Hessian row differences through.
   std::vector<int> jacobianRows_, jacobianCols_;
   MotionInstant motion_;  // motionAt()'s workspace
+  /// objectiveFactor grad f + J^T multipliers at x, J's nonzeros at (rows, cols) (jacobianStructure()).
+  Eigen::VectorXd weightedLagrangianGradient(const Eigen::VectorXd& x, double objectiveFactor,
+                                             const Eigen::VectorXd& multipliers, const std::vector<int>& rows,
+                                             const std::vector<int>& cols);
 };
 
 }  // namespace spacetime
