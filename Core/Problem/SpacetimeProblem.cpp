@@ -80,7 +80,8 @@ void SpacetimeProblem::hessianValues(const Eigen::VectorXd& x, double objectiveF
 
 Eigen::VectorXd SpacetimeProblem::weightedLagrangianGradient(const Eigen::VectorXd& x, double objectiveFactor,
                                                              const Eigen::VectorXd& multipliers,
-                                                             const std::vector<int>& rows, const std::vector<int>& cols) {
+                                                             const std::vector<int>& rows,
+                                                             const std::vector<int>& cols) {
   Eigen::VectorXd g, jacobian;
   objectiveGradient(x, g);
   g *= objectiveFactor;

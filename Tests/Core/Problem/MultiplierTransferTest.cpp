@@ -14,39 +14,22 @@
 #include "Core/Common/Error.h"
 #include "Core/Model/Model.h"
 #include "Core/Problem/SpacetimeProblem.h"
-#include "Plugins/Constraints/GeneralizedForceBounds.h"
-#include "Plugins/Constraints/PoseAtTime.h"
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
+#include "Tests/Support/RestToRestMove.h"
 
 namespace spacetime {
 namespace {
 
 TEST(MultiplierTransfer, ARowsDensityIsCarriedByTimeAndAPointConstraintsRowsOneToOne) {
-  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/block.osim");
-  HermiteSimpsonCollocation mesh;
-  mesh.setName("mesh");
-  mesh.num_intervals = 4;
+  test::RestToRestMove move("block.osim", 4, 5);
+  HermiteSimpsonCollocation& mesh = move.mesh;
   Effort effort;
   effort.setName("effort");
-  PoseAtTime start, end;
-  start.setName("start");
-  end.setName("end");
-  end.time = std::string("end");
-  for (PoseAtTime* pose : {&start, &end}) {
-    pose->coordinates = std::vector<std::string>{"x"};
-    pose->values = std::vector<double>{pose == &start ? 0.0 : 1.0};
-    pose->speeds = std::vector<double>{0};
-  }
-  GeneralizedForceBounds limit;
-  limit.setName("limit");
-  limit.coordinates = std::vector<std::string>{"x"};
-  limit.lower = std::vector<double>{-5};
-  limit.upper = std::vector<double>{5};
   SpacetimeProblem::TimeSettings times;  // [0, 1] s: a row's time is its normalized time
   auto build = [&] {
-    return std::make_unique<SpacetimeProblem>(*model, mesh, std::vector<Objective*>{&effort},
-                                              std::vector<Constraint*>{&start, &end, &limit}, times);
+    return std::make_unique<SpacetimeProblem>(*move.model, mesh, std::vector<Objective*>{&effort},
+                                              move.constraints(), times);
   };
   // The bound's density 3 + 2 t at each evaluation point (times its weight), the poses' rows
   // numbered, the defects' 1.
