@@ -93,6 +93,36 @@ void restore(TrajectoryParameterization& parameterization, int intervals, const 
   for (const auto& pass : applied) parameterization.splitIntervals(pass);
 }
 
+/// The kept solution's mesh (its own size and the passes applied to it) and the next pass.
+struct MeshSplits {
+  int ownMesh;
+  const std::vector<std::vector<int>>& applied;
+  const std::vector<int>& next;
+};
+
+/// The problem on the refined mesh, started from the kept solution evaluated exactly at its
+/// points, and with `multipliers` from that solution's multipliers carried over. Split to find
+/// the points, back to the kept mesh to evaluate (its problem is valid again there), split again
+/// to build.
+std::unique_ptr<SpacetimeProblem> startRefined(const Model& model, TrajectoryParameterization& parameterization,
+                                               const MeshSplits& mesh, SpacetimeProblem& kept,
+                                               const SolverResult& solved, const RefinementSteps& steps,
+                                               bool multipliers) {
+  const bool carry = multipliers && solved.lambda.size() == kept.numConstraints() &&
+                     solved.zL.size() == kept.numVariables() && solved.zU.size() == kept.numVariables();
+  const MultiplierSamples carried = carry ? kept.multiplierSamples(solved.lambda, solved.zL, solved.zU)
+                                          : MultiplierSamples{};
+  parameterization.splitIntervals(mesh.next);
+  const std::vector<double> points = parameterization.evaluationTimes();
+  restore(parameterization, mesh.ownMesh, mesh.applied);
+  const Trajectory samples = kept.solutionAt(solved.x, points);
+  parameterization.splitIntervals(mesh.next);
+  std::unique_ptr<SpacetimeProblem> refined = steps.build();
+  refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples), true);
+  if (carry) refined->setInitialMultipliers(carried);
+  return refined;
+}
+
 }  // namespace
 
 std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, TrajectoryParameterization& parameterization,
@@ -144,15 +174,8 @@ std::unique_ptr<SpacetimeProblem> MeshRefinement::refine(const Model& model, Tra
       outcome.status = "max_intervals";
       return problem;
     }
-    // The previous solution, exact, at the refined mesh's points: split to find them, back to
-    // the kept mesh to evaluate (its problem is valid again there), split again to build.
-    parameterization.splitIntervals(split);
-    const std::vector<double> points = parameterization.evaluationTimes();
-    restore(parameterization, ownMesh, applied);
-    const Trajectory samples = problem->solutionAt(solved.x, points);
-    parameterization.splitIntervals(split);
-    std::unique_ptr<SpacetimeProblem> refined = steps.build();
-    refined->setInitialGuess(refined->guessFromMotion(sampledMotion(samples, model), samples), true);
+    std::unique_ptr<SpacetimeProblem> refined =
+        startRefined(model, parameterization, {ownMesh, applied, split}, *problem, solved, steps, carry_multipliers);
     SolverResult result = steps.solve(*refined);
     if (!result.success) {
       outcome.rounds.push_back(

@@ -61,7 +61,8 @@ struct RefinementSteps {
 ///   problem (the sliding mass, Bryson-Denham) has for an error between the points.
 /// After each solve SpacetimeTool splits in two every interval above either tolerance, rebuilds
 /// the problem on the refined mesh, starts it from the previous solution (its motion, speeds,
-/// accelerations and forces) and solves again, until every interval meets both tolerances, the
+/// accelerations and forces, and with carry_multipliers its multipliers, carried by time:
+/// SpacetimeProblem::setInitialMultipliers) and solves again, until every interval meets both tolerances, the
 /// next mesh would exceed max_intervals, max_rounds re-solves have run, or a re-solve fails
 /// (then the last successful solution is kept). With refine_switches, an interval inside which a
 /// bound on the controls turns on or off (switchingIntervals()) is split too, until the objective
@@ -99,6 +100,12 @@ class MeshRefinement : public ComponentOfKind<MeshRefinement> {
       "Relative change of the objective between two rounds below which switch intervals are no longer split."};
   Property<int> max_intervals{this, "max_intervals", 1000, "Refinement stops before a mesh with more intervals."};
   Property<int> max_rounds{this, "max_rounds", 6, "Re-solves on refined meshes at most (0: only measure the error)."};
+  /// The multipliers are what the previous solution knows beyond its motion: started from them,
+  /// the Luxo setups' re-solves take about a quarter fewer iterations (Tests/Benchmarks/RESULTS.md).
+  Property<bool> carry_multipliers{
+      this, "carry_multipliers", true,
+      "Start each re-solve from the previous solution's multipliers too, carried to the refined mesh by time, "
+      "where the solver takes them (IpoptSolver: warm_start_init_point); false: the solver estimates its own."};
 
   void validate() const override;
 

@@ -17,10 +17,14 @@
 #include <nlohmann/json.hpp>
 
 #include "Core/Common/Error.h"
+#include "Core/Model/Model.h"
 #include "Core/Tool/SpacetimeTool.h"
+#include "Plugins/Objectives/FinalTime.h"
+#include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 #include "Tests/Support/BuiltinRegistry.h"
 #include "Tests/Support/Expectations.h"
+#include "Tests/Support/RestToRestMove.h"
 #include "Tests/Support/ToolRuns.h"
 
 namespace spacetime {
@@ -82,6 +86,78 @@ TEST(MeshRefinement, AReSolveStartsTheBarrierNearTheEndOfItsPath) {
   EXPECT_LT(fromWarm.refinement.rounds[1].iterations, fromCold.refinement.rounds[1].iterations);
   EXPECT_NEAR(fromWarm.finalTime, 0.4, 0.4e-6);
   EXPECT_NEAR(fromCold.finalTime, 0.4, 0.4e-6);
+}
+
+TEST(MeshRefinement, AReSolveStartsFromTheCarriedMultipliersNearTheMultipliersItEndsAt) {
+  // The sliding mass's minimum time (Setups/sliding_mass_mintime.xml) built from its components,
+  // refined with each re-solve's start inspected.
+  test::RestToRestMove move("sliding_mass.osim", 15, 50);
+  const Model& model = *move.model;
+  HermiteSimpsonCollocation& mesh = move.mesh;
+  FinalTime time;
+  time.setName("time");
+  SpacetimeProblem::TimeSettings times;
+  times.freeFinalTime = true;
+  times.finalTimeLower = 0.1;
+  times.finalTimeUpper = 2;
+  IpoptSolver solver;
+  solver.setName("ipopt");
+  struct Start {
+    double carried, zero;  // the Lagrangian's gradient in the final time with each
+    double departure;      // over the constraints' rows: |carried - the re-solve's| / |the re-solve's|
+  };
+  std::vector<Start> starts;
+  RefinementSteps steps;
+  steps.build = [&] {
+    return std::make_unique<SpacetimeProblem>(model, mesh, std::vector<Objective*>{&time},
+                                              move.constraints(), times);
+  };
+  steps.solve = [&](SpacetimeProblem& p) {
+    Eigen::VectorXd lambda, zL, zU;
+    if (!p.initialMultipliers(lambda, zL, zU)) return solver.solve(p);
+    // The final time is the one variable no (linear) collocation defect touches, whose
+    // multipliers are not carried: its entry of the gradient weighs the carried ones alone.
+    const Eigen::VectorXd x = p.initialGuess();
+    const int tf = mesh.numVariables();
+    const Eigen::VectorXd none = Eigen::VectorXd::Zero(p.numVariables());
+    const double carried = p.lagrangianGradient(x, lambda, zL, zU)[tf];
+    const double zero = p.lagrangianGradient(x, Eigen::VectorXd::Zero(p.numConstraints()), none, none)[tf];
+    SolverResult solved = solver.solve(p);
+    Eigen::VectorXd difference = Eigen::VectorXd::Zero(lambda.size()), reached = difference;
+    for (int row = 0; row < p.numConstraints(); ++row)
+      if (!p.describeConstraint(row, x).ofParameterization) {
+        difference[row] = lambda[row] - solved.lambda[row];
+        reached[row] = solved.lambda[row];
+      }
+    starts.push_back({std::abs(carried), std::abs(zero), difference.norm() / reached.norm()});
+    return solved;
+  };
+  steps.motion = [](SpacetimeProblem& p, const Eigen::VectorXd& x, const Trajectory& solution) {
+    SolutionMotion motion;
+    motion.initialTime = solution.times().front();
+    motion.finalTime = solution.times().back();
+    motion.breakpoints = solution.times();
+    motion.evaluate = [&p, &x](double t, Side side, MotionSample& out) {
+      p.motionAt(x, t, side, out.q, out.qd, out.qdd, out.tau, out.markerForces);
+    };
+    return motion;
+  };
+  std::unique_ptr<SpacetimeProblem> problem = steps.build();
+  SolverResult solved = solver.solve(*problem);
+  ASSERT_TRUE(solved.success) << solved.status;
+  ASSERT_EQ(solved.lambda.size(), problem->numConstraints());
+  MeshRefinement refinement;
+  RefinementOutcome outcome;
+  problem = refinement.refine(model, mesh, std::move(problem), solved, steps, outcome, "sliding mass");
+  ASSERT_GE(starts.size(), 2u);
+  EXPECT_EQ(outcome.status, "converged");
+  EXPECT_NEAR(problem->finalTime(solved.x), 0.4, 0.4e-6);
+  for (const Start& s : starts) {
+    // Zero multipliers leave the objective's gradient in tf (1) unbalanced; the force bound's and
+    // the poses' carried by time balance it.
+    EXPECT_LT(s.carried, 1e-6 * s.zero) << s.carried << " against " << s.zero;
+    EXPECT_LT(s.departure, 1e-2);
+  }
 }
 
 TEST(MeshRefinement, ANonPositiveToleranceOrNegativeLimitsAreInputErrors) {
@@ -158,6 +234,23 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
   double largest = 0;
   for (const auto& e : mesh["max_residual_share"]) largest = std::max(largest, e.get<double>());
   EXPECT_EQ(largest, rounds.back().maxResidual);
+}
+
+TEST(MeshRefinement, LuxoJumpsFirstReSolveFromTheCarriedMultipliersTakesFewerIterationsToTheSameOptimum) {
+  const std::string once = "<MeshRefinement name=\"error_control\"><max_rounds>1</max_rounds>";
+  auto carried = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>", once + "</MeshRefinement>"}});
+  auto estimated = editedTool(
+      "luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
+                     once + "<carry_multipliers>false</carry_multipliers></MeshRefinement>"}});
+  const SpacetimeTool::Result withCarried = carried->run(refinementFolder("carried").string());
+  const SpacetimeTool::Result withEstimated = estimated->run(refinementFolder("estimated").string());
+  ASSERT_EQ(withCarried.refinement.rounds.size(), 2u);
+  ASSERT_EQ(withEstimated.refinement.rounds.size(), 2u);
+  const RefinementRound &a = withCarried.refinement.rounds[1], &b = withEstimated.refinement.rounds[1];
+  EXPECT_EQ(a.status, "Solve_Succeeded");
+  EXPECT_EQ(a.intervals, b.intervals);
+  EXPECT_LT(a.iterations, b.iterations);
+  EXPECT_NEAR(a.objective, b.objective, 1e-8 * std::abs(b.objective));
 }
 
 TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
