@@ -77,6 +77,7 @@ double sampledValueAt(const std::vector<TimeSample>& samples, double s, Side sid
   return a.value + f * (after->value - a.value);
 }
 
+/// The value `key`'s samples carry to (s, side); 0 for a key without samples.
 double carriedValue(const std::map<SampleKey, std::vector<TimeSample>>& samples, const SampleKey& key, double s,
                     Side side) {
   const auto it = samples.find(key);
