@@ -91,8 +91,10 @@ TEST(Registry, LoadBuiltinsTwiceIsANoOp) {
 TEST(Registry, CoreComponentsAreRegisteredSeparately) {
   Registry registry;
   registerCoreComponents(registry);
-  EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Constraint", "MeshRefinement", "Tool", "Verifier"}));
+  EXPECT_EQ(registry.kinds(), (std::vector<std::string>{"Constraint", "MeshRefinement", "MultiStart", "Study", "Sweep",
+                                                         "Tool", "Verifier"}));
   EXPECT_EQ(registry.typeNames("Tool"), std::vector<std::string>{"SpacetimeTool"});
+  EXPECT_EQ(registry.typeNames("Study"), std::vector<std::string>{"SpacetimeStudy"});
   EXPECT_EQ(registry.typeNames("Verifier"), std::vector<std::string>{"ForwardDynamicsVerifier"});
   EXPECT_EQ(registry.typeNames("Constraint"), (std::vector<std::string>{"CoordinateBounds", "UnactuatedDynamics"}));
   EXPECT_EQ(registry.find("SpacetimeTool")->library, "(in code)");
