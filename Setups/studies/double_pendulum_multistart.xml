@@ -4,7 +4,7 @@
      printed summary say which local optima the starts reach and how many reach each.
      Run: spacetime-tool study Setups/studies/double_pendulum_multistart.xml -->
 <SpacetimeStudy name="double_pendulum_multistart">
-    <setup_file>../double_pendulum_hermite_simpson.xml</setup_file>
+    <setup_file>double_pendulum_hermite_simpson.xml</setup_file>
     <multi_start>
         <MultiStart name="starts">
             <starts>16</starts>

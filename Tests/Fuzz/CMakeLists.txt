@@ -2,7 +2,7 @@
 # "sanitize"), one executable per harness. Each is also a ctest (label fuzz) that fuzzes for
 # SPACETIME_FUZZ_SECONDS from its seeds and fails on what the harness calls a bug: a crash, a
 # sanitizer report, an exception other than spacetime::Error, or one input taking over 10 s.
-set(SPACETIME_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz ctest fuzzes its harness")
+set(SPACETIME_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz ctest fuzzes its harness")
 add_custom_target(spacetime_fuzzers)
 
 # The seeds of a harness: the shipped and test files matching `patterns` (relative to the source

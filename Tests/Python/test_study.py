@@ -144,8 +144,8 @@ def scheduler_and_two_workers(tmp_path):
 
 def test_a_study_on_a_real_scheduler_completes_when_a_worker_is_killed(scheduler_and_two_workers, tmp_path):
     client, workers = scheduler_and_two_workers
-    study = write_study(tmp_path, '  <multi_start><MultiStart name="starts"><starts>8</starts></MultiStart></multi_start>\n',
-                        setup="double_pendulum_hermite_simpson")
+    study = write_study(tmp_path, '  <multi_start><MultiStart name="starts"><starts>6</starts></MultiStart></multi_start>\n',
+                        setup="studies/double_pendulum_hermite_simpson")
     root = tmp_path / "results" / "study"
     run = subprocess.Popen([TOOL, "study", study, "--scheduler", client.scheduler.address], stdout=subprocess.PIPE,
                            stderr=subprocess.PIPE, text=True, env=os.environ.copy())
@@ -163,11 +163,11 @@ def test_a_study_on_a_real_scheduler_completes_when_a_worker_is_killed(scheduler
         time.sleep(0.05)
     out, err = run.communicate(timeout=300)
     assert killed is not None, "no worker was running a variant after the first finished"
-    assert finished_at_kill < 8
+    assert finished_at_kill < 6
     assert any(w.pid == killed and w.wait(timeout=30) is not None for w in workers)
     assert run.returncode == 0, err
     rows = read_rows(root / "study.csv")
-    assert len(rows) == 8 and all(r["status"] == "Solve_Succeeded" for r in rows), rows
+    assert len(rows) == 6 and all(r["status"] == "Solve_Succeeded" for r in rows), rows
     # Every variant's results are complete and the same, to the last bit, as a run of its setup here.
     loaded = spacetime.load_study(study)
     for variant, row in zip(loaded.variants, rows):

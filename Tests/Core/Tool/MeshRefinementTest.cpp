@@ -44,6 +44,14 @@ std::unique_ptr<SpacetimeTool> editedTool(const std::string& name, const std::ve
   return readSetup(path.string(), test::builtinRegistry());
 }
 
+/// The edit (for editedTool) that turns the verifier off: for tests of the solves alone, which
+/// the replay would only make slower.
+std::pair<std::string, std::string> withoutVerification() {
+  return {"    <solver>",
+          "    <verifier><ForwardDynamicsVerifier name=\"off\"><enabled>false</enabled></ForwardDynamicsVerifier>"
+          "</verifier>\n    <solver>"};
+}
+
 TEST(MeshRefinement, OnlyTheIntervalsAboveTheToleranceAreSplit) {
   EXPECT_EQ(intervalsAbove({0.5, 2e-3, 1e-3, 0.0, 1.1e-3}, 1e-3, {0, 0, 0, 0, 0}, 1e-3), (std::vector<int>{0, 1, 4}));
   EXPECT_EQ(intervalsAbove({0, 0, 0}, 1e-3, {0, 5e-3, 1e-3}, 2e-3), (std::vector<int>{1}));  // either error splits
@@ -238,10 +246,11 @@ TEST(MeshRefinement, LuxoJumpRefinesUntilTheResidualBetweenThePointsIsWithinTheT
 
 TEST(MeshRefinement, LuxoJumpsFirstReSolveFromTheCarriedMultipliersTakesFewerIterationsToTheSameOptimum) {
   const std::string once = "<MeshRefinement name=\"error_control\"><max_rounds>1</max_rounds>";
-  auto carried = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>", once + "</MeshRefinement>"}});
-  auto estimated = editedTool(
-      "luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
-                     once + "<carry_multipliers>false</carry_multipliers></MeshRefinement>"}});
+  auto carried = editedTool(
+      "luxo_jump", {{"<MeshRefinement name=\"error_control\"/>", once + "</MeshRefinement>"}, withoutVerification()});
+  auto estimated = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
+                                             once + "<carry_multipliers>false</carry_multipliers></MeshRefinement>"},
+                                            withoutVerification()});
   const SpacetimeTool::Result withCarried = carried->run(refinementFolder("carried").string());
   const SpacetimeTool::Result withEstimated = estimated->run(refinementFolder("estimated").string());
   ASSERT_EQ(withCarried.refinement.rounds.size(), 2u);
@@ -255,7 +264,8 @@ TEST(MeshRefinement, LuxoJumpsFirstReSolveFromTheCarriedMultipliersTakesFewerIte
 
 TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
   auto measured = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
-                                            "<MeshRefinement name=\"error_control\"><max_rounds>0</max_rounds></MeshRefinement>"}});
+                                            "<MeshRefinement name=\"error_control\"><max_rounds>0</max_rounds></MeshRefinement>"},
+                                           withoutVerification()});
   const SpacetimeTool::Result once = measured->run(refinementFolder("rounds").string());
   EXPECT_EQ(once.refinement.status, "max_rounds");
   ASSERT_EQ(once.refinement.rounds.size(), 1u);
@@ -264,7 +274,8 @@ TEST(MeshRefinement, LimitsStopItWithTheirStatusAndKeepTheLastSolution) {
   EXPECT_EQ(once.solver.status, "Solve_Succeeded");
 
   auto capped = editedTool("luxo_jump", {{"<MeshRefinement name=\"error_control\"/>",
-                                          "<MeshRefinement name=\"error_control\"><max_intervals>65</max_intervals></MeshRefinement>"}});
+                                          "<MeshRefinement name=\"error_control\"><max_intervals>65</max_intervals></MeshRefinement>"},
+                                         withoutVerification()});
   const SpacetimeTool::Result r = capped->run(refinementFolder("intervals").string());
   EXPECT_EQ(r.refinement.status, "max_intervals");
   ASSERT_EQ(r.refinement.rounds.size(), 1u);

@@ -2,9 +2,9 @@
 <!-- The double pendulum swing-up of double_pendulum_swingup.xml, transcribed by Hermite-Simpson
      collocation on 50 intervals. From the generated guess Ipopt reaches the local optimum 589.10,
      not the 542.50 the B-spline setup reaches: the multi-start study
-     studies/double_pendulum_multistart.xml finds both and counts the starts that reach each. -->
+     double_pendulum_multistart.xml (beside it) finds both and counts the starts that reach each. -->
 <SpacetimeTool name="double_pendulum_hermite_simpson">
-    <model_file>../Models/double_pendulum.osim</model_file>
+    <model_file>../../Models/double_pendulum.osim</model_file>
     <time_range>0 1</time_range>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
