@@ -64,6 +64,7 @@ void SpacetimeTool::validate() const {
     throw mesh_continuation.error("expected mesh sizes below the parameterization's own (" +
                                   std::to_string(parameterization->meshSize()) + "), got " +
                                   std::to_string(meshes.back()));
+  if (coarse_mesh < 0) throw coarse_mesh.error("expected 0 (one solve) or a mesh size of at least 1");
   if (time_range.get()[1] <= time_range.get()[0])
     throw time_range.error("the final time must exceed the initial time");
   if (final_time_bounds.get().size() == 2 &&
@@ -292,12 +293,26 @@ std::vector<Constraint*> SpacetimeTool::boundConstraints(const Model& model) {
   return out;
 }
 
+std::vector<int> SpacetimeTool::continuationMeshes() const {
+  if (!mesh_continuation.get().empty()) return mesh_continuation.get();
+  // A given guess is the user's start; a fine mesh's solve from the generated guess ends at
+  // another optimum, or does not converge, where a coarse mesh's solution leads it to the one
+  // the coarse mesh finds (Tests/Benchmarks/RESULTS.md). Each stage is 4 times finer: fewer
+  // total iterations than doubling, with every stage's guess still near its optimum.
+  std::vector<int> meshes;
+  if (coarse_mesh == 0 || !initial_guess.text().empty() || !parameterization.has()) return meshes;
+  const int ownMesh = parameterization->meshSize();
+  for (long mesh = coarse_mesh; 4 * static_cast<long>(coarse_mesh) <= ownMesh && mesh < ownMesh; mesh *= 4)
+    meshes.push_back(static_cast<int>(mesh));
+  return meshes;
+}
+
 std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Model& model, Result& result) {
   // Each coarse solve starts from the previous one's motion and forces, the final problem from
   // the last of them.
   Trajectory previous;
   const int ownMesh = parameterization->meshSize();
-  for (int mesh : mesh_continuation.get()) {
+  for (int mesh : continuationMeshes()) {
     parameterization->setMeshSize(mesh);
     const std::unique_ptr<SpacetimeProblem> coarse = buildProblem(model);
     if (previous.numRows() > 0) coarse->setInitialGuess(coarse->guessFromTrajectory(previous));
@@ -336,7 +351,7 @@ void SpacetimeTool::explainFailure(SpacetimeProblem& problem, Result& result) co
   result.whatToTry.push_back("a finer mesh: " + parameterization->typeName() + " '" + parameterization->name() +
                              "' has " + std::to_string(mesh) + " intervals; try <num_intervals>" +
                              std::to_string(2 * mesh) + "</num_intervals>");
-  if (mesh_continuation.get().empty() && mesh >= 8)
+  if (continuationMeshes().empty() && mesh >= 8)
     result.whatToTry.push_back("coarse meshes first: <mesh_continuation>" + std::to_string(mesh / 4) + " " +
                                std::to_string(mesh / 2) + "</mesh_continuation> starts from their solutions");
   if (final_time_bounds.get().empty())

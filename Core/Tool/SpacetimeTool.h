@@ -52,7 +52,12 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   Property<std::vector<int>> mesh_continuation{
       this, "mesh_continuation", {},
       "Coarser mesh sizes (intervals) solved first, in order, each from the previous solution; the "
-      "parameterization's own mesh last, from the last of them. Empty: one solve."};
+      "parameterization's own mesh last, from the last of them. Empty: the stages coarse_mesh chooses."};
+  Property<int> coarse_mesh{
+      this, "coarse_mesh", 25,
+      "Coarse to fine by default: when mesh_continuation and initial_guess are empty and the parameterization has "
+      "at least 4 times this many intervals, it is solved first on this many, then on 4 times as many, and so on "
+      "below its own, each from the previous solution (mesh_continuation's stages). 0: one solve."};
   ComponentProperty<MeshRefinement> mesh_refinement{
       this, "mesh_refinement",
       "Error control: after the solve, the mesh is refined where the law's residual between the points exceeds a "
@@ -170,11 +175,14 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// parameterization's own mesh, as solution.sto's columns; a multi-start perturbs it. Throws
   /// Error/InputError on bad input.
   Trajectory initialGuessMotion();
+  /// The coarse meshes run() solves before the parameterization's own, in order:
+  /// mesh_continuation's, or those coarse_mesh chooses (empty: one solve).
+  std::vector<int> continuationMeshes() const;
 
  private:
   /// The problem this setup transcribes, over `model`, with its initial guess.
   std::unique_ptr<SpacetimeProblem> buildProblem(const Model& model);
-  /// Solves the coarse meshes of mesh_continuation in order (into result.continuation) and
+  /// Solves the coarse meshes of continuationMeshes() in order (into result.continuation) and
   /// returns the problem of the parameterization's own mesh, its guess the last coarse solution
   /// (or its own guess without continuation), not yet solved.
   std::unique_ptr<SpacetimeProblem> solveMeshContinuation(const Model& model, Result& result);

@@ -10,8 +10,8 @@
 /// states it (its own parameterization, objectives, constraints and Ipopt options) with the mesh
 /// changed to each of --meshes (default 25 to 800 intervals), then planar chains of 2 to 12 links
 /// (--links) that this program generates (chainModel: uniform 0.5 m, 1 kg rods on pin joints, each
-/// driven) swung from hanging to horizontal at rest in 1 s on the pendulum setup's parameterization
-/// at --chain-mesh intervals. Each with --solvers (default: the setup's Ipopt and the penalty
+/// driven) swung from hanging to horizontal at rest in 1 s, on each of --chain-parameterizations
+/// (default: the pendulum setup's B-spline, and Hermite-Simpson) at --chain-mesh intervals. Each with --solvers (default: the setup's Ipopt and the penalty
 /// solver, the latter only up to --penalty-max-mesh intervals and --penalty-max-links links: beyond
 /// them it runs for minutes). After the table: the fitted exponent b of time per iteration ~ mesh^b
 /// (least squares in log-log over the pendulum rows) and ~ links^b over the chain rows, per solver.
@@ -28,10 +28,12 @@
 ///   HermiteSimpsonCollocation  num_intervals = M         (M intervals, 2 M + 1 points)
 ///
 /// Columns: the problem, the parameterization, M, the solver (and Hessian), the NLP's variables and
-/// constraints, iterations (Ipopt's; for the penalty solver the total L-BFGS iterations), status,
-/// final objective, total solve seconds (the solver's own clock: Solver::solve, which includes every
+/// constraints, iterations (Ipopt's on the row's mesh; for the penalty solver the total L-BFGS
+/// iterations), the coarse meshes solved first ("stages": the tool's coarse-to-fine default or the
+/// setup's mesh_continuation, "-" for none) and their iterations ("stage it"), status,
+/// final objective, total solve seconds (the stages' and the row's solves, on the solver's own clock: Solver::solve, which includes every
 /// evaluation of the problem but not reading the setup, loading the model or building the problem),
-/// the largest constraint violation at the end ("max viol"), ms per iteration, and the share of the solve spent evaluating the problem ("eval %": objective,
+/// the largest constraint violation at the end ("max viol"), ms per iteration (all iterations, the stages' too; the fitted exponents use the row's mesh alone), and the share of the solve spent evaluating the problem ("eval %": objective,
 /// gradient, constraints, Jacobian and Hessian, i.e. inverse dynamics, terms and chain rule,
 /// measured by wrapping the NonlinearProgram the solver sees); the rest is the solver itself
 /// (Ipopt's iterations and MUMPS, or L-BFGS's two-loop recursion and line search). With --repeat K
@@ -66,11 +68,13 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -387,11 +391,14 @@ struct Row {
   std::string problem, parameterization, solver;
   int mesh = 0, links = 0;
   int variables = 0, constraints = 0, iterations = 0;
+  int stageIterations = 0;  ///< of the coarse meshes solved first (mesh continuation), if any
+  std::vector<int> stages;  ///< their sizes
   std::string status;
   bool success = false;
   double objective = 0;
   double infeasibility = 0;     ///< largest constraint violation at the end
-  double seconds = 0;           ///< median solve time
+  double seconds = 0;           ///< median solve time, the coarse meshes' included
+  double finalSeconds = 0;      ///< of the same solve, the row's mesh alone
   double evaluationShare = 0;   ///< of the median solve
   /// With --perturb-guess: every solve, in seed order.
   struct PerturbedSolve {
@@ -410,22 +417,30 @@ struct Row {
 };
 
 // Column layout, shared by the header and the rows.
-const char* const kHeaderFormat = "%-24s %-22s %5s %-24s %9s %11s %10s %-27s %14s %9s %9s %8s %6s\n";
-const char* const kRowFormat = "%-24s %-22s %5d %-24s %9d %11d %10d %-27s %14.8g %9.1e %9.3f %8.2f %6.1f\n";
+const char* const kHeaderFormat = "%-24s %-22s %5s %-24s %9s %11s %10s %-12s %8s %-27s %14s %9s %9s %8s %6s\n";
+const char* const kRowFormat = "%-24s %-22s %5d %-24s %9d %11d %10d %-12s %8d %-27s %14.8g %9.1e %9.3f %8.2f %6.1f\n";
+
+/// The coarse meshes solved before the row's mesh, as "12+25", or "-".
+std::string stagesText(const std::vector<int>& stages) {
+  std::string text;
+  for (int mesh : stages) text += (text.empty() ? "" : "+") + std::to_string(mesh);
+  return text.empty() ? "-" : text;
+}
 
 void printHeader() {
   std::printf(kHeaderFormat, "problem", "parameterization", "mesh", "solver", "variables", "constraints", "iterations",
-              "status", "objective", "max viol", "total s", "ms/iter", "eval %");
+              "stages", "stage it", "status", "objective", "max viol", "total s", "ms/iter", "eval %");
 }
 
 void printRow(const Row& r) {
   if (r.status == "error") {  // nothing was measured
     std::printf(kHeaderFormat, r.problem.c_str(), r.parameterization.c_str(), std::to_string(r.mesh).c_str(),
-                r.solver.c_str(), "-", "-", "-", "error", "-", "-", "-", "-", "-");
+                r.solver.c_str(), "-", "-", "-", "-", "-", "error", "-", "-", "-", "-", "-");
   } else {
-    const double msPerIteration = r.iterations > 0 ? 1000 * r.seconds / r.iterations : 0;
+    const int allIterations = r.iterations + r.stageIterations;
+    const double msPerIteration = allIterations > 0 ? 1000 * r.seconds / allIterations : 0;
     std::printf(kRowFormat, r.problem.c_str(), r.parameterization.c_str(), r.mesh, r.solver.c_str(), r.variables,
-                r.constraints, r.iterations, r.status.c_str(), r.objective, r.infeasibility, r.seconds, msPerIteration,
+                r.constraints, r.iterations, stagesText(r.stages).c_str(), r.stageIterations, r.status.c_str(), r.objective, r.infeasibility, r.seconds, msPerIteration,
                 100 * r.evaluationShare);
   }
   if (!r.perturbed.empty()) {
@@ -459,7 +474,7 @@ using Prepare = std::function<void(SpacetimeTool&)>;
 Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& prepare, const SolverChoice& choice,
               Row row, int repeat, const std::string& resultsDir, double perturbation) {
   row.perturbation = perturbation;
-  std::vector<std::pair<double, double>> times;  // (solve seconds, evaluation share)
+  std::vector<std::tuple<double, double, double>> times;  // (solve seconds, evaluation share, final mesh's seconds)
   try {
     for (int k = 0; k < repeat; ++k) {
       auto tool = readSetup(setupFile, registry);
@@ -474,8 +489,15 @@ Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& p
         verifier->enabled = false;
         tool->verifier.set(std::move(verifier));
       }
-      const SpacetimeTool::Result result = tool->run(resultsDir);
-      times.emplace_back(result.solver.seconds, timer->evaluationSeconds / std::max(1e-12, result.solver.seconds));
+      // The scratch folder is this program's own: every row overwrites the previous row's results.
+      const SpacetimeTool::Result result = tool->run(resultsDir, /*overwriteOtherSetups=*/true);
+      double seconds = result.solver.seconds;
+      int stageIterations = 0;
+      for (const SpacetimeTool::Result::Stage& stage : result.continuation) {
+        seconds += stage.solver.seconds;
+        stageIterations += stage.solver.iterations;
+      }
+      times.emplace_back(seconds, timer->evaluationSeconds / std::max(1e-12, seconds), result.solver.seconds);
       if (perturbation > 0)
         row.perturbed.push_back({seed, result.solver.status, result.solver.success, result.solver.iterations,
                                  result.solver.objective, result.solver.seconds,
@@ -486,6 +508,9 @@ Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& p
         row.variables = result.numVariables;
         row.constraints = result.numConstraints;
         row.iterations = result.solver.iterations;
+        row.stageIterations = stageIterations;
+        row.stages.clear();
+        for (const SpacetimeTool::Result::Stage& stage : result.continuation) row.stages.push_back(stage.meshSize);
         row.status = result.solver.status;
         row.success = result.solver.success;
         row.objective = result.solver.objective;
@@ -494,9 +519,10 @@ Row benchmark(Registry& registry, const std::string& setupFile, const Prepare& p
     }
     std::sort(times.begin(), times.end());
     std::vector<double> seconds;
-    for (const auto& t : times) seconds.push_back(t.first);
+    for (const auto& t : times) seconds.push_back(std::get<0>(t));
     row.seconds = median(seconds);
-    row.evaluationShare = times[times.size() / 2].second;
+    row.evaluationShare = std::get<1>(times[times.size() / 2]);
+    row.finalSeconds = std::get<2>(times[times.size() / 2]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s, %s, mesh %d: %s\n", row.problem.c_str(), row.parameterization.c_str(), row.mesh, e.what());
     row.status = "error";
@@ -522,20 +548,32 @@ double fittedExponent(const std::vector<std::pair<double, double>>& points) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-/// Prints, per solver, the fitted exponent of ms/iteration against `x` of the rows.
+/// Prints, per parameterization and solver, the fitted exponent of ms/iteration (on the row's own
+/// mesh, without its coarse stages) against `x` of the rows.
 void printExponents(const std::vector<Row>& rows, const std::string& what, int Row::*x) {
   std::map<std::string, std::vector<std::pair<double, double>>> bySolver;
   std::map<std::string, std::pair<int, int>> range;
   for (const Row& r : rows) {
     if (r.status == "error" || r.iterations <= 0) continue;
-    bySolver[r.solver].emplace_back(r.*x, r.seconds / r.iterations);
-    auto& [lo, hi] = range.try_emplace(r.solver, r.*x, r.*x).first->second;
+    const std::string key = r.parameterization + ", " + r.solver;
+    bySolver[key].emplace_back(r.*x, r.finalSeconds / r.iterations);
+    auto& [lo, hi] = range.try_emplace(key, r.*x, r.*x).first->second;
     lo = std::min(lo, r.*x);
     hi = std::max(hi, r.*x);
   }
   for (const auto& [solver, points] : bySolver)
     std::printf("# fitted exponent of time per iteration vs %s (%d..%d), %s: %.3f\n", what.c_str(), range[solver].first,
                 range[solver].second, solver.c_str(), fittedExponent(points));
+}
+
+/// An option check that accepts one of the five parameterization types or `keyword`.
+std::function<std::string(const std::string&)> parameterizationOr(const std::string& keyword) {
+  return [keyword](const std::string& type) {
+    if (type == keyword) return std::string();
+    for (const auto& known : kAllParameterizations)
+      if (type == known) return std::string();
+    return "unknown parameterization '" + type + "' (expected one of the five, or '" + keyword + "')";
+  };
 }
 
 int run(int argc, char** argv) {
@@ -546,6 +584,7 @@ int run(int argc, char** argv) {
   std::vector<int> meshes;
   std::vector<int> links = {2, 3, 4, 6, 8, 10, 12};
   int chainMesh = 50;
+  std::vector<std::string> chainParameterizations = {"pendulum", "HermiteSimpsonCollocation"};
   int repeat = 3;
   int threads = -1;
   int penaltyMaxMesh = 50, penaltyMaxLinks = 4, penaltyMaxIterations = 20000, penaltyRepeat = 1;
@@ -557,12 +596,7 @@ int run(int argc, char** argv) {
                  "With --setup: comma-separated parameterization types, or setup (keep the setup's own with "
                  "only its mesh changed; the default)")
       ->delimiter(',')
-      ->check([](const std::string& type) {
-        if (type == "setup") return std::string();
-        for (const auto& known : kAllParameterizations)
-          if (type == known) return std::string();
-        return "unknown parameterization '" + type + "' (expected one of the five, or 'setup')";
-      });
+      ->check(parameterizationOr("setup"));
   app.add_option("--meshes", meshes,
                  "Comma-separated mesh sizes: intervals of [t0, tf] (default: 25,50,100,200,400,800 for the "
                  "suite, 25,50,100,200 with --setup)")
@@ -571,6 +605,11 @@ int run(int argc, char** argv) {
   app.add_option("--links", links, "Chain lengths of the suite (default 2,3,4,6,8,10,12; empty: no chains)")
       ->delimiter(',')
       ->check(CLI::Range(1, 100));
+  app.add_option("--chain-parameterizations", chainParameterizations,
+                 "Comma-separated parameterizations of the chains: pendulum (the pendulum setup's own, with the "
+                 "chain mesh) or a type (default pendulum,HermiteSimpsonCollocation)")
+      ->delimiter(',')
+      ->check(parameterizationOr("pendulum"));
   app.add_option("--chain-mesh", chainMesh, "Intervals of the chains' mesh (default 50)")->check(CLI::Range(1, 100000));
   std::vector<std::string> knownSolvers{"penalty"};
   for (const std::string h : {"", ":exact", ":gauss-newton", ":limited-memory"})
@@ -675,24 +714,31 @@ int run(int argc, char** argv) {
       record(benchmark(registry, pendulum, prepare, solver, row, repeatsOf(solver), resultsDir, perturbGuess), pendulumRows);
     }
 
-  // Chains on the pendulum setup's parameterization at chainMesh intervals.
+  // Chains on each of chainParameterizations at chainMesh intervals.
   auto pendulumTool = readSetup(pendulum, registry);
   setMesh(pendulumTool->parameterization.get(), chainMesh);
-  const std::string parameterizationXml = elementXml(pendulumTool->parameterization.get());
-  for (int n : links) {
-    const auto model = scratch / ("chain_" + std::to_string(n) + ".osim");
-    std::ofstream(model) << chainModel(n);
-    const auto setup = scratch / ("chain_" + std::to_string(n) + ".xml");
-    std::ofstream(setup) << chainSetup(n, model.string(), parameterizationXml);
-    for (const SolverChoice& solver : solvers) {
-      if (solver.penalty() && (n > penaltyMaxLinks || chainMesh > penaltyMaxMesh)) continue;
-      Row row;
-      row.problem = "chain_" + std::to_string(n) + "_links";
-      row.parameterization = pendulumTool->parameterization->typeName() + " (pendulum's)";
-      row.mesh = chainMesh;
-      row.links = n;
-      record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir, perturbGuess), chainRows);
+  for (const std::string& type : chainParameterizations) {
+    const bool pendulums = type == "pendulum";
+    const std::string parameterizationXml =
+        pendulums ? elementXml(pendulumTool->parameterization.get()) : elementXml(*makeParameterization(type, chainMesh));
+    std::vector<Row> rowsOfType;
+    for (int n : links) {
+      const auto model = scratch / ("chain_" + std::to_string(n) + ".osim");
+      std::ofstream(model) << chainModel(n);
+      const auto setup = scratch / ("chain_" + std::to_string(n) + ".xml");
+      std::ofstream(setup) << chainSetup(n, model.string(), parameterizationXml);
+      for (const SolverChoice& solver : solvers) {
+        if (solver.penalty() && (n > penaltyMaxLinks || chainMesh > penaltyMaxMesh)) continue;
+        Row row;
+        row.problem = "chain_" + std::to_string(n) + "_links";
+        row.parameterization = pendulums ? pendulumTool->parameterization->typeName() + " (pendulum's)" : type;
+        row.mesh = chainMesh;
+        row.links = n;
+        record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir, perturbGuess),
+               rowsOfType);
+      }
     }
+    chainRows.insert(chainRows.end(), rowsOfType.begin(), rowsOfType.end());
   }
   printExponents(pendulumRows, "intervals", &Row::mesh);
   printExponents(chainRows, "links", &Row::links);

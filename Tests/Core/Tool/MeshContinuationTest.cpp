@@ -59,5 +59,63 @@ TEST(MeshContinuation, StagesMustBeIncreasingAndCoarserThanTheMesh) {
   }
 }
 
+TEST(MeshContinuation, AFineMeshIsFirstSolvedOnFourfoldCoarserMeshesFromCoarseMesh) {
+  auto tool = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+  EXPECT_EQ(tool->coarse_mesh, 25);
+  EXPECT_TRUE(tool->continuationMeshes().empty());  // 50 intervals: fewer than 4 times 25
+  tool->parameterization->setMeshSize(100);
+  EXPECT_EQ(tool->continuationMeshes(), (std::vector<int>{25}));
+  tool->parameterization->setMeshSize(800);
+  EXPECT_EQ(tool->continuationMeshes(), (std::vector<int>{25, 100, 400}));
+  tool->coarse_mesh = 10;
+  EXPECT_EQ(tool->continuationMeshes(), (std::vector<int>{10, 40, 160, 640}));
+  tool->mesh_continuation = std::vector<int>{200};  // the user's stages replace the chosen ones
+  EXPECT_EQ(tool->continuationMeshes(), (std::vector<int>{200}));
+  tool->mesh_continuation = std::vector<int>{};
+  tool->coarse_mesh = 0;
+  EXPECT_TRUE(tool->continuationMeshes().empty());
+  tool->coarse_mesh = -1;
+  EXPECT_THROW(tool->validate(), InputError);
+}
+
+TEST(MeshContinuation, AGivenInitialGuessIsTheStartSoNoCoarseMeshIsSolvedFirst) {
+  auto tool = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+  tool->parameterization->setMeshSize(200);
+  ASSERT_FALSE(tool->continuationMeshes().empty());
+  tool->initial_guess.set("anything.sto");
+  EXPECT_TRUE(tool->continuationMeshes().empty());
+}
+
+// Solved directly on 200 intervals from the generated guess, the double pendulum ends at the
+// other local optimum (589.10) at an acceptable level only; the coarse-to-fine default reaches the
+// coarse meshes' optimum, the one the 50-interval setup finds (542.50), in few iterations in all.
+TEST(MeshContinuation, TheDoublePendulumOnAFineMeshReachesTheCoarseMeshesOptimumByDefault) {
+  auto coarse = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+  const SpacetimeTool::Result onFifty = coarse->run(continuationFolder("fifty").string());
+  ASSERT_EQ(onFifty.solver.status, "Solve_Succeeded");
+
+  auto fine = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+  fine->parameterization->setMeshSize(200);
+  const SpacetimeTool::Result r = fine->run(continuationFolder("fine").string());
+  ASSERT_EQ(r.continuation.size(), 2u);
+  EXPECT_EQ(r.continuation[0].meshSize, 25);
+  EXPECT_EQ(r.continuation[1].meshSize, 100);
+  ASSERT_EQ(r.solver.status, "Solve_Succeeded");
+  EXPECT_NEAR(r.solver.objective, onFifty.solver.objective, 1e-4 * onFifty.solver.objective);
+  int total = r.solver.iterations;
+  for (const auto& stage : r.continuation) total += stage.solver.iterations;
+  EXPECT_LE(total, 60);
+
+  auto direct = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+  direct->parameterization->setMeshSize(200);
+  direct->coarse_mesh = 0;
+  const SpacetimeTool::Result once = direct->run(continuationFolder("direct").string());
+  EXPECT_TRUE(once.continuation.empty());
+  EXPECT_GT(once.solver.objective, r.solver.objective + 1);
+  std::cout << "[ continuation ] 200 intervals: by default " << total << " iterations in all, objective "
+            << r.solver.objective << "; directly " << once.solver.iterations << " iterations, " << once.solver.status
+            << ", objective " << once.solver.objective << "\n";
+}
+
 }  // namespace
 }  // namespace spacetime
