@@ -427,11 +427,19 @@ SpacetimeTool::Result SpacetimeTool::run(const std::string& resultsDirectory, bo
   const std::vector<const Constraint*> bound(problem.boundConstraints().begin(), problem.boundConstraints().end());
   const ForwardDynamicsVerifier& check = activeVerifier();
   if (check.enabled && !result.interrupted()) {
+    spdlog::info("{}: verification: the forward-dynamics replay of the solution (Ctrl-C stops it, keeping the solve)",
+                 name());
     result.verification = check.verify(*model, parameterizedMotion(problem, result.solver.x, result.solution),
                                        discontinuityTimes(bound));
-    result.verified = true;
-    const std::string path = (dir / "verification.sto").string();
-    files.emplace_back(path, stoText(verificationTrajectory(result.verification), path));
+    result.verified = !result.verification.interrupted;
+    if (result.verified) {
+      const std::string path = (dir / "verification.sto").string();
+      files.emplace_back(path, stoText(verificationTrajectory(result.verification), path));
+    } else {  // a replay cut short says nothing of the rest; `spacetime-tool verify` runs it whole
+      result.interruptedDuring = "the verifier's replay (at t = " + formatDouble(result.verification.integratorFailureTime) +
+                                 " s) of the solve that finished";
+      result.interruptedAtIteration = result.solver.iterations;
+    }
   }
 
   // The law and the contact conditions between the evaluation points, where the transcription

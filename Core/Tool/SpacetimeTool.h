@@ -123,8 +123,9 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
     /// the solver's options first (both also in summary.json); empty after a success.
     std::vector<std::string> likelyCauses, whatToTry;
     /// After Ctrl-C (interruptionRequested()): the solve it stopped ("the solve", "mesh
-    /// continuation on 20 intervals", "mesh refinement on 84 intervals") and the iteration it
-    /// reached; empty when the run went to its end. The results are then `solver`'s point: that
+    /// continuation on 20 intervals", "mesh refinement on 84 intervals", or "the verifier's
+    /// replay (at t = 0.4 s) of the solve that finished") and the iteration it reached; empty
+    /// when the run went to its end. The results are then `solver`'s point: that
     /// iteration's, or, in a refinement round, the last round's that finished.
     std::string interruptedDuring;
     int interruptedAtIteration = 0;
@@ -143,7 +144,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// finite motion (naming it and the time; nothing is written). An interruption
   /// (interruptionRequested(), the caller's InterruptionHandler) ends the solve at the end of its
   /// iteration, skips the verifier (`spacetime-tool verify` runs it on the files), and writes
-  /// the results with status Interrupted. A failure to write them after the solve is
+  /// the results with status Interrupted; one during the verifier's replay stops the replay at
+  /// its next step and writes the finished solve the same way, without a verification.sto. A failure to write them after the solve is
   /// Result::writeError, not an exception.
   Result run(const std::string& resultsDirectory = "", bool overwriteOtherSetups = false);
   /// The folder results go to.

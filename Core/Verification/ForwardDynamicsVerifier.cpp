@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "Core/Common/Error.h"
+#include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
 #include "Core/Verification/CvodesIntegrator.h"
 #include "Core/Verification/DeviationAccumulator.h"
@@ -114,11 +115,18 @@ struct SolutionSamples {
 };
 
 /// Integrates to `target` across the breakpoints from `nextBreak` on; false (with the failure in
-/// the report) if the integrator fails.
+/// the report) if the integrator fails or Ctrl-C asks it to stop (a long replay ends at its next
+/// step, not at its end).
 bool integrateTo(double target, const ReplayGrid& grid, size_t& nextBreak, double& tcur, CvodesIntegrator& cv,
                  ForwardDynamicsRhs& rhs, VerificationReport& report) {
   const double tf = grid.breakpoints.back();
   while (tcur < target) {
+    if (interruptionRequested()) {
+      report.integratorFailure = "interrupted (Ctrl-C)";
+      report.integratorFailureTime = tcur;
+      report.interrupted = true;
+      return false;
+    }
     const double eps = 1e-12 * std::max(1.0, std::abs(tcur));
     while (nextBreak < grid.breakpoints.size() && grid.breakpoints[nextBreak] <= tcur + eps) ++nextBreak;
     const double stop = nextBreak < grid.breakpoints.size() ? grid.breakpoints[nextBreak] : tf;

@@ -66,6 +66,9 @@ struct VerificationReport {
   /// at integratorFailureTime and the report covers the grid up to there.
   std::string integratorFailure;
   double integratorFailureTime = std::numeric_limits<double>::quiet_NaN();
+  /// Ctrl-C (interruptionRequested()) stopped the replay at integratorFailureTime: the report
+  /// covers the grid up to there and does not pass, and says nothing of the rest.
+  bool interrupted = false;
   /// The backward error: the largest generalized force the solution's motion needs by inverse
   /// dynamics (with its contact forces) and does not get, over the grid: on an unactuated
   /// coordinate all of it, on an actuated one its difference from the solution's tau (N or N m);

@@ -152,5 +152,36 @@ TEST(ToolInterruption, InAMeshRefinementRoundTheLastRoundThatFinishedIsKept) {
   EXPECT_EQ(summary["num_variables"].get<int>() > 0, true);
 }
 
+// The replay runs after the solve has finished: Ctrl-C then stops the replay at its next step and
+// keeps the solve, written whole, without a verification.sto (the replay said nothing of the rest).
+TEST(ToolInterruption, ASigintDuringTheReplayKeepsTheFinishedSolveWithoutAVerificationAndExits130) {
+  const fs::path dir = test::freshTestFolder("spacetime_interrupt", "replay");
+  const fs::path setup = dir / "luxo_jump.xml", results = dir / "results";
+  // A fine output step makes the replay last seconds, long after the signal arrives.
+  std::ofstream(setup) << test::editedSetup(
+      "luxo_jump", {test::withoutMeshRefinement(),
+                    {"<solver>", "<verifier><ForwardDynamicsVerifier name=\"slow\"><output_step>1e-5</output_step>"
+                                 "</ForwardDynamicsVerifier></verifier>\n    <solver>"}});
+  const Child child = startTool({setup.string(), "--results-dir", results.string()}, dir);
+  ASSERT_TRUE(waitForText(child.err, "verification: the forward-dynamics replay")) << readText(child.err);
+  const auto signalled = std::chrono::steady_clock::now();
+  ::kill(child.pid, SIGINT);
+  const int status = waitFor(child);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  ASSERT_TRUE(WIFEXITED(status)) << readText(child.err);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << readText(child.err);
+  EXPECT_LT(seconds, 10) << "the replay ran on after the signal";
+  const nlohmann::json summary = summaryIn(results);
+  EXPECT_EQ(summary["status"], "Interrupted");
+  EXPECT_EQ(summary["interrupted"]["kept"], "the last solve that finished");
+  const std::string during = summary["interrupted"]["during"];
+  EXPECT_EQ(during.rfind("the verifier's replay (at t = ", 0), 0u) << during;
+  EXPECT_GT(summary["iterations"].get<int>(), 0);
+  EXPECT_TRUE(fs::exists(results / "solution.sto"));
+  EXPECT_FALSE(fs::exists(results / "verification.sto"));
+  EXPECT_NE(readText(child.err).find("interrupted during the verifier's replay"), std::string::npos)
+      << readText(child.err);
+}
+
 }  // namespace
 }  // namespace spacetime
