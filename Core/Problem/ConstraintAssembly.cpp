@@ -1,5 +1,9 @@
 #include "Core/Problem/ConstraintAssembly.h"
 
+#include <cmath>
+
+#include "Core/Common/Text.h"
+
 namespace spacetime {
 
 std::vector<PointState> multiPointStates(const MultiPointBinding& b, const PointEvaluator& evaluator,
@@ -9,14 +13,34 @@ std::vector<PointState> multiPointStates(const MultiPointBinding& b, const Point
   return states;
 }
 
+void ConstraintAssembly::noteNonFinite(const Constraint& c, const Eigen::Ref<const Eigen::VectorXd>& rows,
+                                       const std::vector<PointState>& states) {
+  if (!firstNonFinite_.empty() || rows.allFinite()) return;
+  // A non-finite generalized force from a finite motion is the model's (a singular pose); the
+  // rows are then not the constraint's doing.
+  for (const PointState& s : states)
+    if (!(s.q.allFinite() && s.qd.allFinite() && s.qdd.allFinite() && s.tau.allFinite())) return;
+  Eigen::Index row = 0;
+  while (std::isfinite(rows[row])) ++row;
+  firstNonFinite_ = "constraint '" + c.name() + "' (" + c.typeName() + ") returned " + formatDouble(rows[row]) +
+                    " in its row " + std::to_string(row) + " at t = " + formatDouble(states.front().time) +
+                    " s, from a finite motion there";
+}
+
 void ConstraintAssembly::values(const Eigen::VectorXd& x, Eigen::VectorXd& values) {
   evaluator_.evaluate(x, false);
   values.resize(t_.numConstraints());
   const double D = t_.duration(x);
-  for (const Binding& b : t_.bindings.bindings())
-    b.constraint->evaluate(evaluator_.state(b.point, D), values.segment(b.firstRow, b.rows));
-  for (const MultiPointBinding& b : t_.bindings.multiPointBindings())
-    b.constraint->evaluate(multiPointStates(b, evaluator_, D), values.segment(b.firstRow, b.rows));
+  for (const Binding& b : t_.bindings.bindings()) {
+    const PointState state = evaluator_.state(b.point, D);
+    b.constraint->evaluate(state, values.segment(b.firstRow, b.rows));
+    noteNonFinite(*b.constraint, values.segment(b.firstRow, b.rows), {state});
+  }
+  for (const MultiPointBinding& b : t_.bindings.multiPointBindings()) {
+    const std::vector<PointState> states = multiPointStates(b, evaluator_, D);
+    b.constraint->evaluate(states, values.segment(b.firstRow, b.rows));
+    noteNonFinite(*b.constraint, values.segment(b.firstRow, b.rows), states);
+  }
   values.segment(t_.linear.firstRow(), t_.linear.numRows()) = t_.linear.matrix() * x;
 }
 

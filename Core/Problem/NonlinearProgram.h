@@ -50,9 +50,10 @@ class NonlinearProgram {
     return {"constraint " + std::to_string(row), "", {}, false};
   }
   virtual std::string variableName(int i) const { return "variable " + std::to_string(i); }
-  /// The first objective term that evaluated to NaN or infinity since the program was built,
-  /// by component and time, e.g. "objective 'effort' (PythonObjective) returned nan at t = 0.35 s";
-  /// empty while every value was finite. A solver stops when it becomes non-empty.
+  /// The first objective term or constraint row that evaluated to NaN or infinity since the
+  /// program was built, by component and time, e.g. "objective 'effort' (PythonObjective)
+  /// returned nan at t = 0.35 s"; empty while every value was finite. A solver stops when it
+  /// becomes non-empty.
   virtual std::string nonFiniteEvaluation() const { return {}; }
   /// Whether the initial guess is a solution of a nearby program (the previous solution on a
   /// refined mesh), so that a solver may start as close to the end of its path as that allows.

@@ -25,7 +25,7 @@ struct SolverResult {
   /// Stopped at the end of an iteration because interruptionRequested() (Ctrl-C): x is that
   /// iteration's point.
   bool interrupted = false;
-  /// Stopped because an objective term evaluated to NaN or infinity: which, and where
+  /// Stopped because an objective term or a constraint row evaluated to NaN or infinity: which, and where
   /// (NonlinearProgram::nonFiniteEvaluation); empty otherwise.
   std::string evaluationError;
   int iterations = 0;

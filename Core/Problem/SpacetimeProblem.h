@@ -83,7 +83,9 @@ class SpacetimeProblem : public NonlinearProgram {
                      Eigen::VectorXd& values) override;
   ConstraintRowInfo describeConstraint(int row, const Eigen::VectorXd& x) const override;
   std::string variableName(int i) const override;
-  std::string nonFiniteEvaluation() const override { return objective_.firstNonFinite(); }
+  std::string nonFiniteEvaluation() const override {
+    return !objective_.firstNonFinite().empty() ? objective_.firstNonFinite() : constraints_.firstNonFinite();
+  }
 
   /// Replaces the initial guess, and drops the initial multipliers (setInitialMultipliers());
   /// `nearSolution`: it is a solution of a nearby problem (startsNearSolution()). Throws Error

@@ -140,7 +140,7 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
   /// solver.success == false (results are still written). Before solving, throws Error when the
   /// folder cannot be created or written, or holds another setup file's results (its
   /// summary.json names another setup: two setups of the same name), unless
-  /// `overwriteOtherSetups`; and after it, when an objective returned NaN or infinity from a
+  /// `overwriteOtherSetups`; and after it, when an objective or a constraint returned NaN or infinity from a
   /// finite motion (naming it and the time; nothing is written). An interruption
   /// (interruptionRequested(), the caller's InterruptionHandler) ends the solve at the end of its
   /// iteration, skips the verifier (`spacetime-tool verify` runs it on the files), and writes

@@ -282,6 +282,25 @@ def test_a_nan_from_a_python_objective_stops_the_solve_naming_it_and_the_time(tm
     assert not (tmp_path / "results" / "summary.json").exists()  # nothing half-true written
 
 
+def test_a_nan_from_a_python_constraint_stops_the_solve_naming_it_its_row_and_the_time(tmp_path):
+    class NanLimitAfterHalfASecond(spacetime.PathConstraint):
+        def num_rows(self):
+            return 2
+
+        def bounds(self):
+            return [-1e3] * 2, [1e3] * 2
+
+        def evaluate(self, point):
+            return [point.tau[0], float("nan") if point.time > 0.5 else point.tau[1]]
+
+    tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
+    tool.add("constraints", NanLimitAfterHalfASecond("nan_late"))
+    with pytest.raises(spacetime.Error, match=r"constraint 'nan_late' \(NanLimitAfterHalfASecond\) returned nan in its "
+                                              r"row 1 at t = 0\.5\d* s, from a finite motion there"):
+        tool.run(str(tmp_path / "results"))
+    assert not (tmp_path / "results" / "summary.json").exists()  # nothing half-true written
+
+
 def test_a_python_component_outliving_its_setup_is_a_dead_reference():
     tool = spacetime.load_setup(str(DOUBLE_PENDULUM))
     effort = tool.add("objectives", PythonEffort("python_effort"))
