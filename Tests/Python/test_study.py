@@ -177,3 +177,33 @@ def test_a_study_on_a_real_scheduler_completes_when_a_worker_is_killed(scheduler
         for name in ("solution.sto", "summary.json", "history.csv", "verification.sto", "variant.json"):
             assert os.path.getsize(os.path.join(row["folder"], name)) > 0
     assert "optimum 542.4959" in out or "optimum 589.0954" in out
+
+
+def test_ctrl_c_keeps_the_finished_variants_lists_every_one_in_study_csv_and_resume_runs_the_rest(tmp_path):
+    study = write_study(tmp_path, '  <multi_start><MultiStart name="starts"><starts>6</starts></MultiStart></multi_start>\n',
+                        setup="studies/double_pendulum_hermite_simpson")
+    root = tmp_path / "results" / "study"
+    # A session of its own, so that the signal reaches the study and its workers, as a terminal's Ctrl-C does.
+    run = subprocess.Popen([TOOL, "study", study, "--workers", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True, start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and run.poll() is None and not list(root.glob("variant_*/summary.json")):
+        time.sleep(0.05)
+    assert run.poll() is None, "the study ended before the first variant had finished"
+    os.killpg(run.pid, signal.SIGINT)
+    out, err = run.communicate(timeout=120)
+    assert run.returncode == 130, err
+    assert "--resume runs the rest" in err
+    rows = read_rows(root / "study.csv")
+    assert len(rows) == 6
+    finished = [r for r in rows if r["status"] != "not run"]
+    assert 1 <= len(finished) < 6, rows
+    assert all(r["status"] == "Solve_Succeeded" for r in finished), rows
+    resumed = subprocess.run([TOOL, "study", study, "--workers", "1", "--resume"], capture_output=True, text=True,
+                             timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    again = read_rows(root / "study.csv")
+    assert all(r["status"] == "Solve_Succeeded" for r in again), again
+    # The variants that had finished were kept as they were.
+    assert [r["objective"] for r in again if r["variant"] in {f["variant"] for f in finished}] == \
+        [r["objective"] for r in finished]

@@ -176,7 +176,8 @@ def run_study(study_file, scheduler=None, workers=None, resume=False, libraries=
 
     Raises spacetime.InputError for a bad study file (before any task starts), and the first
     error a task raised (a variant whose setup cannot be built; a failed solve is a row, not an
-    error) after the other tasks have finished."""
+    error) after the other tasks have finished. Ctrl-C while the tasks run cancels the rest, writes
+    study.csv and study.html of the variants that finished, then raises StudyInterrupted."""
     from dask.distributed import as_completed
     study_file = os.path.abspath(study_file)
     for library in libraries:
@@ -190,6 +191,7 @@ def run_study(study_file, scheduler=None, workers=None, resume=False, libraries=
     todo = [v for v, folder in zip(variants, folders) if not (resume and finished(v, folder))]
     started = time.perf_counter()
     errors = []
+    interrupted = False
     if todo:
         client, cluster = _client(scheduler, workers)
         try:
@@ -205,29 +207,54 @@ def run_study(study_file, scheduler=None, workers=None, resume=False, libraries=
                                                     key=f"{os.path.basename(root)}-{v['name']}-{time.time_ns()}",
                                                     pure=False)
             bar = _Progress(len(variants), len(variants) - len(todo)) if progress else None
-            for future in as_completed(list(futures.values())):
-                ok = future.status == "finished" and future.result()["success"]
-                if future.status != "finished":
-                    errors.append(future.exception())
-                if bar:
-                    running = sum(len(keys) for keys in client.processing().values())
-                    bar.update(ok, min(running, sum(client.nthreads().values())))
+            try:
+                for future in as_completed(list(futures.values())):
+                    ok = future.status == "finished" and future.result()["success"]
+                    if future.status != "finished":
+                        errors.append(future.exception())
+                    if bar:
+                        running = sum(len(keys) for keys in client.processing().values())
+                        bar.update(ok, min(running, sum(client.nthreads().values())))
+            except KeyboardInterrupt:
+                # Each variant writes its folder whole at its end; the ones that finished are listed below.
+                interrupted = True
             if bar:
                 bar.close()
         finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            _close_quietly(client, cluster, interrupted)
     rows = [variant_row(v, folder) for v, folder in zip(variants, folders)]
     sweep_paths = list(variants[0]["values"].keys()) if variants else []
     csv_path = os.path.join(root, "study.csv")
     write_csv(csv_path, rows, sweep_paths)
     from .study_report import write_study_report
     html_path = write_study_report(study_file, root, rows, sweep_paths, distinct_optima(rows))
+    if interrupted:
+        raise StudyInterrupted(csv_path, sum(1 for r in rows if r["status"] != "not run"), len(rows))
     if errors:
         raise errors[0]
     return {"rows": rows, "csv": csv_path, "html": html_path, "optima": distinct_optima(rows),
             "seconds": time.perf_counter() - started}
+
+
+class StudyInterrupted(KeyboardInterrupt):
+    """Ctrl-C stopped a study: the variants that finished are kept, and study.csv (at `.csv`) lists
+    every variant, "not run" for the rest; --resume runs those."""
+
+    def __init__(self, csv_path, finished, total):
+        super().__init__(f"interrupted with {finished} of {total} variants finished")
+        self.csv, self.finished, self.total = csv_path, finished, total
+
+
+def _close_quietly(client, cluster, interrupted):
+    """Closes the client and its LocalCluster; after Ctrl-C, whose signal may have reached the
+    workers too, their shutdown's complaints are not the study's."""
+    try:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    except Exception:
+        if not interrupted:
+            raise
 
 
 def _finished_solution(folder):
@@ -257,8 +284,12 @@ def main(argv=None):
     except _spacetime.InputError as e:
         print(e, file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("study: interrupted; the variants that finished are kept (--resume runs the rest)", file=sys.stderr)
+    except StudyInterrupted as e:
+        print(f"study: interrupted; {e.finished} of {e.total} variants finished and are kept, listed in {e.csv} "
+              "(--resume runs the rest)", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:  # while the cluster started or the tasks were submitted
+        print("study: interrupted while starting; --resume runs the variants not finished", file=sys.stderr)
         return 130
     except Exception as e:  # a task's error: its variant could not be built or run
         print(f"error: {e}", file=sys.stderr)
