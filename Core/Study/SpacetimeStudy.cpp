@@ -82,11 +82,14 @@ std::vector<StudyVariant> SpacetimeStudy::variants() const {
   return out;
 }
 
+std::string SpacetimeStudy::folder() const {
+  return (source().file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(source().file).parent_path())
+      .string();
+}
+
 std::string SpacetimeStudy::resolvedResultsDirectory() const {
   if (!results_directory.text().empty()) return results_directory.resolved();
-  const std::filesystem::path folder = source().file.empty() ? std::filesystem::current_path()
-                                                             : std::filesystem::absolute(source().file).parent_path();
-  return (folder / "results" / name()).lexically_normal().string();
+  return (std::filesystem::path(folder()) / "results" / name()).lexically_normal().string();
 }
 
 std::unique_ptr<SpacetimeStudy> readStudy(const std::string& path, Registry& registry) {

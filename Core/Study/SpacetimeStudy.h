@@ -66,7 +66,10 @@ class SpacetimeStudy : public ComponentOfKind<SpacetimeStudy> {
 
   /// Every variant, in order (grid: the last sweep fastest, then the starts).
   std::vector<StudyVariant> variants() const;
-  /// The study's folder: results_directory, or results/<name> beside the study file.
+  /// The folder of the study file (the working directory for a study not read from a file):
+  /// what its relative paths and sweep values that are paths resolve against.
+  std::string folder() const;
+  /// The study's results folder: results_directory, or results/<name> in folder().
   std::string resolvedResultsDirectory() const;
 };
 

@@ -8,6 +8,7 @@
 #include "Core/Common/AtomicFile.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/ComponentPath.h"
+#include "Core/Component/PropertyText.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Model/Model.h"
@@ -20,35 +21,6 @@ namespace {
 const std::string kModelPrefix = "model:";
 
 bool isModelPath(const std::string& path) { return path.rfind(kModelPrefix, 0) == 0; }
-
-template <class T>
-bool setTypedText(PropertyBase& p, const std::string& text, std::string& problem) {
-  auto* typed = dynamic_cast<Property<T>*>(&p);
-  if (!typed) return false;
-  problem = typed->setFromText(text);
-  return true;
-}
-
-/// Sets a value property from its XML text; returns "" or what was expected. A path is relative
-/// to `folder` (the study file's).
-std::string setPropertyText(PropertyBase& p, const std::string& text, const std::string& folder) {
-  std::string problem;
-  if (setTypedText<double>(p, text, problem) || setTypedText<int>(p, text, problem) ||
-      setTypedText<bool>(p, text, problem) || setTypedText<std::string>(p, text, problem) ||
-      setTypedText<std::vector<double>>(p, text, problem) || setTypedText<std::vector<int>>(p, text, problem) ||
-      setTypedText<std::vector<bool>>(p, text, problem) || setTypedText<std::vector<std::string>>(p, text, problem))
-    return problem;
-  if (auto* path = dynamic_cast<PathProperty*>(&p)) {
-    path->set(text, folder);
-    return "";
-  }
-  return "a value, but '" + p.name() + "' holds components (" + p.typeDescription() +
-         "): a sweep varies one of their properties, by its path";
-}
-
-std::string studyFolder(const SpacetimeStudy& study) {
-  return std::filesystem::absolute(study.source().file).parent_path().string();
-}
 
 /// Puts one value into a setup property; throws InputError at the sweep.
 void assignSetupProperty(SpacetimeTool& tool, const StudyAssignment& a, const std::string& folder) {
@@ -67,9 +39,11 @@ void assignSetupProperty(SpacetimeTool& tool, const StudyAssignment& a, const st
     throw a.sweep->path.error("<" + owner->typeName() + " name=\"" + owner->name() + "\"> has no property '" + name +
                               "'" + (hint.empty() ? "; its properties: " + joinNames(names) : hint));
   }
-  const std::string problem = setPropertyText(*property, a.text, folder);
+  const bool holdsComponents = !propertyValueText(*property);
+  const std::string problem = setPropertyFromText(*property, a.text, folder);
   if (!problem.empty())
-    throw a.sweep->valuesProperty().error("the value '" + a.text + "' for " + path + ": expected " + problem);
+    throw a.sweep->valuesProperty().error("the value '" + a.text + "' for " + path + ": expected " + problem +
+                                          (holdsComponents ? ": a sweep varies one of their properties, by its path" : ""));
   try {
     owner->validate();
     tool.validate();
@@ -156,7 +130,7 @@ bool editedModel(const SpacetimeTool& tool, const StudyVariant& variant, tinyxml
 std::unique_ptr<SpacetimeTool> assignedSetup(const SpacetimeStudy& study, const StudyVariant& variant, Registry& registry) {
   std::unique_ptr<SpacetimeTool> tool = readSetup(study.setup_file.resolved(), registry);
   for (const StudyAssignment& a : variant.assignments)
-    if (!isModelPath(a.sweep->path.get())) assignSetupProperty(*tool, a, studyFolder(study));
+    if (!isModelPath(a.sweep->path.get())) assignSetupProperty(*tool, a, study.folder());
   return tool;
 }
 

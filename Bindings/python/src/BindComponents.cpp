@@ -13,6 +13,7 @@
 #include "Core/Common/Interruption.h"
 #include "Core/Common/Text.h"
 #include "Core/Component/ComponentPath.h"
+#include "Core/Component/PropertyText.h"
 #include "Core/Component/Registry.h"
 #include "Core/Component/XmlIO.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -276,25 +277,12 @@ Component& componentAtOrRaise(const Component& c, const std::string& path) {
   throw py::key_error("'" + c.name() + "' has no component '" + path + "'" + componentPathHint(c, path));
 }
 
-template <class T>
-bool textTyped(const PropertyBase& p, std::string& out) {
-  if (const auto* v = dynamic_cast<const Property<T>*>(&p)) {
-    out = v->text();
-    return true;
-  }
-  return false;
-}
-
 /// A value property's XML text (a path's as written; a component property's components as XML).
 std::string propertyText(const Component& c, const std::string& name) {
   if (name == "name") return c.name();
   const PropertyBase& p = propertyOf(c, name);
+  if (std::optional<std::string> text = propertyValueText(p)) return *text;
   std::string out;
-  if (textTyped<double>(p, out) || textTyped<int>(p, out) || textTyped<bool>(p, out) ||
-      textTyped<std::string>(p, out) || textTyped<std::vector<double>>(p, out) || textTyped<std::vector<int>>(p, out) ||
-      textTyped<std::vector<bool>>(p, out) || textTyped<std::vector<std::string>>(p, out))
-    return out;
-  if (const auto* path = dynamic_cast<const PathProperty*>(&p)) return path->text();
   if (const auto* held = dynamic_cast<const ComponentPropertyBase*>(&p)) {
     for (const Component* child : held->components()) out += toXmlString(*child);
     return out;
