@@ -145,6 +145,15 @@ void checkStudyAssignments(const SpacetimeStudy& study, Registry& registry) {
       std::unique_ptr<SpacetimeTool> tool = assignedSetup(study, variant, registry);
       tinyxml2::XMLDocument document;
       editedModel(*tool, variant, document);
+      if (isModelPath(sweep->path.get())) continue;
+      // Some values are refused only where the problem is built, against the model (a coordinate
+      // that a bound names and the model has not): build it, as the variant's task would.
+      try {
+        tool->initialGuessMotion();
+      } catch (const InputError& e) {
+        throw sweep->valuesProperty().error("with the value '" + text + "' for " + sweep->path.get() +
+                                            ", the problem cannot be built: " + e.what());
+      }
     }
 }
 

@@ -146,6 +146,18 @@ TEST(SpacetimeStudy, AValueTheComponentRefusesIsRefusedAtTheSweep) {
   EXPECT_CONTAINS(message, "expected 1 values (one per coordinate), got 2");
 }
 
+TEST(SpacetimeStudy, AValueOnlyTheProblemsBuildRefusesIsRefusedAtTheSweepBeforeAnyVariantRuns) {
+  // GeneralizedForceBounds' validate() accepts any name; the build finds no coordinate 'q9'.
+  const std::string message = errorMessage([&] {
+    readStudy(writeStudyFile("  <sweeps><Sweep name=\"c\"><path>constraints/torque_limit/coordinates</path>\n"
+                             "    <values>q; q9</values></Sweep></sweeps>\n"),
+              builtinRegistry());
+  });
+  EXPECT_CONTAINS(message, "study.xml:4: error:");
+  EXPECT_CONTAINS(message, "with the value 'q9' for constraints/torque_limit/coordinates, the problem cannot be built");
+  EXPECT_CONTAINS(message, "q9");
+}
+
 TEST(SpacetimeStudy, AModelPathMustNameAnOsimPropertyAndKeepItsType) {
   std::string message = errorMessage([&] {
     readStudy(writeStudyFile("  <sweeps><Sweep name=\"m\"><path>model:bodyset/lnk/mass</path>"
