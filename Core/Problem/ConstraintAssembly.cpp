@@ -34,7 +34,9 @@ void ConstraintAssembly::values(const Eigen::VectorXd& x, Eigen::VectorXd& value
   for (const Binding& b : t_.bindings.bindings()) {
     const PointState state = evaluator_.state(b.point, D);
     b.constraint->evaluate(state, values.segment(b.firstRow, b.rows));
-    noteNonFinite(*b.constraint, values.segment(b.firstRow, b.rows), {state});
+    // The check's vector only when a value is not finite: this loop runs at every point.
+    if (firstNonFinite_.empty() && !values.segment(b.firstRow, b.rows).allFinite())
+      noteNonFinite(*b.constraint, values.segment(b.firstRow, b.rows), {state});
   }
   for (const MultiPointBinding& b : t_.bindings.multiPointBindings()) {
     const std::vector<PointState> states = multiPointStates(b, evaluator_, D);
