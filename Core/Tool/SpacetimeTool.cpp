@@ -327,6 +327,14 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::solveMeshContinuation(const Mod
       result.interruptedAtIteration = solved.iterations;
       break;
     }
+    // Stages the user did not ask for must not make the run worse than one solve: after a coarse
+    // solve that fails, the setup's mesh starts from its own guess, as it would without them.
+    if (!solved.success && mesh_continuation.get().empty()) {
+      spdlog::info("{}: mesh continuation on {} intervals ended {}; the setup's mesh starts from its own guess",
+                   name(), mesh, solved.status);
+      previous = Trajectory();
+      break;
+    }
   }
   parameterization->setMeshSize(ownMesh);
   std::unique_ptr<SpacetimeProblem> problem = buildProblem(model);

@@ -57,7 +57,8 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       this, "coarse_mesh", 25,
       "Coarse to fine by default: when mesh_continuation and initial_guess are empty and the parameterization has "
       "at least 4 times this many intervals, it is solved first on this many, then on 4 times as many, and so on "
-      "below its own, each from the previous solution (mesh_continuation's stages). 0: one solve."};
+      "below its own, each from the previous solution (mesh_continuation's stages); after one that fails, its own "
+      "mesh starts from its own guess. 0: one solve."};
   ComponentProperty<MeshRefinement> mesh_refinement{
       this, "mesh_refinement",
       "Error control: after the solve, the mesh is refined where the law's residual between the points exceeds a "

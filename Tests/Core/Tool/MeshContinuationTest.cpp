@@ -86,6 +86,28 @@ TEST(MeshContinuation, AGivenInitialGuessIsTheStartSoNoCoarseMeshIsSolvedFirst) 
   EXPECT_TRUE(tool->continuationMeshes().empty());
 }
 
+TEST(MeshContinuation, AfterAChosenCoarseStageFailsTheSetupsMeshStartsFromItsOwnGuess) {
+  // 20 iterations stop the 25-interval solve (it needs 31); the 200-interval solve then starts
+  // where the direct solve does, not from the unfinished coarse motion.
+  auto limited = [] {
+    auto tool = readSetup(setup("double_pendulum_swingup"), test::builtinRegistry());
+    tool->parameterization->setMeshSize(200);
+    dynamic_cast<Property<int>&>(*tool->solver->findProperty("max_iterations")) = 20;
+    return tool;
+  };
+  auto staged = limited();
+  const SpacetimeTool::Result r = staged->run(continuationFolder("failed_stage").string());
+  ASSERT_EQ(r.continuation.size(), 1u);  // the later stage is not run
+  EXPECT_FALSE(r.continuation[0].solver.success);
+  auto direct = limited();
+  direct->coarse_mesh = 0;
+  const SpacetimeTool::Result once = direct->run(continuationFolder("failed_direct").string());
+  ASSERT_FALSE(r.solver.history.empty());
+  ASSERT_FALSE(once.solver.history.empty());
+  EXPECT_EQ(r.solver.history.front().primalInfeasibility, once.solver.history.front().primalInfeasibility);
+  EXPECT_EQ(r.solver.history.front().objective, once.solver.history.front().objective);
+}
+
 // Solved directly on 200 intervals from the generated guess, the double pendulum ends at the
 // other local optimum (589.10) at an acceptable level only; the coarse-to-fine default reaches the
 // coarse meshes' optimum, the one the 50-interval setup finds (542.50), in few iterations in all.
