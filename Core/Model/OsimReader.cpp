@@ -14,16 +14,12 @@
 #include "Core/Common/InputLimits.h"
 #include "Core/Common/Text.h"
 #include "Core/Common/XmlError.h"
+#include "Core/Model/OsimElementReader.h"
 
 namespace spacetime {
 namespace {
 
 using tinyxml2::XMLElement;
-
-/// Elements that only affect drawing: skipped, counted, and listed in the model's info line.
-const std::set<std::string> kVisualOnly = {
-    "attached_geometry", "FrameGeometry", "visible_object", "VisibleObject",
-    "Appearance",        "WrapObjectSet", "ModelVisualPreferences"};
 
 /// Children of <Model> that mean nothing for the dynamics (documentation and bookkeeping; OpenSim
 /// itself does not scale by the units). They are read past without a note.
@@ -81,9 +77,10 @@ std::string absolutePath(const std::string& owner, const std::string& path) {
   return out.empty() ? "/" : out;
 }
 
-class Reader {
+/// The model file read element by element into a ModelDescription.
+class Reader : OsimElementReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file) : OsimElementReader(std::move(file)) {}
 
   ModelDescription read() {
     if (!std::filesystem::exists(file_)) throw Error("model file not found: " + file_);
@@ -118,104 +115,6 @@ class Reader {
   }
 
  private:
-  // ---------- errors and element paths ----------
-  [[noreturn]] void fail(const XMLElement* e, const std::string& message) const {
-    throw InputError(file_, e ? e->GetLineNum() : 0, e ? pathOf(e) : "", message);
-  }
-
-  static std::string pathOf(const XMLElement* e) { return xmlElementPath(e); }
-
-  static ModelFileLocation locationOf(const XMLElement* e) { return {e->GetLineNum(), pathOf(e)}; }
-
-  // ---------- values ----------
-  static std::string textOf(const XMLElement* e) {
-    const char* t = e->GetText();
-    return t ? trim(t) : std::string();
-  }
-
-  std::string nameOf(const XMLElement* e) const {
-    const char* name = e->Attribute("name");
-    if (!name || trim(name).empty()) fail(e, std::string(e->Value()) + " needs a name attribute");
-    return trim(name);
-  }
-
-  /// Exactly `count` numbers; infinities only when allowed; NaN never.
-  std::vector<double> numbers(const XMLElement* e, size_t count, bool allowInfinite = false) const {
-    const std::string text = textOf(e);
-    const auto words = splitWhitespace(text);
-    if (words.size() != count)
-      fail(e, "expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") +
-                  ", found " + std::to_string(words.size()) + " ('" + text + "')");
-    std::vector<double> out;
-    for (const auto& w : words) {
-      const auto v = parseDouble(w);
-      if (!v || std::isnan(*v)) fail(e, "'" + w + "' is not a number");
-      if (!allowInfinite && std::isinf(*v)) fail(e, "'" + w + "' must be finite");
-      out.push_back(*v);
-    }
-    return out;
-  }
-  double number(const XMLElement* e, bool allowInfinite = false) const {
-    return numbers(e, 1, allowInfinite)[0];
-  }
-  Eigen::Vector3d vec3(const XMLElement* e) const {
-    const auto v = numbers(e, 3);
-    return {v[0], v[1], v[2]};
-  }
-  bool boolean(const XMLElement* e) const {
-    const auto v = parseBool(textOf(e));
-    if (!v) fail(e, "expected true or false, found '" + textOf(e) + "'");
-    return *v;
-  }
-  std::string word(const XMLElement* e) const {
-    const std::string t = textOf(e);
-    if (t.empty()) fail(e, std::string(e->Value()) + " is empty");
-    return t;
-  }
-
-  // ---------- children that are not ours ----------
-  /// A child element the caller does not handle: a visual-only one is counted and skipped,
-  /// anything else is an error listing what is expected.
-  void otherChild(const XMLElement* child, const std::vector<std::string>& expected) {
-    const std::string tag = child->Value();
-    if (kVisualOnly.count(tag)) {
-      noteSkipped(tag);
-      return;
-    }
-    fail(child, "unknown element <" + tag + "> in <" + child->Parent()->Value() +
-                    ">; expected one of: " + joinNames(expected) + didYouMean(tag, expected));
-  }
-
-  void noteSkipped(const std::string& what) {
-    if (skippedCounts_[what]++ == 0) skippedOrder_.push_back(what);
-  }
-
-  /// Calls f on each entry of a set's <objects>; <groups> is bookkeeping and is read past.
-  template <class F>
-  void forEachObject(const XMLElement* set, F f) {
-    for (const XMLElement* c = set->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const std::string tag = c->Value();
-      if (tag == "objects") {
-        for (const XMLElement* o = c->FirstChildElement(); o; o = o->NextSiblingElement()) f(o);
-      } else if (tag != "groups") {
-        otherChild(c, {"objects", "groups"});
-      }
-    }
-  }
-
-  /// A <components> list or a set that spacetime cannot use: fine when empty.
-  void requireEmpty(const XMLElement* list, const std::string& what) {
-    auto reject = [&](const XMLElement* o) {
-      const char* name = o->Attribute("name");
-      fail(o, what + " are not supported (" + o->Value() + (name ? std::string(" '") + name + "'" : "") + ")");
-    };
-    if (std::string(list->Value()) == "components") {
-      for (const XMLElement* o = list->FirstChildElement(); o; o = o->NextSiblingElement()) reject(o);
-    } else {
-      forEachObject(list, reject);
-    }
-  }
-
   // ---------- Model ----------
   void readModel(const XMLElement* model) {
     d_.file = file_;
@@ -592,13 +491,10 @@ class Reader {
     d_.markers.push_back(m);
   }
 
-  std::string file_;
   std::string groundName_ = kGroundName;
   ModelDescription d_;
   std::map<std::string, OffsetFrame> frames_;
   std::vector<std::string> jointNames_, coordinateNames_, forceNames_;
-  std::map<std::string, int> skippedCounts_;
-  std::vector<std::string> skippedOrder_;
 };
 
 }  // namespace
