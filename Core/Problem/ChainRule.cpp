@@ -2,6 +2,14 @@
 
 namespace spacetime {
 
+const Eigen::MatrixXd& dynamicsWeight(const EvaluationPoint& p, const PointJacobian& J, Eigen::MatrixXd& scratch) {
+  if (p.forceVariables.empty() && J.inverseDynamics.size() == 0) return J.tau;
+  scratch = J.tau;
+  for (const EvaluationPoint::ForceVariable& f : p.forceVariables) scratch.col(f.coordinate).setZero();
+  if (J.inverseDynamics.size() > 0) scratch += J.inverseDynamics;
+  return scratch;
+}
+
 void chainRule(const EvaluationPoint& p, const PointValues& v, const PointJacobian& J, double D, int n,
                bool freeFinalTime, Chained& out) {
   Eigen::MatrixXd& eq = out.eq;
@@ -10,17 +18,19 @@ void chainRule(const EvaluationPoint& p, const PointValues& v, const PointJacobi
   eq = J.q;
   eqd = J.qd;
   eqdd = J.qdd;
+  const Eigen::MatrixXd& W = p.needsTau ? dynamicsWeight(p, J, out.dynamicsWeight) : J.tau;
   if (p.needsTau) {
-    eq += J.tau * v.dTauDq;
-    eqd += J.tau * v.dTauDqd;
-    eqdd += J.tau * v.M;
+    eq += W * v.dTauDq;
+    eqd += W * v.dTauDqd;
+    eqdd += W * v.M;
   }
   // columns = eq P + eqd V / D + eqdd A / D^2, by the maps' entries.
   out.columns.setZero(eq.rows(), static_cast<int>(p.cols.size()));
   const Eigen::MatrixXd* blocks[3] = {&eq, &eqd, &eqdd};
   for (const MapEntry& e : p.mapEntries)
     out.columns.col(e.col) += scaledEntry(e, D, n) * blocks[e.input / n]->col(e.input % n);
-  if (p.needsTau && !p.forces.empty()) out.columns += J.tau * v.dTauDx;
+  if (p.needsTau && !p.forces.empty()) out.columns += W * v.dTauDx;
+  for (const EvaluationPoint::ForceVariable& f : p.forceVariables) out.columns.col(f.column) += J.tau.col(f.coordinate);
   if (freeFinalTime) out.finalTime = eqd * (-v.qd / D) + eqdd * (-2 * v.qdd / D);
 }
 
@@ -36,6 +46,10 @@ void inputsByColumns(const EvaluationPoint& p, const PointValues& v, double D, i
     if (p.needsTau) G.bottomRows(n).col(e.col) += value * tauBlocks[e.input / n]->col(e.input % n);
   }
   if (p.needsTau && !p.forces.empty()) G.bottomRows(n) += v.dTauDx;
+  for (const EvaluationPoint::ForceVariable& f : p.forceVariables) {
+    G.row(3 * n + f.coordinate).setZero();
+    G(3 * n + f.coordinate, f.column) = 1;
+  }
 }
 
 }  // namespace spacetime

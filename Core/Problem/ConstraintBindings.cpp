@@ -9,9 +9,17 @@ namespace spacetime {
 
 void rowColumns(const PointSparsity& sp, int r, const EvaluationPoint& p, int n, std::vector<int>& columns) {
   columns.clear();
-  const bool anyTau = sp.tau.row(r).any();
+  // Inverse dynamics depends on every coordinate's q, q', q'' and on the marker forces: on every
+  // column but the force variables'. A tau that is a force variable depends on its column alone.
+  bool dynamics = sp.inverseDynamics.size() > 0 && sp.inverseDynamics.row(r).any();
+  std::vector<bool> forceColumn(p.cols.size(), false), forceColumnUsed(p.cols.size(), false);
+  for (const EvaluationPoint::ForceVariable& f : p.forceVariables) {
+    forceColumn[f.column] = true;
+    forceColumnUsed[f.column] = sp.tau(r, f.coordinate);
+  }
+  for (int i = 0; i < n && !dynamics; ++i) dynamics = sp.tau(r, i) && p.forceVariableColumn(i) < 0;
   for (size_t j = 0; j < p.cols.size(); ++j) {
-    bool nonzero = anyTau;  // tau depends on every coordinate's q, q', q''
+    bool nonzero = forceColumn[j] ? forceColumnUsed[j] : dynamics;
     for (int i = 0; i < n && !nonzero; ++i)
       nonzero = (sp.q(r, i) && p.P(i, j) != 0) || (sp.qd(r, i) && p.V(i, j) != 0) || (sp.qdd(r, i) && p.A(i, j) != 0);
     if (nonzero) columns.push_back(static_cast<int>(j));
@@ -19,7 +27,8 @@ void rowColumns(const PointSparsity& sp, int r, const EvaluationPoint& p, int n,
 }
 
 bool rowDependsOnFinalTime(const PointSparsity& sp, int r) {
-  return sp.tau.row(r).any() || sp.qd.row(r).any() || sp.qdd.row(r).any();
+  return sp.tau.row(r).any() || sp.qd.row(r).any() || sp.qdd.row(r).any() ||
+         (sp.inverseDynamics.size() > 0 && sp.inverseDynamics.row(r).any());
 }
 
 namespace {

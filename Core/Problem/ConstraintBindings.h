@@ -38,8 +38,10 @@ struct MultiPointBinding {
 };
 
 /// The structural pattern of one constraint row at one point: the point's local columns that row
-/// r can depend on through its sparsity and the point's maps (every column when the row depends
-/// on tau, which depends on every coordinate's q, q', q''), in column order.
+/// r can depend on through its sparsity and the point's maps (every column but the force
+/// variables' when the row depends on inverse dynamics, which depends on every coordinate's q,
+/// q', q'': through tau where tau is inverse dynamics, or directly; a force variable's column
+/// when it depends on that tau), in column order.
 void rowColumns(const PointSparsity& sparsity, int r, const EvaluationPoint& point, int numCoordinates,
                 std::vector<int>& columns);
 /// Whether row r depends on a free final time (through q', q'' or tau).

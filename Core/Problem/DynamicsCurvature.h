@@ -19,7 +19,8 @@ struct PointHessian {
   Eigen::MatrixXd Lin;   // the Lagrangian's Hessian over (q, q', q'', tau)
   Eigen::MatrixXd Hx;    // the point's Hessian over x[cols]
   Eigen::MatrixXd LinG;  // Lin G
-  Eigen::VectorXd mu;    // the Lagrangian's weight on tau (exact Hessian)
+  Eigen::VectorXd mu;    // the Lagrangian's weight on inverse dynamics (exact Hessian)
+  Eigen::MatrixXd dynamicsWeight;  // a row block's weight on it (ChainRule.h's dynamicsWeight)
   // A term's own block and gradient, the dynamics' curvature and its force cross term.
   Eigen::MatrixXd term, curvature, cross, crossHalf;
   PointJacobian gradient;

@@ -6,6 +6,19 @@
 
 namespace spacetime {
 
+bool evaluationPointsNeedTau(int n, const std::vector<Objective*>& objectives,
+                             const std::vector<Constraint*>& constraints) {
+  bool needsTau = false;
+  for (const Objective* o : objectives) needsTau |= (o->hasIntegral() && o->integrandUsesTau()) || o->hasPairs();
+  for (const Constraint* c : constraints) {
+    if (!dynamic_cast<const PathConstraint*>(c)) continue;
+    PointSparsity sp;
+    c->sparsity(n, sp);
+    needsTau |= sp.needsTau();
+  }
+  return needsTau;
+}
+
 namespace {
 
 /// Dense blocks of the three maps over the union of their nonzero columns.
@@ -37,14 +50,7 @@ void addEvaluationPoints(int n, const TrajectoryParameterization& parameterizati
   const auto w = parameterization.quadratureWeights();
   const auto sides = parameterization.evaluationSides();
   points.numEvaluation = static_cast<int>(s.size());
-  bool pathNeedsTau = false;
-  for (Objective* o : objectives) pathNeedsTau |= (o->hasIntegral() && o->integrandUsesTau()) || o->hasPairs();
-  for (Constraint* c : constraints) {
-    if (!dynamic_cast<const PathConstraint*>(c)) continue;
-    PointSparsity sp;
-    c->sparsity(n, sp);
-    pathNeedsTau |= sp.needsTau();
-  }
+  const bool pathNeedsTau = evaluationPointsNeedTau(n, objectives, constraints);
   for (int k = 0; k < points.numEvaluation; ++k) {
     EvaluationPoint p;
     p.s = s[k];
@@ -134,6 +140,27 @@ void attachMarkerForces(const TranscriptionTimes& times, const std::vector<Const
   }
 }
 
+/// Evaluation point k's force variables (the layout's), appended to its columns: they come after
+/// every other column, so cols stays sorted.
+void attachForceVariables(int k, const VariableLayout& layout, EvaluationPoint& p) {
+  const std::vector<int>& coordinates = layout.forceVariableCoordinates();
+  if (coordinates.empty() || !p.needsTau) return;
+  const int before = static_cast<int>(p.cols.size());
+  const int added = static_cast<int>(coordinates.size());
+  for (int a = 0; a < added; ++a) {
+    p.cols.push_back(layout.forceVariableIndex(k, a));
+    p.forceVariables.push_back({coordinates[a], before + a});
+  }
+  for (Eigen::MatrixXd* block : {&p.P, &p.V, &p.A}) {
+    block->conservativeResize(Eigen::NoChange, before + added);
+    block->rightCols(added).setZero();
+  }
+  for (EvaluationPoint::ForceTerm& f : p.forces) {
+    f.map.conservativeResize(Eigen::NoChange, before + added);
+    f.map.rightCols(added).setZero();
+  }
+}
+
 void collectMapEntries(int n, EvaluationPoint& p) {
   const Eigen::MatrixXd* maps[3] = {&p.P, &p.V, &p.A};
   for (int block = 0; block < 3; ++block)
@@ -202,6 +229,7 @@ TranscriptionPoints buildPoints(int n, const TrajectoryParameterization& paramet
   addEvaluationPoints(n, parameterization, objectives, constraints, points);
   addConstraintPoints(n, parameterization, times, constraints, points);
   for (EvaluationPoint& p : points.all) attachMarkerForces(times, constraints, layout, p);
+  for (int k = 0; k < points.numEvaluation; ++k) attachForceVariables(k, layout, points.all[k]);
   for (EvaluationPoint& p : points.all) collectMapEntries(n, p);
   bool anyPairs = false;
   for (const Objective* o : objectives) anyPairs |= o->hasPairs();

@@ -47,6 +47,19 @@ struct EvaluationPoint {
     Eigen::Matrix<double, 3, Eigen::Dynamic> map;
   };
   std::vector<ForceTerm> forces;
+  /// Where the actuated coordinates' forces are variables (TranscriptionOptions): each such
+  /// coordinate and its variable's column among `cols` (after every other column). Terms see
+  /// tau_coordinate = x[cols[column]] here, and ActuatorForceDefinition's rows hold it to inverse dynamics.
+  struct ForceVariable {
+    int coordinate, column;
+  };
+  std::vector<ForceVariable> forceVariables;
+  /// The column of coordinate i's force variable, or -1 where tau_i is inverse dynamics.
+  int forceVariableColumn(int i) const {
+    for (const ForceVariable& f : forceVariables)
+      if (f.coordinate == i) return f.column;
+    return -1;
+  }
 };
 
 /// Two evaluation points adjacent in time, for objectives' pair terms: the union of their
@@ -68,8 +81,14 @@ struct TranscriptionPoints {
   std::vector<AdjacentPair> pairs;             ///< when an objective has pair terms
 };
 
-/// Builds the points: their maps, the marker forces the constraints apply there, the constraints'
-/// points and the adjacent pairs. Throws InputError for a constraint's time outside the interval.
+/// Whether the evaluation points need tau: some integrand or pair term, or some path constraint, reads it.
+bool evaluationPointsNeedTau(int numCoordinates, const std::vector<Objective*>& objectives,
+                             const std::vector<Constraint*>& constraints);
+
+/// Builds the points: their maps, the marker forces the constraints apply there, the force
+/// variables of the evaluation points that need tau (the layout's forceVariableCoordinates()),
+/// the constraints' points and the adjacent pairs. Throws InputError for a constraint's time
+/// outside the interval.
 TranscriptionPoints buildPoints(int numCoordinates, const TrajectoryParameterization& parameterization,
                                 const TranscriptionTimes& times, const std::vector<Objective*>& objectives,
                                 const std::vector<Constraint*>& constraints, const VariableLayout& layout);

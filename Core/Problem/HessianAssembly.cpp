@@ -97,6 +97,10 @@ void HessianAssembly::pointCurvature(int pi, double D, const Eigen::VectorXd& mu
   const EvaluationPoint& p = t_.points.all[pi];
   PointHessian& w = pointHessians_[pi];
   const PointState state = evaluator_.state(pi, D, data);
+  // Where tau is a force variable, the objectives' weight on it meets no inverse dynamics: the
+  // force definition's rows carry it there (dynamicsWeight()).
+  if (exact())
+    for (const EvaluationPoint::ForceVariable& f : p.forceVariables) w.mu[f.coordinate] = 0;
   for (int bi : t_.bindings.atPoint(pi)) {
     const Binding& b = t_.bindings.bindings()[bi];
     Eigen::VectorXd& lambda = bindingMultipliers_[bi];
@@ -107,7 +111,7 @@ void HessianAssembly::pointCurvature(int pi, double D, const Eigen::VectorXd& mu
     if (exact() && b.usesTau) {  // its weight on tau (a kinematic row has none)
       PointJacobian& J = bindingJacobians_[bi].gradient;
       b.constraint->jacobian(state, J);
-      w.mu += J.tau.transpose() * lambda;
+      w.mu += dynamicsWeight(p, J, w.dynamicsWeight).transpose() * lambda;
     }
   }
   if (exact() && p.needsTau && !w.mu.isZero(0)) {

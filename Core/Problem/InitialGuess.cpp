@@ -4,6 +4,7 @@
 #include <map>
 
 #include "Core/Common/Error.h"
+#include "Core/Problem/PointEvaluation.h"
 
 namespace spacetime {
 
@@ -58,6 +59,18 @@ void fitOwnVariables(const Transcription& t, const Trajectory& trajectory, Eigen
 
 }  // namespace
 
+void setForceVariablesToInverseDynamics(const Transcription& t, Eigen::VectorXd& x) {
+  if (t.layout.forceVariableCoordinates().empty()) return;
+  const std::unique_ptr<ModelData> data = t.model.createData();
+  const double D = t.duration(x);
+  PointValues v;
+  for (const EvaluationPoint& p : t.points.all) {
+    if (p.forceVariables.empty()) continue;
+    evaluatePoint(t.model, p, x, D, false, *data, v);
+    for (const EvaluationPoint::ForceVariable& f : p.forceVariables) x[p.cols[f.column]] = v.inverseDynamics[f.coordinate];
+  }
+}
+
 GuessContext guessContext(const Transcription& t) {
   GuessContext context{t.model, t.times.initialTime(), t.times.settings().finalTime, {}, {}, t.constraints};
   for (int k = 0; k < t.points.numEvaluation; ++k) {
@@ -71,12 +84,14 @@ Eigen::VectorXd generateInitialGuess(const Transcription& t) {
   GuessMotion motion = hintedMotion(t);
   const GuessContext context = guessContext(t);
   for (const Constraint* c : t.constraints) c->shapeGuess(context, motion);
-  Eigen::VectorXd x(t.layout.numVariables());
+  // Zero first: the force variables are read (times zero in the points' maps) before they are set.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(t.layout.numVariables());
   x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fit(motion);
   for (size_t ci = 0; ci < t.constraints.size(); ++ci)
     if (const ForceVariables* own = t.layout.ownVariables(ci))
       x.segment(t.layout.ownFirst(ci), own->numOwnVariables()) = own->ownInitialGuess();
   if (t.times.freeFinalTime()) x[t.layout.finalTimeIndex()] = t.times.finalTimeGuess();
+  setForceVariablesToInverseDynamics(t, x);
   return x;
 }
 
@@ -104,6 +119,7 @@ Eigen::VectorXd guessFromTrajectory(const Transcription& t, const Trajectory& tr
   };
   x.head(t.layout.numTrajectoryVariables()) = t.parameterization.fit(q);
   fitOwnVariables(t, trajectory, x);
+  setForceVariablesToInverseDynamics(t, x);
   return x;
 }
 
@@ -120,6 +136,7 @@ Eigen::VectorXd guessFromMotion(const Transcription& t, const TimedMotion& motio
         ddq = qdd * (D * D);
       });
   fitOwnVariables(t, trajectory, x);
+  setForceVariablesToInverseDynamics(t, x);
   return x;
 }
 

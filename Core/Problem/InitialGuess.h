@@ -13,6 +13,11 @@ namespace spacetime {
 /// What the constraints' guess hooks see of the transcription.
 GuessContext guessContext(const Transcription& transcription);
 
+/// The force variables in x (TranscriptionOptions::actuatorForceVariables) set to the inverse
+/// dynamics of x's motion at their points, so that a guess meets their definition. Every guess
+/// below ends with it; nothing without force variables.
+void setForceVariablesToInverseDynamics(const Transcription& transcription, Eigen::VectorXd& x);
+
 /// Each coordinate interpolated linearly in normalized time between the values the constraints'
 /// guess hints give it (its default value where none do), reshaped by each constraint's
 /// shapeGuess(), then fitted by the parameterization; the constraints' own variables at their

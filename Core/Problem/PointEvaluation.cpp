@@ -21,16 +21,19 @@ void evaluatePoint(const Model& model, const EvaluationPoint& p, const Eigen::Ve
   for (size_t f = 0; f < p.forces.size(); ++f) v.forces[f] = MarkerForce{p.forces[f].marker, p.forces[f].map * v.xs};
   if (!derivatives) {
     model.inverseDynamics(data, v.q, v.qd, v.qdd, v.forces, v.tau);
-    return;
+  } else {
+    // tau with its exact Jacobian in (q, q', q'', F): one inverse dynamics and n reverse sweeps
+    // (central differences would cost 4n inverse dynamics and be accurate to about 1e-10 only).
+    // d tau / d q'' is the mass matrix M; the force columns go through each force's map.
+    model.inverseDynamicsJacobian(data, v.q, v.qd, v.qdd, v.forces, v.tau, v.dTauDq, v.dTauDqd, v.M, v.dTauDF);
+    if (!p.forces.empty()) {
+      v.dTauDx.setZero(n, static_cast<Eigen::Index>(p.cols.size()));
+      for (size_t f = 0; f < p.forces.size(); ++f) v.dTauDx.noalias() += v.dTauDF[f] * p.forces[f].map;
+    }
   }
-  // tau with its exact Jacobian in (q, q', q'', F): one inverse dynamics and n reverse sweeps
-  // (central differences would cost 4n inverse dynamics and be accurate to about 1e-10 only).
-  // d tau / d q'' is the mass matrix M; the force columns go through each force's map.
-  model.inverseDynamicsJacobian(data, v.q, v.qd, v.qdd, v.forces, v.tau, v.dTauDq, v.dTauDqd, v.M, v.dTauDF);
-  if (!p.forces.empty()) {
-    v.dTauDx.setZero(n, static_cast<Eigen::Index>(p.cols.size()));
-    for (size_t f = 0; f < p.forces.size(); ++f) v.dTauDx.noalias() += v.dTauDF[f] * p.forces[f].map;
-  }
+  if (p.forceVariables.empty()) return;
+  v.inverseDynamics = v.tau;
+  for (const EvaluationPoint::ForceVariable& f : p.forceVariables) v.tau[f.coordinate] = v.xs[f.column];
 }
 
 PointEvaluator::PointEvaluator(const Transcription& transcription)
@@ -73,7 +76,8 @@ void PointEvaluator::evaluate(const Eigen::VectorXd& x, bool derivatives) {
 
 PointState PointEvaluator::state(int p, double D, ModelData& data) const {
   const PointValues& v = values_[p];
-  return PointState{t_.pointTime(p, D), v.q, v.qd, v.qdd, v.tau, t_.model, data};
+  const Eigen::VectorXd* inverseDynamics = t_.points.all[p].forceVariables.empty() ? nullptr : &v.inverseDynamics;
+  return PointState{t_.pointTime(p, D), v.q, v.qd, v.qdd, v.tau, t_.model, data, inverseDynamics};
 }
 
 }  // namespace spacetime

@@ -14,9 +14,12 @@
 namespace spacetime {
 
 /// The motion and inverse dynamics at a point, and their derivatives.
+/// With force variables at the point (EvaluationPoint::forceVariables), tau holds them where they
+/// are, inverseDynamics the motion's, and the derivatives below are inverse dynamics' throughout.
 struct PointValues {
   Eigen::VectorXd q, qd, qdd, tau;
-  Eigen::MatrixXd M, dTauDq, dTauDqd;  // d tau / d q'' = M
+  Eigen::VectorXd inverseDynamics;     // only at a point with force variables
+  Eigen::MatrixXd M, dTauDq, dTauDqd;  // of inverse dynamics; d / d q'' = M
   std::vector<MarkerForce> forces;     // the point's marker forces at x
   Eigen::MatrixXd dTauDx;              // tau's direct dependence on x[cols] (through the forces)
   // Scratch, kept per point so that evaluating it allocates nothing after the first time.
@@ -25,7 +28,8 @@ struct PointValues {
 };
 
 /// Point p's q, q', q'' from its maps at x and duration D; with tau, inverse dynamics there (and
-/// with `derivatives` its exact Jacobian in (q, q', q'', F): Model::inverseDynamicsJacobian).
+/// with `derivatives` its exact Jacobian in (q, q', q'', F): Model::inverseDynamicsJacobian),
+/// and tau's force variables where the point has them.
 void evaluatePoint(const Model& model, const EvaluationPoint& p, const Eigen::VectorXd& x, double D, bool derivatives,
                    ModelData& data, PointValues& v);
 

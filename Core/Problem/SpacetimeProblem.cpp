@@ -10,8 +10,8 @@ namespace spacetime {
 
 SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterization& parameterization,
                                    std::vector<Objective*> objectives, std::vector<Constraint*> constraints,
-                                   TimeSettings times)
-    : transcription_(model, parameterization, std::move(objectives), std::move(constraints), times),
+                                   TimeSettings times, const TranscriptionOptions& options)
+    : transcription_(model, parameterization, std::move(objectives), std::move(constraints), times, options),
       evaluator_(transcription_),
       objective_(transcription_, evaluator_),
       constraints_(transcription_, evaluator_),

@@ -50,11 +50,12 @@ class SpacetimeProblem : public NonlinearProgram {
   using TimeSettings = ProblemTimeSettings;
 
   /// Binds the components to the model and the parameterization's points; the components must
-  /// outlive the problem. Calls initialize() on each. Throws InputError for inconsistent input
-  /// (unknown coordinates, a time outside the interval, ...).
+  /// outlive the problem. Calls initialize() on each. `options`: how the transcription states
+  /// the problem (TranscriptionOptions: the actuated coordinates' forces as variables). Throws
+  /// InputError for inconsistent input (unknown coordinates, a time outside the interval, ...).
   SpacetimeProblem(const Model& model, TrajectoryParameterization& parameterization,
                    std::vector<Objective*> objectives, std::vector<Constraint*> constraints,
-                   TimeSettings times);
+                   TimeSettings times, const TranscriptionOptions& options = {});
   ~SpacetimeProblem() override;
 
   // NonlinearProgram

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "Core/Common/Text.h"
+#include "Core/Constraints/ActuatorForceDefinition.h"
 
 namespace spacetime {
 
@@ -70,11 +71,28 @@ std::vector<std::string> discontinuitiesInsideIntervals(const TrajectoryParamete
   return out;
 }
 
+/// The actuated coordinates, when the options make their forces variables and the evaluation
+/// points need tau; else none.
+ForceVariableCoordinates forceVariableCoordinates(const Model& model, const TranscriptionOptions& options,
+                                                  bool evaluationPointsNeedTau, int numEvaluationPoints) {
+  ForceVariableCoordinates out;
+  if (!options.actuatorForceVariables || !evaluationPointsNeedTau) return out;
+  for (int i = 0; i < model.numCoordinates(); ++i)
+    if (model.coordinates()[i].actuated) {
+      out.coordinates.push_back(i);
+      out.names.push_back(model.coordinates()[i].name);
+    }
+  out.numPoints = out.coordinates.empty() ? 0 : numEvaluationPoints;
+  return out;
+}
+
 }  // namespace
+
+Transcription::~Transcription() = default;
 
 Transcription::Transcription(const Model& model_, TrajectoryParameterization& parameterization_,
                              std::vector<Objective*> objectives_, std::vector<Constraint*> constraints_,
-                             const ProblemTimeSettings& settings)
+                             const ProblemTimeSettings& settings, const TranscriptionOptions& options)
     : model(model_),
       parameterization(parameterization_),
       objectives(std::move(objectives_)),
@@ -97,7 +115,15 @@ Transcription::Transcription(const Model& model_, TrajectoryParameterization& pa
   for (Objective* o : objectives) o->initialize(*info);
   for (size_t ci = 0, given = constraints.size(); ci < given; ++ci)
     for (Constraint* companion : constraints[ci]->companions()) constraints.push_back(companion);
-  layout = VariableLayout(parameterization.numVariables(), times.freeFinalTime(), constraints);
+  ForceVariableCoordinates forces =
+      forceVariableCoordinates(model, options, evaluationPointsNeedTau(n, objectives, constraints),
+                               static_cast<int>(parameterization.evaluationTimes().size()));
+  if (!forces.coordinates.empty()) {
+    forceDefinition = std::make_unique<ActuatorForceDefinition>(forces.coordinates);
+    forceDefinition->initialize(*info);
+    constraints.push_back(forceDefinition.get());
+  }
+  layout = VariableLayout(parameterization.numVariables(), times.freeFinalTime(), constraints, std::move(forces));
   points = buildPoints(n, parameterization, times, objectives, constraints, layout);
   bindings = ConstraintBindings(constraints, points, n, times.freeFinalTime());
   linear = LinearRows(parameterization, constraints, layout, bindings.numRows());

@@ -5,11 +5,12 @@
 namespace spacetime {
 
 VariableLayout::VariableLayout(int numTrajectoryVariables, bool freeFinalTime,
-                               const std::vector<Constraint*>& constraints)
+                               const std::vector<Constraint*>& constraints, ForceVariableCoordinates forceVariables)
     : numTrajectoryVariables_(numTrajectoryVariables),
       freeFinalTime_(freeFinalTime),
       numVariables_(numTrajectoryVariables + (freeFinalTime ? 1 : 0)),
-      constraints_(constraints) {
+      constraints_(constraints),
+      forces_(std::move(forceVariables)) {
   for (Constraint* c : constraints_) {
     ownFirst_.push_back(numVariables_);
     const ForceVariables* own = c->forceVariables();
@@ -20,6 +21,8 @@ VariableLayout::VariableLayout(int numTrajectoryVariables, bool freeFinalTime,
       throw c->error("a constraint with variables of its own needs a fixed final time (its variables are laid out "
                      "over times in seconds)");
   }
+  forceFirst_ = numVariables_;
+  numVariables_ += forces_.numPoints * static_cast<int>(forces_.coordinates.size());
 }
 
 void VariableLayout::bounds(const ProblemTimeSettings& times, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
@@ -47,6 +50,11 @@ std::string VariableLayout::name(int i, const TrajectoryParameterization& parame
     if (m > 0 && i >= ownFirst_[ci] && i < ownFirst_[ci] + m)
       return constraints_[ci]->typeName() + " '" + constraints_[ci]->name() + "': " +
              owned_[ci]->ownVariableName(i - ownFirst_[ci]);
+  }
+  if (i >= forceFirst_ && !forces_.coordinates.empty()) {
+    const int na = static_cast<int>(forces_.coordinates.size());
+    return "generalized force of " + forces_.names[(i - forceFirst_) % na] + " at evaluation point " +
+           std::to_string((i - forceFirst_) / na);
   }
   return parameterization.variableName(i);
 }

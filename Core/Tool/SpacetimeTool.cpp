@@ -252,7 +252,8 @@ std::unique_ptr<SpacetimeProblem> SpacetimeTool::buildProblem(const Model& model
   std::vector<Objective*> objectiveList;
   for (const auto& o : objectives.items()) objectiveList.push_back(o.get());
   auto problem =
-      std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, boundConstraints(model), times);
+      std::make_unique<SpacetimeProblem>(model, parameterization.get(), objectiveList, boundConstraints(model), times,
+                                         TranscriptionOptions{actuator_force_variables});
   problem->setNumThreads(num_threads);
   if (!unactuated_dynamics) refuseAFreeUnactuatedCoordinate(model, problem->boundConstraints(), unactuated_dynamics);
   if (!initial_guess.text().empty())

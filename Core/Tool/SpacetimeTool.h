@@ -79,6 +79,12 @@ class SpacetimeTool : public ComponentOfKind<SpacetimeTool> {
       "The model's joint limits bound the motion: every clamped coordinate (an .osim Coordinate with <clamped>true) "
       "stays within its range at every evaluation point, as a "
       "CoordinateBounds named coordinate_ranges; false lets the motion leave them."};
+  Property<bool> actuator_force_variables{
+      this, "actuator_force_variables", false,
+      "How the problem is stated: each actuated coordinate's generalized force a variable at every evaluation "
+      "point, held to inverse dynamics there by rows of its own, so that a least-effort objective is a convex "
+      "quadratic in them and the dynamics' nonlinearity sits in rows the solver linearizes (the same optima; "
+      "fewer iterations on long chains). False: inverse dynamics inside the objective and the force bounds."};
   ComponentProperty<Solver> solver{this, "solver", "The NLP solver."};
   Property<int> num_threads{this, "num_threads", 1,
                             "Threads evaluating the points (0: one per core); results do not depend on it."};

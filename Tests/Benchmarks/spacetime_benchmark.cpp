@@ -16,6 +16,10 @@
 /// them it runs for minutes). After the table: the fitted exponent b of time per iteration ~ mesh^b
 /// (least squares in log-log over the pendulum rows) and ~ links^b over the chain rows, per solver.
 ///
+/// --actuator-force-variables true or false states every setup with or without the actuated
+/// coordinates' forces as variables (SpacetimeTool::actuator_force_variables; default: each
+/// setup's own).
+///
 /// With --setup: per (setup, parameterization, mesh, hessian) as before: the setup's
 /// parameterization replaced by a new one of that type (its other properties at their defaults)
 /// with that mesh, or kept (`setup`) with only its mesh changed. What "mesh" M means (M intervals
@@ -636,6 +640,10 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_option("--threads", threads, "num_threads for every setup (0: one per core; default: the setup's own)")
       ->check(CLI::Range(0, 1024));
+  std::string forceVariables = "setup";
+  app.add_option("--actuator-force-variables", forceVariables,
+                 "actuator_force_variables for every setup: true, false or setup (each setup's own; the default)")
+      ->check(CLI::IsMember({"true", "false", "setup"}));
   double perturbGuess = 0;
   app.add_option("--perturb-guess", perturbGuess,
                  "Start solve k of each row from the initial guess moved by this relative amount (uniform, seed k + 1) "
@@ -662,9 +670,10 @@ int run(int argc, char** argv) {
   std::filesystem::create_directories(scratch);
   const std::string resultsDir = (scratch / "results").string();
 
-  std::printf("# spacetime-benchmark, %s, %s, nproc %d, threads %s, median of %d solve%s\n", today().c_str(),
-              cpuModel().c_str(), processorCount(),
-              threads >= 0 ? std::to_string(threads).c_str() : "as in each setup", repeat, repeat == 1 ? "" : "s");
+  std::printf("# spacetime-benchmark, %s, %s, nproc %d, threads %s, actuator_force_variables %s, median of %d solve%s\n",
+              today().c_str(), cpuModel().c_str(), processorCount(),
+              threads >= 0 ? std::to_string(threads).c_str() : "as in each setup",
+              forceVariables == "setup" ? "as in each setup" : forceVariables.c_str(), repeat, repeat == 1 ? "" : "s");
   printHeader();
   bool allSucceeded = true;
   auto record = [&](const Row& row, std::vector<Row>& into) {
@@ -672,8 +681,9 @@ int run(int argc, char** argv) {
     into.push_back(row);
     allSucceeded = allSucceeded && row.success;
   };
-  auto withThreads = [threads](SpacetimeTool& tool) {
+  auto applyCommonOptions = [threads, forceVariables](SpacetimeTool& tool) {
     if (threads >= 0) tool.num_threads = threads;
+    if (forceVariables != "setup") tool.actuator_force_variables = forceVariables == "true";
   };
 
   if (!suite) {
@@ -689,7 +699,7 @@ int run(int argc, char** argv) {
             const Prepare prepare = [&](SpacetimeTool& tool) {
               if (type == "setup") setMesh(tool.parameterization.get(), mesh);
               else tool.parameterization.set(makeParameterization(type, mesh));
-              withThreads(tool);
+              applyCommonOptions(tool);
             };
             record(benchmark(registry, setupPath(setup), prepare, solver, row, repeatsOf(solver), resultsDir, perturbGuess), rows);
           }
@@ -708,7 +718,7 @@ int run(int argc, char** argv) {
       row.mesh = mesh;
       const Prepare prepare = [&](SpacetimeTool& tool) {
         setMesh(tool.parameterization.get(), mesh);
-        withThreads(tool);
+        applyCommonOptions(tool);
       };
       row.parameterization = readSetup(pendulum, registry)->parameterization->typeName() + " (setup's)";
       record(benchmark(registry, pendulum, prepare, solver, row, repeatsOf(solver), resultsDir, perturbGuess), pendulumRows);
@@ -734,7 +744,7 @@ int run(int argc, char** argv) {
         row.parameterization = pendulums ? pendulumTool->parameterization->typeName() + " (pendulum's)" : type;
         row.mesh = chainMesh;
         row.links = n;
-        record(benchmark(registry, setup.string(), withThreads, solver, row, repeatsOf(solver), resultsDir, perturbGuess),
+        record(benchmark(registry, setup.string(), applyCommonOptions, solver, row, repeatsOf(solver), resultsDir, perturbGuess),
                rowsOfType);
       }
     }
