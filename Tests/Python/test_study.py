@@ -207,3 +207,27 @@ def test_ctrl_c_keeps_the_finished_variants_lists_every_one_in_study_csv_and_res
     # The variants that had finished were kept as they were.
     assert [r["objective"] for r in again if r["variant"] in {f["variant"] for f in finished}] == \
         [r["objective"] for r in finished]
+
+
+def test_a_moved_study_folder_runs_again_and_resumes_over_its_own_results(tmp_path):
+    # The study and its base setup side by side, as a user keeps them; the folder then moved.
+    before = tmp_path / "before"
+    before.mkdir()
+    setup = (SOURCE_DIR / "Setups" / "pendulum_swingup.xml").read_text()
+    (before / "setup.xml").write_text(setup.replace("../Models/", f"{SOURCE_DIR}/Models/"))
+    (before / "study.xml").write_text('<SpacetimeStudy name="study">\n  <setup_file>setup.xml</setup_file>\n'
+                                      f"{MASS_SWEEP}</SpacetimeStudy>\n")
+    first = spacetime.run_study(str(before / "study.xml"), workers=1, progress=False)
+    after = tmp_path / "after"
+    shutil.move(str(before), str(after))
+    folders = [str(after / "results" / "study" / os.path.basename(r["folder"])) for r in first["rows"]]
+    kept = {f: os.stat(os.path.join(f, "summary.json")).st_mtime_ns for f in folders}
+    resumed = spacetime.run_study(str(after / "study.xml"), workers=1, resume=True, progress=False)
+    assert {f: os.stat(os.path.join(f, "summary.json")).st_mtime_ns for f in folders} == kept  # nothing ran again
+    assert [r["objective"] for r in resumed["rows"]] == [r["objective"] for r in first["rows"]]
+    again = spacetime.run_study(str(after / "study.xml"), workers=1, progress=False)
+    assert all(r["status"] == "Solve_Succeeded" for r in again["rows"])
+    assert [r["objective"] for r in again["rows"]] == [r["objective"] for r in first["rows"]]
+    for f in folders:
+        assert os.stat(os.path.join(f, "summary.json")).st_mtime_ns != kept[f]  # run again, into its own folder
+        assert json.load(open(os.path.join(f, "summary.json")))["setup"] == str(after / "setup.xml")

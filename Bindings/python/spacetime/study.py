@@ -61,22 +61,36 @@ def run_variant(study_file, variant, folder, start_from, libraries, threads, log
     study = _spacetime.load_study(study_file)  # each task reads the study itself: tasks stay small
     tool = study.variant_setup(variant["index"], folder, start_from or "")
     tool["num_threads"] = threads
+    # The folder's earlier run of this same variant is the study's own, wherever the study's files
+    # were then (a moved study folder names its old setup path): running it again replaces it.
+    own = holds_this_variant(variant, folder)
     record = dict(_definition(variant), started_from=start_from or "")
     _write_atomically(os.path.join(folder, VARIANT_FILE), json.dumps(record, indent=2) + "\n")
-    result = tool.run(folder)
+    result = tool.run(folder, overwrite=own)
     record["seconds"] = time.perf_counter() - started
     _write_atomically(os.path.join(folder, VARIANT_FILE), json.dumps(record, indent=2) + "\n")
     return {"folder": folder, "success": result.success, "solution": os.path.join(folder, "solution.sto")}
 
 
-def finished(variant, folder):
-    """True when `folder` holds a finished run of this variant (its values, its summary.json)."""
+def _record(folder):
+    """The folder's variant.json, or None."""
     try:
         with open(os.path.join(folder, VARIANT_FILE)) as f:
-            record = json.load(f)
+            return json.load(f)
     except (OSError, ValueError):
-        return False
-    return ("seconds" in record and {"values": record.get("values"), "start": record.get("start")} == _definition(variant)
+        return None
+
+
+def holds_this_variant(variant, folder):
+    """True when `folder` holds a run, finished or not, of this variant (its values and start)."""
+    record = _record(folder)
+    return record is not None and {"values": record.get("values"), "start": record.get("start")} == _definition(variant)
+
+
+def finished(variant, folder):
+    """True when `folder` holds a finished run of this variant (its values, its summary.json)."""
+    record = _record(folder)
+    return (holds_this_variant(variant, folder) and "seconds" in record
             and os.path.isfile(os.path.join(folder, "summary.json")))
 
 

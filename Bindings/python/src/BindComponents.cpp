@@ -395,7 +395,7 @@ py::dict historyDict(const std::vector<IterationRecord>& history) {
   throw py::error_already_set();
 }
 
-PythonResult runTool(SpacetimeTool& tool, const std::string& resultsDirectory) {
+PythonResult runTool(SpacetimeTool& tool, const std::string& resultsDirectory, bool overwrite) {
   PythonResult out = callCore([&] {
     checkTree(tool);
     PythonResult solved;
@@ -409,7 +409,7 @@ PythonResult runTool(SpacetimeTool& tool, const std::string& resultsDirectory) {
     {
       // The solve runs without the GIL; Python components take it for each call.
       py::gil_scoped_release release;
-      solved.result = tool.run(resultsDirectory);
+      solved.result = tool.run(resultsDirectory, overwrite);
       if (solved.result.verified) {
         solved.verificationJson = verificationJson(solved.result.verification);
         solved.verificationTrajectory = verificationTrajectory(solved.result.verification);
@@ -687,10 +687,11 @@ void bindTool(py::module_& m) {
                                        "A setup: model, time range, parameterization, objectives, constraints, "
                                        "solver. load_setup() reads one; SpacetimeTool() starts an empty one.")
       .def(py::init<>())
-      .def("run", &runTool, py::arg("results_directory") = "",
+      .def("run", &runTool, py::arg("results_directory") = "", py::arg("overwrite") = false,
            "Solves, verifies and writes the results (solution.sto, summary.json, history.csv, verification.sto) "
-           "into results_directory (default: the setup's). Raises on bad input; a failed solve is a Result "
-           "with success False.")
+           "into results_directory (default: the setup's). Raises on bad input, and on a results folder that "
+           "holds another setup file's results unless overwrite is True (the command line's --overwrite); a "
+           "failed solve is a Result with success False.")
       .def(
           "verify",
           [](SpacetimeTool& tool, const std::string& solution, const std::string& output) {
