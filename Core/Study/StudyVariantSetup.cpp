@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <unistd.h>
+
 #include <deque>
 #include <filesystem>
 
@@ -134,6 +136,23 @@ std::unique_ptr<SpacetimeTool> assignedSetup(const SpacetimeStudy& study, const 
   return tool;
 }
 
+/// The edited model built as the variant's task will build it (a value the model refuses, such
+/// as a negative mass, is then an error at the sweep's values, before any task starts).
+void checkEditedModel(const tinyxml2::XMLDocument& document, const Sweep& sweep, const std::string& text) {
+  // Model::load reads files: a temporary one, like the variant's own copy in its folder.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("spacetime-study-check-" + std::to_string(::getpid()) + ".osim");
+  writeFileAtomically(file.string(), printDocument(document));
+  try {
+    Model::load(file.string());
+  } catch (const InputError& e) {
+    std::filesystem::remove(file);
+    throw sweep.valuesProperty().error("with the value '" + text + "' for " + sweep.path.get() +
+                                       ", the model is refused: " + e.message());
+  }
+  std::filesystem::remove(file);
+}
+
 }  // namespace
 
 void checkStudyAssignments(const SpacetimeStudy& study, Registry& registry) {
@@ -144,8 +163,10 @@ void checkStudyAssignments(const SpacetimeStudy& study, Registry& registry) {
       variant.assignments.push_back({sweep.get(), text});
       std::unique_ptr<SpacetimeTool> tool = assignedSetup(study, variant, registry);
       tinyxml2::XMLDocument document;
-      editedModel(*tool, variant, document);
-      if (isModelPath(sweep->path.get())) continue;
+      if (editedModel(*tool, variant, document)) {
+        checkEditedModel(document, *sweep, text);
+        continue;
+      }
       // Some values are refused only where the problem is built, against the model (a coordinate
       // that a bound names and the model has not): build it, as the variant's task would.
       try {

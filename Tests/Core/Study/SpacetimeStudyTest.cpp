@@ -174,6 +174,17 @@ TEST(SpacetimeStudy, AModelPathMustNameAnOsimPropertyAndKeepItsType) {
   EXPECT_CONTAINS(message, "the value 'heavy' for model:bodyset/link/mass: expected a number");
 }
 
+TEST(SpacetimeStudy, AModelValueTheModelRefusesIsRefusedAtTheSweepBeforeAnyVariantRuns) {
+  // A number where the model has one, but no body may weigh less than nothing.
+  const std::string message = errorMessage([&] {
+    readStudy(writeStudyFile("  <sweeps><Sweep name=\"m\"><path>model:bodyset/link/mass</path>\n"
+                             "    <values>1; -2</values></Sweep></sweeps>\n"),
+              builtinRegistry());
+  });
+  EXPECT_CONTAINS(message, "study.xml:4: error:");
+  EXPECT_CONTAINS(message, "with the value '-2' for model:bodyset/link/mass, the model is refused: mass must not be negative");
+}
+
 TEST(SpacetimeStudy, ASweepNeedsEitherValuesOrFromToCount) {
   EXPECT_CONTAINS(errorMessage([&] {
                     readStudy(writeStudyFile("  <sweeps><Sweep name=\"u\"><path>solver/max_iterations</path>"
