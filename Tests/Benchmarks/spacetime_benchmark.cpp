@@ -279,6 +279,7 @@ class TimingSolver : public Solver {
 /// on pin joints about z, each driven by a CoordinateActuator; hanging along -y by default.
 std::string chainModel(int links) {
   std::ostringstream bodies, joints, actuators;
+  bodies.precision(17);  // the inertia to the last bit, as a setup written by hand would give it
   const double length = 0.5, mass = 1, inertia = mass * length * length / 12;
   for (int i = 1; i <= links; ++i) {
     const std::string body = "link" + std::to_string(i);
