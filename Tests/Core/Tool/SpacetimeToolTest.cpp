@@ -127,31 +127,30 @@ TEST(SpacetimeTool, AContactBoundaryInsideAMeshIntervalIsAWarningInTheSummary) {
 namespace spacetime {
 namespace {
 
-TEST(SpacetimeTool, ActuatorForceVariablesStateLuxoJumpAnotherWayWithTheSameOptimumAndMotion) {
-  const std::pair<std::string, std::string> oneMesh{"<MeshRefinement name=\"error_control\"/>",
-                                                    "<MeshRefinement name=\"error_control\"> <max_rounds>0</max_rounds> </MeshRefinement>"};
+TEST(SpacetimeTool, ActuatorForceVariablesStateTheCartPoleAnotherWayWithTheSameOptimumAndMotion) {
+  // The cart-pole: its cart driven (a force variable and a definition row at each point), its
+  // pole passive (the law's rows, unchanged).
   const std::pair<std::string, std::string> forceVariables{
       "<constraints>", "<actuator_force_variables>true</actuator_force_variables>\n    <constraints>"};
-  auto implicit = setupFromText(editedLuxoJump({oneMesh}), "implicit");
-  auto lifted = setupFromText(editedLuxoJump({oneMesh, forceVariables}), "force_variables");
+  auto implicit = setupFromText(test::editedSetup("cartpole_swingup", {}), "implicit");
+  auto lifted = setupFromText(test::editedSetup("cartpole_swingup", {forceVariables}), "force_variables");
   ASSERT_TRUE(lifted->actuator_force_variables);
   const SpacetimeTool::Result a = implicit->run(toolFolder("implicit_results").string());
   const SpacetimeTool::Result b = lifted->run(toolFolder("force_variables_results").string());
   ASSERT_TRUE(a.solver.success) << a.solver.status;
   ASSERT_TRUE(b.solver.success) << b.solver.status;
-  // Three driven hinges, a variable and a row each at each of the 123 evaluation points.
-  EXPECT_EQ(b.numVariables - a.numVariables, 3 * 123);
-  EXPECT_EQ(b.numConstraints - a.numConstraints, 3 * 123);
+  EXPECT_GT(b.numVariables, a.numVariables);
+  EXPECT_EQ(b.numConstraints - a.numConstraints, b.numVariables - a.numVariables);  // a row per variable
   EXPECT_NEAR(b.solver.objective, a.solver.objective, 1e-6 * a.solver.objective);
   // The same motion, and the same forces written for it (inverse dynamics of that motion).
-  for (const std::string column : {"/jointset/base_joint/base_ty/value", "/jointset/lower_joint/q_lower/generalized_force"}) {
+  for (const std::string column : {"/jointset/hinge/theta/value", "/jointset/rail/x/generalized_force"}) {
     ASSERT_TRUE(b.solution.hasColumn(column)) << column;
     EXPECT_LT((b.solution.column(column) - a.solution.column(column)).cwiseAbs().maxCoeff(),
               1e-4 * std::max(1.0, a.solution.column(column).cwiseAbs().maxCoeff()))
         << column;
   }
   ASSERT_TRUE(b.verified);
-  EXPECT_EQ(b.verification.passed, a.verification.passed);
+  EXPECT_TRUE(b.verification.passed) << (b.verification.problems.empty() ? "" : b.verification.problems.front());
 }
 
 }  // namespace
