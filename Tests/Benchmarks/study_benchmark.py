@@ -55,8 +55,9 @@ def main():
     args = parser.parse_args()
     spacetime.set_log_level("warn")
     with tempfile.TemporaryDirectory() as scratch:
-        parallel, parallel_seconds = timed(study_copy(args.study, os.path.join(scratch, "parallel")), args.workers)
+        # The serial run first: whichever runs first also pays for the files' first reading.
         serial, serial_seconds = timed(study_copy(args.study, os.path.join(scratch, "serial")), 1)
+        parallel, parallel_seconds = timed(study_copy(args.study, os.path.join(scratch, "parallel")), args.workers)
         continued = None
         if not args.no_continuation:
             continued, continued_seconds = timed(study_copy(args.study, os.path.join(scratch, "continued"), True), 1)
@@ -73,6 +74,15 @@ def main():
     identical = all(p["objective"] == s["objective"] for p, s in zip(parallel, serial))
     print(f"{args.workers} workers: {parallel_seconds:.1f} s; 1 worker: {serial_seconds:.1f} s; "
           f"ratio {parallel_seconds / serial_seconds:.2f}")
+    # Where the ratio's distance from 1 / workers goes: each variant's own time (the processes
+    # sharing the machine slow each one down), and the rest (the cluster's start, idle workers
+    # at the end when the variants do not divide evenly).
+    busy_parallel = sum(float(r["seconds"]) for r in parallel)
+    busy_serial = sum(float(r["seconds"]) for r in serial)
+    rounds = -(-len(parallel) // args.workers)
+    print(f"the variants' own seconds in all: {busy_parallel:.1f} on {args.workers} workers, {busy_serial:.1f} on one "
+          f"(each {100 * (busy_parallel / busy_serial - 1):+.0f}% alongside the others); {len(parallel)} variants "
+          f"take {rounds} rounds on {args.workers} workers, so the best ratio here is {rounds / len(parallel):.2f}")
     print(f"objectives identical to the serial run's, to the last bit: {identical}")
     if continued:
         total = sum(int(r["iterations"] or 0) for r in serial)

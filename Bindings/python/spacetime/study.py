@@ -180,8 +180,16 @@ def _client(scheduler, workers):
         dashboard = ":0"
     except ImportError:
         dashboard = None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=dashboard, silence_logs=logging.ERROR)
+    # Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536, so that glibc hands freed
+    # memory back at once; a solve, whose temporaries come and go every iteration, then runs about
+    # 15% slower (Tests/Benchmarks/RESULTS.md). These workers run whole solves, whose memory goes
+    # with them, so they keep glibc's own threshold.
+    import dask
+    environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+               if k != "MALLOC_TRIM_THRESHOLD_"}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                               dashboard_address=dashboard, silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
 
