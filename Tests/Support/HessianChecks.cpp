@@ -1,10 +1,19 @@
 #include "Tests/Support/HessianChecks.h"
 
-#include <gtest/gtest.h>
-
+#include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace spacetime::test {
+
+Eigen::VectorXd randomPoint(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x[i] = u(rng);
+  return x;
+}
 
 Eigen::MatrixXd denseLagrangianHessian(NonlinearProgram& p, const Eigen::VectorXd& x, double sigma,
                                        const Eigen::VectorXd& lambda) {

@@ -7,6 +7,10 @@
 
 namespace spacetime::test {
 
+/// n entries drawn uniformly from [-1, 1] with the given seed: a point far from any guess, where
+/// derivatives are compared.
+Eigen::VectorXd randomPoint(int n, unsigned seed);
+
 /// The program's Hessian at (x, sigma, lambda) as a dense symmetric matrix, from the entries of
 /// hessianStructure() and hessianValues(). Adds a test failure for an entry above the diagonal
 /// (the structure must be the lower triangle).

@@ -2,13 +2,12 @@
 // tau of each actuated coordinate a variable at every evaluation point, held to inverse dynamics.
 #include "Core/Constraints/ActuatorForceDefinition.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include "Core/Common/Error.h"
 #include "Core/Constraints/UnactuatedDynamics.h"
 #include "Core/Problem/SpacetimeProblem.h"
+#include "Core/Tool/Diagnostics.h"
 #include "Plugins/Constraints/GeneralizedForceBounds.h"
 #include "Plugins/Constraints/PoseAtTime.h"
 #include "Plugins/Contact/ContactPhase.h"
@@ -22,16 +21,9 @@ namespace spacetime {
 namespace {
 
 using test::modelPath;
+using test::randomPoint;
 
 const TranscriptionOptions kForceVariables{true};
-
-Eigen::VectorXd randomPoint(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) x[i] = u(rng);
-  return x;
-}
 
 TEST(ActuatorForceDefinition, OneRowPerActuatedCoordinateHoldingItsVariableToInverseDynamics) {
   auto model = Model::load(modelPath("double_pendulum.osim"));
@@ -136,27 +128,9 @@ TEST(ForceVariables, GradientJacobianAndExactHessianEqualDifferencesWithContactF
                            kForceVariables);
   NonlinearProgram& p = problem;
   const Eigen::VectorXd x = p.initialGuess() + 0.2 * randomPoint(p.numVariables(), 41);
-  // Gradient and Jacobian against central differences of the whole vector.
-  Eigen::VectorXd g, J, plus, minus;
-  p.objectiveGradient(x, g);
-  p.jacobianValues(x, J);
-  std::vector<int> rows, cols;
-  p.jacobianStructure(rows, cols);
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(p.numConstraints(), p.numVariables());
-  for (size_t k = 0; k < rows.size(); ++k) dense(rows[k], cols[k]) += J[k];
-  for (int j = 0; j < p.numVariables(); ++j) {
-    const double h = 1e-6;
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    const double df = (p.objective(xp) - p.objective(xm)) / (2 * h);
-    EXPECT_NEAR(g[j], df, 1e-5 * std::max(1.0, std::abs(df))) << p.variableName(j);
-    p.constraints(xp, plus);
-    p.constraints(xm, minus);
-    const Eigen::VectorXd column = (plus - minus) / (2 * h);
-    EXPECT_LT((dense.col(j) - column).cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, column.cwiseAbs().maxCoeff()))
-        << p.variableName(j);
-  }
+  // Gradient and Jacobian (on its structure, zero elsewhere) against central differences.
+  const DerivativeCheckReport check = checkDerivatives(p, x, DerivativeCheckOptions{});
+  EXPECT_TRUE(check.passed) << formatDerivativeCheck(check, DerivativeCheckOptions{}.tolerance);
   const Eigen::VectorXd lambda = randomPoint(p.numConstraints(), 42);
   p.setHessianKind(NonlinearProgram::HessianKind::Exact);
   const Eigen::MatrixXd H = test::denseLagrangianHessian(p, x, 0.6, lambda);

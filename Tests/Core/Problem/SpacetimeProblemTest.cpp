@@ -19,6 +19,7 @@ namespace spacetime {
 namespace {
 
 using test::modelPath;
+using test::randomPoint;
 
 Eigen::MatrixXd denseJacobian(NonlinearProgram& p, const Eigen::VectorXd& x) {
   std::vector<int> rows, cols;
@@ -68,14 +69,6 @@ struct ParticleFixture {
                                                  SpacetimeProblem::TimeSettings{});
   }
 };
-
-Eigen::VectorXd randomPoint(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) x[i] = u(rng);
-  return x;
-}
 
 TEST(SpacetimeProblem, ConstraintJacobianEqualsDifferencesOfTheWholeVector) {
   ParticleFixture f;
