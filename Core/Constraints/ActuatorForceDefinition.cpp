@@ -21,7 +21,10 @@ void ActuatorForceDefinition::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
 
 void ActuatorForceDefinition::evaluate(const PointState& point, Eigen::Ref<Eigen::VectorXd> values) const {
   if (!point.inverseDynamics) throw Error("ActuatorForceDefinition evaluated at a point without force variables");
-  for (int r = 0; r < numRows(); ++r) values[r] = point.tau[coordinates_[r]] - (*point.inverseDynamics)[coordinates_[r]];
+  for (int r = 0; r < numRows(); ++r) {
+    const int i = coordinates_[r];
+    values[r] = point.tau[i] - (*point.inverseDynamics)[i];
+  }
 }
 
 void ActuatorForceDefinition::jacobian(const PointState& point, PointJacobian& J) const {

@@ -67,7 +67,8 @@ void setForceVariablesToInverseDynamics(const Transcription& t, Eigen::VectorXd&
   for (const EvaluationPoint& p : t.points.all) {
     if (p.forceVariables.empty()) continue;
     evaluatePoint(t.model, p, x, D, false, *data, v);
-    for (const EvaluationPoint::ForceVariable& f : p.forceVariables) x[p.cols[f.column]] = v.inverseDynamics[f.coordinate];
+    for (const EvaluationPoint::ForceVariable& f : p.forceVariables)
+      x[p.cols[f.column]] = v.inverseDynamics[f.coordinate];
   }
 }
 

@@ -59,7 +59,9 @@ struct PointSparsity {
     tau = Mask::Constant(rows, n, dtau);
     inverseDynamics.resize(0, 0);
   }
-  bool needsTau() const { return (tau.size() > 0 && tau.any()) || (inverseDynamics.size() > 0 && inverseDynamics.any()); }
+  bool needsTau() const {
+    return (tau.size() > 0 && tau.any()) || (inverseDynamics.size() > 0 && inverseDynamics.any());
+  }
 };
 
 }  // namespace spacetime

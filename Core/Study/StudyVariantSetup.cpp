@@ -140,17 +140,20 @@ std::unique_ptr<SpacetimeTool> assignedSetup(const SpacetimeStudy& study, const 
 /// as a negative mass, is then an error at the sweep's values, before any task starts).
 void checkEditedModel(const tinyxml2::XMLDocument& document, const Sweep& sweep, const std::string& text) {
   // Model::load reads files: a temporary one, like the variant's own copy in its folder.
-  const std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                     ("spacetime-study-check-" + std::to_string(::getpid()) + ".osim");
-  writeFileAtomically(file.string(), printDocument(document));
+  struct TemporaryFile {
+    std::filesystem::path path;
+    ~TemporaryFile() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  } file{std::filesystem::temp_directory_path() / ("spacetime-study-check-" + std::to_string(::getpid()) + ".osim")};
+  writeFileAtomically(file.path.string(), printDocument(document));
   try {
-    Model::load(file.string());
+    Model::load(file.path.string());
   } catch (const InputError& e) {
-    std::filesystem::remove(file);
     throw sweep.valuesProperty().error("with the value '" + text + "' for " + sweep.path.get() +
                                        ", the model is refused: " + e.message());
   }
-  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -81,17 +81,20 @@ def _record(folder):
         return None
 
 
-def holds_this_variant(variant, folder):
-    """True when `folder` holds a run, finished or not, of this variant (its values and start)."""
-    record = _record(folder)
+def _is_of(record, variant):
+    """True when a variant.json record is of this variant (its values and start)."""
     return record is not None and {"values": record.get("values"), "start": record.get("start")} == _definition(variant)
+
+
+def holds_this_variant(variant, folder):
+    """True when `folder` holds a run, finished or not, of this variant."""
+    return _is_of(_record(folder), variant)
 
 
 def finished(variant, folder):
     """True when `folder` holds a finished run of this variant (its values, its summary.json)."""
     record = _record(folder)
-    return (holds_this_variant(variant, folder) and "seconds" in record
-            and os.path.isfile(os.path.join(folder, "summary.json")))
+    return _is_of(record, variant) and "seconds" in record and os.path.isfile(os.path.join(folder, "summary.json"))
 
 
 def total_iterations(summary):
