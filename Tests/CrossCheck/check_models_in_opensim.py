@@ -102,6 +102,8 @@ CASES = [
       "tail_rz", "tail_tx", "tail_ty"], None),
     ("Models/luxo_heavy_base.osim", ["base_rz", "base_tx", "base_ty", "q_lower", "q_upper", "q_head"], None),
     ("Models/cartpole.osim", ["x", "theta"], cartpole),
+    ("Models/human2d.osim", ["pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r", "knee_angle_r",
+                             "ankle_angle_r", "hip_flexion_l", "knee_angle_l", "ankle_angle_l"], None),
 ]
 STATES_PER_MODEL = 3
 
