@@ -111,6 +111,10 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// height bounds): the soundness check reports their penetration. Valid after initialize();
   /// none by default.
   virtual std::vector<int> groundMarkers() const { return {}; }
+  /// The markers this constraint holds on the ground (a contact phase's), with its interval:
+  /// the next phase of a contact schedule learns from them which of its markers are already
+  /// down (ProblemInfo::groundContacts). Valid after initialize(); none by default.
+  virtual std::vector<GroundContact> groundContacts() const { return {}; }
 
   /// Constraints that come with this one and that the problem binds like any other (e.g. a
   /// contact phase's position and speed rows at its first instant, next to its acceleration rows

@@ -11,6 +11,13 @@ namespace spacetime {
 
 class Model;
 
+/// A marker a constraint holds on the ground during [start, end] seconds
+/// (Constraint::groundContacts()).
+struct GroundContact {
+  int marker = 0;
+  double start = 0, end = 0;
+};
+
 /// Passed to every objective and constraint's initialize().
 struct ProblemInfo {
   const Model& model;
@@ -30,6 +37,10 @@ struct ProblemInfo {
   /// Combinations of the evaluation points whose convex hull holds that interpolation
   /// (TrajectoryParameterization::interpolationControlPoints()).
   std::vector<std::vector<std::pair<int, double>>> interpolationControlPoints = {};
+  /// Every marker the problem's constraints hold on the ground, and when, as they said at their
+  /// first initialization (empty at that one): so a contact phase knows which of its markers are
+  /// already down, held by the phase before it (a heel strike, then the flat foot).
+  std::vector<GroundContact> groundContacts = {};
 };
 
 /// A time named in a setup: "start", "end", or a number of seconds.

@@ -99,17 +99,24 @@ Transcription::Transcription(const Model& model_, TrajectoryParameterization& pa
       constraints(std::move(constraints_)),
       times(settings),
       n(model_.numCoordinates()) {
-  // Twice when there are phases: the constraints say where their forces jump only once
-  // initialized, and then the mesh that makes those times knots changes their evaluation times.
+  // Twice when there are phases: the constraints say where their forces jump and which markers
+  // they hold on the ground only once initialized, and then the mesh that makes those times knots
+  // changes their evaluation times.
   parameterization.setPhaseBoundaries({});
   parameterization.initialize(n);
   std::optional<ProblemInfo> info(problemInfo(model, parameterization, times));
   for (Constraint* c : constraints) c->initialize(*info);
   const std::vector<double> boundaries = phaseBoundaries(times, constraints);
-  if (!boundaries.empty()) {
-    parameterization.setPhaseBoundaries(boundaries);
-    parameterization.initialize(n);
+  std::vector<GroundContact> contacts;
+  for (const Constraint* c : constraints)
+    for (const GroundContact& g : c->groundContacts()) contacts.push_back(g);
+  if (!boundaries.empty() || !contacts.empty()) {
+    if (!boundaries.empty()) {
+      parameterization.setPhaseBoundaries(boundaries);
+      parameterization.initialize(n);
+    }
     info.emplace(problemInfo(model, parameterization, times));
+    info->groundContacts = std::move(contacts);
     for (Constraint* c : constraints) c->initialize(*info);
   }
   for (Objective* o : objectives) o->initialize(*info);

@@ -13,7 +13,10 @@
 namespace spacetime {
 
 namespace {
-constexpr double kTimeTolerance = 1e-9;  // points on an interval's ends belong to it
+// Points on an interval's ends belong to it. Far below the nanosecond per second of motion by
+// which a solution file writes the limit from before a phase boundary (SolutionOutput.cpp), so
+// that sample falls inside the phase, as the parameterization's accelerations there do.
+constexpr double kTimeTolerance = 1e-12;
 
 }  // namespace
 
@@ -59,7 +62,13 @@ void ContactPhase::initialize(const ProblemInfo& info) {
       rows_.push_back(row);
     }
   }
-  touchdown_ = std::make_unique<ContactTouchdown>(name(), startTime(), rows_);
+  // A marker already down, held there by the phase that ends as this one starts (a heel strike
+  // before the flat foot), gets no touchdown rows: it is on the ground and at rest already, and
+  // the rows again would repeat constraints (a rank-deficient Jacobian).
+  std::vector<ContactRow> touchdownRows;
+  for (const ContactRow& row : rows_)
+    if (!alreadyDown(info, row.marker)) touchdownRows.push_back(row);
+  touchdown_ = touchdownRows.empty() ? nullptr : std::make_unique<ContactTouchdown>(name(), startTime(), touchdownRows);
   hints_.clear();
   if (!freeGroundPoints()) placeOnGroundPoints(info.model);
   weightPerMarker_ = info.model.totalMass() * info.model.gravity().norm() / static_cast<double>(markerIndices_.size());
@@ -230,7 +239,23 @@ std::string ContactPhase::rowName(int row) const {
   return r.name + " acceleration along " + directionName(r.direction);
 }
 
-std::vector<Constraint*> ContactPhase::companions() const { return {touchdown_.get()}; }
+std::vector<Constraint*> ContactPhase::companions() const {
+  if (!touchdown_) return {};
+  return {touchdown_.get()};
+}
+
+std::vector<GroundContact> ContactPhase::groundContacts() const {
+  std::vector<GroundContact> out;
+  for (int m : markerIndices_) out.push_back({m, startTime(), endTime()});
+  return out;
+}
+
+bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {
+  for (const GroundContact& g : info.groundContacts)
+    if (g.marker == marker && g.start < startTime() - kTimeTolerance && std::abs(g.end - startTime()) <= kTimeTolerance)
+      return true;
+  return false;
+}
 
 void ContactPhase::placeOnGroundPoints(const Model& model) {
   // Gauss-Newton on the unactuated coordinates (a floating base), the others at their default

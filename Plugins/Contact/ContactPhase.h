@@ -44,7 +44,9 @@ namespace spacetime {
 /// its Bernstein points), so at every time: exact in 2D (planar), a pyramid inside the cone in 3D. Outside the interval the markers
 /// carry no force. Several phases make a contact schedule; its touchdowns and takeoffs are the
 /// mesh's phase boundaries (discontinuityTimes()), where the accelerations and the force may jump.
-/// With `zero_force_at_transitions` the force is zero where a phase begins or ends inside the
+/// A marker may stay down from one phase into the next that starts as it ends (heel, then heel and
+/// toe, then toe: a rolling foot); it then gets no touchdown rows in the later phase
+/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` the force is zero where a phase begins or ends inside the
 /// problem's time range (a soft, impact-free touchdown and takeoff).
 class ContactPhase : public PathConstraint, public ForceVariables {
  public:
@@ -82,6 +84,8 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   /// Its start and end: the contact forces switch on and off there.
   std::vector<double> discontinuityTimes() const override { return {startTime(), endTime()}; }
   std::vector<int> groundMarkers() const override { return markerIndices_; }
+  /// Its markers during its interval.
+  std::vector<GroundContact> groundContacts() const override;
   /// With ground points: the unactuated coordinates (a floating base) that put the markers there,
   /// at the phase's start and end.
   void guessHints(std::vector<GuessHint>& hints) const override;
@@ -109,6 +113,8 @@ class ContactPhase : public PathConstraint, public ForceVariables {
 
  private:
   bool freeGroundPoints() const { return ground_points.get().empty(); }
+  /// True when another phase holds `marker` on the ground until this one starts.
+  bool alreadyDown(const ProblemInfo& info, int marker) const;
   /// Index of force component `axis` of marker m at node j among the own variables.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   int forceIndex(int m, int node, int axis) const { return (m * numNodes() + node) * 3 + axis; }

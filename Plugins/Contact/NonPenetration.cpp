@@ -9,7 +9,10 @@
 namespace spacetime {
 
 namespace {
-constexpr double kTimeTolerance = 1e-9;  // points on an interval's ends belong to it
+// Points on an interval's ends belong to it. Far below the nanosecond per second of motion by
+// which a solution file writes the limit from before a phase boundary (SolutionOutput.cpp), so
+// that sample falls inside the phase, as the parameterization's accelerations there do.
+constexpr double kTimeTolerance = 1e-12;
 }  // namespace
 
 void NonPenetration::validate() const {

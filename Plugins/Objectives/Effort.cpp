@@ -1,5 +1,8 @@
 #include "Plugins/Objectives/Effort.h"
 
+#include <cmath>
+
+#include "Core/Model/Model.h"
 #include "Core/Problem/CoordinateNames.h"
 
 namespace spacetime {
@@ -12,6 +15,15 @@ void Effort::initialize(const ProblemInfo& info) {
   if (weights_.size() != indices_.size())
     throw coordinate_weights.error("expected " + std::to_string(indices_.size()) + " weights (one per coordinate), got " +
                                    std::to_string(weights_.size()));
+  if (!normalize_by_limits) return;
+  for (size_t j = 0; j < indices_.size(); ++j) {
+    const CoordinateInfo& c = info.model.coordinates()[indices_[j]];
+    const double peak = c.optimalForce * std::max(std::abs(c.minControl), std::abs(c.maxControl));
+    if (!std::isfinite(peak) || peak <= 0)
+      throw normalize_by_limits.error("coordinate '" + c.name +
+                                      "' has no finite actuator limit (min_control, max_control) to normalize by");
+    weights_[j] /= peak * peak;
+  }
 }
 
 double Effort::integrand(const PointState& point) const {

@@ -256,6 +256,56 @@ TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
   EXPECT_EQ(c.ownInitialGuess()[(0 * nodes + last) * 3 + 1], 0);  // the guess obeys it
 }
 
+TEST(ContactPhase, TheSampleASolutionFileWritesJustBeforeATakeoffIsStillInTheStance) {
+  // SolutionOutput writes the limit from before a phase boundary a nanosecond per second of
+  // motion early; evaluated there from either side it must see the stance's force, as the
+  // parameterization's accelerations there are the stance's (else the law's residual there is
+  // the whole contact force).
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stanceWithFourForceIntervals(c, 0, 0.4, -0.1);
+  c.initialize(ProblemInfo{*model, 0, 0.6, false});
+  const double justBefore = 0.4 - 1e-9 * 0.6;
+  EXPECT_TRUE(c.appliesAt(justBefore, Side::After));
+  EXPECT_TRUE(c.appliesAt(justBefore, Side::Before));
+  EXPECT_TRUE(c.appliesAt(0.4, Side::Before));
+  EXPECT_FALSE(c.appliesAt(0.4, Side::After));
+  std::vector<MarkerForceMap> maps;
+  c.markerForces(justBefore, Side::After, maps);
+  EXPECT_EQ(maps.size(), 2u);
+}
+
+TEST(ContactPhase, AMarkerAlreadyDownFromThePhaseBeforeGetsNoTouchdownRows) {
+  // A rolling base: the heel down on [0, 0.2] s, then heel and toe on [0.2, 0.5] s. The second
+  // phase's touchdown places the toe only: the heel is on the ground and at rest already.
+  auto model = Model::load(modelPath("luxo.osim"));
+  const int heel = model->markerIndex("heel"), toe = model->markerIndex("toe");
+  ContactPhase flat;
+  stanceWithFourForceIntervals(flat, 0.2, 0.5, -0.1);
+  flat.initialize(ProblemInfo{*model, 0, 1, false});
+  ASSERT_EQ(flat.companions().size(), 1u);
+  EXPECT_EQ(flat.companions()[0]->numRows(), 6);  // heel height, x and their speeds; toe height and its speed
+  ProblemInfo info{*model, 0, 1, false};
+  info.groundContacts = {{heel, 0, 0.2}};
+  flat.initialize(info);
+  ASSERT_EQ(flat.companions().size(), 1u);
+  EXPECT_EQ(flat.companions()[0]->numRows(), 2);  // the toe's height and its speed
+  EXPECT_EQ(flat.numRows(), 3);  // the acceleration rows at each point are unchanged: heel x and height, toe height
+  const std::vector<GroundContact> held = flat.groundContacts();
+  ASSERT_EQ(held.size(), 2u);
+  EXPECT_EQ(held[1].marker, toe);
+  EXPECT_EQ(held[1].start, 0.2);
+  EXPECT_EQ(held[1].end, 0.5);
+  // Both down already (a phase of the same markers right after another): no touchdown at all.
+  info.groundContacts.push_back({toe, 0.1, 0.2});
+  flat.initialize(info);
+  EXPECT_TRUE(flat.companions().empty());
+  // A contact that ended earlier, or one that starts with this phase, is no reason.
+  info.groundContacts = {{heel, 0, 0.15}, {toe, 0.2, 0.5}};
+  flat.initialize(info);
+  EXPECT_EQ(flat.companions()[0]->numRows(), 6);
+}
+
 TEST(ContactPhase, TheGuessPlacesTheFloatingBaseOnTheGroundPoints) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
