@@ -8,7 +8,9 @@
      limits (Anderson et al. 2007's peak isometric torques).
      Objective: the normalized effort, the integral of sum_j (tau_j / tau_max,j)^2.
      Contact: heel and toe of each foot on the ground at their standing points during the push
-     (friction 0.8), above it in flight. -->
+     (friction 0.8), above it in flight. The takeoff is a phase boundary of the mesh, where the
+     force may drop to zero at once, as rigid contact allows (the optimum pushes hardest just
+     before it). Error control: MeshRefinement's defaults. -->
 <SpacetimeTool name="human_squat_jump">
     <model_file>../Models/human2d.osim</model_file>
     <time_range>0 0.6</time_range>
@@ -43,7 +45,6 @@
             <time_interval>0 0.35</time_interval>
             <ground_points>-0.0648586 0 0.121934 0 -0.0648586 0 0.121934 0</ground_points>
             <friction_coefficient>0.8</friction_coefficient>
-            <zero_force_at_transitions>true</zero_force_at_transitions>
         </ContactPhase>
         <NonPenetration name="feet_above_ground">
             <markers>heel_r toe_r heel_l toe_l</markers>

@@ -13,6 +13,24 @@ void Periodicity::initialize(const ProblemInfo& info) {
                               std::to_string(value_offsets.get().size()));
 }
 
+void Periodicity::shapeGuess(const GuessContext&, GuessMotion& motion) const {
+  if (!values) return;
+  std::vector<std::pair<int, double>> ramps;  // (coordinate, advance still missing)
+  const Eigen::VectorXd start = motion(0), end = motion(1);
+  for (size_t j = 0; j < value_offsets.get().size(); ++j) {
+    if (value_offsets.get()[j] == 0) continue;  // a coordinate that returns keeps its guess
+    const int i = indices_[j];
+    const double missing = value_offsets.get()[j] - (end[i] - start[i]);
+    if (missing != 0) ramps.emplace_back(i, missing);
+  }
+  if (ramps.empty()) return;
+  motion = [previous = motion, ramps](double s) {
+    Eigen::VectorXd q = previous(s);
+    for (const auto& [i, missing] : ramps) q[i] += s * missing;
+    return q;
+  };
+}
+
 std::vector<TimePoint> Periodicity::times() const {
   return {TimePoint{TimePoint::Kind::Start, 0}, TimePoint{TimePoint::Kind::End, 0}};
 }

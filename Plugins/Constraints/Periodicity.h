@@ -6,6 +6,8 @@ namespace spacetime {
 /// Chosen coordinates end as they start: q_i(tf) - q_i(t0) = offset_i and/or
 /// q'_i(tf) - q'_i(t0) = 0 (a cyclic motion such as a gait; the offset lets a base advance by a
 /// stride). A multi-point constraint over the start and end points; linear in the variables.
+/// The generated guess advances each coordinate with an offset uniformly in time by whatever of
+/// it the rest of the guess does not already cover (a torso walking at the average speed).
 class Periodicity : public MultiPointConstraint {
  public:
   std::string typeName() const override { return "Periodicity"; }
@@ -23,6 +25,9 @@ class Periodicity : public MultiPointConstraint {
   void jacobian(const std::vector<PointState>& points, std::vector<PointJacobian>& jacobians) const override;
   void sparsity(int numCoordinates, PointSparsity& sparsity) const override;
   std::string rowName(int row) const override;
+  /// Adds to the guess of each coordinate with a nonzero offset the ramp s (offset - (q(1) - q(0)))
+  /// over normalized time s: the guess then meets the value rows.
+  void shapeGuess(const GuessContext& context, GuessMotion& motion) const override;
 
  private:
   std::vector<int> indices_;

@@ -128,6 +128,31 @@ TEST(Periodicity, ASolvedSwingEndsAsItStarts) {
   EXPECT_GT(std::abs(s.value(0, u2)), 0.1);  // a real swing: not at rest at the ends
 }
 
+TEST(Periodicity, TheGeneratedGuessAdvancesACoordinateWithAnOffsetUniformly) {
+  // q1 starts at -pi/2 (the start pose) and must end 2 pi further on: the guess ramps it there
+  // linearly in time and so meets the value row; q2 keeps its hinted course.
+  PeriodicDoublePendulum f;
+  const Eigen::VectorXd x = f.problem->generateInitialGuess();
+  const Trajectory g = f.problem->solution(x);
+  const int q1 = g.columnIndex("/jointset/shoulder/q1/value"), q2 = g.columnIndex("/jointset/elbow/q2/value");
+  const int last = g.numRows() - 1;
+  EXPECT_NEAR(g.value(0, q1), -M_PI / 2, 1e-9);
+  EXPECT_NEAR(g.value(last, q1) - g.value(0, q1), 2 * M_PI, 1e-9);
+  for (int k = 0; k <= last; ++k)
+    EXPECT_NEAR(g.value(k, q1), -M_PI / 2 + 2 * M_PI * g.times()[k], 1e-9) << g.times()[k];
+  EXPECT_NEAR(g.value(last, q2), 0.5, 1e-9);  // its hint half way, held: no offset, no ramp
+  // A guess that already advances (a pose hint at the end) gets only what is missing.
+  PeriodicDoublePendulum hinted;
+  hinted.half.time = std::string("end");
+  hinted.half.coordinates = std::vector<std::string>{"q1"};
+  hinted.half.values = std::vector<double>{M_PI / 2};  // half of the 2 pi advance hinted already
+  hinted.problem = std::make_unique<SpacetimeProblem>(*hinted.model, hinted.mesh, std::vector<Objective*>{&hinted.effort},
+                                                      std::vector<Constraint*>{&hinted.start, &hinted.half, &hinted.cycle},
+                                                      SpacetimeProblem::TimeSettings{});
+  const Trajectory h = hinted.problem->solution(hinted.problem->generateInitialGuess());
+  EXPECT_NEAR(h.value(h.numRows() - 1, q1) - h.value(0, q1), 2 * M_PI, 1e-9);
+}
+
 TEST(Periodicity, BadPropertiesAreInputErrors) {
   auto model = Model::load(modelPath("double_pendulum.osim"));
   const ProblemInfo info{*model, 0, 1, false};
