@@ -46,8 +46,8 @@ namespace spacetime {
 /// mesh's phase boundaries (discontinuityTimes()), where the accelerations and the force may jump.
 /// A marker may stay down from one phase into the next that starts as it ends (heel, then heel and
 /// toe, then toe: a rolling foot); it then gets no touchdown rows in the later phase
-/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` the force is zero where a phase begins or ends inside the
-/// problem's time range (a soft, impact-free touchdown and takeoff).
+/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` the force is zero where a phase
+/// begins or ends inside the problem's time range (a soft, impact-free touchdown and takeoff).
 class ContactPhase : public PathConstraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
