@@ -11,7 +11,9 @@
 #include "Tests/Core/Model/ModelTestSupport.h"
 
 namespace spacetime {
-namespace {
+// Named, not anonymous: the unity build puts this file with LuxoModelTest.cpp, whose anonymous
+// namespace has coordinate enumerators of the same names.
+namespace human2d_model_test {
 
 using test::kG;
 using test::kTol;
@@ -159,5 +161,5 @@ TEST_F(Human2d, StandingStillNeedsOnlyUpwardHeelAndToeForces) {
   EXPECT_GT(toe, 0);
 }
 
-}  // namespace
+}  // namespace human2d_model_test
 }  // namespace spacetime
