@@ -1,0 +1,83 @@
+// Setups/human_squat_jump.xml end to end: from the generated guess it solves to Ipopt success
+// and verifies; the squat starts at rest with the knees at 90 degrees and the feet on their
+// standing points; the ground's impulse over the push gives the mass centre the vertical speed a
+// 0.25 s rise to the apex needs (g 0.25 s); the apex is reached at rest; the torques stay within
+// the model's limits and the joints within their ranges; the law holds between the points.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "Core/Component/Registry.h"
+#include "Core/Model/Model.h"
+#include "Core/Tool/SpacetimeTool.h"
+#include "Tests/Support/BuiltinRegistry.h"
+
+namespace spacetime {
+namespace {
+
+TEST(HumanSquatJump, LeavesTheGroundFastEnoughToRiseToItsApexAtRestWithinTheTorqueLimits) {
+  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/human_squat_jump.xml", test::builtinRegistry());
+  const auto folder = std::filesystem::temp_directory_path() / ("spacetime_squat_jump_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(folder);
+  const SpacetimeTool::Result r = tool->run(folder.string());
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(r.solver.status, "Solve_Succeeded");
+
+  const Trajectory& s = r.solution;
+  const int last = s.numRows() - 1;
+  auto at = [&](int row, const std::string& column) { return s.value(row, s.columnIndex(column)); };
+  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/human2d.osim");
+  const double mass = model->totalMass(), g = 9.81, takeoff = 0.35;
+  EXPECT_NEAR(at(0, "/jointset/knee_r/knee_angle_r/value"), -M_PI / 2, 1e-6);
+  EXPECT_NEAR(at(0, "/jointset/knee_l/knee_angle_l/value"), -M_PI / 2, 1e-6);
+  for (const CoordinateInfo& c : model->coordinates()) {
+    EXPECT_NEAR(at(last, c.path + "/speed"), 0, 1e-6) << c.name;  // the apex, at rest
+    if (c.actuated) EXPECT_NEAR(at(0, c.path + "/speed"), 0, 1e-6) << c.name;
+  }
+
+  // The ground's impulse over the push, less the weight's: the mass centre's vertical momentum
+  // at takeoff (trapezoids over the output samples, whose forces are quadratic between nodes).
+  double impulse = 0, peak = 0;
+  auto verticalForce = [&](int row) {
+    double sum = 0;
+    for (const std::string marker : {"heel_r", "toe_r", "heel_l", "toe_l"})
+      sum += at(row, "/contactset/push_off/" + marker + "/force_y");
+    return sum;
+  };
+  for (int row = 0; row < last; ++row) {
+    const double t0 = s.times()[row], t1 = s.times()[row + 1];
+    if (t1 > takeoff + 1e-9) break;
+    impulse += 0.5 * (verticalForce(row) + verticalForce(row + 1) - 2 * mass * g) * (t1 - t0);
+    peak = std::max(peak, verticalForce(row + 1));
+  }
+  const double takeoffSpeed = impulse / mass;
+  std::cout << "[ human_squat_jump ] takeoff speed " << takeoffSpeed << " m/s, rise "
+            << takeoffSpeed * takeoffSpeed / (2 * g) << " m, peak vertical force " << peak / (mass * g)
+            << " body weights, " << r.solver.iterations << " iterations in the last solve\n";
+  EXPECT_NEAR(takeoffSpeed, g * (0.6 - takeoff), 0.01 * g * (0.6 - takeoff));
+  // In flight the feet are off the ground and carry nothing.
+  for (int row = 0; row <= last; ++row)
+    if (s.times()[row] > takeoff + 1e-9)
+      EXPECT_EQ(verticalForce(row), 0) << "at t = " << s.times()[row];
+
+  for (const CoordinateInfo& c : model->coordinates()) {
+    if (!c.actuated) continue;
+    for (int row = 0; row <= last; ++row) {
+      const double tau = at(row, c.path + "/generalized_force"), q = at(row, c.path + "/value");
+      EXPECT_GE(tau, c.minControl * c.optimalForce - 1e-6) << c.name << " at t = " << s.times()[row];
+      EXPECT_LE(tau, c.maxControl * c.optimalForce + 1e-6) << c.name << " at t = " << s.times()[row];
+      EXPECT_GE(q, c.rangeMin - 1e-6) << c.name << " at t = " << s.times()[row];
+      EXPECT_LE(q, c.rangeMax + 1e-6) << c.name << " at t = " << s.times()[row];
+    }
+  }
+  EXPECT_LE(r.soundness.maxUnactuatedResidual, 0.01 * r.soundness.residualScale)
+      << "at t = " << r.soundness.timeOfMaxUnactuatedResidual;
+  EXPECT_LE(r.soundness.maxPenetration, 1e-3);
+  EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
+}
+
+}  // namespace
+}  // namespace spacetime
