@@ -9,16 +9,9 @@
 #include "Plugins/Contact/ContactGuess.h"
 #include "Plugins/Contact/GroundFrame.h"
 #include "Plugins/Contact/MarkerNames.h"
+#include "Plugins/Contact/PhaseTimes.h"
 
 namespace spacetime {
-
-namespace {
-// Points on an interval's ends belong to it. Far below the nanosecond per second of motion by
-// which a solution file writes the limit from before a phase boundary (SolutionOutput.cpp), so
-// that sample falls inside the phase, as the parameterization's accelerations there do.
-constexpr double kTimeTolerance = 1e-12;
-
-}  // namespace
 
 void ContactPhase::validate() const {
   if (!(time_interval.get()[1] > time_interval.get()[0]))
@@ -33,14 +26,14 @@ void ContactPhase::validate() const {
 void ContactPhase::initialize(const ProblemInfo& info) {
   validate();
   markerIndices_ = resolveMarkers(info.model, markers);
-  if (startTime() < info.initialTime - kTimeTolerance || endTime() > info.finalTime + kTimeTolerance)
+  if (startTime() < info.initialTime - kPhaseTimeTolerance || endTime() > info.finalTime + kPhaseTimeTolerance)
     throw time_interval.error("the contact [" + formatDouble(startTime()) + ", " + formatDouble(endTime()) +
                               "] s lies outside the problem's time range [" + formatDouble(info.initialTime) + ", " +
                               formatDouble(info.finalTime) + "]");
   initialTime_ = info.initialTime;
   finalTime_ = info.finalTime;
-  opensAfterStart_ = zero_force_at_transitions && startTime() > info.initialTime + kTimeTolerance;
-  closesBeforeEnd_ = zero_force_at_transitions && endTime() < info.finalTime - kTimeTolerance;
+  opensAfterStart_ = zero_force_at_transitions && startTime() > info.initialTime + kPhaseTimeTolerance;
+  closesBeforeEnd_ = zero_force_at_transitions && endTime() < info.finalTime - kPhaseTimeTolerance;
   placeForceNodes(info);
   rows_.clear();
   frame_ = groundFrame(info.model.up());
@@ -86,7 +79,7 @@ void ContactPhase::placeForceNodes(const ProblemInfo& info) {
   for (size_t k = 0; k < info.evaluationTimes.size(); ++k) {
     const double t = info.evaluationTimes[k];
     const Side side = k < info.evaluationSides.size() ? info.evaluationSides[k] : Side::Either;
-    if (appliesAt(t, side) && (nodes_.empty() || t > nodes_.back() + kTimeTolerance)) {
+    if (appliesAt(t, side) && (nodes_.empty() || t > nodes_.back() + kPhaseTimeTolerance)) {
       nodes_.push_back(t);
       nodePoints_.push_back(static_cast<int>(k));
     }
@@ -112,12 +105,12 @@ void ContactPhase::placeForceNodes(const ProblemInfo& info) {
 }
 
 bool ContactPhase::appliesAt(double time, Side side) const {
-  if (time < startTime() - kTimeTolerance || time > endTime() + kTimeTolerance) return false;
+  if (time < startTime() - kPhaseTimeTolerance || time > endTime() + kPhaseTimeTolerance) return false;
   // At a touchdown the limit from before is still flight, at a takeoff the limit from after.
-  if (side == Side::Before && std::abs(time - startTime()) <= kTimeTolerance &&
-      startTime() > initialTime_ + kTimeTolerance)
+  if (side == Side::Before && std::abs(time - startTime()) <= kPhaseTimeTolerance &&
+      startTime() > initialTime_ + kPhaseTimeTolerance)
     return false;
-  if (side == Side::After && std::abs(time - endTime()) <= kTimeTolerance && endTime() < finalTime_ - kTimeTolerance)
+  if (side == Side::After && std::abs(time - endTime()) <= kPhaseTimeTolerance && endTime() < finalTime_ - kPhaseTimeTolerance)
     return false;
   return true;
 }
@@ -252,7 +245,7 @@ std::vector<GroundContact> ContactPhase::groundContacts() const {
 
 bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {
   for (const GroundContact& g : info.groundContacts)
-    if (g.marker == marker && g.start < startTime() - kTimeTolerance && std::abs(g.end - startTime()) <= kTimeTolerance)
+    if (g.marker == marker && g.start < startTime() - kPhaseTimeTolerance && std::abs(g.end - startTime()) <= kPhaseTimeTolerance)
       return true;
   return false;
 }

@@ -5,15 +5,9 @@
 #include "Core/Common/Text.h"
 #include "Core/Model/Model.h"
 #include "Plugins/Contact/MarkerNames.h"
+#include "Plugins/Contact/PhaseTimes.h"
 
 namespace spacetime {
-
-namespace {
-// Points on an interval's ends belong to it. Far below the nanosecond per second of motion by
-// which a solution file writes the limit from before a phase boundary (SolutionOutput.cpp), so
-// that sample falls inside the phase, as the parameterization's accelerations there do.
-constexpr double kTimeTolerance = 1e-12;
-}  // namespace
 
 void NonPenetration::validate() const {
   if (!(clearance >= 0)) throw clearance.error("expected a height of at least 0 m, got " + formatDouble(clearance));
@@ -29,7 +23,7 @@ void NonPenetration::initialize(const ProblemInfo& info) {
 bool NonPenetration::appliesAt(double time, Side) const {
   const auto& e = except_intervals.get();
   for (size_t k = 0; k + 1 < e.size(); k += 2)
-    if (time >= e[k] - kTimeTolerance && time <= e[k + 1] + kTimeTolerance) return false;
+    if (time >= e[k] - kPhaseTimeTolerance && time <= e[k + 1] + kPhaseTimeTolerance) return false;
   return true;
 }
 
