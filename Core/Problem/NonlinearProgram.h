@@ -55,6 +55,10 @@ class NonlinearProgram {
   /// returned nan at t = 0.35 s"; empty while every value was finite. A solver stops when it
   /// becomes non-empty.
   virtual std::string nonFiniteEvaluation() const { return {}; }
+  /// The magnitude the program's force rows are measured in (a model's weight M g, in newtons); 0
+  /// when it has none. A solver may scale a much smaller objective up to it (IpoptSolver's
+  /// scale_objective).
+  virtual double forceScale() const { return 0; }
   /// Whether the initial guess is a solution of a nearby program (the previous solution on a
   /// refined mesh), so that a solver may start as close to the end of its path as that allows.
   virtual bool startsNearSolution() const { return false; }

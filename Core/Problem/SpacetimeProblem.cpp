@@ -22,6 +22,10 @@ SpacetimeProblem::SpacetimeProblem(const Model& model, TrajectoryParameterizatio
 
 SpacetimeProblem::~SpacetimeProblem() = default;
 
+double SpacetimeProblem::forceScale() const {
+  return transcription_.model.totalMass() * transcription_.model.gravity().norm();
+}
+
 void SpacetimeProblem::variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   transcription_.layout.bounds(transcription_.times.settings(), lower, upper);
 }

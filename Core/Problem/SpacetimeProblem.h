@@ -93,6 +93,9 @@ class SpacetimeProblem : public NonlinearProgram {
   /// when x has another size than numVariables().
   void setInitialGuess(const Eigen::VectorXd& x, bool nearSolution = false);
   bool startsNearSolution() const override { return guessNearSolution_; }
+  /// The model's weight M g (the law's rows measure generalized forces; the verifier's backward
+  /// error is a share of the same weight); 0 without gravity.
+  double forceScale() const override;
   /// The multipliers set by setInitialMultipliers() since the last setInitialGuess(); false if none.
   bool initialMultipliers(Eigen::VectorXd& lambda, Eigen::VectorXd& zL, Eigen::VectorXd& zU) const override;
   /// A solution's multipliers (SolverResult's lambda, zL, zU) sampled without this problem's mesh

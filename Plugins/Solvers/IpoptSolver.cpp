@@ -272,6 +272,15 @@ bool mayBeTheLinearSolvers(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
+/// The factor that brings the objective at the program's initial guess up to its force scale
+/// when it is more than 100 times smaller (the class notes), at most 1e4; otherwise 1.
+double objectiveScaleAt(NonlinearProgram& program) {
+  const double scale = program.forceScale();
+  const double f = program.objective(program.initialGuess());
+  if (!(scale > 0) || !(f > 0) || !std::isfinite(f) || scale < 100 * f) return 1;
+  return std::min(1e4, scale / f);
+}
+
 }  // namespace
 
 SolverResult IpoptSolver::solve(NonlinearProgram& program) {
@@ -356,6 +365,15 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
     if (ec) throw output_file.error("cannot create the folder of '" + outputFile + "': " + ec.message());
     ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
   }
+  if (objectiveScale_ == 0) {
+    objectiveScale_ = scale_objective ? objectiveScaleAt(program) : 1;
+    if (objectiveScale_ != 1)
+      objectiveScaleNote_ = fmt::format(
+          "Ipopt saw the objective multiplied by {:.4g} (scale_objective: {:.4g} at the first solve's start, against "
+          "the model's weight {:.4g} N)",
+          objectiveScale_, program.objective(program.initialGuess()), program.forceScale());
+  }
+  if (objectiveScale_ != 1) ok = ok && o.SetNumericValue("obj_scaling_factor", objectiveScale_);
   if (!ok) throw error("Ipopt rejected an option");
   options.applyTo(o);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
@@ -384,6 +402,7 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
     result.status = "Interrupted";
     result.interrupted = true;
   }
+  if (objectiveScale_ != 1) result.notes.push_back(objectiveScaleNote_);
   result.x = adapter->solution().size() == program.numVariables() ? adapter->solution() : program.initialGuess();
   result.history = adapter->history;
   if (adapter->lambda.size() == program.numConstraints()) {

@@ -48,6 +48,20 @@ namespace spacetime {
 /// 1e-3, which measured better than 1e-6) instead of estimating them by least squares; the
 /// result carries the final multipliers (SolverResult::lambda, zL, zU).
 ///
+/// Objective scaling: Ipopt's barrier parameter (mu_init 0.1), its Hessian regularization and its
+/// tolerances are absolute, sized for an objective of order one or more against constraints of
+/// order one. The law's rows measure forces in newtons, of the order of the weight M g; an
+/// objective far below that (a torque-normalized effort of a walk: 0.5 at the guess, 0.14 at the
+/// optimum, against 736 N) leaves the line search's filter weighing feasibility alone, the
+/// barrier and the regularization large against the objective's curvature, and the solve
+/// creeping toward its optimum for hundreds of iterations. So by default the objective Ipopt sees
+/// is scaled up to the weight at the first solve's start (by M g / f(x0) when that is at least
+/// 100, at most 1e4), once per solver, so that a run's later solves see the same problem. Within
+/// a factor 100 of the weight (the range Ipopt's own gradient-based scaling also leaves alone, its
+/// nlp_scaling_max_gradient), or above it, the objective is left to Ipopt: there a factor does not
+/// speed the solve, but it does move the path, and on the Luxo setups, which have several local
+/// optima, a factor of 1.2 led a variant to another optimum (Tests/Benchmarks/RESULTS.md).
+///
 /// Output: by default (print_level 0) one compact progress line per iteration (iteration,
 /// objective, largest constraint violation, dual infeasibility, elapsed seconds) at log level
 /// info, from Ipopt's intermediate callback; print_level > 0 brings Ipopt's own output back.
@@ -81,6 +95,13 @@ class IpoptSolver : public Solver {
       "regularization times perturb_dec_fact, Ipopt's mode for a structurally degenerate Hessian) or "
       "unregularized (Ipopt's default: first without, then again with regularization when the "
       "inertia is wrong). See the class notes."};
+  Property<bool> scale_objective{
+      this, "scale_objective", true,
+      "An objective more than 100 times smaller at the start of this solver's first solve than the program's force "
+      "scale (the model's weight M g) is multiplied, as Ipopt sees it, by their ratio (at most 1e4; Ipopt's "
+      "obj_scaling_factor), in that "
+      "solve and in this solver's later ones (mesh continuation, refinement rounds); reported values stay unscaled. "
+      "See the class notes. false: Ipopt's own scaling only."};
   Property<int> print_level{this, "print_level", 0,
                             "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
   Property<std::string> derivative_test{this, "derivative_test", "none",
@@ -108,6 +129,9 @@ class IpoptSolver : public Solver {
   /// solver's options worth changing, one sentence each.
   std::vector<std::string> optionsWorthTrying(int status, const std::string& linearSolver) const;
   bool ldltFailedBefore_ = false;  // ldlt did not succeed on an earlier solve: use mumps
+  /// The objective's factor (scale_objective), fixed by the first solve; 0 before it.
+  double objectiveScale_ = 0;
+  std::string objectiveScaleNote_;  // the result's note when objectiveScale_ != 1
 };
 
 }  // namespace spacetime

@@ -5,25 +5,19 @@
 // the model's limits and the joints within their ranges; the law holds between the points.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 
 #include "Core/Component/Registry.h"
 #include "Core/Model/Model.h"
 #include "Core/Tool/SpacetimeTool.h"
 #include "Tests/Support/BuiltinRegistry.h"
+#include "Tests/Support/HumanSetupChecks.h"
 
 namespace spacetime {
 namespace {
 
 TEST(HumanSquatJump, LeavesTheGroundFastEnoughToRiseToItsApexAtRestWithinTheTorqueLimits) {
-  auto tool = readSetup(std::string(SPACETIME_SOURCE_DIR) + "/Setups/human_squat_jump.xml", test::builtinRegistry());
-  const auto folder = std::filesystem::temp_directory_path() / ("spacetime_squat_jump_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  const SpacetimeTool::Result r = tool->run(folder.string());
-  std::filesystem::remove_all(folder);
+  const SpacetimeTool::Result r = test::solveShippedSetup("human_squat_jump");
   ASSERT_EQ(r.solver.status, "Solve_Succeeded");
 
   const Trajectory& s = r.solution;
@@ -63,20 +57,7 @@ TEST(HumanSquatJump, LeavesTheGroundFastEnoughToRiseToItsApexAtRestWithinTheTorq
     if (s.times()[row] > takeoff + 1e-9)
       EXPECT_EQ(verticalForce(row), 0) << "at t = " << s.times()[row];
 
-  for (const CoordinateInfo& c : model->coordinates()) {
-    if (!c.actuated) continue;
-    for (int row = 0; row <= last; ++row) {
-      const double tau = at(row, c.path + "/generalized_force"), q = at(row, c.path + "/value");
-      EXPECT_GE(tau, c.minControl * c.optimalForce - 1e-6) << c.name << " at t = " << s.times()[row];
-      EXPECT_LE(tau, c.maxControl * c.optimalForce + 1e-6) << c.name << " at t = " << s.times()[row];
-      EXPECT_GE(q, c.rangeMin - 1e-6) << c.name << " at t = " << s.times()[row];
-      EXPECT_LE(q, c.rangeMax + 1e-6) << c.name << " at t = " << s.times()[row];
-    }
-  }
-  EXPECT_LE(r.soundness.maxUnactuatedResidual, 0.01 * r.soundness.residualScale)
-      << "at t = " << r.soundness.timeOfMaxUnactuatedResidual;
-  EXPECT_LE(r.soundness.maxPenetration, 1e-3);
-  EXPECT_TRUE(r.verification.passed) << verificationSummaryLine(r.verification);
+  test::expectWithinTheModelsLimitsAndPhysical(*model, r);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "Core/Common/Interruption.h"
 
@@ -87,6 +88,67 @@ std::filesystem::path ipoptOutputFolder() {
   const auto dir = std::filesystem::temp_directory_path() / ("spacetime_ipopt_" + test + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+/// SmallProgram's objective times `factor`, with a force scale: min factor ((x0 - 1)^2 + (x1 - 2)^2)
+/// subject to x0 + x1 = 1, minimizer (0, 1), objective 5 factor at the start (0, 0).
+class ScaledSmallProgram : public SmallProgram {
+ public:
+  ScaledSmallProgram(double factor, double forceScale) : factor_(factor), forceScale_(forceScale) {}
+  double objective(const Eigen::VectorXd& x) override { return factor_ * SmallProgram::objective(x); }
+  void objectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+    SmallProgram::objectiveGradient(x, g);
+    g *= factor_;
+  }
+  double forceScale() const override { return forceScale_; }
+
+ private:
+  double factor_, forceScale_;
+};
+
+/// The note a solve's result carries when Ipopt saw its objective scaled; empty when it did not.
+std::string scalingNote(const SolverResult& r) {
+  for (const std::string& note : r.notes)
+    if (note.find("scale_objective") != std::string::npos) return note;
+  return {};
+}
+
+TEST(IpoptSolver, AnObjectiveMoreThanAHundredTimesBelowTheWeightIsScaledUpToItAndReportedUnscaled) {
+  IpoptSolver solver;
+  solver.setName("ipopt");
+  ScaledSmallProgram small(1e-3, 10);  // 0.005 at the start against 10 N: Ipopt sees it times 2000
+  SolverResult r = solver.solve(small);
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_NEAR(r.x[0], 0, 1e-8);
+  EXPECT_NEAR(r.x[1], 1, 1e-8);
+  EXPECT_NEAR(r.objective, 2e-3, 1e-12);  // 1e-3 ((0 - 1)^2 + (1 - 2)^2), not scaled
+  EXPECT_NE(scalingNote(r).find("multiplied by 2000 "), std::string::npos) << scalingNote(r);
+
+  // A later solve of the same solver (a refinement round, from near the solution) keeps the factor.
+  ScaledSmallProgram later(1e-3, 10);
+  r = solver.solve(later);
+  EXPECT_NE(scalingNote(r).find("multiplied by 2000 "), std::string::npos) << scalingNote(r);
+
+  IpoptSolver capped;  // at most 1e4
+  ScaledSmallProgram tiny(1e-9, 10);
+  r = capped.solve(tiny);
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_NE(scalingNote(r).find("multiplied by 1e+04 "), std::string::npos) << scalingNote(r);
+}
+
+TEST(IpoptSolver, AnObjectiveWithinAHundredTimesOfTheWeightOrWithoutOneOrWithScalingOffIsLeftToIpopt) {
+  for (const auto& [factor, forceScale, scale] : {std::tuple{1e-3, 0.4, true},  // 80 times below the weight
+                                                  std::tuple{1e-3, 0.0, true},  // no weight (no gravity)
+                                                  std::tuple{1e-3, 10.0, false}}) {
+    SCOPED_TRACE("factor " + std::to_string(factor) + ", force scale " + std::to_string(forceScale));
+    IpoptSolver solver;
+    solver.scale_objective = scale;
+    ScaledSmallProgram program(factor, forceScale);
+    const SolverResult r = solver.solve(program);
+    ASSERT_TRUE(r.success) << r.status;
+    EXPECT_EQ(scalingNote(r), "");
+    EXPECT_NEAR(r.x[1], 1, 1e-8);
+  }
 }
 
 TEST(IpoptSolver, OutputFileGetsIpoptsReportInAFolderItCreates) {

@@ -1,20 +1,19 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- NOT A SHIPPED SETUP: the walk as far as it goes, for measuring (Tests/Benchmarks/RESULTS.md,
-     "the planar human"). From the generated guess it does not yet reach Solve_Succeeded with the
-     solver's defaults on 50 intervals; on 25 it ends Solved_To_Acceptable_Level.
-     One gait cycle of the planar human (Models/human2d.osim, 75 kg, 1.75 m, torque-driven) at an
+<!-- One gait cycle of the planar human (Models/human2d.osim, 75 kg, 1.75 m, torque-driven) at an
      average speed of 1.3 m/s: a stride of 1.43 m in 1.1 s (about 109 steps a minute), from right
      heel strike to the next. The state at the end is the state at the start, the torso 1.43 m
      further on. No symmetry between the legs is imposed.
      Contact schedule (each foot rolls heel, flat foot, toe; % of the cycle): right heel 0-6,
      right heel and toe 6-40, right toe 40-62 (toe-off); left toe until 12, left heel strike at 50,
-     left heel 50-56, heel and toe 56-90, toe 90-100. Stance 62% of the cycle. Where the feet
-     land is the optimizer's choice (no slip while down, friction 0.8); out of contact they stay
-     above the ground.
+     left heel 50-56, heel and toe 56-90, toe 90-100. Stance 62% of the cycle. The phase times are
+     given, not predicted. Where the feet land is the optimizer's choice (no slip while down,
+     friction 0.8); out of contact they stay above the ground.
      Objective: the normalized effort, the integral of sum_j (tau_j / tau_max,j)^2, tau_max the
-     model's peak isometric torques (Anderson et al. 2007). -->
+     model's peak isometric torques (Anderson et al. 2007), within those limits and the joint
+     ranges. Error control: MeshRefinement's defaults. -->
 <SpacetimeTool name="human_walk">
-    <model_file>../../Models/human2d.osim</model_file>
+    <num_threads>2</num_threads>
+    <model_file>../Models/human2d.osim</model_file>
     <time_range>0 1.1</time_range>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
@@ -91,6 +90,9 @@
         </NonPenetration>
         <GeneralizedForceBounds name="torque_limits"/>
     </constraints>
+    <mesh_refinement>
+        <MeshRefinement name="error_control"/>
+    </mesh_refinement>
     <solver>
         <IpoptSolver name="ipopt">
         </IpoptSolver>
