@@ -32,8 +32,14 @@ void ContactPhase::initialize(const ProblemInfo& info) {
                               formatDouble(info.finalTime) + "]");
   initialTime_ = info.initialTime;
   finalTime_ = info.finalTime;
-  opensAfterStart_ = zero_force_at_transitions && startTime() > info.initialTime + kPhaseTimeTolerance;
-  closesBeforeEnd_ = zero_force_at_transitions && endTime() < info.finalTime - kPhaseTimeTolerance;
+  const bool opensAfterStart = zero_force_at_transitions && startTime() > info.initialTime + kPhaseTimeTolerance;
+  const bool closesBeforeEnd = zero_force_at_transitions && endTime() < info.finalTime - kPhaseTimeTolerance;
+  zeroAtStart_.clear();
+  zeroAtEnd_.clear();
+  for (int marker : markerIndices_) {
+    zeroAtStart_.push_back(opensAfterStart && !alreadyDown(info, marker));
+    zeroAtEnd_.push_back(closesBeforeEnd && !staysDown(info, marker));
+  }
   placeForceNodes(info);
   rows_.clear();
   frame_ = groundFrame(info.model.up());
@@ -243,6 +249,13 @@ std::vector<GroundContact> ContactPhase::groundContacts() const {
   return out;
 }
 
+bool ContactPhase::staysDown(const ProblemInfo& info, int marker) const {
+  for (const GroundContact& g : info.groundContacts)
+    if (g.marker == marker && g.end > endTime() + kPhaseTimeTolerance && std::abs(g.start - endTime()) <= kPhaseTimeTolerance)
+      return true;
+  return false;
+}
+
 bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {
   for (const GroundContact& g : info.groundContacts)
     if (g.marker == marker && g.start < startTime() - kPhaseTimeTolerance && std::abs(g.end - startTime()) <= kPhaseTimeTolerance)
@@ -301,13 +314,12 @@ void ContactPhase::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
   // Where the contact begins or ends inside the problem (touchdown, takeoff), the force is zero:
   // the motion's accelerations are continuous there, so a force that jumped would break the
   // physical law just outside the phase (the replay would feel the jump).
-  for (int j : {0, numNodes() - 1}) {
-    const bool inside = j == 0 ? opensAfterStart_ : closesBeforeEnd_;
-    if (!inside) continue;
-    for (size_t m = 0; m < markers.get().size(); ++m)
+  for (size_t m = 0; m < markers.get().size(); ++m)
+    for (int j : {0, numNodes() - 1}) {
+      if (!(j == 0 ? zeroAtStart_[m] : zeroAtEnd_[m])) continue;
       for (int axis = 0; axis < 3; ++axis)
         lower[forceIndex(static_cast<int>(m), j, axis)] = upper[forceIndex(static_cast<int>(m), j, axis)] = 0;
-  }
+    }
 }
 
 Eigen::VectorXd ContactPhase::ownInitialGuess() const {
@@ -315,7 +327,7 @@ Eigen::VectorXd ContactPhase::ownInitialGuess() const {
   Eigen::VectorXd y = Eigen::VectorXd::Zero(numOwnVariables());
   for (size_t m = 0; m < markers.get().size(); ++m)
     for (int j = 0; j < numNodes(); ++j)
-      if (!((j == 0 && opensAfterStart_) || (j == numNodes() - 1 && closesBeforeEnd_)))
+      if (!((j == 0 && zeroAtStart_[m]) || (j == numNodes() - 1 && zeroAtEnd_[m])))
         y[forceIndex(static_cast<int>(m), j, 1)] = weightPerMarker_;  // (zero at a touchdown or takeoff)
   return y;
 }

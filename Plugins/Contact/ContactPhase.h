@@ -46,8 +46,10 @@ namespace spacetime {
 /// mesh's phase boundaries (discontinuityTimes()), where the accelerations and the force may jump.
 /// A marker may stay down from one phase into the next that starts as it ends (heel, then heel and
 /// toe, then toe: a rolling foot); it then gets no touchdown rows in the later phase
-/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` the force is zero where a phase
-/// begins or ends inside the problem's time range (a soft, impact-free touchdown and takeoff).
+/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` a marker's force is zero where
+/// it touches down or lifts off inside the problem's time range (a soft, impact-free touchdown and
+/// takeoff); a marker that stays down across a phase boundary (the heel from the heel strike into
+/// the flat foot) is free there, as it neither lands nor leaves.
 class ContactPhase : public PathConstraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
@@ -63,7 +65,8 @@ class ContactPhase : public PathConstraint, public ForceVariables {
       "Pieces of the piecewise linear contact force; 0: a node at every evaluation point in the interval."};
   Property<bool> zero_force_at_transitions{
       this, "zero_force_at_transitions", false,
-      "Zero force where the contact begins or ends inside the problem's time range (touchdown, takeoff)."};
+      "Zero force where a marker touches down or lifts off inside the problem's time range (not where it stays "
+      "down from the phase before or into the next)."};
   Property<bool> planar{this, "planar", true,
                         "Motion in the plane of up and the first tangent (x-y for a y-up model, x-z for z-up): no "
                         "force along the second tangent, no rows along it, the cone exact in 2D."};
@@ -115,6 +118,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   bool freeGroundPoints() const { return ground_points.get().empty(); }
   /// True when another phase holds `marker` on the ground until this one starts.
   bool alreadyDown(const ProblemInfo& info, int marker) const;
+  /// Whether a phase that starts as this one ends holds `marker` after it (the heel strike's
+  /// heel, which the flat foot holds on).
+  bool staysDown(const ProblemInfo& info, int marker) const;
   /// Index of force component `axis` of marker m at node j among the own variables.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   int forceIndex(int m, int node, int axis) const { return (m * numNodes() + node) * 3 + axis; }
@@ -133,7 +139,10 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();  // the ground frame (groundFrame()) of the model's up
   std::unique_ptr<ContactTouchdown> touchdown_;
   std::vector<GuessHint> hints_;
-  bool opensAfterStart_ = false, closesBeforeEnd_ = false;  // touchdown / takeoff inside the problem
+  // Per marker, with zero_force_at_transitions: its force is zero at the phase's start (a
+  // touchdown inside the problem, not a marker already down) and at its end (a takeoff inside the
+  // problem, not a marker that stays down into the next phase).
+  std::vector<char> zeroAtStart_, zeroAtEnd_;
   void placeOnGroundPoints(const Model& model);
   double weightPerMarker_ = 0;  // the guess: the model's weight shared by the markers
 };

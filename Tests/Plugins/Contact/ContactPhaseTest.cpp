@@ -256,6 +256,31 @@ TEST(ContactPhase, ForceIsZeroAtATouchdownOrTakeoffInsideTheProblemWhenAsked) {
   EXPECT_EQ(c.ownInitialGuess()[(0 * nodes + last) * 3 + 1], 0);  // the guess obeys it
 }
 
+TEST(ContactPhase, ZeroForceAtTransitionsLeavesFreeAMarkerThatStaysDownAcrossTheBoundary) {
+  // A rolling foot: heel and toe down on [0.2, 0.5] s, the heel down from [0, 0.2] s before it,
+  // the toe on into [0.5, 0.8] s after it. Only the toe touches down at 0.2 s and only the heel
+  // lifts off at 0.5 s; the force of a marker that stays down may be anything at the boundary.
+  auto model = Model::load(modelPath("luxo.osim"));
+  const int heel = model->markerIndex("heel"), toe = model->markerIndex("toe");
+  ContactPhase c;
+  stanceWithFourForceIntervals(c, 0.2, 0.5, -0.1);
+  c.zero_force_at_transitions = true;
+  ProblemInfo info{*model, 0, 1, false};
+  info.groundContacts = {{heel, 0, 0.2}, {heel, 0.2, 0.5}, {toe, 0.2, 0.5}, {toe, 0.5, 0.8}};
+  c.initialize(info);
+  Eigen::VectorXd lower, upper;
+  c.ownVariableBounds(lower, upper);
+  const int nodes = 5, last = nodes - 1, heelIndex = 0, toeIndex = 1;
+  auto vertical = [&](int m, int node) { return (m * nodes + node) * 3 + 1; };
+  EXPECT_TRUE(std::isinf(upper[vertical(heelIndex, 0)]));  // the heel was down already
+  EXPECT_EQ(upper[vertical(toeIndex, 0)], 0);               // the toe touches down
+  EXPECT_EQ(upper[vertical(heelIndex, last)], 0);           // the heel lifts off
+  EXPECT_TRUE(std::isinf(upper[vertical(toeIndex, last)]));  // the toe stays down
+  const Eigen::VectorXd guess = c.ownInitialGuess();
+  EXPECT_GT(guess[vertical(heelIndex, 0)], 0);
+  EXPECT_EQ(guess[vertical(toeIndex, 0)], 0);
+}
+
 TEST(ContactPhase, TheSampleASolutionFileWritesJustBeforeATakeoffIsStillInTheStance) {
   // SolutionOutput writes the limit from before a phase boundary a nanosecond per second of
   // motion early; evaluated there from either side it must see the stance's force, as the
