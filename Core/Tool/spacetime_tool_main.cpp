@@ -68,8 +68,12 @@ int execPythonModule(const std::string& module, const std::vector<std::string>& 
   return 2;
 }
 
-/// `spacetime-tool report RESULTS_DIR`: `python3 -m spacetime.report RESULTS_DIR`.
-int runReport(const std::string& resultsDir) { return execPythonModule("report", {resultsDir}, "report " + resultsDir); }
+/// `spacetime-tool report RESULTS_DIR [--gait-reference FILE]`: `python3 -m spacetime.report` with the same.
+int runReport(const std::string& resultsDir, const std::string& gaitReference) {
+  std::vector<std::string> arguments{resultsDir};
+  if (!gaitReference.empty()) arguments.insert(arguments.end(), {"--gait-reference", gaitReference});
+  return execPythonModule("report", arguments, "report " + resultsDir);
+}
 
 /// What the command line asked for: the options of the main command and of each subcommand, and
 /// the subcommands themselves (each true once parsed).
@@ -90,7 +94,7 @@ struct CommandLine {
   std::string checkSetup, checkSolution;
   spacetime::DerivativeCheckOptions checkOptions;
   CLI::App* checkCommand = nullptr;
-  std::string reportDir;
+  std::string reportDir, gaitReference;
   CLI::App* reportCommand = nullptr;
   std::string studyFile, studyScheduler;
   int studyWorkers = 0;
@@ -170,6 +174,9 @@ void addSubcommands(CLI::App& app, CommandLine& cl) {
       "report", "Write RESULTS_DIR/report.html: plots and an animation of a results folder (python3 -m spacetime.report)");
   cl.reportCommand->add_option("results_dir", cl.reportDir, "A results folder (solution.sto, summary.json, ...)")
       ->required();
+  cl.reportCommand->add_option("--gait-reference", cl.gaitReference,
+                               "A reference stride (as Tests/data/winter2009_walking_stride.csv) drawn beside a walk's "
+                               "gait plots");
   auto* study = cl.studyCommand = app.add_subcommand(
       "study", "Run a study file (<SpacetimeStudy>): every variant as a task on Dask, each into its own results folder, "
                "then study.csv and study.html (python3 -m spacetime.study)");
@@ -379,7 +386,7 @@ int run(int argc, char** argv) {
   spdlog::set_pattern("[%l] %v");
   spdlog::set_level(spdlog::level::from_str(cl.logLevel));
 
-  if (*cl.reportCommand) return runReport(cl.reportDir);
+  if (*cl.reportCommand) return runReport(cl.reportDir, cl.gaitReference);
   for (const std::string& limit : cl.limits) spacetime::setInputLimit(limit);
   spacetime::Registry& registry = spacetime::Registry::global();
   spacetime::registerCoreComponents(registry);

@@ -82,10 +82,18 @@ void ContactPhase::placeForceNodes(const ProblemInfo& info) {
       nodes_.push_back(startTime() + (endTime() - startTime()) * j / num_force_intervals);
     return;
   }
+  // Where another constraint's phase boundary splits the mesh inside this phase, the two points
+  // at that time (the limits from before and after it) are two nodes: the force may jump there
+  // as the accelerations do (the other foot lifts off, this one takes its load at once). Points
+  // that merely share a time on the same side are one node.
+  Side lastSide = Side::Either;
   for (size_t k = 0; k < info.evaluationTimes.size(); ++k) {
     const double t = info.evaluationTimes[k];
     const Side side = k < info.evaluationSides.size() ? info.evaluationSides[k] : Side::Either;
-    if (appliesAt(t, side) && (nodes_.empty() || t > nodes_.back() + kPhaseTimeTolerance)) {
+    const bool newTime = nodes_.empty() || t > nodes_.back() + kPhaseTimeTolerance;
+    const bool afterABoundary = !newTime && side == Side::After && lastSide == Side::Before;
+    if (appliesAt(t, side) && (newTime || afterABoundary)) {
+      lastSide = side;
       nodes_.push_back(t);
       nodePoints_.push_back(static_cast<int>(k));
     }

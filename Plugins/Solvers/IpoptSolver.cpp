@@ -272,6 +272,9 @@ bool mayBeTheLinearSolvers(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
+/// Ipopt's own default acceptable_tol.
+constexpr double kIpoptAcceptableTolerance = 1e-6;
+
 /// The factor that brings the objective at the program's initial guess up to its force scale
 /// when it is more than 100 times smaller (the class notes), at most 1e4; otherwise 1.
 double objectiveScaleAt(NonlinearProgram& program) {
@@ -373,7 +376,13 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
           "the model's weight {:.4g} N)",
           objectiveScale_, program.objective(program.initialGuess()), program.forceScale());
   }
-  if (objectiveScale_ != 1) ok = ok && o.SetNumericValue("obj_scaling_factor", objectiveScale_);
+  // Ipopt's tol and acceptable_tol apply to the scaled problem, whose dual infeasibility is the
+  // factor times the user's: scaled with it, they keep their meaning for the problem as stated
+  // (unscaled, the stop would demand a factor's more accuracy than Ipopt's rounding can give).
+  if (objectiveScale_ != 1)
+    ok = ok && o.SetNumericValue("obj_scaling_factor", objectiveScale_) &&
+         o.SetNumericValue("tol", tolerance * objectiveScale_) &&
+         o.SetNumericValue("acceptable_tol", kIpoptAcceptableTolerance * objectiveScale_);
   if (!ok) throw error("Ipopt rejected an option");
   options.applyTo(o);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {

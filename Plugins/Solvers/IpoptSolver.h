@@ -56,7 +56,10 @@ namespace spacetime {
 /// barrier and the regularization large against the objective's curvature, and the solve
 /// creeping toward its optimum for hundreds of iterations. So by default the objective Ipopt sees
 /// is scaled up to the weight at the first solve's start (by M g / f(x0) when that is at least
-/// 100, at most 1e4), once per solver, so that a run's later solves see the same problem. Within
+/// 100, at most 1e4), once per solver, so that a run's later solves see the same problem. Ipopt's
+/// tol and acceptable_tol are scaled by the same factor, so that `tolerance` keeps its meaning for
+/// the problem as stated (without that, the refined walk's re-solves stalled at the optimum with
+/// a dual infeasibility of 1e-8 to 5e-8 against the factor's 1488 times stricter stop). Within
 /// a factor 100 of the weight (the range Ipopt's own gradient-based scaling also leaves alone, its
 /// nlp_scaling_max_gradient), or above it, the objective is left to Ipopt: there a factor does not
 /// speed the solve, but it does move the path, and on the Luxo setups, which have several local
@@ -99,7 +102,7 @@ class IpoptSolver : public Solver {
       this, "scale_objective", true,
       "An objective more than 100 times smaller at the start of this solver's first solve than the program's force "
       "scale (the model's weight M g) is multiplied, as Ipopt sees it, by their ratio (at most 1e4; Ipopt's "
-      "obj_scaling_factor), in that "
+      "obj_scaling_factor, with tol and acceptable_tol scaled alike), in that "
       "solve and in this solver's later ones (mesh continuation, refinement rounds); reported values stay unscaled. "
       "See the class notes. false: Ipopt's own scaling only."};
   Property<int> print_level{this, "print_level", 0,

@@ -190,3 +190,32 @@ def test_a_body_whose_points_coincide_is_drawn_as_a_block():
     links = spacetime.report.stick_figure(spacetime.Model(str(SOURCE_DIR / "Models" / "double_pendulum.osim")),
                                           HeldAtDefaults())
     assert links["blocks"] == []  # bodies drawn as segments need no block
+
+
+def test_a_walk_gets_gait_plots_beside_the_reference_stride_and_other_motions_none(tmp_path, report):
+    # A made-up stride of the planar human: the right knee flexing once, the right foot loaded for
+    # the first 60% of the cycle. The gait plot is drawn with the reference stride; a results
+    # folder without a gait model's columns gets none, and asking it for a reference is an error.
+    model = spacetime.Model(str(SOURCE_DIR / "Models" / "human2d.osim"))
+    times = np.linspace(0, 1.1, 45)
+    labels = [c.path + "/value" for c in model.coordinates] + ["/contactset/right_stance/heel_r/force_y"]
+    trajectory = spacetime.Trajectory(labels)
+    for t in times:
+        values = [0.0] * model.num_coordinates
+        values[model.coordinate_index("pelvis_ty")] = 0.94
+        values[model.coordinate_index("knee_angle_r")] = -np.radians(30) * (1 - np.cos(2 * np.pi * t / 1.1))
+        load = 735.75 * np.sin(np.pi * t / 0.66) if t <= 0.66 else 0.0
+        trajectory.append_row(t, values + [load])
+    spacetime.write_sto(trajectory, str(tmp_path / "solution.sto"))
+    (tmp_path / "summary.json").write_text(json.dumps({"name": "a_walk", "model": str(SOURCE_DIR / "Models" /
+                                                                                      "human2d.osim")}))
+    reference = str(SOURCE_DIR / "Tests" / "data" / "winter2009_walking_stride.csv")
+    page = open(spacetime.report.write_report(str(tmp_path), gait_reference=reference)).read()
+    assert 'id="plot-gait"' in page and "beside the reference stride (winter2009_walking_stride.csv)" in page
+    stride = spacetime.report.read_gait_reference(reference)
+    assert stride["vertical force"].max() == pytest.approx(604.5 / (56.7 * 9.81))
+    assert stride["knee flexion"].max() == pytest.approx(66.5)
+    assert 'id="plot-gait"' not in open(report).read()  # the double pendulum does not walk
+    with pytest.raises(ValueError, match="no gait"):
+        spacetime.report.write_report(os.path.dirname(report), output=str(tmp_path / "other.html"),
+                                      gait_reference=reference)

@@ -9,6 +9,9 @@ script and its data are inline) showing what a run of ``spacetime-tool`` (or
   contact), the convergence history (history.csv) and the verifier's deviation over time
   (verification.sto: |solution q - replayed q| per coordinate, with the tolerance);
 - the backward error over time as a share of the weight, with max_backward_error and the verdict;
+- for a walk of a gait model (OpenSim's names hip_flexion_r, knee_angle_r, ankle_angle_r, and
+  right-foot markers ending in _r): the right side's angles and ground force over the percent of
+  the cycle, beside a reference stride when ``--gait-reference`` gives one;
 - an animation of the model as a stick figure, drawn from the body frames, the joints and the
   markers (positions computed with the model bindings), projected on the vertical plane of the
   motion, with play/pause, a speed choice and a time slider; contact forces are drawn as arrows.
@@ -117,6 +120,77 @@ def plot_contact_forces(solution):
     lines = [("/".join(label.split("/")[-3:]), solution.column(label)) for label in marker_force_labels(solution)
              if np.any(solution.column(label) != 0)]
     return plot_lines(solution.times, lines, "Contact forces (ground frame)", "force (N)", "x-small")
+
+
+GAIT_ANGLES = [("hip_flexion_r", "hip flexion", 1), ("knee_angle_r", "knee flexion", -1),
+               ("ankle_angle_r", "ankle dorsiflexion", 1)]
+
+
+def gait_columns(solution):
+    """The right leg's angle columns and right-foot force columns of a gait model (OpenSim's gait
+    names: hip_flexion_r, knee_angle_r with flexion negative, ankle_angle_r; markers ending in _r),
+    or None when the solution is not a walk of such a model."""
+    angles = {}
+    for label in solution.labels:
+        if label.endswith("/value") and coordinate_name(label) in {name for name, _, _ in GAIT_ANGLES}:
+            angles[coordinate_name(label)] = label
+    forces = [label for label in marker_force_labels(solution)
+              if marker_force_column(label)["marker"].endswith("_r") and marker_force_column(label)["axis"] in (0, 1)]
+    if len(angles) < len(GAIT_ANGLES) or not forces:
+        return None
+    return angles, forces
+
+
+def read_gait_reference(path):
+    """A reference stride (Tests/data/winter2009_walking_stride.csv's columns: percent, ankle_deg,
+    knee_deg, hip_deg, grf_x_N, grf_y_N; '#' comments, whose 'Body mass M kg' gives the weight)."""
+    mass = None
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                words = line.replace(",", " ").split()
+                if "Body" in words and "mass" in words:
+                    mass = float(words[words.index("mass") + 1])
+                continue
+            if line.strip() and not line.startswith("percent"):
+                rows.append([float(v) for v in line.split(",")])
+    if mass is None or not rows:
+        raise ValueError(f"{path}: expected a '# ... Body mass M kg' comment and rows of percent,ankle_deg,knee_deg,"
+                         f"hip_deg,grf_x_N,grf_y_N")
+    data = np.array(rows)
+    weight = mass * 9.81
+    return {"percent": data[:, 0], "ankle dorsiflexion": data[:, 1], "knee flexion": data[:, 2],
+            "hip flexion": data[:, 3], "fore-aft force": data[:, 4] / weight, "vertical force": data[:, 5] / weight}
+
+
+def plot_gait(solution, columns, weight, reference=None):
+    """The right side over the percent of the cycle (the solution's time range): hip, knee and ankle
+    angles in degrees and the right foot's ground force in body weights, beside a reference stride."""
+    angles, forces = columns
+    times = np.asarray(solution.times)
+    percent = 100 * (times - times[0]) / (times[-1] - times[0])
+    curves = [(title, sign * np.degrees(solution.column(angles[name])), "degrees") for name, title, sign in GAIT_ANGLES]
+    for axis, title in ((1, "vertical force"), (0, "fore-aft force")):
+        total = np.zeros(len(times))
+        for label in forces:
+            if marker_force_column(label)["axis"] == axis:
+                total += np.asarray(solution.column(label))
+        curves.append((title, total / weight, "body weights"))
+    fig, axes = plt.subplots(2, 3, figsize=(11, 5.5), squeeze=False)
+    for ax, (title, values, unit) in zip(axes.flat, curves):
+        ax.plot(percent, values, label="this walk")
+        if reference is not None:
+            ax.plot(reference["percent"], reference[title], "k--", label="reference stride")
+        ax.set_title(title, fontsize="medium")
+        ax.set_xlabel("% of the cycle")
+        ax.set_ylabel(unit)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(loc="best", fontsize="small")
+    axes.flat[-1].axis("off")
+    fig.suptitle("Gait: the right side over the cycle")
+    fig.tight_layout()
+    return figure_to_png(fig)
 
 
 def plot_history(history):
@@ -507,8 +581,9 @@ def figure(plot_id, png, caption):
             f'src="data:image/png;base64,{png}"><figcaption>{html_escape(caption)}</figcaption></figure>')
 
 
-def write_report(results_dir, output=None, model_file=None):
-    """Writes the report of a results folder; returns the path of the HTML file."""
+def write_report(results_dir, output=None, model_file=None, gait_reference=None):
+    """Writes the report of a results folder; returns the path of the HTML file. `gait_reference`: a
+    reference stride's file (read_gait_reference) drawn beside a walk's gait plots."""
     results_dir = os.path.abspath(results_dir)
     summary_path = os.path.join(results_dir, "summary.json")
     solution_path = os.path.join(results_dir, "solution.sto")
@@ -531,6 +606,16 @@ def write_report(results_dir, output=None, model_file=None):
              figure("generalized-forces", plot_generalized_forces(solution, rotational), "Generalized forces")]
     if marker_force_labels(solution):
         plots.append(figure("contact-forces", plot_contact_forces(solution), "Contact forces"))
+    gait = gait_columns(solution)
+    if gait is not None:
+        reference = read_gait_reference(gait_reference) if gait_reference else None
+        weight = model.total_mass * float(np.linalg.norm(model.gravity))
+        caption = "Gait over the cycle" + (f" beside the reference stride ({os.path.basename(gait_reference)})"
+                                           if gait_reference else "")
+        plots.append(figure("gait", plot_gait(solution, gait, weight, reference), caption))
+    elif gait_reference:
+        raise ValueError("--gait-reference: the solution has no gait (hip_flexion_r, knee_angle_r, ankle_angle_r "
+                         "and right-foot contact forces)")
     if history and len(history.get("iteration", [])):
         plots.append(figure("history", plot_history(history), "Convergence history"))
     if verification is not None and verification.num_rows:
@@ -576,9 +661,11 @@ def main(argv=None):
     parser.add_argument("results_dir", help="a folder written by spacetime-tool (solution.sto, summary.json, ...)")
     parser.add_argument("--output", help="the HTML file to write (default RESULTS_DIR/report.html)")
     parser.add_argument("--model", help="the model file (default: the one summary.json names)")
+    parser.add_argument("--gait-reference", help="a reference stride (as Tests/data/winter2009_walking_stride.csv) "
+                                                 "drawn beside a walk's gait plots")
     args = parser.parse_args(argv)
     try:
-        path = write_report(args.results_dir, args.output, args.model)
+        path = write_report(args.results_dir, args.output, args.model, args.gait_reference)
     except (OSError, RuntimeError, ValueError) as e:  # spacetime.Error is a RuntimeError
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -281,6 +281,36 @@ TEST(ContactPhase, ZeroForceAtTransitionsLeavesFreeAMarkerThatStaysDownAcrossThe
   EXPECT_EQ(guess[vertical(toeIndex, 0)], 0);
 }
 
+TEST(ContactPhase, AnotherPhasesBoundaryInsideThisOneGivesTheForceANodeOnEachSide) {
+  // Points of a mesh split at 0.2 s by another constraint's phase boundary (the other foot lifts
+  // off): the limits from before and after it share the time. The force of this stance, on
+  // [0, 0.4] s, has a node at each, so that the law at the point after the boundary sees a force
+  // of its own (it may jump, as the accelerations do), not none.
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stanceWithFourForceIntervals(c, 0, 0.4, -0.1);
+  c.num_force_intervals = 0;  // a node at every evaluation point
+  ProblemInfo info{*model, 0, 0.4, false};
+  info.evaluationTimes = {0, 0.1, 0.2, 0.2, 0.3, 0.4};
+  info.evaluationSides = {Side::Either, Side::Either, Side::Before, Side::After, Side::Either, Side::Either};
+  info.pointInterpolation = [&](double t, Side side) -> std::vector<std::pair<int, double>> {
+    for (int k = 0; k < 6; ++k)
+      if (std::abs(info.evaluationTimes[k] - t) < 1e-12 && (t != 0.2 || info.evaluationSides[k] == side))
+        return {{k, 1.0}};
+    return {};
+  };
+  c.initialize(info);
+  EXPECT_EQ(c.numOwnVariables(), 2 * 6 * 3);  // two markers, six nodes, three components
+  for (Side side : {Side::Before, Side::After}) {
+    std::vector<MarkerForceMap> maps;
+    c.markerForces(0.2, side, maps);
+    ASSERT_EQ(maps.size(), 2u);
+    const int node = side == Side::Before ? 2 : 3, heelVertical = node * 3 + 1;
+    EXPECT_EQ(maps[0].map(1, heelVertical), 1) << (side == Side::Before ? "before" : "after");
+    EXPECT_EQ(maps[0].map.cwiseAbs().sum(), 3);  // that node's three components, no other
+  }
+}
+
 TEST(ContactPhase, TheSampleASolutionFileWritesJustBeforeATakeoffIsStillInTheStance) {
   // SolutionOutput writes the limit from before a phase boundary a nanosecond per second of
   // motion early; evaluated there from either side it must see the stance's force, as the

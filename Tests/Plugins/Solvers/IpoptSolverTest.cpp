@@ -114,10 +114,20 @@ std::string scalingNote(const SolverResult& r) {
 }
 
 TEST(IpoptSolver, AnObjectiveMoreThanAHundredTimesBelowTheWeightIsScaledUpToItAndReportedUnscaled) {
+  const auto folder = ipoptOutputFolder();
   IpoptSolver solver;
   solver.setName("ipopt");
+  solver.output_file.set((folder / "ipopt.txt").string());
+  solver.options.set("print_user_options", "yes");
   ScaledSmallProgram small(1e-3, 10);  // 0.005 at the start against 10 N: Ipopt sees it times 2000
   SolverResult r = solver.solve(small);
+  // Ipopt's stopping tolerances are scaled with it, so that they mean what they say of the
+  // problem as stated.
+  const std::string text = readAll(folder / "ipopt.txt");
+  std::filesystem::remove_all(folder);
+  EXPECT_NE(text.find("obj_scaling_factor = 2000"), std::string::npos) << text.substr(0, 3000);
+  EXPECT_NE(text.find("tol = 2e-05"), std::string::npos) << text.substr(0, 3000);
+  EXPECT_NE(text.find("acceptable_tol = 0.002"), std::string::npos) << text.substr(0, 3000);
   ASSERT_TRUE(r.success) << r.status;
   EXPECT_NEAR(r.x[0], 0, 1e-8);
   EXPECT_NEAR(r.x[1], 1, 1e-8);
