@@ -16,7 +16,7 @@ list(FILTER SPACETIME_TEST_SOURCES EXCLUDE REGEX ".*/Core/Verification/Corrupted
 option(SPACETIME_UNIT_TESTS "Build every unit test (OFF: only the test files holding the solve tests)" ON)
 set(SPACETIME_SOLVE_TEST_FILES
   Setups/LuxoJumpTest Setups/LuxoJumpMeshTest Setups/LuxoHurdleTest Setups/DoublePendulumConvergenceTest
-  Setups/DerivativeCheckTest Setups/UrdfSetupsTest Setups/ParticleSetupsTest Setups/HumanSquatJumpTest Setups/HumanWalkTest
+  Setups/DerivativeCheckTest Setups/UrdfSetupsTest Setups/ParticleSetupsTest Setups/HumanSquatJumpTest Setups/HumanWalkTest Setups/HumanSitToStandTest
   Core/Tool/MeshRefinementTest
   Core/Tool/SpacetimeToolTest Core/Tool/FailureCausesTest Core/Tool/SetupTemplateTest Core/Tool/ToolInterruptionTest
   Plugins/Solvers/LbfgsPenaltySolverTest Core/Verification/ForwardDynamicsVerifierTest)
@@ -39,7 +39,7 @@ add_dependencies(spacetime_tests spacetime-tool spacetime_plugins spacetime_exam
 # sanitizers (a second without): ./setup.sh test runs the unit tests in its sanitizer stage and
 # leaves these to the optimized build.
 set(SPACETIME_SOLVE_TESTS
-  LuxoJump.*:LuxoJumpMesh.*:LuxoHurdle.*:DoublePendulumConvergence.*:DerivativeCheck.*:UrdfSetups.*:HumanSquatJump.*:HumanWalk.*
+  LuxoJump.*:LuxoJumpMesh.*:LuxoHurdle.*:DoublePendulumConvergence.*:DerivativeCheck.*:UrdfSetups.*:HumanSquatJump.*:HumanWalk.*:HumanSitToStand.*
   MeshRefinement.LuxoJump*:MeshRefinement.Limits*:SpacetimeTool.TheLawHoldsByDefault*
   SpacetimeTool.AContactBoundaryInsideAMeshInterval*:SpacetimeTool.TheModelsClampedRanges*
   SpacetimeTool.UnactuatedDynamicsFalseDrops*:FailureCauses.ACartForceTooWeak*:FailureCauses.AMinimumTimeSwingUp*
