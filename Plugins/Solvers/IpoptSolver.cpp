@@ -369,7 +369,10 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
     ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
   }
   if (objectiveScale_ == 0) {
-    objectiveScale_ = scale_objective ? objectiveScaleAt(program) : 1;
+    // A user's own obj_scaling_factor (in `options`) is the scaling; tol stays as given then.
+    const bool userScaled = std::any_of(options.entries().begin(), options.entries().end(),
+                                        [](const auto& e) { return e.name == "obj_scaling_factor"; });
+    objectiveScale_ = scale_objective && !userScaled ? objectiveScaleAt(program) : 1;
     if (objectiveScale_ != 1)
       objectiveScaleNote_ = fmt::format(
           "Ipopt saw the objective multiplied by {:.4g} (scale_objective: {:.4g} at the first solve's start, against "

@@ -104,7 +104,7 @@ class IpoptSolver : public Solver {
       "scale (the model's weight M g) is multiplied, as Ipopt sees it, by their ratio (at most 1e4; Ipopt's "
       "obj_scaling_factor, with tol and acceptable_tol scaled alike), in that "
       "solve and in this solver's later ones (mesh continuation, refinement rounds); reported values stay unscaled. "
-      "See the class notes. false: Ipopt's own scaling only."};
+      "See the class notes. false, or an obj_scaling_factor in `options`: Ipopt's own scaling only (and that factor)."};
   Property<int> print_level{this, "print_level", 0,
                             "Ipopt's own output, 0-12 (0: only spacetime's progress lines)."};
   Property<std::string> derivative_test{this, "derivative_test", "none",

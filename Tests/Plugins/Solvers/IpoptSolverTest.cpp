@@ -146,7 +146,7 @@ TEST(IpoptSolver, AnObjectiveMoreThanAHundredTimesBelowTheWeightIsScaledUpToItAn
   EXPECT_NE(scalingNote(r).find("multiplied by 1e+04 "), std::string::npos) << scalingNote(r);
 }
 
-TEST(IpoptSolver, AnObjectiveWithinAHundredTimesOfTheWeightOrWithoutOneOrWithScalingOffIsLeftToIpopt) {
+TEST(IpoptSolver, AnObjectiveWithinAHundredTimesOfTheWeightOrWithoutOneOrWithScalingOffOrTheUsersIsLeftToIpopt) {
   for (const auto& [factor, forceScale, scale] : {std::tuple{1e-3, 0.4, true},  // 80 times below the weight
                                                   std::tuple{1e-3, 0.0, true},  // no weight (no gravity)
                                                   std::tuple{1e-3, 10.0, false}}) {
@@ -159,6 +159,13 @@ TEST(IpoptSolver, AnObjectiveWithinAHundredTimesOfTheWeightOrWithoutOneOrWithSca
     EXPECT_EQ(scalingNote(r), "");
     EXPECT_NEAR(r.x[1], 1, 1e-8);
   }
+  // The user's own factor is the scaling.
+  IpoptSolver solver;
+  solver.options.set("obj_scaling_factor", "3");
+  ScaledSmallProgram program(1e-3, 10);
+  const SolverResult r = solver.solve(program);
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_EQ(scalingNote(r), "");
 }
 
 TEST(IpoptSolver, OutputFileGetsIpoptsReportInAFolderItCreates) {
