@@ -33,7 +33,7 @@ if(EXISTS "${_python}")
            COMMAND ${_python} ${_dir}/check_solutions_with_opensim.py --bin ${_bin}
                    --solutions ${SPACETIME_SOLVED_SETUPS})
   set_tests_properties(crosscheck_solutions_with_opensim PROPERTIES FIXTURES_REQUIRED solved_setups)
-  # (the Luxo setups among them: their flight phases are compared)
+  # (every row, contact rows too: their J^T F from OpenSim's station Jacobians)
   set(_tests crosscheck_models_in_opensim crosscheck_sto_with_opensim crosscheck_solutions_with_opensim
              crosscheck_urdf_with_pinocchio)
   add_test(NAME crosscheck_urdf_with_pinocchio

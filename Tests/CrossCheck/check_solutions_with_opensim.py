@@ -16,8 +16,10 @@ e.g. the Luxo jump, whose flight phase is compared):
    path>/value`) and q' (`/speed`), and computes OpenSim's inverse dynamics
    (InverseDynamicsSolver) for q'' (`/accel`); it must equal the file's `/generalized_force`
    columns to 1e-6 relative (max |OpenSim - spacetime| over the row / max |tau| over the
-   trajectory). Rows where the solution has contact forces (`/contactset/` columns not all zero)
-   are not compared (OpenSim's solver is given no external forces here) and are counted as such;
+   trajectory). Where the solution has contact forces (`/contactset/<group>/<marker>/force_<axis>`
+   columns, ground frame), their generalized forces J^T F, from OpenSim's station Jacobians at the
+   markers, are taken off OpenSim's inverse dynamics first (spacetime's tau = ID - J^T F), and such
+   rows are counted;
 4. reads solution.sto through opensim.TimeSeriesTable and opensim.Storage and checks every number
    against the file's text (check_sto_with_opensim.py's one-file check).
 --write-reference rewrites Tests/Core/Model/data/opensim_solution_reference.txt with OpenSim's
@@ -133,6 +135,17 @@ def check_setup(bin_dir, setup, work, reference, solutions=None):
         fail("%s: solution.sto lacks %s" % (name, ", ".join(missing[:4])))
         return 0
     contact = [k for k, label in enumerate(labels) if label.startswith("/contactset/")]
+    # Each contact column's marker (its body and station there) and axis.
+    matter = model.getMatterSubsystem()
+    markers = model.getMarkerSet()
+    contact_force = []
+    for k in contact:
+        marker_name, axis = labels[k].split("/")[-2], "xyz".index(labels[k][-1])
+        marker = markers.get(marker_name)
+        frame = marker.getParentFrame()
+        base = osim.PhysicalFrame.safeDownCast(frame.findBaseFrame())
+        station = frame.findTransformInBaseFrame().shiftFrameStationToBase(marker.get_location())
+        contact_force.append((k, base.getMobilizedBodyIndex(), station, axis))
     times = list(table.getIndependentColumn())
     rows = []
     for i in range(table.getNumRows()):
@@ -143,9 +156,6 @@ def check_setup(bin_dir, setup, work, reference, solutions=None):
     worst, compared, with_contact = 0.0, 0, 0
     stride_rows = []
     for i, row in enumerate(rows):
-        if any(row[k] != 0 for k in contact):
-            with_contact += 1
-            continue
         for k in range(n):
             coordinates.get(k).setValue(state, row[column[paths[k] + "/value"]], False)
             coordinates.get(k).setSpeedValue(state, row[column[paths[k] + "/speed"]])
@@ -155,6 +165,17 @@ def check_setup(bin_dir, setup, work, reference, solutions=None):
             udot.set(u_index[k], row[column[paths[k] + "/accel"]])
         residual = solver.solve(state, udot)
         tau_osim = [residual.get(u_index[k]) for k in range(n)]
+        if any(row[k] != 0 for k, _, _, _ in contact_force):
+            with_contact += 1
+            for k, body, station, axis in contact_force:
+                if row[k] == 0:
+                    continue
+                force = osim.Vec3(0, 0, 0)
+                force.set(axis, row[k])
+                generalized = osim.Vector(state.getNU(), 0.0)
+                matter.multiplyByStationJacobianTranspose(state, body, station, force, generalized)
+                for c in range(n):
+                    tau_osim[c] -= generalized.get(u_index[c])
         tau_ours = [row[column[p + "/generalized_force"]] for p in paths]
         worst = max(worst, max(abs(a - b) for a, b in zip(tau_osim, tau_ours)) / scale)
         compared += 1
@@ -165,7 +186,7 @@ def check_setup(bin_dir, setup, work, reference, solutions=None):
     line = ("%s (%s): %d coordinates, %d rows: OpenSim's inverse dynamics vs spacetime's generalized forces, "
             "max relative difference %.1e%s [%s]"
             % (name, rel(model_file), n, compared, worst,
-               ", %d rows with contact forces not compared" % with_contact if with_contact else "", summary))
+               ", %d of them with contact forces" % with_contact if with_contact else "", summary))
     if compared == 0:
         fail(line + ": nothing compared")
     elif worst <= TOLERANCE:
