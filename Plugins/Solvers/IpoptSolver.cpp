@@ -309,6 +309,27 @@ SolverResult IpoptSolver::solve(NonlinearProgram& program) {
   return again;
 }
 
+bool IpoptSolver::setObjectiveScaling(NonlinearProgram& program, Ipopt::OptionsList& ipoptOptions) {
+  if (objectiveScale_ == 0) {
+    // A user's own obj_scaling_factor (in `options`) is the scaling; tol stays as given then.
+    const bool userScaled = std::any_of(options.entries().begin(), options.entries().end(),
+                                        [](const auto& e) { return e.name == "obj_scaling_factor"; });
+    objectiveScale_ = scale_objective && !userScaled ? objectiveScaleAt(program) : 1;
+    if (objectiveScale_ != 1)
+      objectiveScaleNote_ = fmt::format(
+          "Ipopt saw the objective multiplied by {:.4g} (scale_objective: {:.4g} at the first solve's start, against "
+          "the model's weight {:.4g} N)",
+          objectiveScale_, program.objective(program.initialGuess()), program.forceScale());
+  }
+  if (objectiveScale_ == 1) return true;
+  // Ipopt's tol and acceptable_tol apply to the scaled problem, whose dual infeasibility is the
+  // factor times the user's: scaled with it, they keep their meaning for the problem as stated
+  // (unscaled, the stop would demand a factor's more accuracy than Ipopt's rounding can give).
+  return ipoptOptions.SetNumericValue("obj_scaling_factor", objectiveScale_) &&
+         ipoptOptions.SetNumericValue("tol", tolerance * objectiveScale_) &&
+         ipoptOptions.SetNumericValue("acceptable_tol", kIpoptAcceptableTolerance * objectiveScale_);
+}
+
 SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string& linearSolver, int& statusOut) {
   const bool useHessian = hessian_approximation.get() != "limited-memory" && program.hasHessian();
   program.setHessianKind(hessian_approximation.get() == "exact" ? NonlinearProgram::HessianKind::Exact
@@ -368,24 +389,7 @@ SolverResult IpoptSolver::solveWith(NonlinearProgram& program, const std::string
     if (ec) throw output_file.error("cannot create the folder of '" + outputFile + "': " + ec.message());
     ok = ok && o.SetStringValue("output_file", outputFile) && o.SetIntegerValue("file_print_level", file_print_level);
   }
-  if (objectiveScale_ == 0) {
-    // A user's own obj_scaling_factor (in `options`) is the scaling; tol stays as given then.
-    const bool userScaled = std::any_of(options.entries().begin(), options.entries().end(),
-                                        [](const auto& e) { return e.name == "obj_scaling_factor"; });
-    objectiveScale_ = scale_objective && !userScaled ? objectiveScaleAt(program) : 1;
-    if (objectiveScale_ != 1)
-      objectiveScaleNote_ = fmt::format(
-          "Ipopt saw the objective multiplied by {:.4g} (scale_objective: {:.4g} at the first solve's start, against "
-          "the model's weight {:.4g} N)",
-          objectiveScale_, program.objective(program.initialGuess()), program.forceScale());
-  }
-  // Ipopt's tol and acceptable_tol apply to the scaled problem, whose dual infeasibility is the
-  // factor times the user's: scaled with it, they keep their meaning for the problem as stated
-  // (unscaled, the stop would demand a factor's more accuracy than Ipopt's rounding can give).
-  if (objectiveScale_ != 1)
-    ok = ok && o.SetNumericValue("obj_scaling_factor", objectiveScale_) &&
-         o.SetNumericValue("tol", tolerance * objectiveScale_) &&
-         o.SetNumericValue("acceptable_tol", kIpoptAcceptableTolerance * objectiveScale_);
+  ok = ok && setObjectiveScaling(program, o);
   if (!ok) throw error("Ipopt rejected an option");
   options.applyTo(o);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {

@@ -128,6 +128,9 @@ class IpoptSolver : public Solver {
   /// One Ipopt solve with `linearSolver` (ldlt or mumps); `status` gets Ipopt's
   /// ApplicationReturnStatus.
   SolverResult solveWith(NonlinearProgram& program, const std::string& linearSolver, int& status);
+  /// scale_objective's factor, fixed at the first solve, and Ipopt's options for it; false when
+  /// Ipopt rejects one.
+  bool setObjectiveScaling(NonlinearProgram& program, Ipopt::OptionsList& ipoptOptions);
   /// After a solve with `linearSolver` that ended with ApplicationReturnStatus `status`: this
   /// solver's options worth changing, one sentence each.
   std::vector<std::string> optionsWorthTrying(int status, const std::string& linearSolver) const;
