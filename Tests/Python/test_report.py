@@ -216,6 +216,10 @@ def test_a_walk_gets_gait_plots_beside_the_reference_stride_and_other_motions_no
     assert stride["vertical force"].max() == pytest.approx(604.5 / (56.7 * 9.81))
     assert stride["knee flexion"].max() == pytest.approx(66.5)
     assert 'id="plot-gait"' not in open(report).read()  # the double pendulum does not walk
+    bad = tmp_path / "bad_stride.csv"
+    bad.write_text("# Body mass 56.7 kg\npercent,ankle_deg,knee_deg,hip_deg,grf_x_N,grf_y_N\n0,1,2,3,4\n")
+    with pytest.raises(ValueError, match="bad_stride.csv:3: expected 6 numbers"):
+        spacetime.report.read_gait_reference(str(bad))
     with pytest.raises(ValueError, match="no gait"):
         spacetime.report.write_report(os.path.dirname(report), output=str(tmp_path / "other.html"),
                                       gait_reference=reference)

@@ -147,14 +147,21 @@ def read_gait_reference(path):
     mass = None
     rows = []
     with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                words = line.replace(",", " ").split()
-                if "Body" in words and "mass" in words:
-                    mass = float(words[words.index("mass") + 1])
-                continue
-            if line.strip() and not line.startswith("percent"):
-                rows.append([float(v) for v in line.split(",")])
+        for number, line in enumerate(f, start=1):
+            try:
+                if line.startswith("#"):
+                    words = line.replace(",", " ").split()
+                    if "Body" in words and "mass" in words:
+                        mass = float(words[words.index("mass") + 1])
+                    continue
+                if line.strip() and not line.startswith("percent"):
+                    values = [float(v) for v in line.split(",")]
+                    if len(values) != 6:
+                        raise ValueError(f"{len(values)} values")
+                    rows.append(values)
+            except (ValueError, IndexError) as e:
+                raise ValueError(f"{path}:{number}: expected 6 numbers (percent, ankle_deg, knee_deg, hip_deg, "
+                                 f"grf_x_N, grf_y_N) or a '# ... Body mass M kg' comment: {e}") from None
     if mass is None or not rows:
         raise ValueError(f"{path}: expected a '# ... Body mass M kg' comment and rows of percent,ankle_deg,knee_deg,"
                          f"hip_deg,grf_x_N,grf_y_N")
