@@ -257,17 +257,20 @@ std::vector<GroundContact> ContactPhase::groundContacts() const {
   return out;
 }
 
-bool ContactPhase::staysDown(const ProblemInfo& info, int marker) const {
-  for (const GroundContact& g : info.groundContacts)
-    if (g.marker == marker && g.end > endTime() + kPhaseTimeTolerance && std::abs(g.start - endTime()) <= kPhaseTimeTolerance)
-      return true;
-  return false;
+bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {
+  return heldAcross(info, marker, startTime(), true);
 }
 
-bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {
-  for (const GroundContact& g : info.groundContacts)
-    if (g.marker == marker && g.start < startTime() - kPhaseTimeTolerance && std::abs(g.end - startTime()) <= kPhaseTimeTolerance)
+bool ContactPhase::staysDown(const ProblemInfo& info, int marker) const {
+  return heldAcross(info, marker, endTime(), false);
+}
+
+bool ContactPhase::heldAcross(const ProblemInfo& info, int marker, double boundary, bool fromBefore) {
+  for (const GroundContact& g : info.groundContacts) {
+    const double meets = fromBefore ? g.end : g.start, beyond = fromBefore ? boundary - g.start : g.end - boundary;
+    if (g.marker == marker && beyond > kPhaseTimeTolerance && std::abs(meets - boundary) <= kPhaseTimeTolerance)
       return true;
+  }
   return false;
 }
 
@@ -319,9 +322,8 @@ void ContactPhase::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
       lower[forceIndex(static_cast<int>(m), j, 1)] = 0;  // unilateral: the ground only pushes
       if (planar) lower[forceIndex(static_cast<int>(m), j, 2)] = upper[forceIndex(static_cast<int>(m), j, 2)] = 0;
     }
-  // Where the contact begins or ends inside the problem (touchdown, takeoff), the force is zero:
-  // the motion's accelerations are continuous there, so a force that jumped would break the
-  // physical law just outside the phase (the replay would feel the jump).
+  // With zero_force_at_transitions, where a marker touches down or lifts off inside the problem
+  // the force is zero: a force that jumped there would be felt by the replay as an impact.
   for (size_t m = 0; m < markers.get().size(); ++m)
     for (int j : {0, numNodes() - 1}) {
       if (!(j == 0 ? zeroAtStart_[m] : zeroAtEnd_[m])) continue;

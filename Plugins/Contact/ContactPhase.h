@@ -121,6 +121,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   /// Whether a phase that starts as this one ends holds `marker` after it (the heel strike's
   /// heel, which the flat foot holds on).
   bool staysDown(const ProblemInfo& info, int marker) const;
+  /// Whether another ground contact of `marker` meets `boundary` from before it (fromBefore: it
+  /// ends there, having started earlier) or from after it (it starts there and ends later).
+  static bool heldAcross(const ProblemInfo& info, int marker, double boundary, bool fromBefore);
   /// Index of force component `axis` of marker m at node j among the own variables.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   int forceIndex(int m, int node, int axis) const { return (m * numNodes() + node) * 3 + axis; }

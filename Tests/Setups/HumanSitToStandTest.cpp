@@ -20,8 +20,8 @@ TEST(HumanSitToStand, RisesFromSeatOffAtRestToStandingUprightAtRestOnFeetThatSta
   ASSERT_EQ(r.solver.status, "Solve_Succeeded");
   const Trajectory& s = r.solution;
   const int last = s.numRows() - 1;
-  auto at = [&](int row, const std::string& column) { return s.value(row, s.columnIndex(column)); };
-  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/human2d.osim");
+  auto at = [&](int row, const std::string& column) { return test::valueAt(s, row, column); };
+  const auto model = test::human2d();
   auto data = model->createData();
   const int n = model->numCoordinates();
   EXPECT_NEAR(at(0, "/jointset/knee_r/knee_angle_r/value"), -M_PI / 2, 1e-6);

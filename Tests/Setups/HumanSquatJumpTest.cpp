@@ -22,8 +22,8 @@ TEST(HumanSquatJump, LeavesTheGroundFastEnoughToRiseToItsApexAtRestWithinTheTorq
 
   const Trajectory& s = r.solution;
   const int last = s.numRows() - 1;
-  auto at = [&](int row, const std::string& column) { return s.value(row, s.columnIndex(column)); };
-  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/human2d.osim");
+  auto at = [&](int row, const std::string& column) { return test::valueAt(s, row, column); };
+  const auto model = test::human2d();
   const double mass = model->totalMass(), g = 9.81, takeoff = 0.35;
   EXPECT_NEAR(at(0, "/jointset/knee_r/knee_angle_r/value"), -M_PI / 2, 1e-6);
   EXPECT_NEAR(at(0, "/jointset/knee_l/knee_angle_l/value"), -M_PI / 2, 1e-6);

@@ -51,13 +51,7 @@ int printRealismTable(const Trajectory& s, double weight) {
   const test::GaitCurves winter = test::readWinterStride(std::string(SPACETIME_SOURCE_DIR) +
                                                          "/Tests/data/winter2009_walking_stride.csv");
   const double degrees = 180 / M_PI;
-  std::vector<int> forceX, forceY;
-  for (int k = 0; k < s.numColumns(); ++k) {
-    const std::string& name = s.labels()[k];
-    if (name.rfind("/contactset/", 0) != 0 || name.find("_r/") == std::string::npos) continue;
-    if (name.size() > 8 && name.compare(name.size() - 8, 8, "/force_x") == 0) forceX.push_back(k);
-    if (name.size() > 8 && name.compare(name.size() - 8, 8, "/force_y") == 0) forceY.push_back(k);
-  }
+  const std::vector<int> forceX = test::footForceColumns(s, "r", "x"), forceY = test::footForceColumns(s, "r", "y");
   auto sum = [&](const std::vector<int>& columns, double t) {
     double total = 0;
     for (int k : columns) total += sampleAt(s, k, t);
@@ -114,8 +108,8 @@ TEST(HumanWalk, APeriodicStrideAtTheGivenSpeedWithFeetThatHoldTheirGroundPointsW
 
   const Trajectory& s = r.solution;
   const int last = s.numRows() - 1;
-  auto at = [&](int row, const std::string& column) { return s.value(row, s.columnIndex(column)); };
-  const auto model = Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/human2d.osim");
+  auto at = [&](int row, const std::string& column) { return test::valueAt(s, row, column); };
+  const auto model = test::human2d();
   auto data = model->createData();
   const int n = model->numCoordinates();
   const double weight = model->totalMass() * 9.81;
@@ -148,14 +142,10 @@ TEST(HumanWalk, APeriodicStrideAtTheGivenSpeedWithFeetThatHoldTheirGroundPointsW
   }
 
   // A foot in swing carries no force; the figures of the right foot's stance.
+  const std::vector<int> right = test::footForceColumns(s, "r", "y"), left = test::footForceColumns(s, "l", "y");
   auto verticalForce = [&](int row, const std::string& side) {
     double sum = 0;
-    for (int k = 0; k < s.numColumns(); ++k) {
-      const std::string& name = s.labels()[k];
-      if (name.rfind("/contactset/", 0) == 0 && name.find("_" + side + "/") != std::string::npos &&
-          name.size() > 8 && name.compare(name.size() - 8, 8, "/force_y") == 0)
-        sum += s.value(row, k);
-    }
+    for (int k : side == "r" ? right : left) sum += s.value(row, k);
     return sum;
   };
   double peakRight = 0;

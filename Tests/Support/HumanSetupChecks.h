@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "Core/Model/Model.h"
 #include "Core/Tool/SpacetimeTool.h"
@@ -22,6 +24,27 @@ inline SpacetimeTool::Result solveShippedSetup(const std::string& name) {
   SpacetimeTool::Result r = tool->run(folder.string());
   std::filesystem::remove_all(folder);
   return r;
+}
+
+/// Models/human2d.osim.
+inline std::unique_ptr<Model> human2d() { return Model::load(std::string(SPACETIME_SOURCE_DIR) + "/Models/human2d.osim"); }
+
+/// The value of the column labelled `column` at `row`.
+inline double valueAt(const Trajectory& s, int row, const std::string& column) {
+  return s.value(row, s.columnIndex(column));
+}
+
+/// The contact force columns along `axis` ("x" or "y") of one side's markers (named *_r or *_l).
+inline std::vector<int> footForceColumns(const Trajectory& s, const std::string& side, const std::string& axis) {
+  std::vector<int> columns;
+  const std::string marker = "_" + side + "/", suffix = "/force_" + axis;
+  for (int k = 0; k < s.numColumns(); ++k) {
+    const std::string& name = s.labels()[k];
+    if (name.rfind("/contactset/", 0) == 0 && name.find(marker) != std::string::npos && name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      columns.push_back(k);
+  }
+  return columns;
 }
 
 inline void expectWithinTheModelsLimitsAndPhysical(const Model& model, const SpacetimeTool::Result& r) {
