@@ -8,6 +8,12 @@
      left heel 50-56, heel and toe 56-90, toe 90-100. Stance 62% of the cycle. The phase times are
      given, not predicted. Where the feet land is the optimizer's choice (no slip while down,
      friction 0.8); out of contact they stay above the ground.
+     The soles are compliant in one respect: each marker's force rises from zero where it lands,
+     falls to zero where it lifts off, never jumps (also where the foot rolls from heel to flat
+     foot to toe), and changes by at most 10 body weights per second (7360 N/s), about the loading
+     rate measured in walking (8 BW/s at 1.5 m/s, Keller et al. 1996, Clin. Biomech. 11(5)).
+     Without them, rigid contact lets the load land on the flat foot at once, in force spikes no
+     person's walk shows (Tests/Benchmarks/RESULTS.md).
      Objective: the normalized effort, the integral of sum_j (tau_j / tau_max,j)^2, tau_max the
      model's peak isometric torques (Anderson et al. 2007), within those limits and the joint
      ranges. Error control: MeshRefinement's defaults. -->
@@ -46,30 +52,51 @@
         </Periodicity>
         <ContactPhase name="right_heel_strike">
             <markers>heel_r</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0 0.066</time_interval>
         </ContactPhase>
         <ContactPhase name="right_foot_flat">
             <markers>heel_r toe_r</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0.066 0.44</time_interval>
         </ContactPhase>
         <ContactPhase name="right_push_off">
             <markers>toe_r</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0.44 0.682</time_interval>
         </ContactPhase>
         <ContactPhase name="left_push_off">
             <markers>toe_l</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0 0.132</time_interval>
         </ContactPhase>
         <ContactPhase name="left_heel_strike">
             <markers>heel_l</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0.55 0.616</time_interval>
         </ContactPhase>
         <ContactPhase name="left_foot_flat">
             <markers>heel_l toe_l</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0.616 0.99</time_interval>
         </ContactPhase>
         <ContactPhase name="left_toe_at_the_end">
             <markers>toe_l</markers>
+            <zero_force_at_transitions>true</zero_force_at_transitions>
+            <continuous_force>true</continuous_force>
+            <max_force_rate>7360</max_force_rate>
             <time_interval>0.99 1.1</time_interval>
         </ContactPhase>
         <NonPenetration name="right_heel_above_ground">

@@ -20,6 +20,15 @@ struct MarkerForceMap {
   Eigen::Matrix<double, 3, Eigen::Dynamic> map;
 };
 
+/// A marker's force the same just before and just after `time`, along each of `directions`:
+/// the sum of every constraint's force on it (ForceVariables::markerForces), so a force may be
+/// held continuous where one constraint's variables hand it over to another's.
+struct ForceContinuity {
+  int marker = 0;
+  double time = 0;
+  std::vector<Eigen::Vector3d> directions;
+};
+
 /// A value the generated initial guess should pass through (from pose constraints).
 struct GuessHint {
   int coordinate;
@@ -62,6 +71,10 @@ class ForceVariables {
   virtual std::string ownVariableName(int i) const { return "variable " + std::to_string(i); }
   /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
   virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Where a marker's force must not jump across a time at which these variables take it over
+  /// from another constraint's; the problem adds those linear rows after the own ones. Default
+  /// none.
+  virtual std::vector<ForceContinuity> forceContinuities() const { return {}; }
   /// Forces applied at markers at `time` seconds on `side` of it (a force may jump at a phase
   /// boundary), linear in the own variables; they enter inverse dynamics at every point at that
   /// time and side (tau = ... - sum J^T F).

@@ -20,6 +20,27 @@ LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const
     hi.insert(hi.end(), u.data(), u.data() + u.size());
     row += static_cast<int>(block.rows());
   };
+  // d . (F(t-) - F(t+)) = 0 for the marker's force summed over every constraint's variables.
+  auto appendContinuity = [&](const ForceContinuity& c) {
+    for (const Eigen::Vector3d& d : c.directions) {
+      for (size_t cj = 0; cj < constraints_.size(); ++cj) {
+        if (!owned_[cj]) continue;
+        for (const auto& [side, sign] : {std::pair{Side::Before, 1.0}, std::pair{Side::After, -1.0}}) {
+          std::vector<MarkerForceMap> forces;
+          owned_[cj]->markerForces(c.time, side, forces);
+          for (const MarkerForceMap& f : forces) {
+            if (f.marker != c.marker) continue;
+            const Eigen::RowVectorXd along = d.transpose() * f.map;
+            for (int k = 0; k < along.size(); ++k)
+              if (along[k] != 0) triplets.emplace_back(row, layout.ownFirst(cj) + k, sign * along[k]);
+          }
+        }
+      }
+      lo.push_back(0);
+      hi.push_back(0);
+      ++row;
+    }
+  };
   parameterization.linearConstraints(A, lower, upper);
   append(A, lower, upper, 0);
   for (size_t ci = 0; ci < constraints_.size(); ++ci) {
@@ -27,6 +48,7 @@ LinearRows::LinearRows(const TrajectoryParameterization& parameterization, const
     if (!owned_[ci]) continue;
     owned_[ci]->ownLinearConstraints(A, lower, upper);
     append(A, lower, upper, layout.ownFirst(ci));
+    for (const ForceContinuity& c : owned_[ci]->forceContinuities()) appendContinuity(c);
   }
   A_.resize(row, layout.numVariables());
   A_.setFromTriplets(triplets.begin(), triplets.end());

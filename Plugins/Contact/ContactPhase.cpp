@@ -36,7 +36,9 @@ void ContactPhase::initialize(const ProblemInfo& info) {
   const bool closesBeforeEnd = zero_force_at_transitions && endTime() < info.finalTime - kPhaseTimeTolerance;
   zeroAtStart_.clear();
   zeroAtEnd_.clear();
+  downBefore_.clear();
   for (int marker : markerIndices_) {
+    downBefore_.push_back(alreadyDown(info, marker));
     zeroAtStart_.push_back(opensAfterStart && !alreadyDown(info, marker));
     zeroAtEnd_.push_back(closesBeforeEnd && !staysDown(info, marker));
   }
@@ -75,7 +77,7 @@ void ContactPhase::initialize(const ProblemInfo& info) {
 
 void ContactPhase::placeForceNodes(const ProblemInfo& info) {
   nodes_.clear();
-  nodePoints_.clear();
+  pointNodes_.clear();
   interpolation_ = nullptr;
   if (num_force_intervals > 0) {
     for (int j = 0; j <= num_force_intervals; ++j)
@@ -84,24 +86,26 @@ void ContactPhase::placeForceNodes(const ProblemInfo& info) {
   }
   // Where another constraint's phase boundary splits the mesh inside this phase, the two points
   // at that time (the limits from before and after it) are two nodes: the force may jump there
-  // as the accelerations do (the other foot lifts off, this one takes its load at once). Points
-  // that merely share a time on the same side are one node.
+  // as the accelerations do (the other foot lifts off, this one takes its load at once), unless
+  // continuous_force makes them one. Points that merely share a time on the same side are one
+  // node.
   Side lastSide = Side::Either;
   for (size_t k = 0; k < info.evaluationTimes.size(); ++k) {
     const double t = info.evaluationTimes[k];
     const Side side = k < info.evaluationSides.size() ? info.evaluationSides[k] : Side::Either;
+    if (!appliesAt(t, side)) continue;
     const bool newTime = nodes_.empty() || t > nodes_.back() + kPhaseTimeTolerance;
     const bool afterABoundary = !newTime && side == Side::After && lastSide == Side::Before;
-    if (appliesAt(t, side) && (newTime || afterABoundary)) {
+    if (newTime || (afterABoundary && !continuous_force)) {
       lastSide = side;
       nodes_.push_back(t);
-      nodePoints_.push_back(static_cast<int>(k));
     }
+    pointNodes_.emplace_back(static_cast<int>(k), numNodes() - 1);
   }
   controlPoints_.clear();
   if (nodes_.size() < 2) {
     nodes_ = {startTime(), endTime()};
-    nodePoints_.clear();
+    pointNodes_.clear();
     return;
   }
   interpolation_ = info.pointInterpolation;
@@ -110,9 +114,9 @@ void ContactPhase::placeForceNodes(const ProblemInfo& info) {
   for (const auto& combination : info.interpolationControlPoints) {
     std::vector<std::pair<int, double>> onNodes;
     for (const auto& [point, w] : combination) {
-      const auto at = std::lower_bound(nodePoints_.begin(), nodePoints_.end(), point);
-      if (at == nodePoints_.end() || *at != point) break;
-      onNodes.emplace_back(static_cast<int>(at - nodePoints_.begin()), w);
+      const int node = nodeOfPoint(point);
+      if (node < 0) break;
+      onNodes.emplace_back(node, w);
     }
     if (onNodes.size() == combination.size() && onNodes.size() > 1) controlPoints_.push_back(std::move(onNodes));
   }
@@ -335,10 +339,16 @@ void ContactPhase::ownVariableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& up
 Eigen::VectorXd ContactPhase::ownInitialGuess() const {
   // The model's weight shared by the markers: standing still on the ground.
   Eigen::VectorXd y = Eigen::VectorXd::Zero(numOwnVariables());
+  // Zero at a touchdown or takeoff; with max_force_rate, ramped from and to there within it.
+  const double inf = std::numeric_limits<double>::infinity(), rate = max_force_rate > 0 ? max_force_rate.get() : inf;
   for (size_t m = 0; m < markers.get().size(); ++m)
-    for (int j = 0; j < numNodes(); ++j)
-      if (!((j == 0 && zeroAtStart_[m]) || (j == numNodes() - 1 && zeroAtEnd_[m])))
-        y[forceIndex(static_cast<int>(m), j, 1)] = weightPerMarker_;  // (zero at a touchdown or takeoff)
+    for (int j = 0; j < numNodes(); ++j) {
+      double f = weightPerMarker_;
+      if (zeroAtStart_[m]) f = std::min(f, rate * (nodes_[j] - startTime()));
+      if (zeroAtEnd_[m]) f = std::min(f, rate * (endTime() - nodes_[j]));
+      if ((j == 0 && zeroAtStart_[m]) || (j == numNodes() - 1 && zeroAtEnd_[m])) f = 0;
+      y[forceIndex(static_cast<int>(m), j, 1)] = f;
+    }
   return y;
 }
 
@@ -378,10 +388,38 @@ void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, E
           ++row;
         }
     }
+  std::vector<double> rateBounds;
+  if (max_force_rate > 0)
+    for (size_t m = 0; m < markers.get().size(); ++m)
+      for (int j = 0; j + 1 < numNodes(); ++j)
+        for (double sign : {1.0, -1.0}) {
+          if (!(nodes_[j + 1] > nodes_[j] + kPhaseTimeTolerance)) continue;  // a boundary's two nodes: continuous_force's
+          t.emplace_back(row, forceIndex(static_cast<int>(m), j + 1, 1), sign);
+          t.emplace_back(row, forceIndex(static_cast<int>(m), j, 1), -sign);
+          rateBounds.push_back(max_force_rate * (nodes_[j + 1] - nodes_[j]));
+          ++row;
+        }
+  const int inequalities = row;
   A.resize(row, numOwnVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Constant(row, -std::numeric_limits<double>::infinity());
   upper = Eigen::VectorXd::Zero(row);
+  for (size_t k = 0; k < rateBounds.size(); ++k) upper[inequalities - static_cast<int>(rateBounds.size()) + static_cast<int>(k)] = rateBounds[k];
+}
+
+std::vector<ForceContinuity> ContactPhase::forceContinuities() const {
+  std::vector<ForceContinuity> out;
+  if (!continuous_force) return out;
+  std::vector<Eigen::Vector3d> directions{frame_.col(0), frame_.col(1)};
+  if (!planar) directions.push_back(frame_.col(2));
+  for (size_t m = 0; m < markerIndices_.size(); ++m)
+    if (downBefore_[m]) out.push_back({markerIndices_[m], startTime(), directions});
+  return out;
+}
+
+int ContactPhase::nodeOfPoint(int point) const {
+  const auto at = std::lower_bound(pointNodes_.begin(), pointNodes_.end(), std::make_pair(point, -1));
+  return at != pointNodes_.end() && at->first == point ? at->second : -1;
 }
 
 std::vector<std::pair<int, double>> ContactPhase::nodeWeights(double time, Side side) const {
@@ -390,8 +428,8 @@ std::vector<std::pair<int, double>> ContactPhase::nodeWeights(double time, Side 
     // As the motion's accelerations vary between the evaluation points; a point outside the
     // phase (where the force is zero) contributes nothing.
     for (const auto& [point, w] : interpolation_(time, side)) {
-      const auto at = std::lower_bound(nodePoints_.begin(), nodePoints_.end(), point);
-      if (at != nodePoints_.end() && *at == point) weights.emplace_back(static_cast<int>(at - nodePoints_.begin()), w);
+      const int node = nodeOfPoint(point);
+      if (node >= 0) weights.emplace_back(node, w);
     }
     return weights;
   }

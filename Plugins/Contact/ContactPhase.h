@@ -50,6 +50,16 @@ namespace spacetime {
 /// it touches down or lifts off inside the problem's time range (a soft, impact-free touchdown and
 /// takeoff); a marker that stays down across a phase boundary (the heel from the heel strike into
 /// the flat foot) is free there, as it neither lands nor leaves.
+///
+/// Two options model a compliant sole, whose force is continuous in time (a heel pad's force
+/// grows with its compression): `continuous_force` keeps each marker's force from jumping inside
+/// the phase, where another phase's boundary splits the mesh (one node serves both sides), and
+/// where a marker stays down from the phase before (a row the problem adds across the two
+/// constraints' variables, ForceVariables::forceContinuities()); `max_force_rate` bounds the
+/// change of each marker's normal force between consecutive nodes by that rate times their
+/// distance in time. With `zero_force_at_transitions` too, a foot's load then rises from zero at
+/// touchdown and falls to zero at takeoff at a bounded rate, as a measured ground reaction force
+/// does; without them rigid contact lets it move at once.
 class ContactPhase : public PathConstraint, public ForceVariables {
  public:
   std::string typeName() const override { return "ContactPhase"; }
@@ -67,6 +77,13 @@ class ContactPhase : public PathConstraint, public ForceVariables {
       this, "zero_force_at_transitions", false,
       "Zero force where a marker touches down or lifts off inside the problem's time range (not where it stays "
       "down from the phase before or into the next)."};
+  Property<bool> continuous_force{
+      this, "continuous_force", false,
+      "The force continuous inside the phase, also where another phase's boundary splits the mesh (a compliant "
+      "sole's force does not jump); false: it may jump there, as rigid contact allows."};
+  Property<double> max_force_rate{
+      this, "max_force_rate", 0,
+      "Largest rate of change of each marker's normal force between its nodes (N/s); 0: unbounded."};
   Property<bool> planar{this, "planar", true,
                         "Motion in the plane of up and the first tangent (x-y for a y-up model, x-z for z-up): no "
                         "force along the second tangent, no rows along it, the cone exact in 2D."};
@@ -102,6 +119,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   std::string ownVariableName(int i) const override;
   void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   void markerForces(double time, Side side, std::vector<MarkerForceMap>& forces) const override;
+  /// With continuous_force: each marker already down from the phase that ends as this one starts
+  /// keeps its force across that boundary.
+  std::vector<ForceContinuity> forceContinuities() const override;
   /// "/contactset/<its name>": its force columns are `/contactset/<name>/<marker>/force_<axis>`.
   std::string forceColumnGroup() const override { return "/contactset/" + name(); }
   /// The schedule's flight arcs (ContactGuess.h), by the problem's first contact phase only: the
@@ -131,7 +151,11 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   /// The force nodes' weights in the force at `time` on `side`.
   std::vector<std::pair<int, double>> nodeWeights(double time, Side side) const;
   std::vector<double> nodes_;      // force node times (s)
-  std::vector<int> nodePoints_;    // with a node per evaluation point: each node's point, ascending
+  // With a node per evaluation point: each point in the phase and its node, by point ascending
+  // (under continuous_force the two points at another phase's boundary share one).
+  std::vector<std::pair<int, int>> pointNodes_;
+  /// The node of evaluation point `point`, or -1 outside the phase.
+  int nodeOfPoint(int point) const;
   // With a node per evaluation point: the force varies between them as the accelerations do.
   std::function<std::vector<std::pair<int, double>>(double, Side)> interpolation_;
   double initialTime_ = 0, finalTime_ = 0;
@@ -146,6 +170,7 @@ class ContactPhase : public PathConstraint, public ForceVariables {
   // touchdown inside the problem, not a marker already down) and at its end (a takeoff inside the
   // problem, not a marker that stays down into the next phase).
   std::vector<char> zeroAtStart_, zeroAtEnd_;
+  std::vector<char> downBefore_;  // per marker: held by the phase that ends as this one starts
   void placeOnGroundPoints(const Model& model);
   double weightPerMarker_ = 0;  // the guess: the model's weight shared by the markers
 };

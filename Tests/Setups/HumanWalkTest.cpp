@@ -1,9 +1,11 @@
 // Setups/human_walk.xml end to end: from the generated guess it solves to Ipopt success and
 // verifies; the cycle is periodic with the torso one stride further on (1.3 m/s on average); a
-// foot on the ground stays where it landed and carries nothing while it swings; the torques stay
-// within the model's limits and the joints within their ranges; the law holds between the points.
-// It prints the gait's figures beside the bands of a person's walk; the bands are reported, not
-// asserted: this torque-driven walk does not meet them yet (Tests/Benchmarks/RESULTS.md).
+// foot on the ground stays where it landed and carries nothing while it swings; each marker's
+// force never jumps and changes no faster than the setup's sole allows; the torques stay within
+// the model's limits and the joints within their ranges; the law holds between the points.
+// It prints the gait's figures beside the bands of a person's walk and asserts those this walk
+// meets (swing knee flexion, stance, the vertical force's correlation); the two it misses, the
+// vertical force's peaks and the knee's correlation, are reported (Tests/Benchmarks/RESULTS.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,9 +47,18 @@ double sampleAt(const Trajectory& s, int column, double t) {
   return (1 - w) * s.value(k - 1, column) + w * s.value(k, column);
 }
 
+/// Which of a person's bands the walk meets.
+struct RealismBands {
+  bool verticalForceShape = false, swingKneeFlexion = false, stance = false, verticalForceCorrelation = false,
+       kneeCorrelation = false;
+  int missed() const {
+    return !verticalForceShape + !swingKneeFlexion + !stance + !verticalForceCorrelation + !kneeCorrelation;
+  }
+};
+
 /// The realism table: the walk's right-side curves against Winter's stride (correlation, RMS
-/// difference, the bands of a person's walk), printed; returns the number of bands missed.
-int printRealismTable(const Trajectory& s, double weight) {
+/// difference, the bands of a person's walk), printed.
+RealismBands printRealismTable(const Trajectory& s, double weight) {
   const test::GaitCurves winter = test::readWinterStride(std::string(SPACETIME_SOURCE_DIR) +
                                                          "/Tests/data/winter2009_walking_stride.csv");
   const double degrees = 180 / M_PI;
@@ -84,7 +95,7 @@ int printRealismTable(const Trajectory& s, double weight) {
   auto mark = [](bool pass) { return pass ? "pass" : "FAIL"; };
   std::printf("[ human_walk ] realism against Winter (2009) Appendix A (right side, %% of the cycle):\n");
   std::printf("  %-16s %6s %9s  %-44s %s\n", "curve", "r", "RMS", "band: measured", "pass");
-  std::printf("  %-16s %6.3f %6.3f BW  peaks 1.0-1.35, trough < 0.95: %.2f, %.2f, %.2f   %s\n", "vertical force",
+  std::printf("  %-16s %6.3f %6.3f BW  peaks 1.0-1.35, trough < 0.95: %.3f, %.3f, %.3f %s\n", "vertical force",
               rForce, test::rmsDifference(walk.forceY, winter.forceY), shape.firstPeak, shape.trough,
               shape.secondPeak, mark(forceBand));
   std::printf("  %-16s %6.3f %6.3f BW\n", "fore-aft force", test::correlation(walk.forceX, winter.forceX),
@@ -99,7 +110,20 @@ int printRealismTable(const Trajectory& s, double weight) {
               mark(stanceBand));
   std::printf("  %-16s r >= 0.8 for the vertical force (%s) and the knee angle (%s)\n", "correlation",
               mark(rForce >= 0.8), mark(rKnee >= 0.8));
-  return !forceBand + !kneeBand + !stanceBand + (rForce < 0.8) + (rKnee < 0.8);
+  return {forceBand, kneeBand, stanceBand, rForce >= 0.8, rKnee >= 0.8};
+}
+
+/// Each marker's vertical force summed over the phases that carry it, at every row.
+std::map<std::string, std::vector<double>> markerVerticalForces(const Trajectory& s) {
+  std::map<std::string, std::vector<double>> out;
+  for (const std::string marker : {"heel_r", "toe_r", "heel_l", "toe_l"}) {
+    std::vector<double>& f = out[marker];
+    f.assign(s.numRows(), 0.0);
+    for (int k = 0; k < static_cast<int>(s.labels().size()); ++k)
+      if (s.labels()[k].find("/" + marker + "/force_y") != std::string::npos)
+        for (int row = 0; row < s.numRows(); ++row) f[row] += s.value(row, k);
+  }
+  return out;
 }
 
 TEST(HumanWalk, APeriodicStrideAtTheGivenSpeedWithFeetThatHoldTheirGroundPointsWithinTheTorqueLimits) {
@@ -160,9 +184,20 @@ TEST(HumanWalk, APeriodicStrideAtTheGivenSpeedWithFeetThatHoldTheirGroundPointsW
   }
   std::cout << "[ human_walk ] right foot: peak vertical force " << peakRight / weight << " body weights; "
             << r.solver.iterations << " iterations in the last solve\n";
-  // Reported, not asserted: this walk is not yet a person's (the bands it misses are in RESULTS.md).
-  const int missed = printRealismTable(s, weight);
-  std::cout << "[ human_walk ] realism bands missed: " << missed << " of 5\n";
+  // The sole: a marker's force does not jump, also where the foot rolls (heel to flat foot to
+  // toe) or the other foot lands or lifts, and changes by at most 7360 N/s (the setup's
+  // max_force_rate) between the samples, which are the force's nodes.
+  for (const auto& [marker, f] : markerVerticalForces(s))
+    for (int row = 1; row <= last; ++row) {
+      const double dt = s.times()[row] - s.times()[row - 1], df = std::abs(f[row] - f[row - 1]);
+      if (dt < 1e-6) EXPECT_LT(df, 1e-6 * weight) << marker << " jumps at t = " << s.times()[row];
+      else EXPECT_LE(df, 7360 * dt * (1 + 1e-6) + 1e-6) << marker << " at t = " << s.times()[row];
+    }
+  const RealismBands bands = printRealismTable(s, weight);
+  std::cout << "[ human_walk ] realism bands missed: " << bands.missed() << " of 5\n";
+  EXPECT_TRUE(bands.swingKneeFlexion);
+  EXPECT_TRUE(bands.stance);
+  EXPECT_TRUE(bands.verticalForceCorrelation);
 
   test::expectWithinTheModelsLimitsAndPhysical(*model, r);
   EXPECT_NEAR(kCycle, s.times()[last], 1e-12);

@@ -1,5 +1,6 @@
 // ContactPhase: markers held on the ground with unknown unilateral forces inside the friction cone.
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -281,6 +282,22 @@ TEST(ContactPhase, ZeroForceAtTransitionsLeavesFreeAMarkerThatStaysDownAcrossThe
   EXPECT_EQ(guess[vertical(toeIndex, 0)], 0);
 }
 
+/// Points of a mesh on [0, 0.4] s split at 0.2 s by another constraint's phase boundary: the
+/// limits from before and after it share the time; each point's force is its own node's.
+ProblemInfo meshSplitAtTwoTenths(const Model& model) {
+  ProblemInfo info{model, 0, 0.4, false};
+  const std::vector<double> times{0, 0.1, 0.2, 0.2, 0.3, 0.4};
+  const std::vector<Side> sides{Side::Either, Side::Either, Side::Before, Side::After, Side::Either, Side::Either};
+  info.evaluationTimes = times;
+  info.evaluationSides = sides;
+  info.pointInterpolation = [times, sides](double t, Side side) -> std::vector<std::pair<int, double>> {
+    for (int k = 0; k < 6; ++k)
+      if (std::abs(times[k] - t) < 1e-12 && (t != 0.2 || sides[k] == side)) return {{k, 1.0}};
+    return {};
+  };
+  return info;
+}
+
 TEST(ContactPhase, AnotherPhasesBoundaryInsideThisOneGivesTheForceANodeOnEachSide) {
   // Points of a mesh split at 0.2 s by another constraint's phase boundary (the other foot lifts
   // off): the limits from before and after it share the time. The force of this stance, on
@@ -290,15 +307,7 @@ TEST(ContactPhase, AnotherPhasesBoundaryInsideThisOneGivesTheForceANodeOnEachSid
   ContactPhase c;
   stanceWithFourForceIntervals(c, 0, 0.4, -0.1);
   c.num_force_intervals = 0;  // a node at every evaluation point
-  ProblemInfo info{*model, 0, 0.4, false};
-  info.evaluationTimes = {0, 0.1, 0.2, 0.2, 0.3, 0.4};
-  info.evaluationSides = {Side::Either, Side::Either, Side::Before, Side::After, Side::Either, Side::Either};
-  info.pointInterpolation = [&](double t, Side side) -> std::vector<std::pair<int, double>> {
-    for (int k = 0; k < 6; ++k)
-      if (std::abs(info.evaluationTimes[k] - t) < 1e-12 && (t != 0.2 || info.evaluationSides[k] == side))
-        return {{k, 1.0}};
-    return {};
-  };
+  const ProblemInfo info = meshSplitAtTwoTenths(*model);
   c.initialize(info);
   EXPECT_EQ(c.numOwnVariables(), 2 * 6 * 3);  // two markers, six nodes, three components
   for (Side side : {Side::Before, Side::After}) {
@@ -309,6 +318,110 @@ TEST(ContactPhase, AnotherPhasesBoundaryInsideThisOneGivesTheForceANodeOnEachSid
     EXPECT_EQ(maps[0].map(1, heelVertical), 1) << (side == Side::Before ? "before" : "after");
     EXPECT_EQ(maps[0].map.cwiseAbs().sum(), 3);  // that node's three components, no other
   }
+}
+
+TEST(ContactPhase, WithContinuousForceTheTwoPointsAtAnotherPhasesBoundaryShareOneNode) {
+  // As above, but the force may not jump at the other phase's boundary: one node serves the
+  // points before and after it.
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stanceWithFourForceIntervals(c, 0, 0.4, -0.1);
+  c.num_force_intervals = 0;
+  c.continuous_force = true;
+  const ProblemInfo info = meshSplitAtTwoTenths(*model);
+  c.initialize(info);
+  EXPECT_EQ(c.numOwnVariables(), 2 * 5 * 3);  // two markers, five nodes
+  for (Side side : {Side::Before, Side::After}) {
+    std::vector<MarkerForceMap> maps;
+    c.markerForces(0.2, side, maps);
+    ASSERT_EQ(maps.size(), 2u);
+    EXPECT_EQ(maps[0].map(1, 2 * 3 + 1), 1) << (side == Side::Before ? "before" : "after");
+    EXPECT_EQ(maps[0].map.cwiseAbs().sum(), 3);
+  }
+  std::vector<MarkerForceMap> after;
+  c.markerForces(0.3, Side::Either, after);
+  EXPECT_EQ(after[0].map(1, 3 * 3 + 1), 1);  // the next point has the next node
+}
+
+TEST(ContactPhase, WithContinuousForceAMarkerDownFromThePhaseBeforeKeepsItsForceAcrossTheBoundary) {
+  // A rolling foot on a lamp: the heel down on [0, 0.2] s, then heel and toe on [0.2, 0.5] s. The
+  // problem's linear rows hold the heel's force at 0.2 s the same from either side, along the
+  // ground's tangent and its up (planar), though two constraints' variables carry it.
+  auto model = Model::load(modelPath("luxo.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 10;
+  ContactPhase heelStrike, flat;
+  heelStrike.setName("heel_strike");
+  heelStrike.markers = std::vector<std::string>{"heel"};
+  heelStrike.time_interval = std::vector<double>{0, 0.2};
+  flat.setName("flat");
+  flat.markers = std::vector<std::string>{"heel", "toe"};
+  flat.time_interval = std::vector<double>{0.2, 0.5};
+  Effort effort;
+  for (bool continuous : {false, true}) {
+    flat.continuous_force = continuous;
+    SpacetimeProblem problem(*model, mesh, {&effort}, {&heelStrike, &flat}, SpacetimeProblem::TimeSettings{0, 0.5});
+    std::vector<int> rows, cols;
+    problem.jacobianStructure(rows, cols);
+    Eigen::VectorXd values, lower, upper;
+    const Eigen::VectorXd x = problem.initialGuess();
+    problem.jacobianValues(x, values);
+    problem.constraintBounds(lower, upper);
+    // Rows whose every entry is a heel force variable, one of each constraint, with opposite signs.
+    std::map<int, std::vector<std::pair<std::string, double>>> entries;
+    for (size_t k = 0; k < rows.size(); ++k) entries[rows[k]].emplace_back(problem.variableName(cols[k]), values[k]);
+    std::vector<std::string> linked;
+    for (const auto& [row, e] : entries) {
+      if (e.size() != 2 || e[0].second != -e[1].second || lower[row] != 0 || upper[row] != 0) continue;
+      if (e[0].first.find("heel_strike") == std::string::npos || e[1].first.find("'flat'") == std::string::npos) continue;
+      linked.push_back(e[0].first + " = " + e[1].first);
+    }
+    if (!continuous) {
+      EXPECT_TRUE(linked.empty());
+      continue;
+    }
+    ASSERT_EQ(linked.size(), 2u);
+    for (const std::string& l : linked) {
+      EXPECT_NE(l.find("heel force_"), std::string::npos) << l;
+      EXPECT_NE(l.find("t = 0.2 s"), std::string::npos) << l;
+    }
+  }
+}
+
+TEST(ContactPhase, MaxForceRateBoundsTheNormalForcesChangeBetweenNodes) {
+  // Nodes 0.1 s apart and 100 N/s: each marker's normal force changes by at most 10 N from one
+  // node to the next; its tangential force is not bounded by it.
+  auto model = Model::load(modelPath("luxo.osim"));
+  ContactPhase c;
+  stanceWithFourForceIntervals(c, 0, 0.4, -0.1);
+  c.max_force_rate = 100;
+  c.initialize(ProblemInfo{*model, 0, 1, false});
+  SparseRows A;
+  Eigen::VectorXd lower, upper;
+  c.ownLinearConstraints(A, lower, upper);
+  auto feasible = [&](const Eigen::VectorXd& y) {
+    const Eigen::VectorXd rows = A * y;
+    return (rows.array() <= upper.array() + 1e-12).all() && (rows.array() >= lower.array() - 1e-12).all();
+  };
+  const int nodes = 5;
+  auto standing = [&](double step) {  // both markers at 100 N, the heel's third node 100 + step
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(c.numOwnVariables());
+    for (int m = 0; m < 2; ++m)
+      for (int j = 0; j < nodes; ++j) y[(m * nodes + j) * 3 + 1] = 100;
+    y[2 * 3 + 1] += step;
+    return y;
+  };
+  EXPECT_TRUE(feasible(standing(9.9)));
+  EXPECT_TRUE(feasible(standing(-9.9)));
+  EXPECT_FALSE(feasible(standing(10.1)));
+  EXPECT_FALSE(feasible(standing(-10.1)));
+  Eigen::VectorXd sliding = standing(0);
+  sliding[2 * 3 + 0] = 40;  // within the cone (mu 0.8), 40 N more than its neighbours
+  EXPECT_TRUE(feasible(sliding));
+  c.max_force_rate = 0;  // unbounded
+  c.initialize(ProblemInfo{*model, 0, 1, false});
+  c.ownLinearConstraints(A, lower, upper);
+  EXPECT_TRUE(feasible(standing(50)));
 }
 
 TEST(ContactPhase, TheSampleASolutionFileWritesJustBeforeATakeoffIsStillInTheStance) {
