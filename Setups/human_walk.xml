@@ -12,6 +12,8 @@
      falls to zero where it lifts off, never jumps (also where the foot rolls from heel to flat
      foot to toe), and changes by at most 10 body weights per second (7360 N/s), about the loading
      rate measured in walking (8 BW/s at 1.5 m/s, Keller et al. 1996, Clin. Biomech. 11(5)).
+     The ground forces repeat over the cycle too (Periodicity's contact_forces), so the right
+     heel's force starts from zero at its heel strike, as it ends.
      Without them, rigid contact lets the load land on the flat foot at once, in force spikes no
      person's walk shows (Tests/Benchmarks/RESULTS.md).
      Objective: the normalized effort, the integral of sum_j (tau_j / tau_max,j)^2, tau_max the
@@ -44,6 +46,7 @@
         <Periodicity name="one_stride">
             <coordinates>pelvis_tilt pelvis_tx hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l</coordinates>
             <value_offsets>0 1.43 0 0 0 0 0 0</value_offsets>
+            <contact_forces>true</contact_forces>
         </Periodicity>
         <Periodicity name="one_stride_speeds">
             <coordinates>pelvis_tilt hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l</coordinates>

@@ -20,12 +20,14 @@ struct MarkerForceMap {
   Eigen::Matrix<double, 3, Eigen::Dynamic> map;
 };
 
-/// A marker's force the same just before and just after `time`, along each of `directions`:
-/// the sum of every constraint's force on it (ForceVariables::markerForces), so a force may be
-/// held continuous where one constraint's variables hand it over to another's.
+/// A marker's force at `before` (the limit from before it) equal to its force at `after` (the
+/// limit from after it), along each of `directions`: the sum of every constraint's force on it
+/// (ForceVariables::markerForces), so a force may be held continuous where one constraint's
+/// variables hand it over to another's (before = after), or repeat over a cycle (before the end,
+/// after the start).
 struct ForceContinuity {
   int marker = 0;
-  double time = 0;
+  double before = 0, after = 0;  ///< seconds
   std::vector<Eigen::Vector3d> directions;
 };
 
@@ -71,10 +73,6 @@ class ForceVariables {
   virtual std::string ownVariableName(int i) const { return "variable " + std::to_string(i); }
   /// Linear constraints lower <= A y <= upper on them (e.g. friction cones); default none.
   virtual void ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  /// Where a marker's force must not jump across a time at which these variables take it over
-  /// from another constraint's; the problem adds those linear rows after the own ones. Default
-  /// none.
-  virtual std::vector<ForceContinuity> forceContinuities() const { return {}; }
   /// Forces applied at markers at `time` seconds on `side` of it (a force may jump at a phase
   /// boundary), linear in the own variables; they enter inverse dynamics at every point at that
   /// time and side (tau = ... - sum J^T F).
@@ -138,6 +136,12 @@ class Constraint : public ComponentOfKind<Constraint> {
   /// forces), or nullptr: none (the default). Valid after initialize(); owned by this constraint
   /// (usually the constraint itself, deriving from ForceVariables too).
   virtual const ForceVariables* forceVariables() const { return nullptr; }
+
+  /// Where a marker's contact force must not jump (or must repeat): linear rows on the marker
+  /// forces that the problem adds with this constraint's linear rows, over every constraint's
+  /// force variables; a component of the force fixed by its bounds drops out, and a row left
+  /// with nothing is not added. Valid after initialize(); none by default.
+  virtual std::vector<ForceContinuity> forceContinuities() const { return {}; }
 
   /// The guess hook: reshapes the motion the generated guess fits, after the guess hints placed it (e.g. a
   /// contact schedule's flight arcs); called on every constraint in order. Default: unchanged.

@@ -12,7 +12,9 @@
 
 namespace spacetime {
 
-/// lower <= A x <= upper, rows [firstRow, firstRow + numRows()) of the program's constraints.
+/// lower <= A x <= upper, rows [firstRow, firstRow + numRows()) of the program's constraints:
+/// the parameterization's, then per constraint its rows on its own variables and the rows of its
+/// forceContinuities().
 class LinearRows {
  public:
   LinearRows() = default;
@@ -34,7 +36,7 @@ class LinearRows {
   int firstRow_ = 0;
   std::vector<Constraint*> constraints_;
   std::vector<const ForceVariables*> owned_;  // per constraint, as the layout has them
-  std::vector<int> ownFirst_;  // per constraint: its first row among the linear rows
+  std::vector<int> ownFirst_;  // per constraint: its first row among the linear rows; then their end
 };
 
 }  // namespace spacetime

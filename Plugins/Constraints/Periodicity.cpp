@@ -1,6 +1,10 @@
 #include "Plugins/Constraints/Periodicity.h"
 
+#include <algorithm>
+
+#include "Core/Model/Model.h"
 #include "Core/Problem/CoordinateNames.h"
+#include "Plugins/Contact/GroundFrame.h"
 
 namespace spacetime {
 
@@ -11,6 +15,21 @@ void Periodicity::initialize(const ProblemInfo& info) {
   if (!value_offsets.get().empty() && value_offsets.get().size() != indices_.size())
     throw value_offsets.error("expected " + std::to_string(indices_.size()) + " offsets (one per coordinate), got " +
                               std::to_string(value_offsets.get().size()));
+  forceRows_.clear();
+  if (!contact_forces) return;
+  const Eigen::Matrix3d frame = groundFrame(info.model.up());
+  for (const GroundContact& g : info.groundContacts) {
+    const bool listed = std::any_of(forceRows_.begin(), forceRows_.end(),
+                                    [&](const ForceContinuity& c) { return c.marker == g.marker; });
+    if (!listed) forceRows_.push_back({g.marker, info.finalTime, info.initialTime, {frame.col(0), frame.col(1), frame.col(2)}});
+  }
+}
+
+std::vector<ForceContinuity> Periodicity::forceContinuities() const {
+  // Asked once the problem knows its ground contacts (after the constraints' last initialize).
+  if (contact_forces && forceRows_.empty())
+    throw contact_forces.error("no contact phase holds a marker on the ground: there is no contact force to repeat");
+  return forceRows_;
 }
 
 void Periodicity::shapeGuess(const GuessContext&, GuessMotion& motion) const {

@@ -8,6 +8,11 @@ namespace spacetime {
 /// stride). A multi-point constraint over the start and end points; linear in the variables.
 /// The generated guess advances each coordinate with an offset uniformly in time by whatever of
 /// it the rest of the guess does not already cover (a torso walking at the average speed).
+/// With `contact_forces`, each marker that a contact phase holds down at some time also ends
+/// with the contact force it starts with (linear rows on the force variables,
+/// forceContinuities()): a cycle whose ground forces repeat, so that a compliant sole's force
+/// (ContactPhase's continuous_force) is continuous across the cycle's seam too. A marker
+/// down at the start and not at the end starts with no force: the cycle starts at its touchdown.
 class Periodicity : public MultiPointConstraint {
  public:
   std::string typeName() const override { return "Periodicity"; }
@@ -16,6 +21,9 @@ class Periodicity : public MultiPointConstraint {
   Property<bool> speeds{this, "speeds", false, "Constrain the speeds q'(tf) = q'(t0)."};
   Property<std::vector<double>> value_offsets{
       this, "value_offsets", {}, "q(tf) - q(t0) per coordinate (rad or m); empty: all 0."};
+  Property<bool> contact_forces{
+      this, "contact_forces", false,
+      "Each ground contact's marker ends with the contact force it starts with (a cycle whose ground forces repeat)."};
 
   void initialize(const ProblemInfo& info) override;
   std::vector<TimePoint> times() const override;
@@ -28,9 +36,13 @@ class Periodicity : public MultiPointConstraint {
   /// Adds to the guess of each coordinate with a nonzero offset the ramp s (offset - (q(1) - q(0)))
   /// over normalized time s: the guess then meets the value rows.
   void shapeGuess(const GuessContext& context, GuessMotion& motion) const override;
+  /// With contact_forces: each ground contact's marker, its force at the end (from before) equal
+  /// to its force at the start (from after), along the ground's tangents and up.
+  std::vector<ForceContinuity> forceContinuities() const override;
 
  private:
   std::vector<int> indices_;
+  std::vector<ForceContinuity> forceRows_;
 };
 
 }  // namespace spacetime

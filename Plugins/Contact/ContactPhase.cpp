@@ -413,7 +413,7 @@ std::vector<ForceContinuity> ContactPhase::forceContinuities() const {
   std::vector<Eigen::Vector3d> directions{frame_.col(0), frame_.col(1)};
   if (!planar) directions.push_back(frame_.col(2));
   for (size_t m = 0; m < markerIndices_.size(); ++m)
-    if (downBefore_[m]) out.push_back({markerIndices_[m], startTime(), directions});
+    if (downBefore_[m]) out.push_back({markerIndices_[m], startTime(), startTime(), directions});
   return out;
 }
 

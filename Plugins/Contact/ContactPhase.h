@@ -55,7 +55,7 @@ namespace spacetime {
 /// grows with its compression): `continuous_force` keeps each marker's force from jumping inside
 /// the phase, where another phase's boundary splits the mesh (one node serves both sides), and
 /// where a marker stays down from the phase before (a row the problem adds across the two
-/// constraints' variables, ForceVariables::forceContinuities()); `max_force_rate` bounds the
+/// constraints' variables, Constraint::forceContinuities()); `max_force_rate` bounds the
 /// change of each marker's normal force between consecutive nodes by that rate times their
 /// distance in time. With `zero_force_at_transitions` too, a foot's load then rises from zero at
 /// touchdown and falls to zero at takeoff at a bounded rate, as a measured ground reaction force

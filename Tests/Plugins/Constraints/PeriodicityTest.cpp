@@ -7,10 +7,12 @@
 #include "Core/Problem/SpacetimeProblem.h"
 #include "Plugins/Constraints/Periodicity.h"
 #include "Plugins/Constraints/PoseAtTime.h"
+#include "Plugins/Contact/ContactPhase.h"
 #include "Plugins/Objectives/Effort.h"
 #include "Plugins/Parameterizations/HermiteSimpsonCollocation.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 #include "Tests/Plugins/TermTestSupport.h"
+#include "Tests/Support/ProblemRows.h"
 
 namespace spacetime {
 namespace {
@@ -151,6 +153,58 @@ TEST(Periodicity, TheGeneratedGuessAdvancesACoordinateWithAnOffsetUniformly) {
                                                       SpacetimeProblem::TimeSettings{});
   const Trajectory h = hinted.problem->solution(hinted.problem->generateInitialGuess());
   EXPECT_NEAR(h.value(h.numRows() - 1, q1) - h.value(0, q1), 2 * M_PI, 1e-9);
+}
+
+TEST(Periodicity, WithContactForcesEachGroundMarkerEndsWithTheForceItStartsWith) {
+  // The lamp on heel and toe on [0, 0.3] s and on its heel alone on [0.7, 1] s. The heel's force
+  // at the end equals its force at the start, along the ground and up (the out-of-plane component
+  // is fixed at zero and drops out); the toe, down at the start and not at the end, starts with
+  // no force.
+  auto model = Model::load(modelPath("luxo.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 10;
+  ContactPhase stance, landing;
+  stance.setName("stance");
+  stance.markers = std::vector<std::string>{"heel", "toe"};
+  stance.time_interval = std::vector<double>{0, 0.3};
+  landing.setName("landing");
+  landing.markers = std::vector<std::string>{"heel"};
+  landing.time_interval = std::vector<double>{0.7, 1};
+  Periodicity cycle;
+  cycle.coordinates = std::vector<std::string>{"q_lower"};
+  Effort effort;
+  for (bool forces : {false, true}) {
+    cycle.contact_forces = forces;
+    SpacetimeProblem problem(*model, mesh, {&effort}, {&stance, &landing, &cycle}, SpacetimeProblem::TimeSettings{0, 1});
+    int heelRows = 0, toeRows = 0;
+    for (const auto& [row, r] : test::namedRows(problem)) {
+      if (!test::allNamed(r, "force_") || r.lower != 0 || r.upper != 0) continue;
+      const auto& e = r.entries;
+      if (test::allNamed(r, "heel force_") && e.size() == 2 && e[0].second == -e[1].second &&
+          e[0].first.find("'stance'") != std::string::npos && e[0].first.find("t = 0 s") != std::string::npos &&
+          e[1].first.find("'landing'") != std::string::npos && e[1].first.find("t = 1 s") != std::string::npos)
+        ++heelRows;
+      if (test::allNamed(r, "toe force_") && e.size() == 1 && e[0].first.find("t = 0 s") != std::string::npos) ++toeRows;
+    }
+    EXPECT_EQ(heelRows, forces ? 2 : 0);
+    EXPECT_EQ(toeRows, forces ? 2 : 0);
+  }
+}
+
+TEST(Periodicity, ContactForcesWithoutAContactPhaseAreAnInputError) {
+  auto model = Model::load(modelPath("double_pendulum.osim"));
+  HermiteSimpsonCollocation mesh;
+  mesh.num_intervals = 10;
+  Periodicity cycle;
+  cycle.coordinates = std::vector<std::string>{"q1"};
+  cycle.contact_forces = true;
+  Effort effort;
+  try {
+    SpacetimeProblem problem(*model, mesh, {&effort}, {&cycle}, SpacetimeProblem::TimeSettings{0, 1});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no contact phase"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Periodicity, BadPropertiesAreInputErrors) {

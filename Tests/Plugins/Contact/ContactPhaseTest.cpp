@@ -1,6 +1,5 @@
 // ContactPhase: markers held on the ground with unknown unilateral forces inside the friction cone.
 #include <cmath>
-#include <map>
 #include <memory>
 #include <random>
 
@@ -18,6 +17,7 @@
 #include "Plugins/Parameterizations/PiecewiseLinear.h"
 #include "Plugins/Solvers/IpoptSolver.h"
 #include "Tests/Support/HessianChecks.h"
+#include "Tests/Support/ProblemRows.h"
 #include "Tests/Plugins/TermTestSupport.h"
 
 namespace spacetime {
@@ -361,18 +361,13 @@ TEST(ContactPhase, WithContinuousForceAMarkerDownFromThePhaseBeforeKeepsItsForce
   for (bool continuous : {false, true}) {
     flat.continuous_force = continuous;
     SpacetimeProblem problem(*model, mesh, {&effort}, {&heelStrike, &flat}, SpacetimeProblem::TimeSettings{0, 0.5});
-    std::vector<int> rows, cols;
-    problem.jacobianStructure(rows, cols);
-    Eigen::VectorXd values, lower, upper;
-    const Eigen::VectorXd x = problem.initialGuess();
-    problem.jacobianValues(x, values);
-    problem.constraintBounds(lower, upper);
     // Rows whose every entry is a heel force variable, one of each constraint, with opposite signs.
-    std::map<int, std::vector<std::pair<std::string, double>>> entries;
-    for (size_t k = 0; k < rows.size(); ++k) entries[rows[k]].emplace_back(problem.variableName(cols[k]), values[k]);
     std::vector<std::string> linked;
-    for (const auto& [row, e] : entries) {
-      if (e.size() != 2 || e[0].second != -e[1].second || lower[row] != 0 || upper[row] != 0) continue;
+    for (const auto& [row, r] : test::namedRows(problem)) {
+      const auto& e = r.entries;
+      if (!test::allNamed(r, "heel force_") || e.size() != 2 || e[0].second != -e[1].second || r.lower != 0 ||
+          r.upper != 0)
+        continue;
       if (e[0].first.find("heel_strike") == std::string::npos || e[1].first.find("'flat'") == std::string::npos) continue;
       linked.push_back(e[0].first + " = " + e[1].first);
     }
