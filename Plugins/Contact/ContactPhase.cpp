@@ -18,6 +18,8 @@ void ContactPhase::validate() const {
     throw time_interval.error("the end of the contact must come after its start");
   if (!(friction_coefficient >= 0)) throw friction_coefficient.error("expected a non-negative number");
   if (num_force_intervals < 0) throw num_force_intervals.error("expected 0 (a node per evaluation point) or more");
+  if (!(max_force_rate >= 0) || !std::isfinite(max_force_rate))
+    throw max_force_rate.error("expected a rate in N/s, 0 (unbounded) or more, got " + formatDouble(max_force_rate));
   if (!ground_points.get().empty() && ground_points.get().size() != 2 * markers.get().size())
     throw ground_points.error("expected 2 numbers (along the ground's two tangents) per marker, " + std::to_string(2 * markers.get().size()) +
                               " in all, got " + std::to_string(ground_points.get().size()));
