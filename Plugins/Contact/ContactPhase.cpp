@@ -401,12 +401,13 @@ void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, E
           rateBounds.push_back(max_force_rate * (nodes_[j + 1] - nodes_[j]));
           ++row;
         }
-  const int inequalities = row;
   A.resize(row, numOwnVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Constant(row, -std::numeric_limits<double>::infinity());
   upper = Eigen::VectorXd::Zero(row);
-  for (size_t k = 0; k < rateBounds.size(); ++k) upper[inequalities - static_cast<int>(rateBounds.size()) + static_cast<int>(k)] = rateBounds[k];
+  // The rate rows are the last ones.
+  upper.tail(static_cast<Eigen::Index>(rateBounds.size())) =
+      Eigen::Map<const Eigen::VectorXd>(rateBounds.data(), static_cast<Eigen::Index>(rateBounds.size()));
 }
 
 std::vector<ForceContinuity> ContactPhase::forceContinuities() const {

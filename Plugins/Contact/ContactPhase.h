@@ -79,8 +79,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
       "down from the phase before or into the next)."};
   Property<bool> continuous_force{
       this, "continuous_force", false,
-      "The force continuous inside the phase, also where another phase's boundary splits the mesh (a compliant "
-      "sole's force does not jump); false: it may jump there, as rigid contact allows."};
+      "Each marker's force continuous inside the phase, also where another phase's boundary splits the mesh, and "
+      "from the phase before where the marker stays down (a compliant sole's force does not jump); false: it may "
+      "jump there, as rigid contact allows."};
   Property<double> max_force_rate{
       this, "max_force_rate", 0,
       "Largest rate of change of each marker's normal force between its nodes (N/s); 0: unbounded."};
