@@ -44,6 +44,7 @@ void ContactPhase::initialize(const ProblemInfo& info) {
     zeroAtStart_.push_back(opensAfterStart && !alreadyDown(info, marker));
     zeroAtEnd_.push_back(closesBeforeEnd && !staysDown(info, marker));
   }
+  refuseAnotherPhaseOnTheSameBody(info);
   placeForceNodes(info);
   rows_.clear();
   frame_ = groundFrame(info.model.up());
@@ -261,6 +262,30 @@ std::vector<GroundContact> ContactPhase::groundContacts() const {
   std::vector<GroundContact> out;
   for (int m : markerIndices_) out.push_back({m, startTime(), endTime()});
   return out;
+}
+
+void ContactPhase::refuseAnotherPhaseOnTheSameBody(const ProblemInfo& info) const {
+  // Each phase holds the first of its markers on a body along the ground too; a second phase
+  // holding another marker of that body at the same time would hold the body twice (four rows on
+  // a planar body's three degrees of freedom), a rank-deficient Jacobian that Ipopt meets with
+  // poor steps rather than an error.
+  const auto& modelMarkers = info.model.markers();
+  for (const GroundContact& g : info.groundContacts) {
+    const bool mine = std::find(markerIndices_.begin(), markerIndices_.end(), g.marker) != markerIndices_.end() &&
+                      std::abs(g.start - startTime()) <= kPhaseTimeTolerance &&
+                      std::abs(g.end - endTime()) <= kPhaseTimeTolerance;
+    const double from = std::max(g.start, startTime()), to = std::min(g.end, endTime());
+    if (mine || to - from <= kPhaseTimeTolerance) continue;
+    for (int marker : markerIndices_) {
+      if (modelMarkers[marker].body != modelMarkers[g.marker].body) continue;
+      throw markers.error("'" + modelMarkers[marker].name + "' and '" + modelMarkers[g.marker].name +
+                          "' (held by another contact phase on [" + formatDouble(g.start) + ", " + formatDouble(g.end) +
+                          "] s) are on the same body, '" + modelMarkers[marker].body + "', and both down during [" +
+                          formatDouble(from) + ", " + formatDouble(to) +
+                          "] s: the two phases would hold that body twice (repeated constraints). Name both markers "
+                          "in one phase for that interval (a rolling foot: heel, then heel and toe, then toe).");
+    }
+  }
 }
 
 bool ContactPhase::alreadyDown(const ProblemInfo& info, int marker) const {

@@ -46,7 +46,8 @@ namespace spacetime {
 /// mesh's phase boundaries (discontinuityTimes()), where the accelerations and the force may jump.
 /// A marker may stay down from one phase into the next that starts as it ends (heel, then heel and
 /// toe, then toe: a rolling foot); it then gets no touchdown rows in the later phase
-/// (ProblemInfo::groundContacts). With `zero_force_at_transitions` a marker's force is zero where
+/// (ProblemInfo::groundContacts). Two phases that hold markers of one body at the same time are
+/// refused (an InputError): the body would be held twice. With `zero_force_at_transitions` a marker's force is zero where
 /// it touches down or lifts off inside the problem's time range (a soft, impact-free touchdown and
 /// takeoff); a marker that stays down across a phase boundary (the heel from the heel strike into
 /// the flat foot) is free there, as it neither lands nor leaves.
@@ -137,6 +138,9 @@ class ContactPhase : public PathConstraint, public ForceVariables {
 
  private:
   bool freeGroundPoints() const { return ground_points.get().empty(); }
+  /// Throws the InputError of `markers` when another phase holds another marker of one of this
+  /// phase's bodies at the same time.
+  void refuseAnotherPhaseOnTheSameBody(const ProblemInfo& info) const;
   /// True when another phase holds `marker` on the ground until this one starts.
   bool alreadyDown(const ProblemInfo& info, int marker) const;
   /// Whether a phase that starts as this one ends holds `marker` after it (the heel strike's

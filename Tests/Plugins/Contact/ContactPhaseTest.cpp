@@ -469,6 +469,32 @@ TEST(ContactPhase, AMarkerAlreadyDownFromThePhaseBeforeGetsNoTouchdownRows) {
   EXPECT_EQ(flat.companions()[0]->numRows(), 6);
 }
 
+TEST(ContactPhase, AnotherPhaseHoldingAnotherMarkerOfTheSameBodyAtTheSameTimeIsAnInputError) {
+  // The lamp's heel held on [0, 0.4] s by one phase and its toe on [0.2, 0.6] s by another: the
+  // base would be held twice on [0.2, 0.4] s. A rolling schedule (heel, then heel and toe, then
+  // toe, each phase starting as the one before ends) is not.
+  auto model = Model::load(modelPath("luxo.osim"));
+  const int heel = model->markerIndex("heel"), toe = model->markerIndex("toe");
+  ContactPhase toePhase;
+  toePhase.markers = std::vector<std::string>{"toe"};
+  toePhase.time_interval = std::vector<double>{0.2, 0.6};
+  ProblemInfo info{*model, 0, 1, false};
+  info.groundContacts = {{heel, 0, 0.4}, {toe, 0.2, 0.6}};
+  try {
+    toePhase.initialize(info);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'toe' and 'heel'"), std::string::npos) << what;
+    EXPECT_NE(what.find("[0.2, 0.4] s"), std::string::npos) << what;
+  }
+  ContactPhase flat;
+  flat.markers = std::vector<std::string>{"heel", "toe"};
+  flat.time_interval = std::vector<double>{0.2, 0.4};
+  info.groundContacts = {{heel, 0, 0.2}, {heel, 0.2, 0.4}, {toe, 0.2, 0.4}, {toe, 0.4, 0.6}};
+  EXPECT_NO_THROW(flat.initialize(info));
+}
+
 TEST(ContactPhase, TheGuessPlacesTheFloatingBaseOnTheGroundPoints) {
   auto model = Model::load(modelPath("luxo.osim"));
   ContactPhase c;
