@@ -41,7 +41,7 @@ void ContactPhase::initialize(const ProblemInfo& info) {
   downBefore_.clear();
   for (int marker : markerIndices_) {
     downBefore_.push_back(alreadyDown(info, marker));
-    zeroAtStart_.push_back(opensAfterStart && !alreadyDown(info, marker));
+    zeroAtStart_.push_back(opensAfterStart && !downBefore_.back());
     zeroAtEnd_.push_back(closesBeforeEnd && !staysDown(info, marker));
   }
   refuseAnotherPhaseOnTheSameBody(info);
@@ -367,12 +367,11 @@ Eigen::VectorXd ContactPhase::ownInitialGuess() const {
   // The model's weight shared by the markers: standing still on the ground.
   Eigen::VectorXd y = Eigen::VectorXd::Zero(numOwnVariables());
   // Zero at a touchdown or takeoff; with max_force_rate, ramped from and to there within it.
-  const double inf = std::numeric_limits<double>::infinity(), rate = max_force_rate > 0 ? max_force_rate.get() : inf;
   for (size_t m = 0; m < markers.get().size(); ++m)
     for (int j = 0; j < numNodes(); ++j) {
       double f = weightPerMarker_;
-      if (zeroAtStart_[m]) f = std::min(f, rate * (nodes_[j] - startTime()));
-      if (zeroAtEnd_[m]) f = std::min(f, rate * (endTime() - nodes_[j]));
+      if (max_force_rate > 0 && zeroAtStart_[m]) f = std::min(f, max_force_rate * (nodes_[j] - startTime()));
+      if (max_force_rate > 0 && zeroAtEnd_[m]) f = std::min(f, max_force_rate * (endTime() - nodes_[j]));
       if ((j == 0 && zeroAtStart_[m]) || (j == numNodes() - 1 && zeroAtEnd_[m])) f = 0;
       y[forceIndex(static_cast<int>(m), j, 1)] = f;
     }
@@ -418,14 +417,15 @@ void ContactPhase::ownLinearConstraints(SparseRows& A, Eigen::VectorXd& lower, E
   std::vector<double> rateBounds;
   if (max_force_rate > 0)
     for (size_t m = 0; m < markers.get().size(); ++m)
-      for (int j = 0; j + 1 < numNodes(); ++j)
+      for (int j = 0; j + 1 < numNodes(); ++j) {
+        if (!(nodes_[j + 1] > nodes_[j] + kPhaseTimeTolerance)) continue;  // a boundary's two nodes: continuous_force's
         for (double sign : {1.0, -1.0}) {
-          if (!(nodes_[j + 1] > nodes_[j] + kPhaseTimeTolerance)) continue;  // a boundary's two nodes: continuous_force's
           t.emplace_back(row, forceIndex(static_cast<int>(m), j + 1, 1), sign);
           t.emplace_back(row, forceIndex(static_cast<int>(m), j, 1), -sign);
           rateBounds.push_back(max_force_rate * (nodes_[j + 1] - nodes_[j]));
           ++row;
         }
+      }
   A.resize(row, numOwnVariables());
   A.setFromTriplets(t.begin(), t.end());
   lower = Eigen::VectorXd::Constant(row, -std::numeric_limits<double>::infinity());

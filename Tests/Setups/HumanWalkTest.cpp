@@ -121,9 +121,8 @@ std::map<std::string, std::vector<double>> markerVerticalForces(const Trajectory
   for (const std::string marker : {"heel_r", "toe_r", "heel_l", "toe_l"}) {
     std::vector<double>& f = out[marker];
     f.assign(s.numRows(), 0.0);
-    for (int k = 0; k < static_cast<int>(s.labels().size()); ++k)
-      if (s.labels()[k].find("/" + marker + "/force_y") != std::string::npos)
-        for (int row = 0; row < s.numRows(); ++row) f[row] += s.value(row, k);
+    for (int k : test::markerForceColumns(s, "/" + marker + "/", "y"))
+      for (int row = 0; row < s.numRows(); ++row) f[row] += s.value(row, k);
   }
   return out;
 }

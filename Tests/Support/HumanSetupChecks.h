@@ -34,10 +34,11 @@ inline double valueAt(const Trajectory& s, int row, const std::string& column) {
   return s.value(row, s.columnIndex(column));
 }
 
-/// The contact force columns along `axis` ("x" or "y") of one side's markers (named *_r or *_l).
-inline std::vector<int> footForceColumns(const Trajectory& s, const std::string& side, const std::string& axis) {
+/// The contact force columns along `axis` ("x" or "y") whose marker part contains `marker`
+/// (`/contactset/<phase>/<marker>/force_<axis>`, one per phase that holds it).
+inline std::vector<int> markerForceColumns(const Trajectory& s, const std::string& marker, const std::string& axis) {
   std::vector<int> columns;
-  const std::string marker = "_" + side + "/", suffix = "/force_" + axis;
+  const std::string suffix = "/force_" + axis;
   for (int k = 0; k < s.numColumns(); ++k) {
     const std::string& name = s.labels()[k];
     if (name.rfind("/contactset/", 0) == 0 && name.find(marker) != std::string::npos && name.size() > suffix.size() &&
@@ -45,6 +46,11 @@ inline std::vector<int> footForceColumns(const Trajectory& s, const std::string&
       columns.push_back(k);
   }
   return columns;
+}
+
+/// The contact force columns along `axis` of one side's markers (named *_r or *_l).
+inline std::vector<int> footForceColumns(const Trajectory& s, const std::string& side, const std::string& axis) {
+  return markerForceColumns(s, "_" + side + "/", axis);
 }
 
 inline void expectWithinTheModelsLimitsAndPhysical(const Model& model, const SpacetimeTool::Result& r) {
