@@ -5,10 +5,10 @@
      straight down (panda_link8 0.1034 m above the tool center point), at rest, in 1 s.
      Objective: effort normalized by each joint's torque limit (weights (87 / limit)^2: 1 for
      joints 1-4, 52.5625 for the 12 N m wrist joints; without them the optimum swings the light
-     wrist through its whole range) plus a small jerk term, which keeps the redundant arm from
-     whipping between configurations that lower its gravity torques. (A torque-change term,
-     SmoothnessRegularizer force_rate, would do the same, but its differenced gradient fails
-     Ipopt's derivative checker here.) Joint ranges (CoordinateBounds) and torque limits
+     wrist through its whole range) plus a jerk term weighted to a few tenths of a percent of the
+     objective: the redundant arm's effort is nearly flat along some motions, and without the
+     term Ipopt's Hessian regularization climbs to 1e11 at the optimum and the solve takes four
+     times the iterations (Tests/Benchmarks/RESULTS.md). Joint ranges (CoordinateBounds) and torque limits
      (GeneralizedForceBounds), both the URDF's, hold at every evaluation point.
      The open-loop arm under gravity is unstable: the forward-dynamics replay restarts from the
      solution's state wherever it has doubled a small deviation (the verifier's default). -->
@@ -25,7 +25,7 @@
             <coordinate_weights>1 1 1 1 52.5625 52.5625 52.5625</coordinate_weights>
         </Effort>
         <SmoothnessRegularizer name="smooth">
-            <weight>0.001</weight>
+            <weight>1e-7</weight>
             <quantity>jerk</quantity>
         </SmoothnessRegularizer>
     </objectives>

@@ -1,7 +1,7 @@
 // The setups on URDF models end to end: Setups/double_pendulum_urdf_swingup.xml gives exactly the
 // .osim swing-up's optimum (same physics, same mesh); Setups/panda_reach.xml solves and its
 // solution does what the setup asks (the tool center point at the target, gripper down, at
-// rest, within joint and torque limits).
+// rest, within joint and torque limits), its jerk term at most 1% of the objective.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -62,6 +62,12 @@ TEST(UrdfSetups, PandaReachesTheTargetAtRestWithinItsLimits) {
   }
   EXPECT_LT((model->markerPosition(*data, q, model->markerIndex("panda_hand_tcp")) - Eigen::Vector3d(0.4, 0.3, 0.3)).norm(), 1e-7);
   EXPECT_LT((model->markerPosition(*data, q, model->markerIndex("panda_link8")) - Eigen::Vector3d(0.4, 0.3, 0.4034)).norm(), 1e-7);
+  // Its jerk term only conditions the redundant arm's solve: at most 1% of the objective.
+  double smooth = -1;
+  for (const auto& [component, value] : r.objectiveBreakdown)
+    if (component == "smooth") smooth = value;
+  EXPECT_GE(smooth, 0);
+  EXPECT_LE(smooth, 0.01 * r.solver.objective);
   std::printf("panda_reach: %s, objective %.6f, %d iterations, replay within %.1e rad\n", r.solver.status.c_str(),
               r.solver.objective, r.solver.iterations, r.verification.maxError);
 }
