@@ -7,9 +7,9 @@
      joints 1-4, 52.5625 for the 12 N m wrist joints; without them the optimum swings the light
      wrist through its whole range) plus a jerk term weighted to a few tenths of a percent of the
      objective: the redundant arm's effort is nearly flat along some motions, and without the
-     term Ipopt's Hessian regularization climbs to 1e11 at the optimum and the solve takes four
-     times the iterations (Tests/Benchmarks/RESULTS.md). Joint ranges (CoordinateBounds) and torque limits
-     (GeneralizedForceBounds), both the URDF's, hold at every evaluation point.
+     term Ipopt's Hessian regularization climbs to 1e11 at the optimum and the solve takes twice
+     the iterations (Tests/Benchmarks/RESULTS.md). Joint ranges (CoordinateBounds) and torque
+     limits (GeneralizedForceBounds), both the URDF's, hold at every evaluation point.
      The open-loop arm under gravity is unstable: the forward-dynamics replay restarts from the
      solution's state wherever it has doubled a small deviation (the verifier's default). -->
 <SpacetimeTool name="panda_reach">
