@@ -284,6 +284,10 @@ int runCheckDerivatives(const CommandLine& cl, spacetime::Registry& registry) {
 void printRunSummary(const spacetime::SpacetimeTool& tool, const spacetime::SpacetimeTool::Result& result, bool diagnostics) {
   std::cout << tool.name() << ": " << result.solver.status << ", objective " << spacetime::formatDouble(result.solver.objective)
             << ", " << result.solver.iterations << " iterations, " << result.solver.seconds << " s\n";
+  // The coarse stages' work too, so that the run's iterations and seconds add up on screen.
+  for (const auto& stage : result.continuation)
+    std::cout << "mesh continuation: " << stage.meshSize << " intervals, " << stage.solver.status << ", "
+              << stage.solver.iterations << " iterations, " << stage.solver.seconds << " s\n";
   if (const auto& rounds = result.refinement.rounds; !rounds.empty()) {
     int iterations = 0;
     double seconds = 0;
