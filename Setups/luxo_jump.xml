@@ -24,10 +24,6 @@
     <num_threads>2</num_threads>
     <model_file>../Models/luxo.osim</model_file>
     <time_range>0 1.2</time_range>
-    <!-- Coarse to fine: first on 30 intervals from the generated guess, then on the mesh's own 60
-         from that solution. Started on 60 directly, a looser friction cone (mu 1.5 or 2) led the
-         solve to a jump 3.8 times as costly. -->
-    <mesh_continuation>30</mesh_continuation>
     <parameterization>
         <HermiteSimpsonCollocation name="mesh">
             <num_intervals>60</num_intervals>

@@ -356,7 +356,6 @@ _INTERRUPTED_RUN = """
 import json, sys
 import spacetime
 tool = spacetime.load_setup(sys.argv[1])
-tool["mesh_continuation"] = []  # the setup's own mesh first: the interruption falls in "the solve"
 try:
     tool.run(sys.argv[2])
     print(json.dumps({"raised": None}))

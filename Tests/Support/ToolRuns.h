@@ -95,11 +95,6 @@ inline std::pair<std::string, std::string> withoutMeshRefinement() {
           ""};
 }
 
-/// The edit (for editedSetup) that takes luxo_jump's coarse stage out: the solve starts on its own mesh.
-inline std::pair<std::string, std::string> withoutMeshContinuation() {
-  return {"<mesh_continuation>30</mesh_continuation>", ""};
-}
-
 /// Runs the tool at `tool` with `args` (already quoted as needed), capturing stdout and stderr in
 /// a fresh folder of the running test.
 inline ToolRun runTool(const std::string& tool, const std::string& args) {

@@ -207,6 +207,24 @@ TEST(ToolCli, RunsParticleAIntoTheResultsDir) {
   EXPECT_TRUE(run.errorLines().empty()) << run.err;
 }
 
+TEST(ToolCli, EachCoarseStagePrintsItsMeshStatusAndIterations) {
+  // particle_A solved on 5 intervals first: stdout says so with the stage's own figures, so that a
+  // run's iterations add up on screen as they do in summary.json.
+  const fs::path dir = scratchFolder("stages");
+  std::string setup = particleASetup();
+  const std::string range = "<time_range>0 1</time_range>";
+  setup.replace(setup.find(range), range.size(), range + "\n    <mesh_continuation>5</mesh_continuation>");
+  std::ofstream(dir / "particle_A_staged.xml") << setup;
+  const ToolRun run = runTool("--log-level warn --results-dir " + quoted((dir / "results").string()) + " " +
+                              quoted((dir / "particle_A_staged.xml").string()));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const auto summary = nlohmann::json::parse(readText(dir / "results" / "summary.json"));
+  ASSERT_EQ(summary["mesh_continuation"].size(), 1u);
+  const auto& stage = summary["mesh_continuation"][0];
+  EXPECT_CONTAINS(run.out, "mesh continuation: 5 intervals, " + stage["status"].get<std::string>() + ", " +
+                               std::to_string(stage["iterations"].get<int>()) + " iterations, ");
+}
+
 TEST(ToolCli, ASolveThatFailsExitsOneAndStillWritesTheSummary) {
   // particle_B with one Ipopt iteration: its thrust limit is not met yet.
   const fs::path dir = scratchFolder();

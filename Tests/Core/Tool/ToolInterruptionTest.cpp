@@ -69,10 +69,9 @@ int waitFor(const Child& child) {
   return status;
 }
 
-/// luxo_jump (a solve of several seconds) written into `dir`, with or without its mesh refinement,
-/// and without its coarse stage, so that the first solve is the setup's own ("the solve").
+/// luxo_jump (a solve of several seconds) written into `dir`, with or without its mesh refinement.
 fs::path writeLuxoSetup(const fs::path& dir, bool meshRefinement) {
-  std::vector<std::pair<std::string, std::string>> edits{test::withoutMeshContinuation()};
+  std::vector<std::pair<std::string, std::string>> edits;
   if (!meshRefinement) edits.push_back(test::withoutMeshRefinement());
   const fs::path setup = dir / "luxo_jump.xml";
   std::ofstream(setup) << test::editedSetup("luxo_jump", edits);
