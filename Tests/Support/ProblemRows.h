@@ -41,4 +41,11 @@ inline bool allNamed(const NamedRow& row, const std::string& text) {
   return !row.entries.empty();
 }
 
+/// Whether the row holds two variables equal, x_a - x_b = 0: two entries of opposite values, both
+/// bounds zero, and every entry's name containing `text` (e.g. "heel force_").
+inline bool equatesTwo(const NamedRow& row, const std::string& text) {
+  const auto& e = row.entries;
+  return allNamed(row, text) && e.size() == 2 && e[0].second == -e[1].second && row.lower == 0 && row.upper == 0;
+}
+
 }  // namespace spacetime::test

@@ -180,8 +180,8 @@ TEST(Periodicity, WithContactForcesEachGroundMarkerEndsWithTheForceItStartsWith)
     for (const auto& [row, r] : test::namedRows(problem)) {
       if (!test::allNamed(r, "force_") || r.lower != 0 || r.upper != 0) continue;
       const auto& e = r.entries;
-      if (test::allNamed(r, "heel force_") && e.size() == 2 && e[0].second == -e[1].second &&
-          e[0].first.find("'stance'") != std::string::npos && e[0].first.find("t = 0 s") != std::string::npos &&
+      if (test::equatesTwo(r, "heel force_") && e[0].first.find("'stance'") != std::string::npos &&
+          e[0].first.find("t = 0 s") != std::string::npos &&
           e[1].first.find("'landing'") != std::string::npos && e[1].first.find("t = 1 s") != std::string::npos)
         ++heelRows;
       if (test::allNamed(r, "toe force_") && e.size() == 1 && e[0].first.find("t = 0 s") != std::string::npos) ++toeRows;

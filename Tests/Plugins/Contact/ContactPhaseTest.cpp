@@ -365,9 +365,7 @@ TEST(ContactPhase, WithContinuousForceAMarkerDownFromThePhaseBeforeKeepsItsForce
     std::vector<std::string> linked;
     for (const auto& [row, r] : test::namedRows(problem)) {
       const auto& e = r.entries;
-      if (!test::allNamed(r, "heel force_") || e.size() != 2 || e[0].second != -e[1].second || r.lower != 0 ||
-          r.upper != 0)
-        continue;
+      if (!test::equatesTwo(r, "heel force_")) continue;
       if (e[0].first.find("heel_strike") == std::string::npos || e[1].first.find("'flat'") == std::string::npos) continue;
       linked.push_back(e[0].first + " = " + e[1].first);
     }
